@@ -1,0 +1,70 @@
+//! glPushAttrib / glPopAttrib (§6.1.14).
+
+use glimmer_state::{gl, GlError, GlResult};
+
+use crate::server_state::ServerState;
+
+/// GL_MAX_ATTRIB_STACK_DEPTH (Mesa: 16).
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+
+#[derive(Default)]
+pub struct AttribStack {
+    entries: Vec<(u32, ServerState)>,
+}
+
+impl AttribStack {
+    pub fn depth(&self) -> usize {
+        self.entries.len()
+    }
+
+    pub fn push(&mut self, mask: u32, state: &ServerState) -> GlResult {
+        if self.entries.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return Err(GlError::StackOverflow);
+        }
+        self.entries.push((mask, *state));
+        Ok(())
+    }
+
+    /// Restore into `state` the groups that the matching push saved.
+    pub fn pop(&mut self, state: &mut ServerState) -> GlResult {
+        let (mask, saved) = self.entries.pop().ok_or(GlError::StackUnderflow)?;
+        restore(mask, &saved, state);
+        Ok(())
+    }
+}
+
+fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
+    if mask & gl::CURRENT_BIT != 0 {
+        state.current = saved.current;
+    }
+    if mask & gl::POINT_BIT != 0 {
+        state.sizes.point_size = saved.sizes.point_size;
+    }
+    if mask & gl::LINE_BIT != 0 {
+        state.sizes.line_width = saved.sizes.line_width;
+    }
+    if mask & gl::POLYGON_BIT != 0 {
+        state.polygon = saved.polygon;
+    }
+    if mask & gl::LIGHTING_BIT != 0 {
+        state.lighting = saved.lighting;
+    }
+    if mask & gl::DEPTH_BUFFER_BIT != 0 {
+        state.depth = saved.depth;
+    }
+    if mask & gl::VIEWPORT_BIT != 0 {
+        state.viewport = saved.viewport;
+    }
+    if mask & gl::TRANSFORM_BIT != 0 {
+        state.transform = saved.transform;
+    }
+    if mask & gl::COLOR_BUFFER_BIT != 0 {
+        state.color_buffer = saved.color_buffer;
+    }
+    if mask & gl::HINT_BIT != 0 {
+        state.hints = saved.hints;
+    }
+    if mask & gl::ENABLE_BIT != 0 {
+        crate::enables::Enables::of(saved).apply_to(state);
+    }
+}

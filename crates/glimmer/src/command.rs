@@ -1,0 +1,112 @@
+//! Every GL call that a display list can hold (§5.4), as a value.
+//!
+//! The context executes all such calls through [`Command`], whether they come from the
+//! application or from glCallList, so a compiled list behaves exactly like the calls it holds.
+
+use std::sync::Arc;
+
+use glimmer_state::{Mat4, Vec3, Vec4};
+
+/// Up to four parameters of a glLight/glMaterial/glLightModel call; `len` of them are valid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params<T> {
+    pub values: [T; 4],
+    pub len: u8,
+}
+
+impl<T: Copy + Default> Params<T> {
+    /// The first (at most four) values of `v`.
+    pub fn from_slice(v: &[T]) -> Self {
+        let mut values = [T::default(); 4];
+        let len = v.len().min(4);
+        values[..len].copy_from_slice(&v[..len]);
+        Params { values, len: len as u8 }
+    }
+
+    pub fn as_slice(&self) -> &[T] {
+        &self.values[..self.len as usize]
+    }
+}
+
+/// Vertex data already fetched from client arrays (glDrawArrays / glDrawElements in a list,
+/// or at execution time). Missing attributes take the current value.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ArrayData {
+    pub positions: Vec<Vec4>,
+    pub normals: Option<Vec<Vec3>>,
+    pub colors: Option<Vec<Vec4>>,
+    pub edge_flags: Option<Vec<bool>>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    Begin(u32),
+    End,
+    Vertex(Vec4),
+    Normal(Vec3),
+    Color(Vec4),
+    Index(f32),
+    EdgeFlag(bool),
+    Materialfv { face: u32, pname: u32, params: Params<f32> },
+    Materialiv { face: u32, pname: u32, params: Params<i32> },
+    Lightfv { light: u32, pname: u32, params: Params<f32> },
+    Lightiv { light: u32, pname: u32, params: Params<i32> },
+    LightModelfv { pname: u32, params: Params<f32> },
+    LightModeliv { pname: u32, params: Params<i32> },
+    ColorMaterial { face: u32, mode: u32 },
+    ShadeModel(u32),
+    FrontFace(u32),
+    CullFace(u32),
+    PolygonMode { face: u32, mode: u32 },
+    Enable(u32),
+    Disable(u32),
+    MatrixMode(u32),
+    LoadIdentity,
+    LoadMatrix(Mat4),
+    MultMatrix(Mat4),
+    Translate(Vec3),
+    Rotate { angle: f32, axis: Vec3 },
+    Scale(Vec3),
+    Frustum([f64; 6]),
+    Ortho([f64; 6]),
+    PushMatrix,
+    PopMatrix,
+    Viewport { x: i32, y: i32, width: i32, height: i32 },
+    DepthRange { near: f64, far: f64 },
+    Clear(u32),
+    ClearColor(Vec4),
+    ClearDepth(f64),
+    ClearIndex(f32),
+    DepthFunc(u32),
+    DepthMask(bool),
+    BlendFunc { src: u32, dst: u32 },
+    ColorMask([bool; 4]),
+    Hint { target: u32, mode: u32 },
+    PointSize(f32),
+    LineWidth(f32),
+    PushAttrib(u32),
+    PopAttrib,
+    CallList(u32),
+    ListBase(u32),
+    /// glDrawArrays / glDrawElements with the array contents captured; `indices` None = in order.
+    DrawArrays { mode: u32, data: Arc<ArrayData>, indices: Option<Arc<[u32]>> },
+    Rect { x1: f32, y1: f32, x2: f32, y2: f32 },
+}
+
+impl Command {
+    /// §2.6.3: the only commands allowed between Begin and End.
+    pub fn allowed_inside_begin_end(&self) -> bool {
+        matches!(
+            self,
+            Command::Vertex(_)
+                | Command::Normal(_)
+                | Command::Color(_)
+                | Command::Index(_)
+                | Command::EdgeFlag(_)
+                | Command::Materialfv { .. }
+                | Command::Materialiv { .. }
+                | Command::CallList(_)
+                | Command::End
+        )
+    }
+}

@@ -1,0 +1,113 @@
+//! glEnable / glDisable / glIsEnabled and the ENABLE_BIT snapshot.
+
+use glimmer_state::{GlError, GlResult, MAX_LIGHTS};
+
+use crate::capability::Capability;
+use crate::server_state::ServerState;
+use crate::Context;
+
+/// Every enable flag, gathered from the groups that own them (ENABLE_BIT of glPushAttrib).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Enables {
+    lighting: bool,
+    lights: [bool; MAX_LIGHTS],
+    color_material: bool,
+    normalize: bool,
+    rescale_normal: bool,
+    cull_face: bool,
+    depth_test: bool,
+    blend: bool,
+    dither: bool,
+    misc: crate::server_state::MiscEnables,
+}
+
+impl Enables {
+    pub fn of(s: &ServerState) -> Self {
+        let l = &s.lighting.lighting;
+        Enables {
+            lighting: l.enabled,
+            lights: std::array::from_fn(|i| l.lights[i].enabled),
+            color_material: l.color_material.enabled,
+            normalize: s.transform.normalize,
+            rescale_normal: s.transform.rescale_normal,
+            cull_face: s.polygon.cull_enabled,
+            depth_test: s.depth.test_enabled,
+            blend: s.color_buffer.blend_enabled,
+            dither: s.color_buffer.dither,
+            misc: s.misc_enables,
+        }
+    }
+
+    pub fn apply_to(&self, s: &mut ServerState) {
+        let l = &mut s.lighting.lighting;
+        l.enabled = self.lighting;
+        for (light, &on) in l.lights.iter_mut().zip(&self.lights) {
+            light.enabled = on;
+        }
+        l.color_material.enabled = self.color_material;
+        s.transform.normalize = self.normalize;
+        s.transform.rescale_normal = self.rescale_normal;
+        s.polygon.cull_enabled = self.cull_face;
+        s.depth.test_enabled = self.depth_test;
+        s.color_buffer.blend_enabled = self.blend;
+        s.color_buffer.dither = self.dither;
+        s.misc_enables = self.misc;
+    }
+}
+
+impl Context {
+    pub(crate) fn set_capability(&mut self, cap: u32, on: bool) -> GlResult {
+        let cap = Capability::from_gl(cap).ok_or(GlError::InvalidEnum)?;
+        let s = &mut self.state;
+        match cap {
+            Capability::Lighting => s.lighting.lighting.enabled = on,
+            Capability::Light(i) => s.lighting.lighting.lights[i as usize].enabled = on,
+            Capability::Normalize => s.transform.normalize = on,
+            Capability::RescaleNormal => s.transform.rescale_normal = on,
+            Capability::ColorMaterial => {
+                let was = s.lighting.lighting.color_material.enabled;
+                s.lighting.lighting.color_material.enabled = on;
+                // §2.14.3: once enabled, the tracked parameters take the current colour at once.
+                if on && !was {
+                    self.apply_color_material();
+                }
+            }
+            Capability::CullFace => s.polygon.cull_enabled = on,
+            Capability::DepthTest => s.depth.test_enabled = on,
+            Capability::Blend => s.color_buffer.blend_enabled = on,
+            Capability::ColorSum => s.misc_enables.color_sum = on,
+            Capability::Dither => s.color_buffer.dither = on,
+            Capability::AutoNormal => s.misc_enables.auto_normal = on,
+            Capability::Texture2D => s.misc_enables.texture_2d = on,
+        }
+        Ok(())
+    }
+
+    /// glIsEnabled for a typed capability.
+    pub fn is_enabled(&self, cap: Capability) -> bool {
+        let s = &self.state;
+        match cap {
+            Capability::Lighting => s.lighting.lighting.enabled,
+            Capability::Light(i) => s.lighting.lighting.lights.get(i as usize).is_some_and(|l| l.enabled),
+            Capability::Normalize => s.transform.normalize,
+            Capability::RescaleNormal => s.transform.rescale_normal,
+            Capability::ColorMaterial => s.lighting.lighting.color_material.enabled,
+            Capability::CullFace => s.polygon.cull_enabled,
+            Capability::DepthTest => s.depth.test_enabled,
+            Capability::Blend => s.color_buffer.blend_enabled,
+            Capability::ColorSum => s.misc_enables.color_sum,
+            Capability::Dither => s.color_buffer.dither,
+            Capability::AutoNormal => s.misc_enables.auto_normal,
+            Capability::Texture2D => s.misc_enables.texture_2d,
+        }
+    }
+
+    /// Copy the current colour into the material parameters COLOR_MATERIAL tracks (§2.14.3).
+    pub(crate) fn apply_color_material(&mut self) {
+        let color = self.state.current.color;
+        let l = &mut self.state.lighting.lighting;
+        let cm = l.color_material;
+        cm.apply(color, &mut l.front, true);
+        cm.apply(color, &mut l.back, false);
+    }
+}

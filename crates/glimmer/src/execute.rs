@@ -1,0 +1,280 @@
+//! Executing one [`Command`]: the semantics of each GL call.
+
+use glimmer_state::matrix_builders;
+use glimmer_state::{
+    gl, set_material_fv, set_material_iv, BlendFactor, DepthFunc, Face, FrontFace, GlError, GlResult, Mat4,
+    MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec4, MAX_LIGHTS,
+};
+
+use crate::command::{ArrayData, Command};
+use crate::display_lists::MAX_LIST_NESTING;
+use crate::Context;
+
+/// GL_MAX_VIEWPORT_DIMS.
+pub const MAX_VIEWPORT_DIM: i32 = 16384;
+
+impl Context {
+    pub(crate) fn execute(&mut self, cmd: Command) -> GlResult {
+        if self.begin_mode.is_some() && !cmd.allowed_inside_begin_end() {
+            return Err(GlError::InvalidOperation);
+        }
+        match cmd {
+            Command::Begin(mode) => {
+                let mode = PrimitiveMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+                if self.begin_mode.is_some() {
+                    return Err(GlError::InvalidOperation);
+                }
+                self.batch.clear();
+                self.begin_mode = Some(mode);
+            }
+            Command::End => {
+                let mode = self.begin_mode.take().ok_or(GlError::InvalidOperation)?;
+                self.draw_batch(mode, None);
+            }
+            Command::Vertex(v) => {
+                // Outside Begin/End a vertex has no effect (Mesa ignores it too).
+                if self.begin_mode.is_some() {
+                    let c = &self.state.current;
+                    self.batch.push(v, c.normal, c.color, c.edge_flag);
+                }
+            }
+            Command::Normal(n) => self.state.current.normal = n,
+            Command::Color(c) => {
+                self.state.current.color = c;
+                if self.state.lighting.lighting.color_material.enabled {
+                    self.apply_color_material();
+                }
+            }
+            Command::Index(i) => self.state.current.index = i,
+            Command::EdgeFlag(f) => self.state.current.edge_flag = f,
+            Command::Materialfv { face, pname, params } => {
+                self.before_material_change();
+                let l = &mut self.state.lighting.lighting;
+                set_material_fv(&mut l.front, &mut l.back, face, pname, params.as_slice())?;
+            }
+            Command::Materialiv { face, pname, params } => {
+                self.before_material_change();
+                let l = &mut self.state.lighting.lighting;
+                set_material_iv(&mut l.front, &mut l.back, face, pname, params.as_slice())?;
+            }
+            Command::Lightfv { light, pname, params } => {
+                let index = light_index(light)?;
+                let mv = *self.modelview.top();
+                self.state.lighting.lighting.lights[index].set_fv(pname, params.as_slice(), &mv)?;
+            }
+            Command::Lightiv { light, pname, params } => {
+                let index = light_index(light)?;
+                let mv = *self.modelview.top();
+                self.state.lighting.lighting.lights[index].set_iv(pname, params.as_slice(), &mv)?;
+            }
+            Command::LightModelfv { pname, params } => {
+                self.state.lighting.lighting.model.set_fv(pname, params.as_slice())?;
+            }
+            Command::LightModeliv { pname, params } => {
+                self.state.lighting.lighting.model.set_iv(pname, params.as_slice())?;
+            }
+            Command::ColorMaterial { face, mode } => {
+                self.state.lighting.lighting.color_material.set(face, mode)?;
+                // §2.14.3 (and Mesa): while enabled, the newly selected parameters take the current colour at once.
+                if self.state.lighting.lighting.color_material.enabled {
+                    self.apply_color_material();
+                }
+            }
+            Command::ShadeModel(mode) => {
+                self.state.lighting.shade_model = ShadeModel::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+            }
+            Command::FrontFace(mode) => {
+                self.state.polygon.front_face = FrontFace::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+            }
+            Command::CullFace(mode) => {
+                self.state.polygon.cull_face = Face::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+            }
+            Command::PolygonMode { face, mode } => {
+                let face = Face::from_gl(face).ok_or(GlError::InvalidEnum)?;
+                let mode = PolygonMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+                if face.includes_front() {
+                    self.state.polygon.mode[0] = mode;
+                }
+                if face.includes_back() {
+                    self.state.polygon.mode[1] = mode;
+                }
+            }
+            Command::Enable(cap) => self.set_capability(cap, true)?,
+            Command::Disable(cap) => self.set_capability(cap, false)?,
+            Command::MatrixMode(mode) => {
+                self.state.transform.matrix_mode = MatrixMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+            }
+            Command::LoadIdentity => self.current_stack().load(Mat4::IDENTITY),
+            Command::LoadMatrix(m) => self.current_stack().load(m),
+            Command::MultMatrix(m) => self.current_stack().multiply(m),
+            Command::Translate(v) => self.current_stack().multiply(matrix_builders::translate(v.x, v.y, v.z)),
+            Command::Rotate { angle, axis } => {
+                self.current_stack().multiply(matrix_builders::rotate(angle, axis.x, axis.y, axis.z))
+            }
+            Command::Scale(v) => self.current_stack().multiply(matrix_builders::scale(v.x, v.y, v.z)),
+            Command::Frustum([l, r, b, t, n, f]) => {
+                let m = matrix_builders::frustum(l, r, b, t, n, f)?;
+                self.current_stack().multiply(m);
+            }
+            Command::Ortho([l, r, b, t, n, f]) => {
+                let m = matrix_builders::ortho(l, r, b, t, n, f)?;
+                self.current_stack().multiply(m);
+            }
+            Command::PushMatrix => self.current_stack().push()?,
+            Command::PopMatrix => self.current_stack().pop()?,
+            Command::Viewport { x, y, width, height } => {
+                if width < 0 || height < 0 {
+                    return Err(GlError::InvalidValue);
+                }
+                // §2.11.1: the size is silently clamped to MAX_VIEWPORT_DIMS.
+                let v = &mut self.state.viewport;
+                (v.x, v.y) = (x, y);
+                v.width = width.min(MAX_VIEWPORT_DIM);
+                v.height = height.min(MAX_VIEWPORT_DIM);
+            }
+            Command::DepthRange { near, far } => {
+                let v = &mut self.state.viewport;
+                v.near = near.clamp(0.0, 1.0);
+                v.far = far.clamp(0.0, 1.0);
+            }
+            Command::Clear(mask) => self.clear(mask)?,
+            Command::ClearColor(c) => self.state.color_buffer.clear_color = c.clamp(Vec4::ZERO, Vec4::ONE),
+            Command::ClearDepth(d) => self.state.depth.clear_depth = d.clamp(0.0, 1.0),
+            Command::ClearIndex(i) => self.state.color_buffer.clear_index = i,
+            Command::DepthFunc(f) => self.state.depth.func = DepthFunc::from_gl(f).ok_or(GlError::InvalidEnum)?,
+            Command::DepthMask(on) => self.state.depth.write_mask = on,
+            Command::BlendFunc { src, dst } => {
+                let src = BlendFactor::from_gl(src).ok_or(GlError::InvalidEnum)?;
+                let dst = BlendFactor::from_gl(dst).ok_or(GlError::InvalidEnum)?;
+                // SRC_ALPHA_SATURATE is a source factor only (§4.1.8).
+                if dst == BlendFactor::SrcAlphaSaturate {
+                    return Err(GlError::InvalidEnum);
+                }
+                self.state.color_buffer.blend_src = src;
+                self.state.color_buffer.blend_dst = dst;
+            }
+            Command::ColorMask(mask) => self.state.color_buffer.color_mask = mask,
+            Command::Hint { target, mode } => self.hint(target, mode)?,
+            Command::PointSize(size) => {
+                if !(size > 0.0) {
+                    return Err(GlError::InvalidValue);
+                }
+                self.state.sizes.point_size = size;
+            }
+            Command::LineWidth(width) => {
+                if !(width > 0.0) {
+                    return Err(GlError::InvalidValue);
+                }
+                self.state.sizes.line_width = width;
+            }
+            Command::PushAttrib(mask) => self.attrib_stack.push(mask, &self.state)?,
+            Command::PopAttrib => self.attrib_stack.pop(&mut self.state)?,
+            Command::CallList(name) => self.call_list(name),
+            Command::ListBase(base) => self.lists.base = base,
+            Command::DrawArrays { mode, data, indices } => {
+                let mode = PrimitiveMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+                self.draw_array_data(mode, &data, indices.as_deref());
+            }
+            Command::Rect { x1, y1, x2, y2 } => {
+                // §2.10: Rect is Begin(POLYGON) with the four corners counter-clockwise from (x1,y1).
+                self.begin_mode = Some(PrimitiveMode::Polygon);
+                self.batch.clear();
+                let c = &self.state.current;
+                let (n, col, e) = (c.normal, c.color, c.edge_flag);
+                for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+                    self.batch.push(Vec4::new(x, y, 0.0, 1.0), n, col, e);
+                }
+                self.begin_mode = None;
+                self.draw_batch(PrimitiveMode::Polygon, None);
+            }
+        }
+        Ok(())
+    }
+
+    /// glMaterial between vertices applies to the vertices after it only: light the earlier ones now.
+    fn before_material_change(&mut self) {
+        if self.begin_mode.is_some() {
+            self.light_pending();
+        }
+    }
+
+    fn clear(&mut self, mask: u32) -> GlResult {
+        let known = gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | gl::ACCUM_BUFFER_BIT;
+        if mask & !known != 0 {
+            return Err(GlError::InvalidValue);
+        }
+        let color = (mask & gl::COLOR_BUFFER_BIT != 0).then(|| self.state.color_buffer.clear_color.to_array());
+        // §4.2.3: clearing honours the depth write mask and the colour mask.
+        let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.state.depth.write_mask && self.framebuffer.depth_bits() > 0)
+            .then_some(self.state.depth.clear_depth);
+        if color.is_some() || depth.is_some() {
+            self.scene.clear(color, depth, self.state.color_buffer.color_mask);
+        }
+        Ok(())
+    }
+
+    fn hint(&mut self, target: u32, mode: u32) -> GlResult {
+        if !matches!(mode, gl::FASTEST | gl::NICEST | gl::DONT_CARE) {
+            return Err(GlError::InvalidEnum);
+        }
+        let h = &mut self.state.hints;
+        let slot = match target {
+            gl::PERSPECTIVE_CORRECTION_HINT => &mut h.perspective_correction,
+            gl::POINT_SMOOTH_HINT => &mut h.point_smooth,
+            gl::LINE_SMOOTH_HINT => &mut h.line_smooth,
+            gl::POLYGON_SMOOTH_HINT => &mut h.polygon_smooth,
+            gl::FOG_HINT => &mut h.fog,
+            _ => return Err(GlError::InvalidEnum),
+        };
+        *slot = mode;
+        Ok(())
+    }
+
+    fn call_list(&mut self, name: u32) {
+        // §5.4: beyond MAX_LIST_NESTING, further calls are ignored.
+        if self.lists.nesting >= MAX_LIST_NESTING {
+            return;
+        }
+        let Some(commands) = self.lists.get(name) else { return };
+        self.lists.nesting += 1;
+        for cmd in commands.iter() {
+            // Errors inside a list are recorded; the rest of the list still runs.
+            let _ = self.execute_recording_error(cmd.clone());
+        }
+        self.lists.nesting -= 1;
+    }
+
+    /// Draw vertex-array data; attributes without an array take the current value (§2.8).
+    pub(crate) fn draw_array_data(&mut self, mode: PrimitiveMode, data: &ArrayData, indices: Option<&[u32]>) {
+        self.batch.clear();
+        let c = self.state.current;
+        let n = data.positions.len();
+        self.batch.object.extend_from_slice(&data.positions);
+        match &data.normals {
+            Some(v) => self.batch.normals.extend_from_slice(&v[..n.min(v.len())]),
+            None => {}
+        }
+        self.batch.normals.resize(n, c.normal);
+        match &data.colors {
+            Some(v) => self.batch.colors.extend_from_slice(&v[..n.min(v.len())]),
+            None => {}
+        }
+        self.batch.colors.resize(n, c.color);
+        match &data.edge_flags {
+            Some(v) => self.batch.edge_flags.extend_from_slice(&v[..n.min(v.len())]),
+            None => {}
+        }
+        self.batch.edge_flags.resize(n, c.edge_flag);
+        // An index beyond the data is undefined in GL; glimmer draws nothing rather than read out of bounds.
+        if indices.is_some_and(|idx| idx.iter().any(|&i| i as usize >= n)) {
+            self.batch.clear();
+            return;
+        }
+        self.draw_batch(mode, indices);
+    }
+}
+
+fn light_index(light: u32) -> GlResult<usize> {
+    let index = light.wrapping_sub(gl::LIGHT0) as usize;
+    if index < MAX_LIGHTS { Ok(index) } else { Err(GlError::InvalidEnum) }
+}

@@ -1,0 +1,296 @@
+//! The GL-enum level of the API: one method per GL entry point, taking GLenums as `u32`,
+//! with GL's validation and sticky errors. The C ABI is a thin layer over these; a GL 1.x
+//! program also translates to them line by line (`glLightfv` → `gl_lightfv`).
+
+use std::sync::Arc;
+
+use glimmer_state::{gl, GlError, Mat4, Vec3, Vec4};
+
+use crate::command::{ArrayData, Command, Params};
+use crate::Context;
+
+impl Context {
+    pub fn gl_begin(&mut self, mode: u32) {
+        let _ = self.submit(Command::Begin(mode));
+    }
+    pub fn gl_end(&mut self) {
+        let _ = self.submit(Command::End);
+    }
+    #[inline]
+    pub fn gl_vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        let _ = self.submit(Command::Vertex(Vec4::new(x, y, z, w)));
+    }
+    #[inline]
+    pub fn gl_normal3f(&mut self, x: f32, y: f32, z: f32) {
+        let _ = self.submit(Command::Normal(Vec3::new(x, y, z)));
+    }
+    #[inline]
+    pub fn gl_color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        let _ = self.submit(Command::Color(Vec4::new(r, g, b, a)));
+    }
+    pub fn gl_indexf(&mut self, index: f32) {
+        let _ = self.submit(Command::Index(index));
+    }
+    pub fn gl_edge_flag(&mut self, flag: bool) {
+        let _ = self.submit(Command::EdgeFlag(flag));
+    }
+    pub fn gl_materialfv(&mut self, face: u32, pname: u32, params: &[f32]) {
+        let _ = self.submit(Command::Materialfv { face, pname, params: Params::from_slice(params) });
+    }
+    pub fn gl_materialiv(&mut self, face: u32, pname: u32, params: &[i32]) {
+        let _ = self.submit(Command::Materialiv { face, pname, params: Params::from_slice(params) });
+    }
+    pub fn gl_lightfv(&mut self, light: u32, pname: u32, params: &[f32]) {
+        let _ = self.submit(Command::Lightfv { light, pname, params: Params::from_slice(params) });
+    }
+    pub fn gl_lightiv(&mut self, light: u32, pname: u32, params: &[i32]) {
+        let _ = self.submit(Command::Lightiv { light, pname, params: Params::from_slice(params) });
+    }
+    pub fn gl_light_modelfv(&mut self, pname: u32, params: &[f32]) {
+        let _ = self.submit(Command::LightModelfv { pname, params: Params::from_slice(params) });
+    }
+    pub fn gl_light_modeliv(&mut self, pname: u32, params: &[i32]) {
+        let _ = self.submit(Command::LightModeliv { pname, params: Params::from_slice(params) });
+    }
+    pub fn gl_color_material(&mut self, face: u32, mode: u32) {
+        let _ = self.submit(Command::ColorMaterial { face, mode });
+    }
+    pub fn gl_shade_model(&mut self, mode: u32) {
+        let _ = self.submit(Command::ShadeModel(mode));
+    }
+    pub fn gl_front_face(&mut self, mode: u32) {
+        let _ = self.submit(Command::FrontFace(mode));
+    }
+    pub fn gl_cull_face(&mut self, mode: u32) {
+        let _ = self.submit(Command::CullFace(mode));
+    }
+    pub fn gl_polygon_mode(&mut self, face: u32, mode: u32) {
+        let _ = self.submit(Command::PolygonMode { face, mode });
+    }
+    pub fn gl_enable(&mut self, cap: u32) {
+        let _ = self.submit(Command::Enable(cap));
+    }
+    pub fn gl_disable(&mut self, cap: u32) {
+        let _ = self.submit(Command::Disable(cap));
+    }
+    pub fn gl_is_enabled(&mut self, cap: u32) -> bool {
+        self.is_enabled_gl(cap)
+    }
+    pub fn gl_matrix_mode(&mut self, mode: u32) {
+        let _ = self.submit(Command::MatrixMode(mode));
+    }
+    pub fn gl_load_identity(&mut self) {
+        let _ = self.submit(Command::LoadIdentity);
+    }
+    /// glLoadMatrixf: `m` in column-major order, as GL stores it.
+    pub fn gl_load_matrixf(&mut self, m: &[f32; 16]) {
+        let _ = self.submit(Command::LoadMatrix(Mat4::from_cols_array(m)));
+    }
+    pub fn gl_mult_matrixf(&mut self, m: &[f32; 16]) {
+        let _ = self.submit(Command::MultMatrix(Mat4::from_cols_array(m)));
+    }
+    /// glLoadTransposeMatrixf: `m` in row-major order.
+    pub fn gl_load_transpose_matrixf(&mut self, m: &[f32; 16]) {
+        let _ = self.submit(Command::LoadMatrix(Mat4::from_cols_array(m).transpose()));
+    }
+    pub fn gl_mult_transpose_matrixf(&mut self, m: &[f32; 16]) {
+        let _ = self.submit(Command::MultMatrix(Mat4::from_cols_array(m).transpose()));
+    }
+    pub fn gl_translatef(&mut self, x: f32, y: f32, z: f32) {
+        let _ = self.submit(Command::Translate(Vec3::new(x, y, z)));
+    }
+    pub fn gl_rotatef(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        let _ = self.submit(Command::Rotate { angle, axis: Vec3::new(x, y, z) });
+    }
+    pub fn gl_scalef(&mut self, x: f32, y: f32, z: f32) {
+        let _ = self.submit(Command::Scale(Vec3::new(x, y, z)));
+    }
+    pub fn gl_frustum(&mut self, left: f64, right: f64, bottom: f64, top: f64, near: f64, far: f64) {
+        let _ = self.submit(Command::Frustum([left, right, bottom, top, near, far]));
+    }
+    pub fn gl_ortho(&mut self, left: f64, right: f64, bottom: f64, top: f64, near: f64, far: f64) {
+        let _ = self.submit(Command::Ortho([left, right, bottom, top, near, far]));
+    }
+    pub fn gl_push_matrix(&mut self) {
+        let _ = self.submit(Command::PushMatrix);
+    }
+    pub fn gl_pop_matrix(&mut self) {
+        let _ = self.submit(Command::PopMatrix);
+    }
+    pub fn gl_viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        let _ = self.submit(Command::Viewport { x, y, width, height });
+    }
+    pub fn gl_depth_range(&mut self, near: f64, far: f64) {
+        let _ = self.submit(Command::DepthRange { near, far });
+    }
+    pub fn gl_clear(&mut self, mask: u32) {
+        let _ = self.submit(Command::Clear(mask));
+    }
+    pub fn gl_clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        let _ = self.submit(Command::ClearColor(Vec4::new(r, g, b, a)));
+    }
+    pub fn gl_clear_depth(&mut self, depth: f64) {
+        let _ = self.submit(Command::ClearDepth(depth));
+    }
+    pub fn gl_clear_index(&mut self, index: f32) {
+        let _ = self.submit(Command::ClearIndex(index));
+    }
+    pub fn gl_depth_func(&mut self, func: u32) {
+        let _ = self.submit(Command::DepthFunc(func));
+    }
+    pub fn gl_depth_mask(&mut self, flag: bool) {
+        let _ = self.submit(Command::DepthMask(flag));
+    }
+    pub fn gl_blend_func(&mut self, src: u32, dst: u32) {
+        let _ = self.submit(Command::BlendFunc { src, dst });
+    }
+    pub fn gl_color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
+        let _ = self.submit(Command::ColorMask([r, g, b, a]));
+    }
+    pub fn gl_hint(&mut self, target: u32, mode: u32) {
+        let _ = self.submit(Command::Hint { target, mode });
+    }
+    pub fn gl_point_size(&mut self, size: f32) {
+        let _ = self.submit(Command::PointSize(size));
+    }
+    pub fn gl_line_width(&mut self, width: f32) {
+        let _ = self.submit(Command::LineWidth(width));
+    }
+    pub fn gl_push_attrib(&mut self, mask: u32) {
+        let _ = self.submit(Command::PushAttrib(mask));
+    }
+    pub fn gl_pop_attrib(&mut self) {
+        let _ = self.submit(Command::PopAttrib);
+    }
+    pub fn gl_rectf(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        let _ = self.submit(Command::Rect { x1, y1, x2, y2 });
+    }
+
+    /// glDrawArrays / glDrawElements with the array contents already fetched (the C ABI reads
+    /// the client pointers; Rust callers pass slices). `indices` None draws vertices in order.
+    pub fn gl_draw_array_data(&mut self, mode: u32, data: ArrayData, indices: Option<Vec<u32>>) {
+        let _ = self.submit(Command::DrawArrays { mode, data: Arc::new(data), indices: indices.map(Into::into) });
+    }
+
+    // Display lists (§5.4). glGenLists, glIsList, glDeleteLists, glNewList and glEndList are not compiled.
+    pub fn gl_gen_lists(&mut self, range: i32) -> u32 {
+        if self.outside_begin_end().is_err() {
+            return 0;
+        }
+        match self.lists.generate(range) {
+            Ok(first) => first,
+            Err(e) => {
+                self.record_error(e);
+                0
+            }
+        }
+    }
+    pub fn gl_is_list(&mut self, name: u32) -> bool {
+        self.outside_begin_end().is_ok() && self.lists.is_list(name)
+    }
+    pub fn gl_delete_lists(&mut self, first: u32, range: i32) {
+        if self.outside_begin_end().is_ok() {
+            if let Err(e) = self.lists.delete(first, range) {
+                self.record_error(e);
+            }
+        }
+    }
+    pub fn gl_new_list(&mut self, name: u32, mode: u32) {
+        if self.outside_begin_end().is_err() {
+            return;
+        }
+        let result = match mode {
+            gl::COMPILE => self.lists.begin(name, false),
+            gl::COMPILE_AND_EXECUTE => self.lists.begin(name, true),
+            _ => Err(GlError::InvalidEnum),
+        };
+        if let Err(e) = result {
+            self.record_error(e);
+        }
+    }
+    pub fn gl_end_list(&mut self) {
+        if self.outside_begin_end().is_err() {
+            return;
+        }
+        if let Err(e) = self.lists.end() {
+            self.record_error(e);
+        }
+    }
+    pub fn gl_call_list(&mut self, name: u32) {
+        let _ = self.submit(Command::CallList(name));
+    }
+    /// glCallLists with the names already decoded from the caller's type; the list base is added here.
+    pub fn gl_call_lists(&mut self, offsets: &[u32]) {
+        for &offset in offsets {
+            let name = self.lists.base.wrapping_add(offset);
+            let _ = self.submit(Command::CallList(name));
+        }
+    }
+    pub fn gl_list_base(&mut self, base: u32) {
+        let _ = self.submit(Command::ListBase(base));
+    }
+
+    /// glFinish and glFlush.
+    pub fn gl_finish(&mut self) {
+        self.finish();
+    }
+
+    /// glGetError.
+    pub fn gl_get_error(&mut self) -> u32 {
+        self.get_error_code()
+    }
+
+    /// glGetLightfv: writes the values into `out`, returns how many.
+    pub fn gl_get_lightfv(&mut self, light: u32, pname: u32, out: &mut [f32]) -> usize {
+        let result = self.outside_begin_end().and_then(|_| {
+            let index = light.wrapping_sub(gl::LIGHT0) as usize;
+            let l = self.state.lighting.lighting.lights.get(index).ok_or(GlError::InvalidEnum)?;
+            l.get_fv(pname, out)
+        });
+        self.count_or_error(result)
+    }
+    pub fn gl_get_lightiv(&mut self, light: u32, pname: u32, out: &mut [i32]) -> usize {
+        let result = self.outside_begin_end().and_then(|_| {
+            let index = light.wrapping_sub(gl::LIGHT0) as usize;
+            let l = self.state.lighting.lighting.lights.get(index).ok_or(GlError::InvalidEnum)?;
+            l.get_iv(pname, out)
+        });
+        self.count_or_error(result)
+    }
+    /// glGetMaterialfv: face FRONT or BACK.
+    pub fn gl_get_materialfv(&mut self, face: u32, pname: u32, out: &mut [f32]) -> usize {
+        let result = self.outside_begin_end().and_then(|_| self.material_for_get(face)?.get_fv(pname, out));
+        self.count_or_error(result)
+    }
+    pub fn gl_get_materialiv(&mut self, face: u32, pname: u32, out: &mut [i32]) -> usize {
+        let result = self.outside_begin_end().and_then(|_| self.material_for_get(face)?.get_iv(pname, out));
+        self.count_or_error(result)
+    }
+
+    fn material_for_get(&self, face: u32) -> Result<&glimmer_state::Material, GlError> {
+        let l = &self.state.lighting.lighting;
+        match face {
+            gl::FRONT => Ok(&l.front),
+            gl::BACK => Ok(&l.back),
+            _ => Err(GlError::InvalidEnum),
+        }
+    }
+
+    fn count_or_error(&mut self, result: Result<usize, GlError>) -> usize {
+        match result {
+            Ok(n) => n,
+            Err(e) => {
+                self.record_error(e);
+                0
+            }
+        }
+    }
+
+    /// glReadPixels as RGBA8, rows bottom-up; the part outside the framebuffer reads as 0.
+    pub fn gl_read_pixels_rgba8(&mut self, x: i32, y: i32, width: u32, height: u32) -> Vec<u8> {
+        if self.outside_begin_end().is_err() {
+            return Vec::new();
+        }
+        self.framebuffer().read_rgba8(x, y, width, height)
+    }
+}

@@ -1,0 +1,153 @@
+//! Vertex batch → transform → lighting → geometry → raster scene.
+
+use glimmer_geometry::{NormalTransform, PrimitiveSink, PrimitiveState, Viewport};
+use glimmer_lighting::LightingSetup;
+use glimmer_raster::{FragmentState, RasterVertex, Scene};
+use glimmer_state::{LightingState, Mat4, PrimitiveMode, Vec4, VertexColors};
+
+use crate::Context;
+
+/// Per-draw invariants, rebuilt only when the state they come from changes.
+#[derive(Default)]
+pub struct PipelineCache {
+    lighting: Option<(LightingState, LightingSetup)>,
+    normals: Option<(Mat4, bool, bool, NormalTransform)>,
+}
+
+impl PipelineCache {
+    fn lighting_setup(&mut self, state: &LightingState) -> &LightingSetup {
+        let stale = !matches!(&self.lighting, Some((s, _)) if s == state);
+        if stale {
+            self.lighting = Some((*state, LightingSetup::new(state)));
+        }
+        &self.lighting.as_ref().expect("just built").1
+    }
+
+    fn normal_transform(&mut self, modelview: &Mat4, normalize: bool, rescale: bool) -> &NormalTransform {
+        let stale = !matches!(&self.normals, Some((m, n, r, _)) if m == modelview && *n == normalize && *r == rescale);
+        if stale {
+            self.normals = Some((*modelview, normalize, rescale, NormalTransform::new(modelview, normalize, rescale)));
+        }
+        &self.normals.as_ref().expect("just built").3
+    }
+}
+
+/// Hands geometry's window-space primitives to the raster scene.
+struct SceneSink<'a>(&'a mut Scene);
+
+impl PrimitiveSink for SceneSink<'_> {
+    #[inline]
+    fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
+        self.0.triangle(state, v);
+    }
+    #[inline]
+    fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
+        self.0.line(state, v, width);
+    }
+    #[inline]
+    fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
+        self.0.point(state, v, size);
+    }
+}
+
+impl Context {
+    /// Transform and light the vertices of the batch that are not lit yet, with the current state.
+    pub(crate) fn light_pending(&mut self) {
+        let start = self.batch.lit.len();
+        let end = self.batch.len();
+        if start == end {
+            return;
+        }
+        let batch = &mut self.batch;
+        batch.eye.resize(end, Vec4::ZERO);
+        batch.clip.resize(end, Vec4::ZERO);
+        batch.lit.resize(end, VertexColors::default());
+        let modelview = *self.modelview.top();
+        glimmer_geometry::transform_positions(
+            &modelview,
+            self.projection.top(),
+            &batch.object[start..end],
+            &mut batch.eye[start..end],
+            &mut batch.clip[start..end],
+        );
+        let lighting = &self.state.lighting.lighting;
+        if lighting.enabled {
+            batch.eye_normals.resize(end, glimmer_state::Vec3::Z);
+            let transform = self.cache.normal_transform(
+                &modelview,
+                self.state.transform.normalize,
+                self.state.transform.rescale_normal,
+            );
+            transform.apply_all(&batch.normals[start..end], &mut batch.eye_normals[start..end]);
+            let setup = self.cache.lighting_setup(lighting);
+            glimmer_lighting::light_vertices(
+                setup,
+                &batch.eye[start..end],
+                &batch.eye_normals[start..end],
+                &batch.colors[start..end],
+                &mut batch.lit[start..end],
+            );
+        } else {
+            // §2.14.6: without lighting the current colours are used, clamped.
+            let secondary = self.state.current.secondary_color.clamp(Vec4::ZERO, Vec4::ONE);
+            for (out, color) in batch.lit[start..end].iter_mut().zip(&batch.colors[start..end]) {
+                *out = VertexColors::both(color.clamp(Vec4::ZERO, Vec4::ONE), secondary);
+            }
+        }
+    }
+
+    /// Draw the whole batch as `mode` (with `indices` into it, or in order), then empty it.
+    pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, indices: Option<&[u32]>) {
+        self.light_pending();
+        let fragment = self.fragment_state();
+        let primitive = self.primitive_state();
+        let viewport = self.viewport();
+        let batch = &self.batch;
+        glimmer_geometry::draw(
+            mode,
+            &batch.clip,
+            &batch.lit,
+            Some(&batch.edge_flags),
+            indices,
+            &primitive,
+            &viewport,
+            &fragment,
+            &mut SceneSink(&mut self.scene),
+        );
+        self.batch.clear();
+    }
+
+    /// The per-fragment state of §4.1 from the current GL state.
+    pub(crate) fn fragment_state(&self) -> FragmentState {
+        let s = &self.state;
+        let color = &s.color_buffer;
+        FragmentState {
+            // §4.1.5: with no depth buffer the depth test always passes and nothing is written.
+            depth_test: s.depth.test_enabled && self.framebuffer.depth_bits() > 0,
+            depth_func: s.depth.func,
+            depth_write: s.depth.write_mask,
+            blend: color.blend_enabled.then_some((color.blend_src, color.blend_dst)),
+            color_mask: color.color_mask,
+            // §3.9: while lighting is enabled the colour sum is always applied.
+            color_sum: s.lighting.lighting.enabled || s.misc_enables.color_sum,
+            flat: s.lighting.shade_model == glimmer_state::ShadeModel::Flat,
+        }
+    }
+
+    pub(crate) fn primitive_state(&self) -> PrimitiveState {
+        let s = &self.state;
+        PrimitiveState {
+            front_face: s.polygon.front_face,
+            cull: s.polygon.cull_enabled.then_some(s.polygon.cull_face),
+            polygon_mode: s.polygon.mode,
+            flat: s.lighting.shade_model == glimmer_state::ShadeModel::Flat,
+            point_size: s.sizes.point_size,
+            line_width: s.sizes.line_width,
+        }
+    }
+
+    pub(crate) fn viewport(&self) -> Viewport {
+        let v = &self.state.viewport;
+        Viewport { x: v.x, y: v.y, width: v.width, height: v.height, near: v.near, far: v.far }
+    }
+}

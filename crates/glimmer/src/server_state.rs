@@ -1,0 +1,195 @@
+//! All server-side state of a context, grouped as glPushAttrib groups it (Table 6.x).
+//!
+//! Each group is a plain value, so glPushAttrib is a copy and glPopAttrib an assignment.
+
+use glimmer_state::{
+    BlendFactor, DepthFunc, Face, FrontFace, LightingState, MatrixMode, PolygonMode, ShadeModel, Vec3, Vec4,
+};
+
+/// CURRENT_BIT: the current vertex attributes (§2.7).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurrentAttribs {
+    pub color: Vec4,
+    pub secondary_color: Vec4,
+    pub normal: Vec3,
+    pub index: f32,
+    pub edge_flag: bool,
+}
+
+impl Default for CurrentAttribs {
+    /// §2.7: colour (1,1,1,1), normal (0,0,1), index 1, edge flag TRUE.
+    fn default() -> Self {
+        CurrentAttribs {
+            color: Vec4::ONE,
+            secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            normal: Vec3::Z,
+            index: 1.0,
+            edge_flag: true,
+        }
+    }
+}
+
+/// LIGHTING_BIT: everything lighting reads, plus the shade model (SMOOTH initially).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightingGroup {
+    pub lighting: LightingState,
+    pub shade_model: ShadeModel,
+}
+
+impl Default for LightingGroup {
+    fn default() -> Self {
+        LightingGroup { lighting: LightingState::default(), shade_model: ShadeModel::Smooth }
+    }
+}
+
+/// POLYGON_BIT.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PolygonGroup {
+    pub cull_enabled: bool,
+    pub cull_face: Face,
+    pub front_face: FrontFace,
+    /// Front and back polygon modes.
+    pub mode: [PolygonMode; 2],
+}
+
+impl Default for PolygonGroup {
+    fn default() -> Self {
+        PolygonGroup { cull_enabled: false, cull_face: Face::Back, front_face: FrontFace::Ccw, mode: [PolygonMode::Fill; 2] }
+    }
+}
+
+/// TRANSFORM_BIT (matrix mode and the normal enables).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TransformGroup {
+    pub matrix_mode: MatrixMode,
+    pub normalize: bool,
+    pub rescale_normal: bool,
+}
+
+impl Default for TransformGroup {
+    fn default() -> Self {
+        TransformGroup { matrix_mode: MatrixMode::Modelview, normalize: false, rescale_normal: false }
+    }
+}
+
+/// VIEWPORT_BIT: glViewport and glDepthRange.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewportGroup {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+    pub near: f64,
+    pub far: f64,
+}
+
+/// DEPTH_BUFFER_BIT.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthGroup {
+    pub test_enabled: bool,
+    pub func: DepthFunc,
+    pub write_mask: bool,
+    pub clear_depth: f64,
+}
+
+impl Default for DepthGroup {
+    fn default() -> Self {
+        DepthGroup { test_enabled: false, func: DepthFunc::Less, write_mask: true, clear_depth: 1.0 }
+    }
+}
+
+/// COLOR_BUFFER_BIT.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColorBufferGroup {
+    pub blend_enabled: bool,
+    pub blend_src: BlendFactor,
+    pub blend_dst: BlendFactor,
+    pub color_mask: [bool; 4],
+    pub clear_color: Vec4,
+    pub clear_index: f32,
+    pub dither: bool,
+}
+
+impl Default for ColorBufferGroup {
+    fn default() -> Self {
+        ColorBufferGroup {
+            blend_enabled: false,
+            blend_src: BlendFactor::One,
+            blend_dst: BlendFactor::Zero,
+            color_mask: [true; 4],
+            clear_color: Vec4::ZERO,
+            clear_index: 0.0,
+            dither: true,
+        }
+    }
+}
+
+/// Enables that belong to no other group here (ENABLE_BIT saves them with the rest).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct MiscEnables {
+    pub color_sum: bool,
+    pub auto_normal: bool,
+    pub texture_2d: bool,
+}
+
+/// POINT_BIT / LINE_BIT sizes (only 1 is drawn exactly like Mesa; other sizes are rasterized as squares / wide lines).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterSizes {
+    pub point_size: f32,
+    pub line_width: f32,
+}
+
+impl Default for RasterSizes {
+    fn default() -> Self {
+        RasterSizes { point_size: 1.0, line_width: 1.0 }
+    }
+}
+
+/// HINT_BIT: hints are stored and returned, and have no effect.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hints {
+    pub perspective_correction: u32,
+    pub point_smooth: u32,
+    pub line_smooth: u32,
+    pub polygon_smooth: u32,
+    pub fog: u32,
+}
+
+impl Default for Hints {
+    fn default() -> Self {
+        let dont_care = glimmer_state::gl::DONT_CARE;
+        Hints { perspective_correction: dont_care, point_smooth: dont_care, line_smooth: dont_care, polygon_smooth: dont_care, fog: dont_care }
+    }
+}
+
+/// Every server-side value, as glPushAttrib sees it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ServerState {
+    pub current: CurrentAttribs,
+    pub lighting: LightingGroup,
+    pub polygon: PolygonGroup,
+    pub transform: TransformGroup,
+    pub viewport: ViewportGroup,
+    pub depth: DepthGroup,
+    pub color_buffer: ColorBufferGroup,
+    pub misc_enables: MiscEnables,
+    pub sizes: RasterSizes,
+    pub hints: Hints,
+}
+
+impl ServerState {
+    pub fn new(width: u32, height: u32) -> Self {
+        ServerState {
+            current: CurrentAttribs::default(),
+            lighting: LightingGroup::default(),
+            polygon: PolygonGroup::default(),
+            transform: TransformGroup::default(),
+            viewport: ViewportGroup { x: 0, y: 0, width: width as i32, height: height as i32, near: 0.0, far: 1.0 },
+            depth: DepthGroup::default(),
+            color_buffer: ColorBufferGroup::default(),
+            misc_enables: MiscEnables::default(),
+            sizes: RasterSizes::default(),
+            hints: Hints::default(),
+        }
+    }
+}
