@@ -1,1 +1,27 @@
-//! placeholder
+//! Geometry: the stage between lighting and rasterization.
+//!
+//! Vertex transform (§2.11), primitive assembly (§2.6.1), clipping (§2.12, §2.14.8),
+//! perspective division and the viewport transform (§2.11.1), facing (§2.14.1, eq. 2.6),
+//! culling (§3.5.1), polygon mode (§3.5.4) and flat shading (§2.14.7). It emits
+//! window-space points, lines and triangles into a [`PrimitiveSink`].
+//!
+//! Where the spec leaves a choice, this crate follows Mesa llvmpipe (Gallium draw module,
+//! Mesa 22.3): the triangle decomposition of every mode, the order of the vertices inside
+//! each emitted triangle (it decides rounding in interpolation), the clipper's interpolation
+//! parameter, and what happens to zero-area triangles.
+
+pub mod assembly;
+pub mod clip;
+pub mod draw;
+pub mod facing;
+pub mod primitive_state;
+pub mod sink;
+pub mod transform;
+pub mod viewport;
+
+pub use assembly::{Assembled, assemble};
+pub use draw::{DrawScratch, draw, draw_with_scratch};
+pub use primitive_state::PrimitiveState;
+pub use sink::PrimitiveSink;
+pub use transform::{NormalTransform, transform_positions};
+pub use viewport::Viewport;

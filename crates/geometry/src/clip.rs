@@ -1,0 +1,240 @@
+//! Clipping against the view volume −w ≤ x, y, z ≤ w (§2.12), interpolating every colour with
+//! the same parameter t as the position (§2.14.8).
+//!
+//! Mesa llvmpipe clips in its draw module (draw_pipe_clip.c):
+//! - Clip codes (draw_llvm generate_clipmask), one bit per plane in this order:
+//!   x > w, x + w < 0, y > w, y + w < 0, z + w < 0, z > w; a NaN sets the bit.
+//! - A triangle is dropped when all its vertices are out on one common plane, passed on
+//!   untouched when no vertex is out, and otherwise clipped plane by plane (Sutherland–
+//!   Hodgman, planes in the order above, only the planes some vertex is out of).
+//! - The distance to a plane is dot(p, plane) with the planes (−1,0,0,1), (1,0,0,1),
+//!   (0,−1,0,1), (0,1,0,1), (0,0,1,1), (0,0,−1,1); distance ≥ 0 is inside; a NaN or infinite
+//!   distance discards the whole primitive.
+//! - A new vertex is always interpolated from the *outside* vertex: t = d_out/(d_out − d_in),
+//!   v = out + t·(in − out), for the clip position and every colour; its window position is
+//!   then computed from the interpolated clip position.
+//! - Edges along a view-volume plane are not polygon edges (no line in LINE mode).
+//! - Lines: t0, t1 are the largest entry parameters over the planes; the line is dropped if
+//!   t0 + t1 ≥ 1, and an endpoint is replaced only if it was out of some plane.
+//! - Points are dropped if their vertex is outside (unless the x/y guard band is on).
+//!
+//! Triangles are clipped even with llvmpipe's guard band: its clip codes ignore the guard
+//! band (the generated code says so), and the clip stage clips triangles against all planes.
+
+use glam::Vec4;
+use glimmer_state::VertexColors;
+
+use crate::viewport::window_position;
+
+/// The view-volume planes in Mesa's order; dot(p, plane) ≥ 0 is inside.
+pub const PLANES: [Vec4; 6] = [
+    Vec4::new(-1.0, 0.0, 0.0, 1.0),
+    Vec4::new(1.0, 0.0, 0.0, 1.0),
+    Vec4::new(0.0, -1.0, 0.0, 1.0),
+    Vec4::new(0.0, 1.0, 0.0, 1.0),
+    Vec4::new(0.0, 0.0, 1.0, 1.0),
+    Vec4::new(0.0, 0.0, -1.0, 1.0),
+];
+
+/// Bits of [`clip_code`] for the x and y planes (ignored by the guard band).
+pub const XY_PLANES: u8 = 0b1111;
+
+/// Which planes a clip-space position is outside of (bit i = plane i of [`PLANES`]).
+#[inline]
+pub fn clip_code(p: Vec4) -> u8 {
+    // Written as negated "inside" tests so that NaN counts as outside, like Mesa's
+    // unordered comparisons.
+    (!(p.x <= p.w) as u8)
+        | ((!(p.x + p.w >= 0.0) as u8) << 1)
+        | ((!(p.y <= p.w) as u8) << 2)
+        | ((!(p.y + p.w >= 0.0) as u8) << 3)
+        | ((!(p.z + p.w >= 0.0) as u8) << 4)
+        | ((!(p.z <= p.w) as u8) << 5)
+}
+
+/// dot(p, plane), summed left to right like Mesa's dot4.
+#[inline]
+pub fn plane_distance(p: Vec4, plane: Vec4) -> f32 {
+    p.x * plane.x + p.y * plane.y + p.z * plane.z + p.w * plane.w
+}
+
+/// A vertex during clipping: its clip position, window position and all four colours.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ClipVertex {
+    pub clip: Vec4,
+    pub window: Vec4,
+    pub colors: VertexColors,
+}
+
+#[inline]
+fn linterp4(t: f32, out: Vec4, inside: Vec4) -> Vec4 {
+    out + (inside - out) * t
+}
+
+/// The vertex at `t` from `out` towards `inside`: out + t·(inside − out) for the position
+/// and every colour, with the window position recomputed from the new clip position.
+#[inline]
+pub fn interpolate(t: f32, out: &ClipVertex, inside: &ClipVertex, scale: [f32; 3], translate: [f32; 3]) -> ClipVertex {
+    let clip = linterp4(t, out.clip, inside.clip);
+    let (a, b) = (&out.colors, &inside.colors);
+    ClipVertex {
+        clip,
+        window: window_position(clip, scale, translate),
+        colors: VertexColors {
+            front_primary: linterp4(t, a.front_primary, b.front_primary),
+            front_secondary: linterp4(t, a.front_secondary, b.front_secondary),
+            back_primary: linterp4(t, a.back_primary, b.back_primary),
+            back_secondary: linterp4(t, a.back_secondary, b.back_secondary),
+        },
+    }
+}
+
+/// Enough room for a triangle clipped by 6 planes (each plane adds at most one vertex).
+pub const MAX_CLIPPED: usize = 16;
+
+/// A convex polygon produced by clipping one triangle. `edges[i]` says whether the edge from
+/// vertex i to vertex i+1 (mod len) is a boundary edge of the original polygon.
+#[derive(Clone, Copy, Debug)]
+pub struct ClippedPolygon {
+    pub vertices: [ClipVertex; MAX_CLIPPED],
+    pub edges: [bool; MAX_CLIPPED],
+    pub len: usize,
+}
+
+impl Default for ClippedPolygon {
+    fn default() -> Self {
+        ClippedPolygon { vertices: [ClipVertex::default(); MAX_CLIPPED], edges: [false; MAX_CLIPPED], len: 0 }
+    }
+}
+
+impl ClippedPolygon {
+    pub fn vertices(&self) -> &[ClipVertex] {
+        &self.vertices[..self.len]
+    }
+}
+
+/// Mesa's "different signs" test: one distance ≤ 0 ≤ the other, and they are not equal.
+#[inline]
+fn different_signs(a: f32, b: f32) -> bool {
+    a * b <= 0.0 && a - b != 0.0
+}
+
+/// Clips a triangle against the planes in `mask` into `out`. Returns false when the triangle
+/// produces nothing (fully clipped, or a NaN/infinite distance).
+pub fn clip_triangle(
+    v: [ClipVertex; 3],
+    edges: [bool; 3],
+    mask: u8,
+    scale: [f32; 3],
+    translate: [f32; 3],
+    out: &mut ClippedPolygon,
+) -> bool {
+    let mut a = ClippedPolygon::default();
+    a.vertices[..3].copy_from_slice(&v);
+    a.edges[..3].copy_from_slice(&edges);
+    a.len = 3;
+    let (mut input, mut output) = (&mut a, out);
+    let mut swapped = false;
+    let mut remaining = mask;
+    while remaining != 0 && input.len >= 3 {
+        let plane_idx = remaining.trailing_zeros() as usize;
+        remaining &= remaining - 1;
+        let plane = PLANES[plane_idx];
+        let n = input.len;
+        if n + 1 > MAX_CLIPPED {
+            return false;
+        }
+        // Close the loop with a copy of the first vertex (no rotation of the list).
+        input.vertices[n] = input.vertices[0];
+        input.edges[n] = input.edges[0];
+        let mut prev = input.vertices[0];
+        let mut edge_prev = input.edges[0];
+        let mut d_prev = plane_distance(prev.clip, plane);
+        if !d_prev.is_finite() {
+            return false;
+        }
+        let mut count = 0;
+        for i in 1..=n {
+            let vert = input.vertices[i];
+            let edge = input.edges[i];
+            let d = plane_distance(vert.clip, plane);
+            if !d.is_finite() {
+                return false;
+            }
+            if d_prev >= 0.0 {
+                if count >= MAX_CLIPPED {
+                    return false;
+                }
+                output.vertices[count] = prev;
+                output.edges[count] = edge_prev;
+                count += 1;
+            }
+            if different_signs(d, d_prev) {
+                if count >= MAX_CLIPPED {
+                    return false;
+                }
+                if d < 0.0 {
+                    // Leaving: the new vertex starts an edge along the clip plane, which is
+                    // not a polygon edge.
+                    let t = d / (d - d_prev);
+                    output.vertices[count] = interpolate(t, &vert, &prev, scale, translate);
+                    output.edges[count] = false;
+                } else {
+                    // Entering: the new vertex continues the clipped original edge.
+                    let t = d_prev / (d_prev - d);
+                    output.vertices[count] = interpolate(t, &prev, &vert, scale, translate);
+                    output.edges[count] = edge_prev;
+                }
+                count += 1;
+            }
+            prev = vert;
+            edge_prev = edge;
+            d_prev = d;
+        }
+        output.len = count;
+        std::mem::swap(&mut input, &mut output);
+        swapped = !swapped;
+    }
+    if input.len < 3 {
+        return false;
+    }
+    // After an odd number of planes the result is already in the caller's buffer.
+    if !swapped {
+        *output = *input;
+    }
+    true
+}
+
+/// Clips a line against the planes in `mask` (the OR of both endpoints' codes). Returns the
+/// new endpoints, or None when nothing is left.
+pub fn clip_line(
+    v: [ClipVertex; 2],
+    codes: [u8; 2],
+    mask: u8,
+    scale: [f32; 3],
+    translate: [f32; 3],
+) -> Option<[ClipVertex; 2]> {
+    let (mut t0, mut t1) = (0.0f32, 0.0f32);
+    let mut remaining = mask;
+    while remaining != 0 {
+        let plane = PLANES[remaining.trailing_zeros() as usize];
+        remaining &= remaining - 1;
+        let d0 = plane_distance(v[0].clip, plane);
+        let d1 = plane_distance(v[1].clip, plane);
+        if !d0.is_finite() || !d1.is_finite() {
+            return None;
+        }
+        if d1 < 0.0 {
+            t1 = t1.max(d1 / (d1 - d0));
+        }
+        if d0 < 0.0 {
+            t0 = t0.max(d0 / (d0 - d1));
+        }
+        if t0 + t1 >= 1.0 {
+            return None;
+        }
+    }
+    let a = if codes[0] != 0 { interpolate(t0, &v[0], &v[1], scale, translate) } else { v[0] };
+    let b = if codes[1] != 0 { interpolate(t1, &v[1], &v[0], scale, translate) } else { v[1] };
+    Some([a, b])
+}

@@ -1,0 +1,257 @@
+//! The entry point: one lit batch of vertices in clip space → window-space primitives.
+
+use glam::Vec4;
+use glimmer_raster::{FragmentState, RasterVertex};
+use glimmer_state::{Face, PolygonMode, PrimitiveMode, VertexColors};
+
+use crate::assembly::{Assembled, assemble};
+use crate::clip::{ClipVertex, ClippedPolygon, XY_PLANES, clip_code, clip_line, clip_triangle};
+use crate::facing::{facing, is_culled, signed_area2};
+use crate::primitive_state::PrimitiveState;
+use crate::sink::PrimitiveSink;
+use crate::viewport::{Viewport, window_position};
+
+/// Per-batch buffers (window positions and clip codes of every vertex), kept between draws
+/// to avoid reallocating.
+#[derive(Clone, Debug, Default)]
+pub struct DrawScratch {
+    window: Vec<Vec4>,
+    codes: Vec<u8>,
+}
+
+/// Draws one batch: assembles `mode` from the vertices (in order, or through `indices`),
+/// clips, divides, maps to the viewport, decides facing, culls, applies the polygon mode and
+/// flat shading, and hands the primitives to `sink`.
+///
+/// `clip` and `colors` are per vertex (already lit and clamped); `edge_flags` (None = all
+/// true) too. Primitives that use an index past the vertex arrays are skipped.
+#[allow(clippy::too_many_arguments)]
+pub fn draw<S: PrimitiveSink>(
+    mode: PrimitiveMode,
+    clip: &[Vec4],
+    colors: &[VertexColors],
+    edge_flags: Option<&[bool]>,
+    indices: Option<&[u32]>,
+    prim: &PrimitiveState,
+    viewport: &Viewport,
+    fragment: &FragmentState,
+    sink: &mut S,
+) {
+    let mut scratch = DrawScratch::default();
+    draw_with_scratch(&mut scratch, mode, clip, colors, edge_flags, indices, prim, viewport, fragment, sink);
+}
+
+/// [`draw`] reusing the buffers of `scratch`.
+#[allow(clippy::too_many_arguments)]
+pub fn draw_with_scratch<S: PrimitiveSink>(
+    scratch: &mut DrawScratch,
+    mode: PrimitiveMode,
+    clip: &[Vec4],
+    colors: &[VertexColors],
+    edge_flags: Option<&[bool]>,
+    indices: Option<&[u32]>,
+    prim: &PrimitiveState,
+    viewport: &Viewport,
+    fragment: &FragmentState,
+    sink: &mut S,
+) {
+    let n = clip.len().min(colors.len());
+    let clip = &clip[..n];
+    let (scale, translate) = viewport.scale_translate();
+    scratch.window.clear();
+    scratch.window.extend(clip.iter().map(|&c| window_position(c, scale, translate)));
+    scratch.codes.clear();
+    scratch.codes.extend(clip.iter().map(|&c| clip_code(c)));
+
+    // §2.14.7: flat shading; the rasterizer must not interpolate the copied colours.
+    let flat_state = FragmentState { flat: true, ..*fragment };
+    let state = if prim.flat { &flat_state } else { fragment };
+
+    let batch = Batch {
+        clip,
+        colors: &colors[..n],
+        edge_flags,
+        window: &scratch.window,
+        codes: &scratch.codes,
+        prim,
+        scale,
+        translate,
+        state,
+    };
+    let count = indices.map_or(n, <[u32]>::len);
+    let vertex = |k: usize| -> Option<usize> {
+        match indices {
+            None => Some(k),
+            Some(ix) => {
+                let i = ix[k] as usize;
+                (i < n).then_some(i)
+            }
+        }
+    };
+    assemble(mode, count, |p| match p {
+        Assembled::Point(a) => {
+            if let Some(a) = vertex(a) {
+                batch.point(a, sink);
+            }
+        }
+        Assembled::Line([a, b]) => {
+            if let (Some(a), Some(b)) = (vertex(a), vertex(b)) {
+                batch.line([a, b], sink);
+            }
+        }
+        Assembled::Triangle { v: [a, b, c], edges } => {
+            if let (Some(a), Some(b), Some(c)) = (vertex(a), vertex(b), vertex(c)) {
+                batch.triangle([a, b, c], edges, sink);
+            }
+        }
+    });
+}
+
+/// Everything the per-primitive steps read.
+struct Batch<'a> {
+    clip: &'a [Vec4],
+    colors: &'a [VertexColors],
+    edge_flags: Option<&'a [bool]>,
+    window: &'a [Vec4],
+    codes: &'a [u8],
+    prim: &'a PrimitiveState,
+    scale: [f32; 3],
+    translate: [f32; 3],
+    state: &'a FragmentState,
+}
+
+#[inline]
+fn raster(v: &ClipVertex, face: Face) -> RasterVertex {
+    let c = &v.colors;
+    let (primary, secondary) = match face {
+        Face::Back => (c.back_primary, c.back_secondary),
+        _ => (c.front_primary, c.front_secondary),
+    };
+    RasterVertex { position: v.window, primary, secondary }
+}
+
+impl Batch<'_> {
+    #[inline]
+    fn edge_flag(&self, i: usize) -> bool {
+        self.edge_flags.is_none_or(|f| f.get(i).copied().unwrap_or(true))
+    }
+
+    #[inline]
+    fn vertex(&self, i: usize, colors: VertexColors) -> ClipVertex {
+        ClipVertex { clip: self.clip[i], window: self.window[i], colors }
+    }
+
+    fn point<S: PrimitiveSink>(&self, i: usize, sink: &mut S) {
+        let code = self.codes[i];
+        if code != 0 {
+            // Mesa (clip_point_guard_xy): with the guard band only z (and w ≤ 0, or a
+            // non-finite x/y) removes a point; otherwise any plane does.
+            if !self.prim.guard_band_xy || code & !XY_PLANES != 0 {
+                return;
+            }
+            let p = self.clip[i];
+            if p.w <= 0.0 || !p.x.is_finite() || !p.y.is_finite() {
+                return;
+            }
+        }
+        // §2.14.1: points take the front colour.
+        let v = self.vertex(i, self.colors[i]);
+        sink.point(self.state, raster(&v, Face::Front), self.prim.point_size);
+    }
+
+    fn line<S: PrimitiveSink>(&self, v: [usize; 2], sink: &mut S) {
+        let codes = [self.codes[v[0]], self.codes[v[1]]];
+        if codes[0] & codes[1] != 0 {
+            return;
+        }
+        // §2.14.7: a flat line takes its second vertex's colours (before clipping).
+        let colors = |i: usize| if self.prim.flat { self.colors[v[1]] } else { self.colors[i] };
+        let mut ends = [self.vertex(v[0], colors(v[0])), self.vertex(v[1], colors(v[1]))];
+        let mask = codes[0] | codes[1];
+        if mask != 0 {
+            match clip_line(ends, codes, mask, self.scale, self.translate) {
+                Some(e) => ends = e,
+                None => return,
+            }
+        }
+        // §2.14.1: lines take the front colour.
+        sink.line(self.state, [raster(&ends[0], Face::Front), raster(&ends[1], Face::Front)], self.prim.line_width);
+    }
+
+    fn triangle<S: PrimitiveSink>(&self, v: [usize; 3], edges: u8, sink: &mut S) {
+        let codes = [self.codes[v[0]], self.codes[v[1]], self.codes[v[2]]];
+        if codes[0] & codes[1] & codes[2] != 0 {
+            return;
+        }
+        // §2.14.7: flat shading copies the provoking (last) vertex's colours before clipping,
+        // so vertices made by clipping carry them too.
+        let colors = |i: usize| if self.prim.flat { self.colors[v[2]] } else { self.colors[i] };
+        let verts = [
+            self.vertex(v[0], colors(v[0])),
+            self.vertex(v[1], colors(v[1])),
+            self.vertex(v[2], colors(v[2])),
+        ];
+        // An edge is drawn in LINE/POINT mode when it is a boundary edge of the original
+        // polygon and its starting vertex's edge flag is set (§2.6.2, Mesa draw_pipe_unfilled).
+        let flags = [
+            edges & 1 != 0 && self.edge_flag(v[0]),
+            edges & 2 != 0 && self.edge_flag(v[1]),
+            edges & 4 != 0 && self.edge_flag(v[2]),
+        ];
+        let mask = codes[0] | codes[1] | codes[2];
+        if mask == 0 {
+            self.emit_triangle([&verts[0], &verts[1], &verts[2]], flags, sink);
+            return;
+        }
+        let mut poly = ClippedPolygon::default();
+        if !clip_triangle(verts, flags, mask, self.scale, self.translate, &mut poly) {
+            return;
+        }
+        // Mesa (emit_poly): a fan around the polygon's first vertex, which goes last so that
+        // it stays the provoking vertex; the fan's inner edges are not polygon edges.
+        let p = poly.vertices();
+        let n = p.len();
+        for i in 2..n {
+            let f = [poly.edges[i - 1], i == n - 1 && poly.edges[i], i == 2 && poly.edges[0]];
+            self.emit_triangle([&p[i - 1], &p[i], &p[0]], f, sink);
+        }
+    }
+
+    /// Facing, culling, face colours and polygon mode for one window-space triangle.
+    fn emit_triangle<S: PrimitiveSink>(&self, v: [&ClipVertex; 3], edges: [bool; 3], sink: &mut S) {
+        let Some(face) = facing(signed_area2(v[0].window, v[1].window, v[2].window), self.prim.front_face) else {
+            return;
+        };
+        if is_culled(face, self.prim.cull) {
+            return;
+        }
+        // §2.14.1: a back-facing polygon takes the back colours (equal to the front ones
+        // unless two-sided lighting computed them).
+        let r = [raster(v[0], face), raster(v[1], face), raster(v[2], face)];
+        let mode = self.prim.polygon_mode[if face == Face::Front { 0 } else { 1 }];
+        match mode {
+            PolygonMode::Fill => sink.triangle(self.state, r),
+            PolygonMode::Line => {
+                // Mesa draw_pipe_unfilled order: edge 2, edge 0, edge 1.
+                let w = self.prim.line_width;
+                if edges[2] {
+                    sink.line(self.state, [r[2], r[0]], w);
+                }
+                if edges[0] {
+                    sink.line(self.state, [r[0], r[1]], w);
+                }
+                if edges[1] {
+                    sink.line(self.state, [r[1], r[2]], w);
+                }
+            }
+            PolygonMode::Point => {
+                let s = self.prim.point_size;
+                for k in 0..3 {
+                    if edges[k] {
+                        sink.point(self.state, r[k], s);
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,41 @@
+//! Which face of a polygon is toward the viewer (§2.14.1 eq. 2.6, §3.5.1).
+
+use glam::Vec4;
+use glimmer_state::{Face, FrontFace};
+
+/// Twice the signed area of a window-space triangle, positive for counter-clockwise
+/// (y up). Mesa's cull stage computes it from the edges e = v0 − v2, f = v1 − v2 as
+/// e.x·f.y − e.y·f.x; we do the same so that the sign agrees to the last bit (Mesa's window y
+/// points down, which only flips the sign).
+#[inline]
+pub fn signed_area2(v0: Vec4, v1: Vec4, v2: Vec4) -> f32 {
+    let (ex, ey) = (v0.x - v2.x, v0.y - v2.y);
+    let (fx, fy) = (v1.x - v2.x, v1.y - v2.y);
+    ex * fy - ey * fx
+}
+
+/// The face of a triangle with doubled area `area2`, or None for a zero-area (or NaN)
+/// triangle. §2.14.1 makes zero area back-facing, but Mesa llvmpipe's draw module drops
+/// such triangles in its cull stage (and its rasterizer would draw nothing for them), so
+/// they produce nothing at all, in any polygon mode.
+#[inline]
+pub fn facing(area2: f32, front_face: FrontFace) -> Option<Face> {
+    if area2 > 0.0 || area2 < 0.0 {
+        let ccw = area2 > 0.0;
+        Some(if ccw == (front_face == FrontFace::Ccw) { Face::Front } else { Face::Back })
+    } else {
+        None
+    }
+}
+
+/// Is a polygon of `face` removed by glCullFace(`cull`) (None = CULL_FACE disabled)?
+#[inline]
+pub fn is_culled(face: Face, cull: Option<Face>) -> bool {
+    match cull {
+        None => false,
+        Some(c) => match face {
+            Face::Front => c.includes_front(),
+            _ => c.includes_back(),
+        },
+    }
+}

@@ -1,0 +1,85 @@
+//! Vertex and normal transformation (§2.11.1, §2.11.3).
+
+use glam::{Mat3, Mat4, Vec3, Vec4};
+
+/// Object → eye (modelview) and object → clip coordinates for a batch.
+///
+/// Clip coordinates are computed with the product P·M, once per batch, applied to the
+/// object position: Mesa's fixed-function vertex program does the same (it transforms
+/// the position by the MVP matrix, not P·(M·v)), so the roundings agree.
+/// Only `min(object.len(), eye.len(), clip.len())` vertices are written.
+pub fn transform_positions(modelview: &Mat4, projection: &Mat4, object: &[Vec4], eye: &mut [Vec4], clip: &mut [Vec4]) {
+    let mvp = *projection * *modelview;
+    let mv = *modelview;
+    for ((o, e), c) in object.iter().zip(eye.iter_mut()).zip(clip.iter_mut()) {
+        *e = mv * *o;
+        *c = mvp * *o;
+    }
+}
+
+/// The inverse of a matrix as Mesa computes it for the fixed-function pipeline: when Mesa
+/// finds the matrix singular it keeps the identity as its inverse (math/m_matrix.c), so we
+/// do too rather than produce infinities. Mesa's test depends on the matrix class; we use
+/// its two common ones: an affine matrix with a 3×3 part is singular when det² < 1e-25
+/// (invert_matrix_3d), a general one when the determinant is 0.
+pub fn mesa_inverse(m: &Mat4) -> Mat4 {
+    let affine = m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0;
+    if affine {
+        let det = Mat3::from_mat4(*m).determinant();
+        if !(det * det >= 1e-25) {
+            return Mat4::IDENTITY;
+        }
+    } else {
+        let det = m.determinant();
+        if det == 0.0 || !det.is_finite() {
+            return Mat4::IDENTITY;
+        }
+    }
+    let inv = m.inverse();
+    if inv.is_finite() { inv } else { Mat4::IDENTITY }
+}
+
+/// How eye-space normals are made from object normals (§2.11.3): n' = n·M⁻¹ (the inverse
+/// transpose of the modelview's upper 3×3), then RESCALE_NORMAL's factor and/or NORMALIZE.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NormalTransform {
+    /// (M⁻¹)ᵀ upper 3×3, times the rescale factor when RESCALE_NORMAL applies.
+    matrix: Mat3,
+    normalize: bool,
+}
+
+impl NormalTransform {
+    pub fn new(modelview: &Mat4, normalize: bool, rescale: bool) -> Self {
+        let inv = mesa_inverse(modelview);
+        let mut matrix = Mat3::from_mat4(inv).transpose();
+        // §2.11.3: f = 1/sqrt(m31² + m32² + m33²) with m_ij of M⁻¹, i.e. its third row.
+        // Mesa (update_modelview_scale) uses inv[2], inv[6], inv[10] and treats a sum below
+        // 1e-12 as 1. NORMALIZE makes the rescale pointless, so it wins.
+        if rescale && !normalize {
+            let row3 = Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
+            let sum = row3.length_squared();
+            let f = if sum < 1e-12 { 1.0 } else { 1.0 / sum.sqrt() };
+            matrix *= f;
+        }
+        NormalTransform { matrix, normalize }
+    }
+
+    #[inline]
+    pub fn apply(&self, n: Vec3) -> Vec3 {
+        let t = self.matrix * n;
+        if self.normalize {
+            let len2 = t.length_squared();
+            // A zero normal stays zero instead of becoming NaN (Mesa's tnl skips it too).
+            if len2 > 1e-40 { t * (1.0 / len2.sqrt()) } else { t }
+        } else {
+            t
+        }
+    }
+
+    /// Transforms `min(input.len(), out.len())` normals.
+    pub fn apply_all(&self, input: &[Vec3], out: &mut [Vec3]) {
+        for (n, o) in input.iter().zip(out.iter_mut()) {
+            *o = self.apply(*n);
+        }
+    }
+}
