@@ -1,1 +1,40 @@
-//! placeholder
+//! The OpenGL 1.x lighting equation (GL 2.1 §2.14) as pure functions of
+//! [`LightingState`](glimmer_state::LightingState) and an eye-space vertex.
+//!
+//! * [`light_vertex`] is the scalar reference: it evaluates the equation term by term
+//!   (through [`explain`]) straight from the state.
+//! * [`LightingSetup`] + [`light_vertices`] is the batch path: everything that does not
+//!   depend on the vertex is computed once per draw, and vertices are lit in a loop that
+//!   does no allocation and no dynamic dispatch.
+//! * [`light_vertex_index`] is colour-index lighting (§2.14.5).
+//!
+//! All functions assume GL_LIGHTING is enabled: the unlit path (current colour passed
+//! through) is the Context's job.
+//!
+//! Where the spec leaves a choice, we do what Mesa llvmpipe (Mesa 22.3.6, whose
+//! fixed-function vertex program comes from `ffvertex_prog.c`) does; each such place says
+//! "Mesa llvmpipe" in a comment and has a test in `tests/mesa_choices.rs`.
+
+mod attenuation;
+mod batch;
+mod color_index;
+mod color_material;
+mod equation;
+mod explain;
+mod face;
+mod geometry;
+mod setup;
+mod specular;
+mod spot;
+
+pub use attenuation::distance_attenuation;
+pub use batch::light_vertices;
+pub use color_index::light_vertex_index;
+pub use color_material::material_for_vertex;
+pub use equation::light_vertex;
+pub use explain::{explain, Explanation, FaceExplanation, LightTerms};
+pub use setup::LightingSetup;
+pub use specular::{shininess_is_zero, specular_factor};
+pub use spot::{cos_cutoff, spot_factor};
+
+pub use glimmer_state::VertexColors;
