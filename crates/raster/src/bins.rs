@@ -1,0 +1,37 @@
+//! Binning of set-up operations into 64×64 tiles (llvmpipe's tile size).
+
+use crate::fixed::Rect;
+
+pub(crate) const TILE_SIZE: i32 = 64;
+
+/// Per-tile lists of operation indices, in submission order. Kept across renders for reuse.
+#[derive(Default, Debug)]
+pub(crate) struct Bins {
+    pub tiles_x: usize,
+    pub tiles_y: usize,
+    pub lists: Vec<Vec<u32>>,
+}
+
+impl Bins {
+    /// Empty all lists and size the grid for a `width`×`height` framebuffer.
+    pub(crate) fn reset(&mut self, width: i32, height: i32) {
+        self.tiles_x = ((width + TILE_SIZE - 1) / TILE_SIZE) as usize;
+        self.tiles_y = ((height + TILE_SIZE - 1) / TILE_SIZE) as usize;
+        let n = self.tiles_x * self.tiles_y;
+        self.lists.resize_with(n.max(self.lists.len()), Vec::new);
+        for l in &mut self.lists {
+            l.clear();
+        }
+    }
+
+    /// Add operation `op` to every tile that `bbox` (rasterizer coordinates, clipped) touches.
+    pub(crate) fn add(&mut self, op: u32, bbox: Rect) {
+        let (tx0, tx1) = ((bbox.x0 / TILE_SIZE) as usize, (bbox.x1 / TILE_SIZE) as usize);
+        let (ty0, ty1) = ((bbox.y0 / TILE_SIZE) as usize, (bbox.y1 / TILE_SIZE) as usize);
+        for ty in ty0..=ty1 {
+            for tx in tx0..=tx1 {
+                self.lists[ty * self.tiles_x + tx].push(op);
+            }
+        }
+    }
+}

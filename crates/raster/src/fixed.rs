@@ -1,0 +1,85 @@
+//! llvmpipe's fixed-point vertex positions and edge functions.
+//!
+//! Mesa llvmpipe (lp_setup_tri.c, lp_rast.h): vertex x, y are snapped to 1/256 pixel
+//! (FIXED_ORDER 8) after subtracting the 0.5 pixel-centre offset, rounding to nearest
+//! (ties to even, like `_mm_cvtps_epi32`). So pixel (x, y) has its centre at fixed (256x, 256y).
+//!
+//! Each edge is a half-plane `E(x, y) = c + dcdy·y − dcdx·x`, evaluated in 64-bit
+//! integers at pixel coordinates; a pixel is covered when `E > 0` for all planes.
+//! Ties (`E == 0` before the bias) are broken by adding 1 to `c` of left edges
+//! (`dcdx < 0`) and, with `bottom_edge_rule`, of horizontal edges with `dcdy < 0`.
+//!
+//! Mesa's state tracker sets `bottom_edge_rule` for window-system framebuffers
+//! (st_atom_rasterizer.c: `fb_orientation == Y_0_TOP`), which OSMesa's is. In GL window
+//! coordinates (y up) this means: pixel centres exactly on a left or a bottom edge are
+//! inside, those on a right or a top edge are outside (checked against OSMesa in
+//! tests/mesa_compare.rs).
+
+pub(crate) const FIXED_ORDER: u32 = 8;
+pub(crate) const FIXED_ONE: i32 = 1 << FIXED_ORDER;
+
+/// Whether horizontal edges below the primitive (in GL window coordinates) own their pixels.
+/// Mesa sets this for OSMesa's window-system framebuffer.
+pub(crate) const BOTTOM_EDGE_RULE: bool = true;
+
+/// Window coordinates beyond this (in pixels) are rejected: primitives come clipped to the
+/// view volume, and this keeps every edge function far inside i64.
+pub(crate) const MAX_COORD: f32 = (1 << 20) as f32;
+
+/// llvmpipe's `subpixel_snap`: round(256·a) to nearest, ties to even.
+#[inline]
+pub(crate) fn snap(a: f32) -> i32 {
+    (a * FIXED_ONE as f32).round_ties_even() as i32
+}
+
+/// An edge half-plane in pixel units: covered where `c + dcdy·y − dcdx·x > 0`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Plane {
+    pub c: i64,
+    pub dcdx: i64,
+    pub dcdy: i64,
+}
+
+impl Plane {
+    /// The edge from fixed-point vertex (x0, y0) to (x1, y1), with llvmpipe's fill-convention
+    /// bias; the interior is on the side where the triangle's (positive) area lies.
+    pub(crate) fn edge(x0: i32, y0: i32, x1: i32, y1: i32) -> Plane {
+        let dcdx = (y0 - y1) as i64;
+        let dcdy = (x0 - x1) as i64;
+        let mut c = dcdx * x0 as i64 - dcdy * y0 as i64;
+        if dcdx < 0 || (dcdx == 0 && if BOTTOM_EDGE_RULE { dcdy < 0 } else { dcdy > 0 }) {
+            c += 1;
+        }
+        Plane { c, dcdx: dcdx << FIXED_ORDER, dcdy: dcdy << FIXED_ORDER }
+    }
+
+    /// The edge value at the start of pixel row `y` (x = 0).
+    #[inline]
+    pub(crate) fn at_row(&self, y: i32) -> i64 {
+        self.c + self.dcdy * y as i64
+    }
+}
+
+/// Floor division for i64 with a positive divisor.
+#[inline]
+pub(crate) fn floor_div(a: i64, b: i64) -> i64 {
+    let q = a / b;
+    if (a % b != 0) && (a < 0) { q - 1 } else { q }
+}
+
+/// An inclusive pixel rectangle in rasterizer coordinates (y down).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Rect {
+    pub x0: i32,
+    pub y0: i32,
+    pub x1: i32,
+    pub y1: i32,
+}
+
+impl Rect {
+    /// The intersection with the framebuffer [0, w) × [0, h), or None when empty.
+    pub(crate) fn clip_to(self, w: i32, h: i32) -> Option<Rect> {
+        let r = Rect { x0: self.x0.max(0), y0: self.y0.max(0), x1: self.x1.min(w - 1), y1: self.y1.min(h - 1) };
+        (r.x0 <= r.x1 && r.y0 <= r.y1).then_some(r)
+    }
+}

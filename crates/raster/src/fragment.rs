@@ -1,0 +1,102 @@
+//! Per-fragment operations in llvmpipe's arithmetic: float → unorm conversions, the depth
+//! test on unorm integers, and blending in 8-bit fixed point.
+
+use glimmer_state::BlendFactor;
+
+/// Float colour → unorm8 as llvmpipe converts fragment colours
+/// (lp_build_clamped_float_to_unsigned_norm): clamp to [0,1], then
+/// `x·(255/256) + 2^15` in f32, whose low 8 mantissa bits are round(x·255).
+#[inline]
+pub fn color_to_unorm8(x: f32) -> u8 {
+    // NaN → 0 (max/min order chosen so NaN maps to 0).
+    let x = x.max(0.0).min(1.0);
+    let t = x * (255.0 / 256.0) + 32768.0;
+    (t.to_bits() & 0xff) as u8
+}
+
+/// Window depth in [0,1] → the depth buffer's unorm value, as llvmpipe converts the
+/// interpolated fragment z (lp_build_clamped_float_to_unsigned_norm, 23-bit f32 mantissa):
+/// - 16 bits: `z·(65535/65536) + 2^7` in f32, low 16 bits: round(z·65535);
+/// - 24 bits: `trunc(z · 16777215)` in f32 (the width is mantissa + 1, so no rounding trick);
+/// - 32 bits: `trunc(z · 2^31)`, shifted left once, its top bit copied into bit 0.
+#[inline]
+pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
+    let z = z.max(0.0).min(1.0);
+    match bits {
+        16 => {
+            let t = z * (65535.0 / 65536.0) + 128.0;
+            t.to_bits() & 0xffff
+        }
+        24 => (z * 16777215.0) as u32,
+        32 => {
+            if z >= 1.0 {
+                return u32::MAX;
+            }
+            let v = (z * 2147483648.0) as u32;
+            (v << 1) | (v >> 30)
+        }
+        _ => 0,
+    }
+}
+
+/// Clear value → depth buffer value, as Mesa's util_pack_z: round(z · max) (z clamped).
+pub(crate) fn clear_depth_to_unorm(z: f64, bits: u32) -> u32 {
+    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+    let max = match bits {
+        0 => return 0,
+        32 => u32::MAX as f64,
+        b => ((1u64 << b) - 1) as f64,
+    };
+    (z * max).round_ties_even() as u32
+}
+
+/// Clear colour → unorm8 (Mesa util_pack_color → float_to_ubyte: round(c·255)).
+pub(crate) fn clear_color_to_unorm8(c: [f32; 4]) -> [u8; 4] {
+    c.map(color_to_unorm8)
+}
+
+/// a·b/255 rounded to nearest, exactly, as llvmpipe's lp_build_mul_norm
+/// (t = a·b; (t + (t >> 8) + 0x80) >> 8).
+#[inline]
+pub(crate) fn mul_norm8(a: u8, b: u8) -> u8 {
+    let t = a as u32 * b as u32;
+    ((t + (t >> 8) + 0x80) >> 8) as u8
+}
+
+/// One channel's blend factor (8-bit) for channel index `ch` (3 = alpha).
+#[inline]
+fn factor(f: BlendFactor, src: [u8; 4], dst: [u8; 4], ch: usize) -> u8 {
+    match f {
+        BlendFactor::Zero => 0,
+        BlendFactor::One => 255,
+        BlendFactor::SrcColor => src[ch],
+        BlendFactor::OneMinusSrcColor => 255 - src[ch],
+        BlendFactor::DstColor => dst[ch],
+        BlendFactor::OneMinusDstColor => 255 - dst[ch],
+        BlendFactor::SrcAlpha => src[3],
+        BlendFactor::OneMinusSrcAlpha => 255 - src[3],
+        BlendFactor::DstAlpha => dst[3],
+        BlendFactor::OneMinusDstAlpha => 255 - dst[3],
+        // §4.1.8: f = min(As, 1 − Ad) for RGB, 1 for alpha.
+        BlendFactor::SrcAlphaSaturate => {
+            if ch == 3 {
+                255
+            } else {
+                src[3].min(255 - dst[3])
+            }
+        }
+    }
+}
+
+/// FUNC_ADD blending of unorm8 colours: `sat(src·sf + dst·df)` with each product rounded
+/// (llvmpipe blends RGBA8 render targets in 8-bit fixed point).
+#[inline]
+pub(crate) fn blend(src: [u8; 4], dst: [u8; 4], sf: BlendFactor, df: BlendFactor) -> [u8; 4] {
+    let mut out = [0u8; 4];
+    for ch in 0..4 {
+        let s = mul_norm8(src[ch], factor(sf, src, dst, ch)) as u32;
+        let d = mul_norm8(dst[ch], factor(df, src, dst, ch)) as u32;
+        out[ch] = (s + d).min(255) as u8;
+    }
+    out
+}

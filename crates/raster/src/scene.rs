@@ -1,0 +1,211 @@
+//! The recorded command list and its tiled, parallel execution.
+
+use crate::bins::{Bins, TILE_SIZE};
+use crate::fixed::Rect;
+use crate::fragment::{clear_color_to_unorm8, clear_depth_to_unorm};
+use crate::prim::{ClearOp, Op};
+use crate::span::{BandTarget, clear_rect, draw_prim};
+use crate::{FragmentState, RasterVertex};
+use glimmer_framebuffer::Framebuffer;
+use rayon::prelude::*;
+
+#[derive(Clone, Copy, Debug)]
+enum Command {
+    Clear { color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4] },
+    Triangle { state: u32, v: [RasterVertex; 3] },
+    Line { state: u32, v: [RasterVertex; 2], width: f32 },
+    Point { state: u32, v: RasterVertex, size: f32 },
+}
+
+/// A list of clears and primitives, executed in submission order by [`Scene::render`].
+#[derive(Default, Debug)]
+pub struct Scene {
+    commands: Vec<Command>,
+    /// Distinct consecutive fragment states; commands refer to them by index.
+    states: Vec<FragmentState>,
+    // Reused across renders.
+    ops: Vec<Op>,
+    bins: Bins,
+}
+
+impl Scene {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// glClear of the whole framebuffer: `color` (clamped to [0,1]) through `color_mask`,
+    /// and/or `depth` (clamped to [0,1]).
+    pub fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4]) {
+        self.commands.push(Command::Clear { color, depth, color_mask });
+    }
+
+    pub fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
+        let state = self.state_index(state);
+        self.commands.push(Command::Triangle { state, v });
+    }
+
+    pub fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
+        let state = self.state_index(state);
+        self.commands.push(Command::Line { state, v, width });
+    }
+
+    pub fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
+        let state = self.state_index(state);
+        self.commands.push(Command::Point { state, v, size });
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.commands.is_empty()
+    }
+
+    /// Execute every command on `fb` in submission order (tiles in parallel on rayon's
+    /// global pool), then empty the scene.
+    pub fn render(&mut self, fb: &mut Framebuffer) {
+        self.prepare(fb);
+        self.execute(fb);
+        self.finish();
+    }
+
+    /// As [`Scene::render`], on a dedicated pool of `threads` threads (at least 1).
+    /// The image is identical for every thread count.
+    pub fn render_with_threads(&mut self, fb: &mut Framebuffer, threads: usize) {
+        match rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build() {
+            Ok(pool) => pool.install(|| self.render(fb)),
+            // Could not spawn threads: run on the current one.
+            Err(_) => {
+                self.prepare(fb);
+                self.execute_serial(fb);
+                self.finish();
+            }
+        }
+    }
+
+    fn state_index(&mut self, state: &FragmentState) -> u32 {
+        if self.states.last() != Some(state) {
+            self.states.push(*state);
+        }
+        (self.states.len() - 1) as u32
+    }
+
+    /// Set up every command and bin it.
+    fn prepare(&mut self, fb: &Framebuffer) {
+        let (w, h) = (fb.width() as i32, fb.height() as i32);
+        let depth_bits = fb.depth_bits();
+        self.ops.clear();
+        self.bins.reset(w, h);
+        let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
+        for cmd in &self.commands {
+            let (op, bbox) = match *cmd {
+                Command::Clear { color, depth, color_mask } => {
+                    let op = ClearOp {
+                        color: color.map(clear_color_to_unorm8),
+                        color_mask,
+                        depth: if depth_bits == 0 { None } else { depth.map(|d| clear_depth_to_unorm(d, depth_bits)) },
+                    };
+                    if op.depth.is_none() && (op.color.is_none() || color_mask == [false; 4]) {
+                        continue;
+                    }
+                    (Op::Clear(op), full)
+                }
+                Command::Triangle { state, v } => {
+                    let flat = self.states[state as usize].flat;
+                    match crate::setup_tri::setup_triangle(&v, flat, w, h, state) {
+                        Some(p) => (Op::Prim(p), p.bbox),
+                        None => continue,
+                    }
+                }
+                Command::Line { state, v, width } => {
+                    let flat = self.states[state as usize].flat;
+                    match crate::setup_line::setup_line(&v, width, flat, w, h, state) {
+                        Some(p) => (Op::Prim(p), p.bbox),
+                        None => continue,
+                    }
+                }
+                Command::Point { state, v, size } => match crate::setup_point::setup_point(&v, size, w, h, state) {
+                    Some(p) => (Op::Prim(p), p.bbox),
+                    None => continue,
+                },
+            };
+            let index = self.ops.len() as u32;
+            self.ops.push(op);
+            self.bins.add(index, bbox);
+        }
+    }
+
+    fn finish(&mut self) {
+        self.commands.clear();
+        self.states.clear();
+        self.ops.clear();
+    }
+
+    /// Rasterize: one task per band of 64 rasterizer rows (a row of tiles); within a band,
+    /// tiles left to right, each running its list in order.
+    fn execute(&self, fb: &mut Framebuffer) {
+        let geom = Geometry::of(fb);
+        let (color, depth) = fb.color_and_depth_mut();
+        let band_len = TILE_SIZE as usize * geom.width;
+        // Rasterizer row 0 is the top (last stored) row, so bands are taken from the end.
+        if depth.is_empty() {
+            color
+                .par_rchunks_mut(band_len)
+                .enumerate()
+                .for_each(|(ty, c)| self.run_band(&geom, ty, c, &mut []));
+        } else {
+            color
+                .par_rchunks_mut(band_len)
+                .zip(depth.par_rchunks_mut(band_len))
+                .enumerate()
+                .for_each(|(ty, (c, d))| self.run_band(&geom, ty, c, d));
+        }
+    }
+
+    fn execute_serial(&self, fb: &mut Framebuffer) {
+        let geom = Geometry::of(fb);
+        let (color, depth) = fb.color_and_depth_mut();
+        let band_len = TILE_SIZE as usize * geom.width;
+        if depth.is_empty() {
+            for (ty, c) in color.rchunks_mut(band_len).enumerate() {
+                self.run_band(&geom, ty, c, &mut []);
+            }
+        } else {
+            for (ty, (c, d)) in color.rchunks_mut(band_len).zip(depth.rchunks_mut(band_len)).enumerate() {
+                self.run_band(&geom, ty, c, d);
+            }
+        }
+    }
+
+    fn run_band(&self, geom: &Geometry, ty: usize, color: &mut [[u8; 4]], depth: &mut [u32]) {
+        let rows = (color.len() / geom.width) as i32;
+        let y0 = ty as i32 * TILE_SIZE;
+        let mut target = BandTarget {
+            color,
+            depth,
+            width: geom.width,
+            height: geom.height,
+            depth_bits: geom.depth_bits,
+            gl_row0: geom.height - y0 - rows,
+        };
+        for tx in 0..self.bins.tiles_x {
+            let x0 = tx as i32 * TILE_SIZE;
+            let rect = Rect { x0, y0, x1: (x0 + TILE_SIZE).min(geom.width as i32) - 1, y1: y0 + rows - 1 };
+            for &i in &self.bins.lists[ty * self.bins.tiles_x + tx] {
+                match &self.ops[i as usize] {
+                    Op::Clear(c) => clear_rect(&mut target, rect, c),
+                    Op::Prim(p) => draw_prim(&mut target, rect, p, &self.states[p.state as usize]),
+                }
+            }
+        }
+    }
+}
+
+struct Geometry {
+    width: usize,
+    height: i32,
+    depth_bits: u32,
+}
+
+impl Geometry {
+    fn of(fb: &Framebuffer) -> Geometry {
+        Geometry { width: fb.width() as usize, height: fb.height() as i32, depth_bits: fb.depth_bits() }
+    }
+}

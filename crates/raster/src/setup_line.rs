@@ -1,0 +1,231 @@
+//! Line setup, following Mesa llvmpipe's lp_setup_line.c (non-smooth, non-multisample lines).
+//!
+//! llvmpipe draws a line as a parallelogram: for an x-major line, the segment between the
+//! endpoints extended vertically by ±width/2 (y-major: horizontally), with the endpoint
+//! edges moved by half a pixel along the major axis where needed so that the covered pixels
+//! follow the diamond-exit rule: an endpoint's pixel is drawn when the line leaves that
+//! pixel's diamond (|dx| + |dy| < ½ around its centre), so the start pixel is drawn if
+//! the start lies inside its diamond or the line exits it, and the last pixel is not drawn
+//! if the end lies inside its diamond. The width is rounded to an integer (at least 1).
+//! Colours are interpolated along the major axis only, perspective-correct.
+//!
+//! All of this happens in rasterizer coordinates (y down), where Mesa applies it.
+
+use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Plane, Rect, snap};
+use crate::interp::{COLOR, ColorInterp, Interp, N_ATTRS, W, vertex_attrs};
+use crate::prim::Prim;
+use crate::RasterVertex;
+
+/// Mesa's `sign()` in lp_setup_line.c: true for x >= 0.
+#[inline]
+fn nonneg(x: f32) -> bool {
+    x >= 0.0
+}
+
+#[inline]
+fn fract(f: f32) -> f32 {
+    f - f.floor()
+}
+
+pub(crate) fn setup_line(
+    v: &[RasterVertex; 2],
+    line_width: f32,
+    flat: bool,
+    width: i32,
+    height: i32,
+    state: u32,
+) -> Option<Prim> {
+    for q in v {
+        let pos = q.position;
+        if !(pos.x.abs() <= MAX_COORD && pos.y.abs() <= MAX_COORD && pos.z.is_finite() && pos.w.is_finite()) {
+            return None;
+        }
+    }
+    let line_width = if line_width.is_nan() { 1.0 } else { line_width.clamp(1.0, 255.0) };
+    let p1 = [v[0].position.x, height as f32 - v[0].position.y];
+    let p2 = [v[1].position.x, height as f32 - v[1].position.y];
+    let a1 = vertex_attrs(&v[0]);
+    let a2 = vertex_attrs(&v[1]);
+
+    let dx = p1[0] - p2[0];
+    let dy = p1[1] - p2[1];
+    let area = dx * dx + dy * dy;
+    if area == 0.0 {
+        return None;
+    }
+    let oneoverarea = 1.0 / area;
+    // Direction used for the attribute planes ("preferred wide-lines formula"): the major axis only.
+    let (mut info_dx, mut info_dy) = (dx, dy);
+
+    let x1diff = p1[0] - p1[0].floor() - 0.5;
+    let mut y1diff = p1[1] - p1[1].floor() - 0.5;
+    let mut x2diff = p2[0] - p2[0].floor() - 0.5;
+    let mut y2diff = p2[1] - p2[1].floor() - 0.5;
+    let _ = &mut y1diff;
+    let fixed_width = line_width.round_ties_even() as i32 * FIXED_ONE;
+    let half = fixed_width / 2;
+
+    let (mut x_off, mut y_off, mut x_off_end, mut y_off_end) = (0.0f32, 0.0f32, 0.0f32, 0.0f32);
+    // The endpoints in the order the parallelogram is built (Mesa may swap them).
+    let (mut s1, mut s2) = (p1, p2);
+    let x: [i32; 4];
+    let y: [i32; 4];
+
+    if dx.abs() >= dy.abs() {
+        // x-major
+        let dydx = dy / dx;
+        if y2diff == -0.5 && dy < 0.0 {
+            y2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if nonneg(x1diff) == nonneg(-dx) {
+            false
+        } else if nonneg(-y1diff) != nonneg(dy) {
+            true
+        } else {
+            let yi = fract(p1[1]) + x1diff * dydx;
+            yi < 1.0 && yi > 0.0
+        };
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
+            false
+        } else if nonneg(x2diff) != nonneg(-dx) {
+            false
+        } else if nonneg(-y2diff) == nonneg(dy) {
+            true
+        } else {
+            let yi = fract(p2[1]) + x2diff * dydx;
+            yi < 1.0 && yi > 0.0
+        };
+        info_dx *= 1.0 + dydx * dydx;
+        info_dy = 0.0;
+        if dx < 0.0 {
+            std::mem::swap(&mut s1, &mut s2);
+            let will_draw_start = x1diff <= 0.0;
+            if will_draw_start != draw_start {
+                x_off_end = -x1diff - 0.5;
+                y_off_end = x_off_end * dydx;
+            }
+            let will_draw_end = x2diff > 0.0;
+            if will_draw_end != draw_end {
+                x_off = -x2diff - 0.5;
+                y_off = x_off * dydx;
+            }
+        } else {
+            let will_draw_start = x1diff > 0.0;
+            if will_draw_start != draw_start {
+                x_off = -x1diff + 0.5;
+                y_off = x_off * dydx;
+            }
+            let will_draw_end = x2diff <= 0.0;
+            if will_draw_end != draw_end {
+                x_off_end = -x2diff + 0.5;
+                y_off_end = x_off_end * dydx;
+            }
+        }
+        let xa = snap(s1[0] + x_off - 0.5);
+        let xb = snap(s2[0] + x_off_end - 0.5);
+        let ya = snap(s1[1] + y_off - 0.5);
+        let yb = snap(s2[1] + y_off_end - 0.5);
+        x = [xa, xb, xb, xa];
+        y = [ya - half, yb - half, yb + half, ya + half];
+    } else {
+        // y-major
+        let dxdy = dx / dy;
+        if x2diff == -0.5 && dx < 0.0 {
+            x2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if nonneg(-y1diff) == nonneg(dy) {
+            false
+        } else if nonneg(x1diff) != nonneg(-dx) {
+            true
+        } else {
+            let xi = fract(p1[0]) + y1diff * dxdy;
+            xi < 1.0 && xi > 0.0
+        };
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 {
+            false
+        } else if nonneg(-y2diff) != nonneg(dy) {
+            false
+        } else if nonneg(x2diff) == nonneg(-dx) {
+            true
+        } else {
+            let xi = fract(p2[0]) + y2diff * dxdy;
+            xi < 1.0 && xi >= 0.0
+        };
+        info_dx = 0.0;
+        info_dy *= 1.0 + dxdy * dxdy;
+        if dy > 0.0 {
+            std::mem::swap(&mut s1, &mut s2);
+            let (will_draw_start, will_draw_end) =
+                if BOTTOM_EDGE_RULE { (y1diff >= 0.0, y2diff < 0.0) } else { (y1diff > 0.0, y2diff <= 0.0) };
+            if will_draw_start != draw_start {
+                y_off_end = -y1diff + 0.5;
+                x_off_end = y_off_end * dxdy;
+            }
+            if will_draw_end != draw_end {
+                y_off = -y2diff + 0.5;
+                x_off = y_off * dxdy;
+            }
+        } else {
+            let (will_draw_start, will_draw_end) =
+                if BOTTOM_EDGE_RULE { (y1diff < 0.0, y2diff >= 0.0) } else { (y1diff <= 0.0, y2diff > 0.0) };
+            if will_draw_start != draw_start {
+                y_off = -y1diff - 0.5;
+                x_off = y_off * dxdy;
+            }
+            if will_draw_end != draw_end {
+                y_off_end = -y2diff - 0.5;
+                x_off_end = y_off_end * dxdy;
+            }
+        }
+        let xa = snap(s1[0] + x_off - 0.5);
+        let xb = snap(s2[0] + x_off_end - 0.5);
+        let ya = snap(s1[1] + y_off - 0.5);
+        let yb = snap(s2[1] + y_off_end - 0.5);
+        x = [xa - half, xb - half, xb + half, xa + half];
+        y = [ya, yb, yb, ya];
+    }
+
+    let adj = BOTTOM_EDGE_RULE as i32;
+    let min_x = x.iter().copied().min().unwrap_or(0);
+    let max_x = x.iter().copied().max().unwrap_or(0);
+    let min_y = y.iter().copied().min().unwrap_or(0);
+    let max_y = y.iter().copied().max().unwrap_or(0);
+    let bbox = Rect {
+        x0: (min_x + FIXED_ONE - 1) >> 8,
+        x1: ((max_x + FIXED_ONE - 1) >> 8) - 1,
+        y0: (min_y + FIXED_ONE - 1 + adj) >> 8,
+        y1: ((max_y + FIXED_ONE - 1 + adj) >> 8) - 1,
+    }
+    .clip_to(width, height)?;
+
+    let planes = [
+        Plane::edge(x[0], y[0], x[1], y[1]),
+        Plane::edge(x[1], y[1], x[2], y[2]),
+        Plane::edge(x[2], y[2], x[3], y[3]),
+        Plane::edge(x[3], y[3], x[0], y[0]),
+    ];
+
+    // Attribute planes relative to the first vertex as given (before any swap).
+    let mut interp = Interp::constant([0.0; N_ATTRS]);
+    interp.color = if flat { ColorInterp::Constant } else { ColorInterp::Perspective };
+    for k in 0..N_ATTRS {
+        let is_color = k >= COLOR;
+        if is_color && flat {
+            // Provoking vertex of a line: the second (GL's last-vertex convention).
+            interp.a0[k] = a2[k];
+            continue;
+        }
+        let (va, vb) = if is_color { (a1[k] * a1[W], a2[k] * a2[W]) } else { (a1[k], a2[k]) };
+        let da21 = va - vb;
+        let dadx = da21 * info_dx * oneoverarea;
+        let dady = da21 * info_dy * oneoverarea;
+        interp.dadx[k] = dadx;
+        interp.dady[k] = dady;
+        interp.a0[k] = va - (dadx * (p1[0] - 0.5) + dady * (p1[1] - 0.5));
+    }
+    Some(Prim { planes, n_planes: 4, bbox, interp, state })
+}
