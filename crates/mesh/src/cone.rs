@@ -65,5 +65,11 @@ pub fn cone(base: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
         indices.extend_from_slice(&[lower, lower + slices]);
     }
 
-    Mesh { positions, normals, indices, primitive, front_face_clockwise: false }
+    Mesh {
+        positions,
+        normals,
+        indices,
+        primitive,
+        front_face_clockwise: false,
+    }
 }

@@ -36,11 +36,21 @@ pub fn cube(size: f32) -> Mesh {
         for &c in corners {
             // freeglut scales its ±0.5 table by size.
             let p = CORNERS[c];
-            positions.push([size * (0.5 * p[0]), size * (0.5 * p[1]), size * (0.5 * p[2])]);
+            positions.push([
+                size * (0.5 * p[0]),
+                size * (0.5 * p[1]),
+                size * (0.5 * p[2]),
+            ]);
             normals.push(*normal);
         }
         let first = face as u32 * 4;
         indices.extend_from_slice(&[first, first + 1, first + 2, first, first + 2, first + 3]);
     }
-    Mesh { positions, normals, indices, primitive: MeshPrimitive::Triangles, front_face_clockwise: false }
+    Mesh {
+        positions,
+        normals,
+        indices,
+        primitive: MeshPrimitive::Triangles,
+        front_face_clockwise: false,
+    }
 }

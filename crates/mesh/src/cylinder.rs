@@ -66,5 +66,11 @@ pub fn cylinder(radius: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
     }
     indices.extend_from_slice(&[top_ring, top_centre]);
 
-    Mesh { positions, normals, indices, primitive, front_face_clockwise: false }
+    Mesh {
+        positions,
+        normals,
+        indices,
+        primitive,
+        front_face_clockwise: false,
+    }
 }

@@ -77,5 +77,11 @@ pub fn icosahedron() -> Mesh {
         }
     }
     let indices = (0..60).collect();
-    Mesh { positions, normals, indices, primitive: MeshPrimitive::Triangles, front_face_clockwise: false }
+    Mesh {
+        positions,
+        normals,
+        indices,
+        primitive: MeshPrimitive::Triangles,
+        front_face_clockwise: false,
+    }
 }

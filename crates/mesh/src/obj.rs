@@ -104,7 +104,10 @@ fn line_of(data: &[u8], pos: usize) -> usize {
 }
 
 fn read_file(path: &Path) -> Result<Vec<u8>, MeshError> {
-    std::fs::read(path).map_err(|source| MeshError::Io { path: path.to_path_buf(), source })
+    std::fs::read(path).map_err(|source| MeshError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
 }
 
 /// Finds the first face line that refers to a `v`/`vt`/`vn` that does not exist, for
@@ -124,9 +127,15 @@ fn find_out_of_bounds_face(data: &[u8]) -> Option<usize> {
                         if field.is_empty() {
                             continue;
                         }
-                        let Ok(i) = field.parse::<i64>() else { continue };
+                        let Ok(i) = field.parse::<i64>() else {
+                            continue;
+                        };
                         // 1-based forward or negative relative references.
-                        let ok = if i > 0 { i <= counts[k] } else { i < 0 && -i <= counts[k] };
+                        let ok = if i > 0 {
+                            i <= counts[k]
+                        } else {
+                            i < 0 && -i <= counts[k]
+                        };
                         if !ok {
                             return Some(n + 1);
                         }
@@ -137,6 +146,19 @@ fn find_out_of_bounds_face(data: &[u8]) -> Option<usize> {
         }
     }
     None
+}
+
+/// Triangulated faces, separate position and normal indices (we pair them ourselves).
+// Field by field: tobj's optional features (merging, reordering) add fields to
+// LoadOptions, and another crate of the workspace may turn them on.
+#[allow(clippy::field_reassign_with_default)]
+fn load_options() -> tobj::LoadOptions {
+    let mut options = tobj::LoadOptions::default();
+    options.triangulate = true;
+    options.single_index = false;
+    options.ignore_points = true;
+    options.ignore_lines = true;
+    options
 }
 
 fn describe(e: &tobj::LoadError) -> String {
@@ -156,32 +178,36 @@ fn describe(e: &tobj::LoadError) -> String {
 pub fn load_obj(path: &Path) -> Result<ObjModel, MeshError> {
     let data = read_file(path)?;
     let pos = RefCell::new(0usize);
-    let mut reader = TrackedReader { data: &data, pos: &pos };
+    let mut reader = TrackedReader {
+        data: &data,
+        pos: &pos,
+    };
     let warnings = RefCell::new(Vec::new());
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: false,
-        ignore_points: true,
-        ignore_lines: true,
-        ..Default::default()
-    };
+    let options = load_options();
 
     let load_mtl = |name: &Path| -> tobj::MTLLoadResult {
         let mtl_path: PathBuf = dir.join(name);
         let mtl_data = match std::fs::read(&mtl_path) {
             Ok(d) => d,
             Err(e) => {
-                warnings.borrow_mut().push(format!("{}: {e}", mtl_path.display()));
+                warnings
+                    .borrow_mut()
+                    .push(format!("{}: {e}", mtl_path.display()));
                 return Err(tobj::LoadError::OpenFileFailed);
             }
         };
         let mtl_pos = RefCell::new(0usize);
-        let mut mtl_reader = TrackedReader { data: &mtl_data, pos: &mtl_pos };
+        let mut mtl_reader = TrackedReader {
+            data: &mtl_data,
+            pos: &mtl_pos,
+        };
         let result = tobj::load_mtl_buf(&mut mtl_reader);
         if let Err(e) = &result {
             let line = line_of(&mtl_data, *mtl_pos.borrow());
-            warnings.borrow_mut().push(format!("{}:{line}: {}", mtl_path.display(), describe(e)));
+            warnings
+                .borrow_mut()
+                .push(format!("{}:{line}: {}", mtl_path.display(), describe(e)));
         }
         result
     };
@@ -201,7 +227,9 @@ pub fn load_obj(path: &Path) -> Result<ObjModel, MeshError> {
             });
         }
     };
-    let materials: Vec<ObjMaterial> = materials.map(|m| m.iter().map(map_material).collect()).unwrap_or_default();
+    let materials: Vec<ObjMaterial> = materials
+        .map(|m| m.iter().map(map_material).collect())
+        .unwrap_or_default();
 
     let mut meshes = Vec::with_capacity(models.len());
     for model in &models {
@@ -210,19 +238,26 @@ pub fn load_obj(path: &Path) -> Result<ObjModel, MeshError> {
             line: None,
             message: format!("object {:?}: inconsistent face indices", model.name),
         })?;
-        let material = model.mesh.material_id.and_then(|i| materials.get(i).cloned());
+        let material = model
+            .mesh
+            .material_id
+            .and_then(|i| materials.get(i).cloned());
         meshes.push((mesh, material));
     }
-    Ok(ObjModel { meshes, warnings: warnings.into_inner() })
+    Ok(ObjModel {
+        meshes,
+        warnings: warnings.into_inner(),
+    })
 }
 
 fn parse_error(path: &Path, data: &[u8], pos: usize, e: &tobj::LoadError) -> MeshError {
     use tobj::LoadError as E;
     let line = match e {
         // Raised when an object is closed, after its faces were read: search for them.
-        E::FaceVertexOutOfBounds | E::FaceTexCoordOutOfBounds | E::FaceNormalOutOfBounds | E::FaceColorOutOfBounds => {
-            find_out_of_bounds_face(data)
-        }
+        E::FaceVertexOutOfBounds
+        | E::FaceTexCoordOutOfBounds
+        | E::FaceNormalOutOfBounds
+        | E::FaceColorOutOfBounds => find_out_of_bounds_face(data),
         E::InvalidLoadOptionConfig | E::GenericFailure => None,
         // Everything else stops tobj on the line it just read.
         _ => Some(line_of(data, pos)),
@@ -231,7 +266,11 @@ fn parse_error(path: &Path, data: &[u8], pos: usize, e: &tobj::LoadError) -> Mes
         E::ReadError => "read error (the file is not valid UTF-8 text?)".to_string(),
         _ => describe(e),
     };
-    MeshError::Parse { path: path.to_path_buf(), line, message }
+    MeshError::Parse {
+        path: path.to_path_buf(),
+        line,
+        message,
+    }
 }
 
 /// Builds one mesh with a vertex per distinct (position, normal) index pair; computes
@@ -240,7 +279,13 @@ fn build_mesh(m: &tobj::Mesh) -> Option<Mesh> {
     let vertex_count = m.positions.len() / 3;
     let position = |i: u32| -> Option<[f32; 3]> {
         let i = i as usize;
-        (i < vertex_count).then(|| [m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]])
+        (i < vertex_count).then(|| {
+            [
+                m.positions[3 * i],
+                m.positions[3 * i + 1],
+                m.positions[3 * i + 2],
+            ]
+        })
     };
     let tri_count = m.indices.len() / 3;
     let has_normals = !m.normal_indices.is_empty() && m.normal_indices.len() == m.indices.len();
@@ -258,7 +303,8 @@ fn build_mesh(m: &tobj::Mesh) -> Option<Mesh> {
                 if n >= normal_count {
                     return None;
                 }
-                mesh.normals.push([m.normals[3 * n], m.normals[3 * n + 1], m.normals[3 * n + 2]]);
+                mesh.normals
+                    .push([m.normals[3 * n], m.normals[3 * n + 1], m.normals[3 * n + 2]]);
             }
             mesh.indices.push(index);
         }
@@ -279,7 +325,11 @@ fn build_mesh(m: &tobj::Mesh) -> Option<Mesh> {
         let [a, b, c] = [t[0], t[1], t[2]].map(|i| positions[i as usize].map(f64::from));
         let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let n = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
+        let n = [
+            e1[1] * e2[2] - e1[2] * e2[1],
+            e1[2] * e2[0] - e1[0] * e2[2],
+            e1[0] * e2[1] - e1[1] * e2[0],
+        ];
         for &i in t {
             let s = &mut sums[i as usize];
             for k in 0..3 {
@@ -292,11 +342,21 @@ fn build_mesh(m: &tobj::Mesh) -> Option<Mesh> {
         .map(|s| {
             let len = (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt();
             if len > 0.0 && len.is_finite() {
-                [(s[0] / len) as f32, (s[1] / len) as f32, (s[2] / len) as f32]
+                [
+                    (s[0] / len) as f32,
+                    (s[1] / len) as f32,
+                    (s[2] / len) as f32,
+                ]
             } else {
                 [0.0, 0.0, 1.0]
             }
         })
         .collect();
-    Some(Mesh { positions, normals, indices, primitive: MeshPrimitive::Triangles, front_face_clockwise: false })
+    Some(Mesh {
+        positions,
+        normals,
+        indices,
+        primitive: MeshPrimitive::Triangles,
+        front_face_clockwise: false,
+    })
 }

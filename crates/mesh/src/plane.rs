@@ -34,5 +34,11 @@ pub fn plane(size: f32, subdivisions: u32) -> Mesh {
             indices.extend_from_slice(&[a, b, c, a, c, d]);
         }
     }
-    Mesh { positions, normals, indices, primitive: MeshPrimitive::Triangles, front_face_clockwise: false }
+    Mesh {
+        positions,
+        normals,
+        indices,
+        primitive: MeshPrimitive::Triangles,
+        front_face_clockwise: false,
+    }
 }

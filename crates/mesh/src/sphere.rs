@@ -62,5 +62,11 @@ pub fn sphere(radius: f32, slices: u32, stacks: u32) -> Mesh {
     }
     indices.extend_from_slice(&[bottom, last_ring]);
 
-    Mesh { positions, normals, indices, primitive, front_face_clockwise: false }
+    Mesh {
+        positions,
+        normals,
+        indices,
+        primitive,
+        front_face_clockwise: false,
+    }
 }

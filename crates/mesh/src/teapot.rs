@@ -61,7 +61,8 @@ type Patch = [[f32; 3]; 16];
 /// single point: control points 1 and 2 of that row sit 0.002 off the axis, at
 /// (0, −0.002, 3.15) and (0.002, 0, 3.15). This moves lid-knob vertices by up to 4e-4·size
 /// and tilts their normals by up to 0.002, so we apply it to `.bpt` patch 20.
-const KNOB_TOP_ROW_OFFSETS: [(usize, [f32; 3]); 2] = [(1, [0.0, -0.002, 3.15]), (2, [0.002, 0.0, 3.15])];
+const KNOB_TOP_ROW_OFFSETS: [(usize, [f32; 3]); 2] =
+    [(1, [0.0, -0.002, 3.15]), (2, [0.002, 0.0, 3.15])];
 
 /// The `.bpt` patch whose top row gets [`KNOB_TOP_ROW_OFFSETS`].
 const KNOB_PATCH: usize = 20;
@@ -104,7 +105,12 @@ fn bernstein() -> ([[f32; 4]; N], [[f32; 4]; N]) {
         let inv2 = inv * inv;
         let x2 = x * x;
         b0[s] = [inv * inv2, 3.0 * x * inv2, 3.0 * x2 * inv, x * x2];
-        b1[s] = [-3.0 * inv2, 3.0 * inv2 - 6.0 * x * inv, 6.0 * x * inv - 3.0 * x2, 3.0 * x2];
+        b1[s] = [
+            -3.0 * inv2,
+            3.0 * inv2 - 6.0 * x * inv,
+            6.0 * x * inv - 3.0 * x2,
+            3.0 * x2,
+        ];
     }
     (b0, b1)
 }
@@ -227,7 +233,11 @@ fn build(size: f32) -> Mesh {
         for (k, p) in points.iter().enumerate() {
             // freeglut folds glRotate(270°, x)·glScale(size/2)·glTranslate(0, 0, −1.575)
             // into the control points, in this operation order.
-            cp[k / 4][k % 4] = [p[0] * size / 2.0, (p[2] - Z_OFFSET) * size / 2.0, -p[1] * size / 2.0];
+            cp[k / 4][k % 4] = [
+                p[0] * size / 2.0,
+                (p[2] - Z_OFFSET) * size / 2.0,
+                -p[1] * size / 2.0,
+            ];
         }
         let first = positions.len();
         eval_patch(&cp, &b0, &b1, &mut positions, &mut normals);
@@ -255,5 +265,11 @@ fn build(size: f32) -> Mesh {
         }
     }
 
-    Mesh { positions, normals, indices, primitive, front_face_clockwise: true }
+    Mesh {
+        positions,
+        normals,
+        indices,
+        primitive,
+        front_face_clockwise: true,
+    }
 }

@@ -44,5 +44,11 @@ pub fn torus(inner: f32, outer: f32, sides: u32, rings: u32) -> Mesh {
         indices.extend_from_slice(&[i, next]);
     }
 
-    Mesh { positions, normals, indices, primitive, front_face_clockwise: false }
+    Mesh {
+        positions,
+        normals,
+        indices,
+        primitive,
+        front_face_clockwise: false,
+    }
 }

@@ -33,12 +33,18 @@ fn run_dump() -> Option<Vec<Shape>> {
         .output()
         .ok()?;
     if !cc.status.success() {
-        eprintln!("skipping: cannot build dump.c: {}", String::from_utf8_lossy(&cc.stderr));
+        eprintln!(
+            "skipping: cannot build dump.c: {}",
+            String::from_utf8_lossy(&cc.stderr)
+        );
         return None;
     }
     let out = Command::new("xvfb-run").arg("-a").arg(&exe).output().ok()?;
     if !out.status.success() {
-        eprintln!("skipping: dump failed: {}", String::from_utf8_lossy(&out.stderr));
+        eprintln!(
+            "skipping: dump failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         return None;
     }
     let text = String::from_utf8(out.stdout).ok()?;
@@ -46,16 +52,23 @@ fn run_dump() -> Option<Vec<Shape>> {
     for line in text.lines() {
         let mut w = line.split_whitespace();
         match w.next() {
-            Some("SHAPE") => shapes.push(Shape { name: w.collect::<Vec<_>>().join(" "), draws: Vec::new() }),
+            Some("SHAPE") => shapes.push(Shape {
+                name: w.collect::<Vec<_>>().join(" "),
+                draws: Vec::new(),
+            }),
             Some("DRAW") => {
                 let mode = w.next()?.parse().ok()?;
-                shapes.last_mut()?.draws.push(Draw { mode, vertices: Vec::new() });
+                shapes.last_mut()?.draws.push(Draw {
+                    mode,
+                    vertices: Vec::new(),
+                });
             }
             Some("V") => {
                 let idx: u32 = w.next()?.parse().ok()?;
                 let f: Vec<f32> = w.map(|t| t.parse().unwrap()).collect();
                 let draw = shapes.last_mut()?.draws.last_mut()?;
-                draw.vertices.push((idx, [f[0], f[1], f[2]], [f[3], f[4], f[5]]));
+                draw.vertices
+                    .push((idx, [f[0], f[1], f[2]], [f[3], f[4], f[5]]));
             }
             _ => {}
         }
@@ -67,11 +80,17 @@ fn run_dump() -> Option<Vec<Shape>> {
 fn as_draws(mesh: &Mesh) -> Vec<Draw> {
     let resolve = |i: &u32| (*i, mesh.positions[*i as usize], mesh.normals[*i as usize]);
     match mesh.primitive {
-        MeshPrimitive::Triangles => vec![Draw { mode: 4, vertices: mesh.indices.iter().map(resolve).collect() }],
+        MeshPrimitive::Triangles => vec![Draw {
+            mode: 4,
+            vertices: mesh.indices.iter().map(resolve).collect(),
+        }],
         MeshPrimitive::TriangleStrips { strip_len } => mesh
             .indices
             .chunks(strip_len)
-            .map(|s| Draw { mode: 5, vertices: s.iter().map(resolve).collect() })
+            .map(|s| Draw {
+                mode: 5,
+                vertices: s.iter().map(resolve).collect(),
+            })
             .collect(),
     }
 }
@@ -103,7 +122,12 @@ fn solids_match_freeglut_bit_for_bit() {
     for shape in &shapes {
         let mine = as_draws(&ours(&shape.name));
         if mine.len() != shape.draws.len() {
-            failures.push(format!("{}: {} draws, freeglut {}", shape.name, mine.len(), shape.draws.len()));
+            failures.push(format!(
+                "{}: {} draws, freeglut {}",
+                shape.name,
+                mine.len(),
+                shape.draws.len()
+            ));
             continue;
         }
         let mut bad = 0;
@@ -117,12 +141,18 @@ fn solids_match_freeglut_bit_for_bit() {
                 // == treats -0.0 and 0.0 alike; freeglut's mirroring produces -0.0.
                 if mv.0 != gv.0 || mv.1 != gv.1 || mv.2 != gv.2 {
                     bad += 1;
-                    first.get_or_insert(format!("draw {d} element {k}: ours {mv:?} freeglut {gv:?}"));
+                    first.get_or_insert(format!(
+                        "draw {d} element {k}: ours {mv:?} freeglut {gv:?}"
+                    ));
                 }
             }
         }
         if bad > 0 {
-            failures.push(format!("{}: {bad} elements differ, first {}", shape.name, first.unwrap()));
+            failures.push(format!(
+                "{}: {bad} elements differ, first {}",
+                shape.name,
+                first.unwrap()
+            ));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
