@@ -20,7 +20,7 @@ fn vertices() -> (Vec<Vec4>, Vec<Vec3>, Vec<Vec4>) {
         let t = i as f32 * 0.618_034;
         let z = 1.0 - 2.0 * (i as f32 + 0.5) / N as f32;
         let r = (1.0 - z * z).sqrt();
-        let n = Vec3::new(r * (t * 6.283).cos(), r * (t * 6.283).sin(), z);
+        let n = Vec3::new(r * (t * std::f32::consts::TAU).cos(), r * (t * std::f32::consts::TAU).sin(), z);
         normals.push(n);
         eye.push((n * 2.0 + Vec3::new(0.0, 0.0, -6.0)).extend(1.0));
         colors.push(Vec4::new(0.5 + 0.5 * n.x, 0.5 + 0.5 * n.y, 0.5, 1.0));

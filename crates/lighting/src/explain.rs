@@ -243,7 +243,7 @@ impl Explanation {
         writeln!(f, "{name} face (normal {}):", V3(if front { self.normal } else { -self.normal }))?;
         writeln!(f, "  {:<24}{}", "emission ecm", V3(fe.emission))?;
         writeln!(f, "  {:<24}{}", "scene ambient acm*acs", V3(fe.scene_ambient))?;
-        writeln!(f, "  light   n.VP     f   n.h    spec^s  {:<32}{:<32}{}", "ambient", "diffuse", "specular")?;
+        writeln!(f, "  light   n.VP     f    n.h   spec^s  {:<31}{:<31}specular", "ambient", "diffuse")?;
         for t in self.lights() {
             let ft = if front { &t.front } else { &t.back };
             writeln!(
