@@ -39,6 +39,34 @@ pub enum Assembled {
     Triangle { v: [usize; 3], edges: u8 },
 }
 
+impl Assembled {
+    /// The same primitive with every vertex position moved by `by`.
+    #[inline]
+    pub fn offset(self, by: usize) -> Self {
+        match self {
+            Assembled::Point(a) => Assembled::Point(a + by),
+            Assembled::Line([a, b]) => Assembled::Line([a + by, b + by]),
+            Assembled::Triangle { v: [a, b, c], edges } => Assembled::Triangle { v: [a + by, b + by, c + by], edges },
+        }
+    }
+}
+
+/// QUADS split along the 1st–3rd vertex diagonal: (4k, 4k+1, 4k+2), (4k, 4k+2, 4k+3).
+///
+/// Mesa llvmpipe uses this split, instead of the one of [`assemble`], for smooth-shaded
+/// non-indexed quads that reach its rasterizer without the draw pipeline
+/// (lp_setup_draw_arrays tries to draw each quad as a rectangle); see `draw`. The provoking
+/// vertex is not kept (it only happens without flat shading).
+#[inline]
+pub fn assemble_quads_split_02(count: usize, mut emit: impl FnMut(Assembled)) {
+    let mut i = 0;
+    while i + 3 < count {
+        emit(Assembled::Triangle { v: [i, i + 1, i + 2], edges: EDGE_0 | EDGE_1 });
+        emit(Assembled::Triangle { v: [i, i + 2, i + 3], edges: EDGE_1 | EDGE_2 });
+        i += 4;
+    }
+}
+
 /// Calls `emit` for every primitive that `count` vertices of `mode` make, in Mesa's order.
 #[inline]
 pub fn assemble(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(Assembled)) {

@@ -16,10 +16,10 @@
 //! - Edges along a view-volume plane are not polygon edges (no line in LINE mode).
 //! - Lines: t0, t1 are the largest entry parameters over the planes; the line is dropped if
 //!   t0 + t1 ≥ 1, and an endpoint is replaced only if it was out of some plane.
-//! - Points are dropped if their vertex is outside (unless the x/y guard band is on).
+//! - Points are dropped if their vertex is outside.
 //!
-//! Triangles are clipped even with llvmpipe's guard band: its clip codes ignore the guard
-//! band (the generated code says so), and the clip stage clips triangles against all planes.
+//! llvmpipe's x/y guard band (enabled without a depth buffer) does not change triangles: its
+//! clip codes ignore it and the clip stage clips triangles against all planes.
 
 use glam::Vec4;
 use glimmer_state::VertexColors;
@@ -35,9 +35,6 @@ pub const PLANES: [Vec4; 6] = [
     Vec4::new(0.0, 0.0, 1.0, 1.0),
     Vec4::new(0.0, 0.0, -1.0, 1.0),
 ];
-
-/// Bits of [`clip_code`] for the x and y planes (ignored by the guard band).
-pub const XY_PLANES: u8 = 0b1111;
 
 /// Which planes a clip-space position is outside of (bit i = plane i of [`PLANES`]).
 #[inline]

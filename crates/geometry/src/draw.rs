@@ -4,9 +4,9 @@ use glam::Vec4;
 use glimmer_raster::{FragmentState, RasterVertex};
 use glimmer_state::{Face, PolygonMode, PrimitiveMode, VertexColors};
 
-use crate::assembly::{Assembled, assemble};
-use crate::clip::{ClipVertex, ClippedPolygon, XY_PLANES, clip_code, clip_line, clip_triangle};
-use crate::facing::{facing, is_culled, signed_area2};
+use crate::assembly::{Assembled, assemble, assemble_quads_split_02};
+use crate::clip::{ClipVertex, ClippedPolygon, clip_code, clip_line, clip_triangle};
+use crate::facing::{ZeroArea, facing, is_culled, signed_area2};
 use crate::primitive_state::PrimitiveState;
 use crate::sink::PrimitiveSink;
 use crate::viewport::{Viewport, window_position};
@@ -77,6 +77,7 @@ pub fn draw_with_scratch<S: PrimitiveSink>(
         scale,
         translate,
         state,
+        modes: prim.effective_polygon_modes(),
     };
     let count = indices.map_or(n, <[u32]>::len);
     let vertex = |k: usize| -> Option<usize> {
@@ -88,7 +89,7 @@ pub fn draw_with_scratch<S: PrimitiveSink>(
             }
         }
     };
-    assemble(mode, count, |p| match p {
+    let mut run = |p: Assembled| match p {
         Assembled::Point(a) => {
             if let Some(a) = vertex(a) {
                 batch.point(a, sink);
@@ -104,7 +105,28 @@ pub fn draw_with_scratch<S: PrimitiveSink>(
                 batch.triangle([a, b, c], edges, sink);
             }
         }
-    });
+    };
+    if mode == PrimitiveMode::Quads && indices.is_none() && !prim.flat && batch.modes == [PolygonMode::Fill; 2] {
+        // Mesa llvmpipe: non-indexed draws are processed in segments of 4096 vertices; a
+        // segment with no vertex outside the view volume (and no draw-pipeline stage, which
+        // here means polygon mode FILL) goes straight to lp_setup_draw_arrays, which splits
+        // smooth quads along 0–2. Other segments are decomposed as in `assemble` (1–3).
+        // Measured with OSMesa: a clipped vertex at index 4092 changes the split of quad 0, one
+        // at 4096 does not. Display lists are indexed in Mesa (pass `indices` for them).
+        const SEGMENT: usize = 4096;
+        let mut start = 0;
+        while start < count {
+            let len = (count - start).min(SEGMENT);
+            if batch.codes[start..start + len].iter().all(|&c| c == 0) {
+                assemble_quads_split_02(len, |p| run(p.offset(start)));
+            } else {
+                assemble(mode, len, |p| run(p.offset(start)));
+            }
+            start += len;
+        }
+    } else {
+        assemble(mode, count, run);
+    }
 }
 
 /// Everything the per-primitive steps read.
@@ -118,6 +140,8 @@ struct Batch<'a> {
     scale: [f32; 3],
     translate: [f32; 3],
     state: &'a FragmentState,
+    /// Polygon modes [front, back] after Mesa's culled-face simplification.
+    modes: [PolygonMode; 2],
 }
 
 #[inline]
@@ -142,17 +166,11 @@ impl Batch<'_> {
     }
 
     fn point<S: PrimitiveSink>(&self, i: usize, sink: &mut S) {
-        let code = self.codes[i];
-        if code != 0 {
-            // Mesa (clip_point_guard_xy): with the guard band only z (and w ≤ 0, or a
-            // non-finite x/y) removes a point; otherwise any plane does.
-            if !self.prim.guard_band_xy || code & !XY_PLANES != 0 {
-                return;
-            }
-            let p = self.clip[i];
-            if p.w <= 0.0 || !p.x.is_finite() || !p.y.is_finite() {
-                return;
-            }
+        // §2.12: a point whose vertex is outside the view volume is dropped. Mesa llvmpipe
+        // has a guard band for points in its source (no depth buffer), but measured with
+        // OSMesa, a size-8 point centred at x = −1 draws nothing with or without depth buffer.
+        if self.codes[i] != 0 {
+            return;
         }
         // §2.14.1: points take the front colour.
         let v = self.vertex(i, self.colors[i]);
@@ -219,16 +237,21 @@ impl Batch<'_> {
 
     /// Facing, culling, face colours and polygon mode for one window-space triangle.
     fn emit_triangle<S: PrimitiveSink>(&self, v: [&ClipVertex; 3], edges: [bool; 3], sink: &mut S) {
-        let Some(face) = facing(signed_area2(v[0].window, v[1].window, v[2].window), self.prim.front_face) else {
+        let area2 = signed_area2(v[0].window, v[1].window, v[2].window);
+        if area2.is_nan() {
             return;
+        }
+        let (cull_face, color_face, mode_face) = match facing(area2, self.prim.front_face) {
+            Some(face) => (face, face, face),
+            None => (ZeroArea::CULL_FACE, ZeroArea::COLOR_FACE, ZeroArea::mode_face(self.prim.front_face)),
         };
-        if is_culled(face, self.prim.cull) {
+        if is_culled(cull_face, self.prim.cull) {
             return;
         }
         // §2.14.1: a back-facing polygon takes the back colours (equal to the front ones
         // unless two-sided lighting computed them).
-        let r = [raster(v[0], face), raster(v[1], face), raster(v[2], face)];
-        let mode = self.prim.polygon_mode[if face == Face::Front { 0 } else { 1 }];
+        let r = [raster(v[0], color_face), raster(v[1], color_face), raster(v[2], color_face)];
+        let mode = self.modes[if mode_face == Face::Front { 0 } else { 1 }];
         match mode {
             PolygonMode::Fill => sink.triangle(self.state, r),
             PolygonMode::Line => {

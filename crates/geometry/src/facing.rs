@@ -15,9 +15,7 @@ pub fn signed_area2(v0: Vec4, v1: Vec4, v2: Vec4) -> f32 {
 }
 
 /// The face of a triangle with doubled area `area2`, or None for a zero-area (or NaN)
-/// triangle. §2.14.1 makes zero area back-facing, but Mesa llvmpipe's draw module drops
-/// such triangles in its cull stage (and its rasterizer would draw nothing for them), so
-/// they produce nothing at all, in any polygon mode.
+/// triangle, whose treatment is split (see [`ZeroArea`]).
 #[inline]
 pub fn facing(area2: f32, front_face: FrontFace) -> Option<Face> {
     if area2 > 0.0 || area2 < 0.0 {
@@ -38,4 +36,28 @@ pub fn is_culled(face: Face, cull: Option<Face>) -> bool {
             _ => c.includes_back(),
         },
     }
+}
+
+/// How Mesa llvmpipe (22.3, measured with OSMesa) treats a zero-area triangle. It covers no
+/// pixel when filled, but in LINE and POINT mode its edges and vertices are drawn, and three
+/// different answers to "which face is it" are used:
+/// - culling treats it as back-facing, as §2.14.1 does (a = 0 is not > 0);
+/// - the polygon mode is that of a clockwise triangle (the draw module's unfilled stage tests
+///   det ≥ 0 in its y-down window): the back mode under FrontFace(CCW), the front mode under
+///   FrontFace(CW), after the state tracker's culled-face simplification;
+/// - two-sided colour selection takes the front colours.
+pub struct ZeroArea;
+
+impl ZeroArea {
+    /// The face whose polygon mode a zero-area triangle uses.
+    pub fn mode_face(front_face: FrontFace) -> Face {
+        match front_face {
+            FrontFace::Ccw => Face::Back,
+            FrontFace::Cw => Face::Front,
+        }
+    }
+    /// The face culling sees.
+    pub const CULL_FACE: Face = Face::Back;
+    /// The face whose colours it takes.
+    pub const COLOR_FACE: Face = Face::Front;
 }

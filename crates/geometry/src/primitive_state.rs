@@ -17,11 +17,6 @@ pub struct PrimitiveState {
     pub point_size: f32,
     /// glLineWidth.
     pub line_width: f32,
-    /// Mesa llvmpipe turns on an x/y guard band when the framebuffer has no depth/stencil
-    /// buffer (lp_state_derived.c, check_linear_rasterizer). It changes only how points are
-    /// clipped (and lines, in newer Mesa): a point whose centre is left or right of the
-    /// viewport is kept and left to the rasterizer's scissor. Triangles are always clipped.
-    pub guard_band_xy: bool,
 }
 
 impl Default for PrimitiveState {
@@ -33,7 +28,25 @@ impl Default for PrimitiveState {
             flat: false,
             point_size: 1.0,
             line_width: 1.0,
-            guard_band_xy: false,
         }
+    }
+}
+
+impl PrimitiveState {
+    /// The polygon modes [front, back] as Mesa's state tracker hands them to the driver: when a
+    /// face is culled its mode is replaced by the other face's (st_atom_rasterizer.c,
+    /// "simplify when culling is active"). This is visible only for zero-area triangles, whose
+    /// mode and culling disagree about their face (see `facing`).
+    pub fn effective_polygon_modes(&self) -> [PolygonMode; 2] {
+        let [mut front, mut back] = self.polygon_mode;
+        if let Some(c) = self.cull {
+            if c.includes_front() {
+                front = back;
+            }
+            if c.includes_back() {
+                back = front;
+            }
+        }
+        [front, back]
     }
 }

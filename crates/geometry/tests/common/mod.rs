@@ -1,0 +1,102 @@
+//! A recording sink and vertex helpers shared by the tests.
+#![allow(dead_code)]
+
+use glam::Vec4;
+use glimmer_geometry::{PrimitiveSink, PrimitiveState, Viewport, draw};
+use glimmer_raster::{FragmentState, RasterVertex};
+use glimmer_state::{PrimitiveMode, VertexColors};
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Prim {
+    Tri { flat: bool, v: [RasterVertex; 3] },
+    Line { flat: bool, v: [RasterVertex; 2], width: f32 },
+    Point { flat: bool, v: RasterVertex, size: f32 },
+}
+
+#[derive(Default, Debug)]
+pub struct Recorder {
+    pub prims: Vec<Prim>,
+}
+
+impl PrimitiveSink for Recorder {
+    fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
+        self.prims.push(Prim::Tri { flat: state.flat, v });
+    }
+    fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
+        self.prims.push(Prim::Line { flat: state.flat, v, width });
+    }
+    fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
+        self.prims.push(Prim::Point { flat: state.flat, v, size });
+    }
+}
+
+/// Colours that name their vertex: front primary = i, front secondary = 200 + i,
+/// back primary = 100 + i, back secondary = 300 + i (in the red channel).
+pub fn id_colors(n: usize) -> Vec<VertexColors> {
+    (0..n)
+        .map(|i| {
+            let c = |base: f32| Vec4::new(base + i as f32, 0.0, 0.0, 1.0);
+            VertexColors { front_primary: c(0.0), front_secondary: c(200.0), back_primary: c(100.0), back_secondary: c(300.0) }
+        })
+        .collect()
+}
+
+/// The vertex a raster vertex's colour names (front or back).
+pub fn id(v: &RasterVertex) -> usize {
+    (v.primary.x.round() as usize) % 100
+}
+
+/// Was the back colour chosen?
+pub fn is_back(v: &RasterVertex) -> bool {
+    v.primary.x >= 100.0
+}
+
+/// n distinct points on a circle inside the view volume: any three are a proper triangle.
+pub fn circle(n: usize) -> Vec<Vec4> {
+    (0..n)
+        .map(|i| {
+            let a = 0.3 + i as f32 * 5.9 / n as f32;
+            Vec4::new(0.8 * a.cos(), 0.8 * a.sin(), 0.0, 1.0)
+        })
+        .collect()
+}
+
+pub fn viewport() -> Viewport {
+    Viewport::new(100, 100)
+}
+
+pub fn run(mode: PrimitiveMode, clip: &[Vec4], colors: &[VertexColors], indices: Option<&[u32]>, prim: &PrimitiveState) -> Vec<Prim> {
+    let mut rec = Recorder::default();
+    draw(mode, clip, colors, None, indices, prim, &viewport(), &FragmentState::default(), &mut rec);
+    rec.prims
+}
+
+/// The vertex ids of each primitive, in emitted order.
+pub fn ids(prims: &[Prim]) -> Vec<Vec<usize>> {
+    prims
+        .iter()
+        .map(|p| match p {
+            Prim::Tri { v, .. } => v.iter().map(id).collect(),
+            Prim::Line { v, .. } => v.iter().map(id).collect(),
+            Prim::Point { v, .. } => vec![id(v)],
+        })
+        .collect()
+}
+
+/// Window position of vertex `i` of `clip` in the test viewport.
+pub fn window(p: Vec4) -> Vec4 {
+    viewport().to_window(p)
+}
+
+/// The vertex ids of each primitive found by window position (works under flat shading).
+pub fn pos_ids(prims: &[Prim], clip: &[Vec4]) -> Vec<Vec<usize>> {
+    let find = |v: &RasterVertex| clip.iter().position(|&c| window(c) == v.position).expect("vertex not from the input");
+    prims
+        .iter()
+        .map(|p| match p {
+            Prim::Tri { v, .. } => v.iter().map(find).collect(),
+            Prim::Line { v, .. } => v.iter().map(find).collect(),
+            Prim::Point { v, .. } => vec![find(v)],
+        })
+        .collect()
+}
