@@ -1,7 +1,7 @@
 //! `glutSolidCone` (freeglut 3.4 `fghGenerateCone` + `fghCone`).
 
 use crate::circle::CircleTable;
-use crate::mesh::{Mesh, MeshPrimitive};
+use crate::mesh::{Mesh, MeshPrimitive, fits_u32};
 
 /// A cone standing on the z = 0 plane with its apex at (0, 0, `height`), base radius
 /// `base`, exactly as freeglut 3.4's `glutSolidCone(base, height, slices, stacks)`,
@@ -12,11 +12,13 @@ use crate::mesh::{Mesh, MeshPrimitive};
 /// height/stacks, accumulated in single precision; the last ring collapses onto the apex)
 /// with side normals (cos·h, sin·h, r)/√(h² + r²): `slices·(stacks + 2) + 1` in all.
 /// Drawn as `stacks + 1` triangle strips of `2·(slices + 1)` indices: the cap first.
-/// `slices == 0` or `stacks == 0` gives an empty mesh.
+/// `slices == 0` or `stacks == 0` gives an empty mesh, as do counts too large for
+/// 32-bit indices.
 pub fn cone(base: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
     let strip_len = (slices as usize + 1) * 2;
     let primitive = MeshPrimitive::TriangleStrips { strip_len };
-    if slices == 0 || stacks == 0 {
+    let (sl, st) = (u64::from(slices), u64::from(stacks));
+    if slices == 0 || stacks == 0 || !fits_u32(sl * (st + 2) + 1, (sl + 1) * 2 * (st + 1)) {
         return Mesh::empty(primitive);
     }
     let (slices_n, stacks_n) = (slices as usize, stacks as usize);

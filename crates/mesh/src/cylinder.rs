@@ -1,7 +1,7 @@
 //! `glutSolidCylinder` (freeglut 3.4 `fghGenerateCylinder` + `fghCylinder`).
 
 use crate::circle::CircleTable;
-use crate::mesh::{Mesh, MeshPrimitive};
+use crate::mesh::{Mesh, MeshPrimitive, fits_u32};
 
 /// A capped cylinder around the z axis from z = 0 to z = `height`, exactly as freeglut
 /// 3.4's `glutSolidCylinder(radius, height, slices, stacks)`.
@@ -11,11 +11,13 @@ use crate::mesh::{Mesh, MeshPrimitive};
 /// +z (at the accumulated z of the last side ring) and the top centre at exactly `height`:
 /// `slices·(stacks + 3) + 2` in all. Drawn as `stacks + 2` triangle strips of
 /// `2·(slices + 1)` indices: bottom cap, side bands, top cap.
-/// `slices == 0` or `stacks == 0` gives an empty mesh.
+/// `slices == 0` or `stacks == 0` gives an empty mesh, as do counts too large for
+/// 32-bit indices.
 pub fn cylinder(radius: f32, height: f32, slices: u32, stacks: u32) -> Mesh {
     let strip_len = (slices as usize + 1) * 2;
     let primitive = MeshPrimitive::TriangleStrips { strip_len };
-    if slices == 0 || stacks == 0 {
+    let (sl, st) = (u64::from(slices), u64::from(stacks));
+    if slices == 0 || stacks == 0 || !fits_u32(sl * (st + 3) + 2, (sl + 1) * 2 * (st + 2)) {
         return Mesh::empty(primitive);
     }
     let (slices_n, stacks_n) = (slices as usize, stacks as usize);

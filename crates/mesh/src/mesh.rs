@@ -31,6 +31,13 @@ pub struct Mesh {
     pub front_face_clockwise: bool,
 }
 
+/// Whether a generator's output fits 32-bit indices. Generators return an empty mesh
+/// instead of overflowing (freeglut itself uses 16-bit indices and silently wraps past
+/// 65535 vertices; we do not reproduce that).
+pub(crate) fn fits_u32(vertex_count: u64, index_count: u64) -> bool {
+    vertex_count <= u64::from(u32::MAX) && index_count <= u64::from(u32::MAX)
+}
+
 impl Mesh {
     /// A mesh with nothing in it (what freeglut draws for degenerate parameters).
     pub fn empty(primitive: MeshPrimitive) -> Mesh {

@@ -1,7 +1,7 @@
 //! `glutSolidSphere` (freeglut 3.4 `fghGenerateSphere` + `fghSphere`).
 
 use crate::circle::CircleTable;
-use crate::mesh::{Mesh, MeshPrimitive};
+use crate::mesh::{Mesh, MeshPrimitive, fits_u32};
 
 /// A sphere of `radius` around the origin with its poles on the z axis, exactly as
 /// freeglut 3.4's `glutSolidSphere(radius, slices, stacks)` draws it.
@@ -11,11 +11,13 @@ use crate::mesh::{Mesh, MeshPrimitive};
 /// the −z pole: `slices·(stacks − 1) + 2` in all. Normals are the unit directions.
 /// Drawn as `stacks` triangle strips of `2·(slices + 1)` indices; the two pole strips
 /// repeat the pole vertex, so every other triangle in them has zero area.
-/// `slices == 0` or `stacks < 2` gives an empty mesh (freeglut draws nothing).
+/// `slices == 0` or `stacks < 2` gives an empty mesh (freeglut draws nothing), as do
+/// counts too large for 32-bit indices.
 pub fn sphere(radius: f32, slices: u32, stacks: u32) -> Mesh {
     let strip_len = (slices as usize + 1) * 2;
     let primitive = MeshPrimitive::TriangleStrips { strip_len };
-    if slices == 0 || stacks < 2 {
+    let (sl, st) = (u64::from(slices), u64::from(stacks));
+    if slices == 0 || stacks < 2 || !fits_u32(sl * (st - 1) + 2, (sl + 1) * 2 * st) {
         return Mesh::empty(primitive);
     }
     let (slices_n, stacks_n) = (slices as usize, stacks as usize);

@@ -1,7 +1,7 @@
 //! `glutSolidTorus` (freeglut 3.4 `fghGenerateTorus` + `fghTorus`).
 
 use crate::circle::CircleTable;
-use crate::mesh::{Mesh, MeshPrimitive};
+use crate::mesh::{Mesh, MeshPrimitive, fits_u32};
 
 /// A torus around the z axis with tube radius `inner` and centre-line radius `outer`,
 /// exactly as freeglut 3.4's `glutSolidTorus(inner, outer, sides, rings)`.
@@ -11,11 +11,13 @@ use crate::mesh::{Mesh, MeshPrimitive};
 /// (cos ψ·(outer + cos φ·inner), sin ψ·(outer + cos φ·inner), sin φ·inner), normal
 /// (cos ψ cos φ, sin ψ cos φ, sin φ); `sides·rings` vertices. Drawn as `sides` triangle
 /// strips (one per tube side, running once around the ring direction) of
-/// `2·(rings + 1)` indices. `sides < 2` or `rings < 2` gives an empty mesh.
+/// `2·(rings + 1)` indices. `sides < 2` or `rings < 2` gives an empty mesh, as do
+/// counts too large for 32-bit indices.
 pub fn torus(inner: f32, outer: f32, sides: u32, rings: u32) -> Mesh {
     let strip_len = (rings as usize + 1) * 2;
     let primitive = MeshPrimitive::TriangleStrips { strip_len };
-    if sides < 2 || rings < 2 {
+    let (si, ri) = (u64::from(sides), u64::from(rings));
+    if sides < 2 || rings < 2 || !fits_u32(si * ri, (ri + 1) * 2 * si) {
         return Mesh::empty(primitive);
     }
     let (sides_n, rings_n) = (sides as usize, rings as usize);

@@ -110,11 +110,29 @@ fn teapot_bounds_from_control_points() {
 
 #[test]
 fn teapot_faces_wind_clockwise() {
-    let (ccw, cw) = winding(&teapot(1.0));
-    // freeglut documents clockwise front faces. A few slivers near the lid knob and
-    // the bottom centre, where the normal is forced, may disagree.
-    assert!(cw > 3000, "cw {cw} ccw {ccw}");
-    assert!(ccw * 100 < cw, "cw {cw} ccw {ccw}");
+    let t = teapot(1.0);
+    // freeglut documents clockwise front faces. The only exceptions are slivers in the
+    // first quad row of the knob and bottom patches (12..16, 20..24), around the pole
+    // where the normal is forced to (0, ±1, 0); freeglut's own output has the same ones.
+    let in_pole_row = |tri: [u32; 3]| {
+        let (patch, row) = (tri[0] / 64, (tri[0] % 64) / 8);
+        row == 0 && ((12..16).contains(&patch) || (20..24).contains(&patch))
+    };
+    let mut rest = t.clone();
+    rest.indices = t
+        .to_triangles()
+        .into_iter()
+        .filter(|tri| !in_pole_row(*tri))
+        .flatten()
+        .collect();
+    assert_eq!(rest.triangle_count(), 3136 - 8 * 14);
+    assert_eq!(
+        winding(&rest),
+        (0, 3136 - 8 * 14),
+        "every other triangle is clockwise"
+    );
+    let (ccw, cw) = winding(&t);
+    assert!(ccw <= 8 * 14 && cw >= 3136 - 8 * 14, "cw {cw} ccw {ccw}");
 }
 
 #[test]
@@ -316,4 +334,14 @@ fn strip_triangles_alternate_like_gl() {
         ]
     );
     assert_eq!(m.triangle_count(), 6);
+}
+
+#[test]
+fn oversized_parameters_give_empty_meshes_instead_of_overflowing() {
+    // 65536 · 65536 ring vertices exceed u32 indices.
+    assert!(sphere(1.0, 65536, 65537).positions.is_empty());
+    assert!(torus(0.1, 1.0, 65536, 65536).positions.is_empty());
+    assert!(cone(1.0, 1.0, u32::MAX, 2).positions.is_empty());
+    assert!(cylinder(1.0, 1.0, 2, u32::MAX).positions.is_empty());
+    assert!(plane(1.0, u32::MAX).positions.is_empty());
 }
