@@ -39,7 +39,9 @@ pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
     }
 }
 
-/// Clear value → depth buffer value, as Mesa's util_pack_z: round(z · max) (z clamped).
+/// Clear value → depth buffer value, as Mesa's util_pack_z: trunc(z · max) in double
+/// (z clamped). Checked against OSMesa: glClearDepth(0.25) then EQUAL-testing a fragment
+/// at z = 0.25 passes, so the clear value is trunc(0.25 · 16777215) = 4194303.
 pub(crate) fn clear_depth_to_unorm(z: f64, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
     let max = match bits {
@@ -47,7 +49,7 @@ pub(crate) fn clear_depth_to_unorm(z: f64, bits: u32) -> u32 {
         32 => u32::MAX as f64,
         b => ((1u64 << b) - 1) as f64,
     };
-    (z * max).round_ties_even() as u32
+    (z * max) as u32
 }
 
 /// Clear colour → unorm8 (Mesa util_pack_color → float_to_ubyte: round(c·255)).

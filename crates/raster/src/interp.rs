@@ -36,7 +36,31 @@ pub(crate) fn vertex_attrs(v: &crate::RasterVertex) -> [f32; N_ATTRS] {
     [p.z, p.w, c.x, c.y, c.z, c.w, s.x, s.y, s.z]
 }
 
+/// `a·b + c` with a single rounding, as LLVM's `llvm.fmuladd` becomes an FMA instruction on
+/// the CPUs llvmpipe runs on. With the `fma` target feature this is one instruction;
+/// otherwise the exact product in f64 (24 + 24 bits fit in 53) plus c, rounded to f32
+/// (a double rounding that can differ from a true FMA only in vanishingly rare ties).
+#[inline(always)]
+pub(crate) fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
+    #[cfg(target_feature = "fma")]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        (a as f64 * b as f64 + c as f64) as f32
+    }
+}
+
 impl Interp {
+    /// Attribute `k` at pixel (x, y): llvmpipe's fragment interpolation
+    /// (lp_bld_interp.c): `fmuladd(dady, y, fmuladd(dadx, x, a0))`. With that fused
+    /// arithmetic our colours match OSMesa bit for bit (tests/mesa_compare.rs, tolerance 0).
+    #[inline(always)]
+    pub(crate) fn at(&self, k: usize, x: f32, y: f32) -> f32 {
+        fmuladd(self.dady[k], y, fmuladd(self.dadx[k], x, self.a0[k]))
+    }
+
     /// Every attribute constant (points; llvmpipe's constant_coef).
     pub(crate) fn constant(a: [f32; N_ATTRS]) -> Interp {
         Interp { a0: a, dadx: [0.0; N_ATTRS], dady: [0.0; N_ATTRS], color: ColorInterp::Constant }

@@ -1,10 +1,10 @@
 //! Point setup, following Mesa llvmpipe's lp_setup_point.c (Mesa 22.3, non-sprite points).
 //!
-//! A point of size s (at least 1) covers the pixels whose centres lie in the square of side
-//! s centred on the vertex, snapped to 1/256 pixel: left and (GL) bottom sides inclusive,
-//! right and top exclusive. All attributes are constant: the vertex's.
+//! Mesa 22.3 rasterizes GL points (no point sprites) with the legacy rule of GL 2.1 §3.4:
+//! a square of round(size) pixels (at least 1), see [`setup_point`]. Verified against OSMesa
+//! (tests/mesa_compare.rs, points_match_mesa). All attributes are constant: the vertex's.
 
-use crate::fixed::{FIXED_ONE, MAX_COORD, Plane, Rect, snap, BOTTOM_EDGE_RULE};
+use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Plane, Rect, snap};
 use crate::interp::{Interp, vertex_attrs};
 use crate::prim::Prim;
 use crate::RasterVertex;
@@ -18,17 +18,22 @@ pub(crate) fn setup_point(v: &RasterVertex, size: f32, width: i32, height: i32, 
     let size = if size.is_nan() { 1.0 } else { size.min(255.0) };
     let (px, py) = (pos.x, height as f32 - pos.y);
     let adj = BOTTOM_EDGE_RULE as i32;
-    let fixed_width = FIXED_ONE.max(snap(size));
-    let x0 = snap(px - 0.5) - fixed_width / 2;
-    let y0 = snap(py - 0.5) - fixed_width / 2;
-    let (x1, y1) = (x0 + fixed_width, y0 + fixed_width);
-    let bbox = Rect {
-        x0: (x0 + FIXED_ONE - 1) >> 8,
-        x1: ((x1 + FIXED_ONE - 1) >> 8) - 1,
-        y0: (y0 + FIXED_ONE - 1 + adj) >> 8,
-        y1: ((y1 + FIXED_ONE - 1 + adj) >> 8) - 1,
-    }
-    .clip_to(width, height)?;
+    // Mesa's GL legacy (non-sprite) point rule: the size is rounded to a whole number of
+    // pixels; odd sizes centre on the pixel containing the vertex, even sizes on the pixel
+    // corner nearest to it. In GL window coordinates a size-1 point at (x, y) covers pixel
+    // (floor(x), floor(y)).
+    let x0 = snap(px);
+    let y0 = snap(py) - adj;
+    let fixed_width = FIXED_ONE.max((snap(size) + FIXED_ONE / 2 - 1) & !(FIXED_ONE - 1));
+    let int_width = fixed_width >> 8;
+    let (bx0, by0) = if int_width == 1 {
+        (x0 >> 8, y0 >> 8)
+    } else if int_width & 1 == 1 {
+        ((x0 >> 8) - (int_width - 1) / 2, (y0 >> 8) - (int_width - 1) / 2)
+    } else {
+        (((x0 + FIXED_ONE / 2) >> 8) - int_width / 2, ((y0 + FIXED_ONE / 2) >> 8) - int_width / 2)
+    };
+    let bbox = Rect { x0: bx0, y0: by0, x1: bx0 + int_width - 1, y1: by0 + int_width - 1 }.clip_to(width, height)?;
     // The covered pixels are exactly the box: four planes that accept it.
     let one = FIXED_ONE as i64;
     let planes = [

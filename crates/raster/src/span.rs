@@ -86,18 +86,13 @@ pub(crate) fn draw_prim(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &Fra
         }
         let (xa, xb) = (xa as i32, xb as i32);
         let fy = y as f32;
-        // Row bases a0 + dady·y of every attribute.
-        let mut row = [0.0f32; crate::interp::N_ATTRS];
-        for k in 0..row.len() {
-            row[k] = ip.a0[k] + ip.dady[k] * fy;
-        }
         let start = t.index(xa, y);
         let n = (xb - xa + 1) as usize;
         for i in 0..n {
             let x = xa + i as i32;
             let fx = x as f32;
             let idx = start + i;
-            let at = |k: usize| row[k] + ip.dadx[k] * fx;
+            let at = |k: usize| ip.at(k, fx, fy);
             if depth_on {
                 let z = depth_to_unorm(at(Z), t.depth_bits);
                 if !state.depth_func.passes(z, t.depth[idx]) {
@@ -111,11 +106,11 @@ pub(crate) fn draw_prim(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &Fra
             match ip.color {
                 ColorInterp::Constant => {
                     for ch in 0..4 {
-                        c[ch] = row[COLOR + ch];
+                        c[ch] = ip.a0[COLOR + ch];
                     }
                     if color_sum {
                         for ch in 0..3 {
-                            c[ch] += row[COLOR + 4 + ch];
+                            c[ch] += ip.a0[COLOR + 4 + ch];
                         }
                     }
                 }

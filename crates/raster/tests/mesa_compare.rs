@@ -4,6 +4,10 @@
 mod common;
 use common::*;
 
+/// Colour tolerance for interpolated colours and blending: 0, we match llvmpipe bit for bit
+/// (interpolation uses its fused multiply-adds, blending its 8-bit arithmetic).
+const TOL: u8 = 0;
+
 /// Coverage of triangles whose edges pass exactly through pixel centres (half-integer
 /// coordinates), through pixel corners (integers), and at 1/256 offsets, in both windings.
 #[test]
@@ -94,8 +98,208 @@ fn random_triangles_match_mesa() {
     }
     let mesa = run_mesa(&s);
     let ours = run_ours(&s, None);
-    if let Err(e) = compare(&ours, &mesa, 1) {
+    if let Err(e) = compare(&ours, &mesa, TOL) {
         panic!("{e}");
     }
 }
 
+
+fn xorshift(seed: u32) -> impl FnMut() -> f32 {
+    let mut rng = seed;
+    move || {
+        rng ^= rng << 13;
+        rng ^= rng >> 17;
+        rng ^= rng << 5;
+        rng as f32 / u32::MAX as f32
+    }
+}
+
+/// Width-1 lines: horizontal, vertical, diagonal, shallow and steep, in both directions,
+/// with endpoints on pixel centres, pixel corners and in between.
+#[test]
+fn lines_match_mesa() {
+    let mut s = String::new();
+    let base: &[[f32; 4]] = &[
+        [2.5, 3.5, 12.5, 3.5],
+        [2.0, 3.0, 12.0, 3.0],
+        [3.5, 2.5, 3.5, 12.5],
+        [3.0, 2.0, 3.0, 12.0],
+        [2.5, 2.5, 12.5, 12.5],
+        [2.0, 2.0, 12.0, 12.0],
+        [1.5, 2.5, 14.5, 6.5],
+        [2.5, 1.5, 6.5, 14.5],
+        // 1/256 multiples, so Mesa's f32 ortho + viewport transform reproduces them exactly
+        [1.203125, 2.69921875, 13.8984375, 5.30078125],
+        [2.69921875, 1.203125, 5.30078125, 13.8984375],
+        [2.25, 7.75, 13.75, 2.25],
+        [7.75, 2.25, 2.25, 13.75],
+        [4.0, 4.5, 5.0, 4.5],
+        [4.5, 4.5, 5.5, 5.5],
+        [0.5, 8.0, 15.5, 8.0],
+        [8.0, 0.5, 8.0, 15.5],
+    ];
+    for l in base {
+        for rev in [false, true] {
+            let (a, b) = if rev { ((l[2], l[3]), (l[0], l[1])) } else { ((l[0], l[1]), (l[2], l[3])) };
+            s += &format!("S 16 16\nL 1 {} {}\nF\n", vw(a.0, a.1), vw(b.0, b.1));
+        }
+    }
+    let mut rnd = xorshift(99);
+    for _ in 0..80 {
+        let q = |x: f32| (x * 256.0).round() / 256.0;
+        let c1 = [rnd(), rnd(), rnd(), 1.0];
+        let c2 = [rnd(), rnd(), rnd(), 1.0];
+        let p = [q(rnd() * 32.0), q(rnd() * 32.0), q(rnd() * 32.0), q(rnd() * 32.0)];
+        s += &format!(
+            "S 32 32\nL 1 {} {}\nF\n",
+            v(p[0], p[1], 0.5, 1.0, c1, [0.0; 3]),
+            v(p[2], p[3], 0.5, 1.0, c2, [0.0; 3])
+        );
+    }
+    // Wide lines.
+    for w in [2.0, 3.0, 4.0, 2.6] {
+        s += &format!("S 32 32\nL {w} {} {}\nF\n", vw(3.5, 4.25), vw(28.5, 11.5));
+        s += &format!("S 32 32\nL {w} {} {}\nF\n", vw(4.25, 3.5), vw(11.5, 28.5));
+    }
+    let mesa = run_mesa(&s);
+    let ours = run_ours(&s, None);
+    if let Err(e) = compare(&ours, &mesa, TOL) {
+        panic!("{e}");
+    }
+}
+
+/// Points of sizes 1 to 4 (and fractional) at centres, corners and in between.
+#[test]
+fn points_match_mesa() {
+    let mut s = String::new();
+    for size in [1.0f32, 2.0, 3.0, 4.0, 1.5, 2.5] {
+        for (x, y) in [(4.5f32, 4.5f32), (4.0, 4.0), (4.25, 4.75), (4.75, 4.25), (4.5, 4.0), (4.0, 4.5), (0.0, 0.0), (7.9, 7.9)] {
+            s += &format!("S 8 8\nP {size} {}\nF\n", v(x, y, 0.5, 1.0, [0.5, 0.25, 1.0, 1.0], [0.0; 3]));
+        }
+    }
+    let mesa = run_mesa(&s);
+    let ours = run_ours(&s, None);
+    if let Err(e) = compare(&ours, &mesa, 0) {
+        panic!("{e}");
+    }
+}
+
+/// Two overlapping triangles with interpolated depth, for each depth function, with and
+/// without depth writes, after clearing depth to 1 and to 0.25.
+#[test]
+fn depth_functions_match_mesa() {
+    let mut s = String::new();
+    for func in 0x200..=0x207u32 {
+        for write in [1, 0] {
+            for clear in ["1", "0.25"] {
+                s += &format!("S 32 32\nK {clear}\nZ {func} {write}\n");
+                s += &format!(
+                    "T {} {} {}\n",
+                    v(1.0, 1.0, 0.1, 1.0, [1.0, 0.0, 0.0, 1.0], [0.0; 3]),
+                    v(31.0, 4.0, 0.9, 1.0, [1.0, 0.0, 0.0, 1.0], [0.0; 3]),
+                    v(8.0, 30.0, 0.5, 1.0, [1.0, 0.0, 0.0, 1.0], [0.0; 3])
+                );
+                s += &format!(
+                    "T {} {} {}\n",
+                    v(2.0, 28.0, 0.2, 1.0, [0.0, 1.0, 0.0, 1.0], [0.0; 3]),
+                    v(30.0, 30.0, 0.8, 1.0, [0.0, 1.0, 0.0, 1.0], [0.0; 3]),
+                    v(20.0, 2.0, 0.4, 1.0, [0.0, 1.0, 0.0, 1.0], [0.0; 3])
+                );
+                // The same triangle again: EQUAL/LEQUAL/GEQUAL pass only where z is bit-identical.
+                s += &format!(
+                    "T {} {} {}\n",
+                    v(2.0, 28.0, 0.2, 1.0, [0.0, 0.0, 1.0, 1.0], [0.0; 3]),
+                    v(30.0, 30.0, 0.8, 1.0, [0.0, 0.0, 1.0, 1.0], [0.0; 3]),
+                    v(20.0, 2.0, 0.4, 1.0, [0.0, 0.0, 1.0, 1.0], [0.0; 3])
+                );
+                s += "F\n";
+            }
+        }
+    }
+    let mesa = run_mesa(&s);
+    let ours = run_ours(&s, None);
+    if let Err(e) = compare(&ours, &mesa, 0) {
+        panic!("{e}");
+    }
+}
+
+/// Every pair of blend factors over a smooth-shaded background.
+#[test]
+fn blend_factors_match_mesa() {
+    let factors = [0u32, 1, 0x300, 0x301, 0x302, 0x303, 0x304, 0x305, 0x306, 0x307, 0x308];
+    let mut s = String::new();
+    for &sf in &factors {
+        for &df in &factors {
+            if sf == 0x308 && false {
+                continue;
+            }
+            s += "S 16 16\n";
+            s += &format!(
+                "T {} {} {}\n",
+                v(0.0, 0.0, 0.5, 1.0, [0.9, 0.1, 0.3, 0.2], [0.0; 3]),
+                v(16.0, 0.0, 0.5, 1.0, [0.2, 0.7, 0.5, 0.9], [0.0; 3]),
+                v(0.0, 16.0, 0.5, 1.0, [0.4, 0.3, 1.0, 0.6], [0.0; 3])
+            );
+            s += &format!(
+                "T {} {} {}\n",
+                v(16.0, 16.0, 0.5, 1.0, [0.0, 0.5, 0.8, 1.0], [0.0; 3]),
+                v(0.0, 16.0, 0.5, 1.0, [0.6, 0.2, 0.1, 0.3], [0.0; 3]),
+                v(16.0, 0.0, 0.5, 1.0, [1.0, 1.0, 0.0, 0.5], [0.0; 3])
+            );
+            s += &format!("B {sf} {df}\n");
+            s += &format!(
+                "T {} {} {}\n",
+                v(0.0, 0.0, 0.5, 1.0, [0.3, 0.8, 0.6, 0.7], [0.0; 3]),
+                v(16.0, 3.0, 0.5, 1.0, [0.9, 0.4, 0.2, 0.1], [0.0; 3]),
+                v(5.0, 16.0, 0.5, 1.0, [0.1, 0.6, 0.9, 0.45], [0.0; 3])
+            );
+            s += "F\n";
+        }
+    }
+    let mesa = run_mesa(&s);
+    let ours = run_ours(&s, None);
+    if let Err(e) = compare(&ours, &mesa, TOL) {
+        panic!("{e}");
+    }
+}
+
+/// Colour mask on primitives and clears, flat shading, colour sum, and perspective-correct
+/// colours (clip w from 0.25 to 4).
+#[test]
+fn shading_and_masks_match_mesa() {
+    let mut s = String::new();
+    let tri = |w: [f32; 3], sec: [f32; 3]| {
+        format!(
+            "T {} {} {}\n",
+            v(1.0, 1.0, 0.5, w[0], [1.0, 0.0, 0.0, 1.0], sec),
+            v(31.0, 6.0, 0.5, w[1], [0.0, 1.0, 0.0, 0.5], [0.0; 3]),
+            v(6.0, 31.0, 0.5, w[2], [0.0, 0.0, 1.0, 0.0], sec)
+        )
+    };
+    // Perspective-correct colours with different w.
+    for w in [[1.0, 1.0, 1.0], [0.25, 1.0, 4.0], [4.0, 2.0, 0.5], [1.0, 8.0, 1.0]] {
+        s += &format!("S 32 32\n{}F\n", tri(w, [0.0; 3]));
+    }
+    // Colour sum with a secondary colour, smooth and flat.
+    for (flat, sum) in [(0, 1), (1, 0), (1, 1), (0, 0)] {
+        s += &format!("S 32 32\nH {flat} {sum}\n{}F\n", tri([1.0, 2.0, 0.5], [0.2, 0.5, 0.9]));
+    }
+    // Colour masks on a clear and on a triangle.
+    for m in ["1 0 1 0", "0 1 0 1", "0 0 0 0", "1 1 1 0"] {
+        s += &format!("S 32 32\nC 0.2 0.4 0.6 0.8\nM {m}\nC 0.9 0.7 0.5 0.3\n{}F\n", tri([1.0; 3], [0.0; 3]));
+    }
+    // Flat-shaded lines and points, colour sum on lines.
+    s += &format!(
+        "S 32 32\nH 1 0\nL 1 {} {}\nH 0 1\nL 1 {} {}\nP 3 {}\nF\n",
+        v(2.5, 3.5, 0.5, 1.0, [1.0, 0.0, 0.0, 1.0], [0.0; 3]),
+        v(28.5, 9.5, 0.5, 1.0, [0.0, 1.0, 0.0, 1.0], [0.0; 3]),
+        v(2.5, 13.5, 0.5, 1.0, [1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.5]),
+        v(28.5, 20.5, 0.5, 2.0, [0.0, 1.0, 0.0, 1.0], [0.5, 0.0, 0.0]),
+        v(16.0, 26.0, 0.5, 1.0, [0.3, 0.3, 0.3, 1.0], [0.5, 0.5, 0.5])
+    );
+    let mesa = run_mesa(&s);
+    let ours = run_ours(&s, None);
+    if let Err(e) = compare(&ours, &mesa, TOL) {
+        panic!("{e}");
+    }
+}
