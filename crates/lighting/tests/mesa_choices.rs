@@ -205,3 +205,20 @@ fn mesa_three_light_scene_matches_llvmpipe() {
         assert!((ours - mesa).abs().max_element() < 5e-6, "row {row:?}: ours {ours:?}\n{}", explain(&s, vertices[i], normals[i], Vec4::ONE));
     }
 }
+
+#[test]
+fn mesa_zero_shininess_face_beside_a_shiny_back_face() {
+    // Two-sided, front srm 0, back srm 5, scm = 0.5 both, light (0,3,4,0): ĥ·z = √0.9.
+    // Front, n = +z: full LIT path, pow(n·ĥ > 0, 0) = 1 → 0.5. OSMesa: 0.500000.
+    // Back face with n = −z (−n = +z): 0.5·(√0.9)^5 = 0.5·0.9^2.5 = 0.384217. OSMesa: 0.384217.
+    let mut s = dark_state();
+    s.model.two_side = true;
+    s.lights[0].position = rgba(0.0, 3.0, 4.0, 0.0);
+    s.front.specular = rgba(0.5, 0.5, 0.5, 1.0);
+    s.back.specular = rgba(0.5, 0.5, 0.5, 1.0);
+    s.back.shininess = 5.0;
+    let c = lit(&s, point(0.0, 0.5, -0.5), Vec3::Z, Vec4::ONE);
+    assert_close(c.front_primary, rgba(0.5, 0.5, 0.5, 1.0), 1e-6);
+    let c = lit(&s, point(0.0, 0.5, -0.5), -Vec3::Z, Vec4::ONE);
+    assert_close(c.back_primary, rgba(0.384217, 0.384217, 0.384217, 1.0), 2e-6);
+}

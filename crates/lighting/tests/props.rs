@@ -142,7 +142,7 @@ proptest! {
     #[test]
     fn linear_in_light_colours(s in state((0.0, 0.03), (0.0, 1.0)), v in vertex(), k in 0.05f32..1.0) {
         let mut s = s;
-        s.model.ambient = s.model.ambient * 0.1;
+        s.model.ambient *= 0.1;
         for m in [&mut s.front, &mut s.back] { m.emission *= 0.1; }
         // k0 ≥ 1 keeps att ≤ 1 (so the bound above holds).
         for l in &mut s.lights { l.constant_attenuation = l.constant_attenuation.max(1.0); }
