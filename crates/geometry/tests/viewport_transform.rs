@@ -1,0 +1,74 @@
+//! Viewport/depth-range mapping and vertex/normal transforms.
+
+use glam::{Mat4, Vec3, Vec4};
+use glimmer_geometry::{NormalTransform, Viewport, transform_positions};
+
+#[test]
+fn viewport_and_depth_range() {
+    let vp = Viewport { x: 10, y: 20, width: 200, height: 100, near: 0.25, far: 0.75 };
+    // ndc = (0.5, −0.5, 0.5)/2 = (0.25, −0.25, 0.25)
+    // x_w = 0.25·100 + (10 + 100) = 135; y_w = −0.25·50 + (20 + 50) = 57.5;
+    // z_w = 0.25·(0.75 − 0.25)/2 + (0.25 + 0.75)/2 = 0.0625 + 0.5 = 0.5625; w = 1/2.
+    assert_eq!(vp.to_window(Vec4::new(0.5, -0.5, 0.5, 2.0)), Vec4::new(135.0, 57.5, 0.5625, 0.5));
+    // The corners of the view volume land on the viewport's edges and the depth range ends.
+    assert_eq!(vp.to_window(Vec4::new(-1.0, -1.0, -1.0, 1.0)), Vec4::new(10.0, 20.0, 0.25, 1.0));
+    assert_eq!(vp.to_window(Vec4::new(1.0, 1.0, 1.0, 1.0)), Vec4::new(210.0, 120.0, 0.75, 1.0));
+    // A reversed depth range maps near to 1.
+    let rev = Viewport { near: 1.0, far: 0.0, ..Viewport::new(4, 4) };
+    assert_eq!(rev.to_window(Vec4::new(0.0, 0.0, -1.0, 1.0)).z, 1.0);
+}
+
+#[test]
+fn positions_use_the_mvp_product() {
+    let mv = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)) * Mat4::from_scale(Vec3::splat(2.0));
+    let p = Mat4::from_scale(Vec3::new(0.25, 0.25, -0.1)); // glOrtho(-4,4,-4,4,-10,10);
+    let obj = [Vec4::new(1.0, 1.0, 1.0, 1.0)];
+    let (mut eye, mut clip) = ([Vec4::ZERO], [Vec4::ZERO]);
+    transform_positions(&mv, &p, &obj, &mut eye, &mut clip);
+    // eye = 2·(1,1,1) + (1,2,3) = (3,4,5); clip = (3/4, 4/4, −5/10, 1).
+    assert_eq!(eye[0], Vec4::new(3.0, 4.0, 5.0, 1.0));
+    assert!((clip[0] - Vec4::new(0.75, 1.0, -0.5, 1.0)).abs().max_element() < 1e-6);
+}
+
+#[test]
+fn normals_use_the_inverse_transpose_under_non_uniform_scale() {
+    // M = scale(2, 4, 1): (M⁻¹)ᵀ = scale(1/2, 1/4, 1); n = (1,1,1) → (0.5, 0.25, 1).
+    let t = NormalTransform::new(&Mat4::from_scale(Vec3::new(2.0, 4.0, 1.0)), false, false);
+    assert_eq!(t.apply(Vec3::ONE), Vec3::new(0.5, 0.25, 1.0));
+    // Shear x' = x + y: M⁻¹ = [[1,−1,0],[0,1,0],[0,0,1]] (rows), so n' = n·M⁻¹ and
+    // (1,0,0) → (1,−1,0): the plane x = 0 becomes x' = y'.
+    let shear = Mat4::from_cols(Vec4::X, Vec4::new(1.0, 1.0, 0.0, 0.0), Vec4::Z, Vec4::W);
+    let t = NormalTransform::new(&shear, false, false);
+    assert!((t.apply(Vec3::X) - Vec3::new(1.0, -1.0, 0.0)).abs().max_element() < 1e-6);
+    // NORMALIZE: (1,−1,0)/√2.
+    let t = NormalTransform::new(&shear, true, false);
+    let h = std::f32::consts::FRAC_1_SQRT_2;
+    assert!((t.apply(Vec3::X) - Vec3::new(h, -h, 0.0)).abs().max_element() < 1e-6);
+}
+
+#[test]
+fn rescale_under_uniform_scale_equals_normalize() {
+    // M = 3·R: M⁻¹'s third row has length 1/3, so f = 3 and f·(1/3)·R·n = R·n.
+    let m = Mat4::from_rotation_y(0.7) * Mat4::from_scale(Vec3::splat(3.0));
+    let rescale = NormalTransform::new(&m, false, true);
+    let normalize = NormalTransform::new(&m, true, false);
+    let plain = NormalTransform::new(&m, false, false);
+    let n = Vec3::new(0.6, 0.0, 0.8);
+    assert!((rescale.apply(n) - normalize.apply(n)).abs().max_element() < 1e-6);
+    assert!((plain.apply(n).length() - 1.0 / 3.0).abs() < 1e-6);
+    let mut out = [Vec3::ZERO; 2];
+    rescale.apply_all(&[n, Vec3::Y], &mut out);
+    assert!((out[1] - Vec3::Y).abs().max_element() < 1e-6);
+}
+
+#[test]
+fn singular_modelview_does_not_panic() {
+    // Mesa keeps the identity as the inverse of a singular matrix.
+    let t = NormalTransform::new(&Mat4::from_scale(Vec3::new(0.0, 1.0, 1.0)), true, true);
+    assert_eq!(t.apply(Vec3::new(0.0, 0.0, 2.0)), Vec3::new(0.0, 0.0, 1.0));
+    let t = NormalTransform::new(&Mat4::ZERO, false, true);
+    assert!(t.apply(Vec3::ONE).is_finite());
+    // A zero normal stays zero under NORMALIZE.
+    let t = NormalTransform::new(&Mat4::IDENTITY, true, false);
+    assert_eq!(t.apply(Vec3::ZERO), Vec3::ZERO);
+}
