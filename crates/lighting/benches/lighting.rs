@@ -100,3 +100,11 @@ fn directional_1_color_material(bencher: Bencher) {
     s.color_material.enabled = true;
     bench_state(bencher, s);
 }
+
+#[divan::bench]
+fn directional_1_default_material(bencher: Bencher) {
+    // Default material: black specular, shininess 0 (the common case), no pow at all.
+    let mut s = LightingState { enabled: true, ..Default::default() };
+    s.lights[0].enabled = true;
+    bench_state(bencher, s);
+}

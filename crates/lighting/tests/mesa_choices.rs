@@ -222,3 +222,16 @@ fn mesa_zero_shininess_face_beside_a_shiny_back_face() {
     let c = lit(&s, point(0.0, 0.5, -0.5), -Vec3::Z, Vec4::ONE);
     assert_close(c.back_primary, rgba(0.384217, 0.384217, 0.384217, 1.0), 2e-6);
 }
+
+#[test]
+fn mesa_has_no_small_attenuation_cutoff() {
+    // k0 = 2000 (att = 0.0005 < 1e-3), light ambient 1, acm 1: the old tnl path would drop the
+    // light; Mesa llvmpipe (ffvertex_prog) keeps it: OSMesa gives 0.000500.
+    let mut s = dark_state();
+    s.front.ambient = Vec4::ONE;
+    s.lights[0].ambient = Vec4::ONE;
+    s.lights[0].position = rgba(0.0, 0.5, 1.5, 1.0);
+    s.lights[0].constant_attenuation = 2000.0;
+    let c = lit(&s, point(0.0, 0.5, -0.5), Vec3::Z, Vec4::ONE);
+    assert_close(c.front_primary, rgba(0.0005, 0.0005, 0.0005, 1.0), 1e-7);
+}
