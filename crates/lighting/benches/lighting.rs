@@ -1,8 +1,8 @@
 //! Lit vertices per second for typical lighting setups.
 //! Run: cargo bench -p glimmer-lighting
 
-use divan::{black_box, Bencher};
-use glimmer_lighting::{light_vertices, LightingSetup};
+use divan::{Bencher, black_box};
+use glimmer_lighting::{LightingSetup, light_vertices};
 use glimmer_state::{LightingState, Vec3, Vec4, VertexColors};
 
 const N: usize = 4096;
@@ -20,7 +20,11 @@ fn vertices() -> (Vec<Vec4>, Vec<Vec3>, Vec<Vec4>) {
         let t = i as f32 * 0.618_034;
         let z = 1.0 - 2.0 * (i as f32 + 0.5) / N as f32;
         let r = (1.0 - z * z).sqrt();
-        let n = Vec3::new(r * (t * std::f32::consts::TAU).cos(), r * (t * std::f32::consts::TAU).sin(), z);
+        let n = Vec3::new(
+            r * (t * std::f32::consts::TAU).cos(),
+            r * (t * std::f32::consts::TAU).sin(),
+            z,
+        );
         normals.push(n);
         eye.push((n * 2.0 + Vec3::new(0.0, 0.0, -6.0)).extend(1.0));
         colors.push(Vec4::new(0.5 + 0.5 * n.x, 0.5 + 0.5 * n.y, 0.5, 1.0));
@@ -29,7 +33,10 @@ fn vertices() -> (Vec<Vec4>, Vec<Vec3>, Vec<Vec4>) {
 }
 
 fn one_directional() -> LightingState {
-    let mut s = LightingState { enabled: true, ..Default::default() };
+    let mut s = LightingState {
+        enabled: true,
+        ..Default::default()
+    };
     s.lights[0].enabled = true;
     s.front.specular = Vec4::new(1.0, 1.0, 1.0, 1.0);
     s.front.shininess = 32.0;
@@ -70,10 +77,18 @@ fn bench_state(bencher: Bencher, state: LightingState) {
     let (eye, normals, colors) = vertices();
     let setup = LightingSetup::new(&state);
     let mut out = vec![VertexColors::default(); N];
-    bencher.counter(divan::counter::ItemsCount::new(N)).bench_local(|| {
-        light_vertices(black_box(&setup), black_box(&eye), black_box(&normals), black_box(&colors), &mut out);
-        black_box(&out);
-    });
+    bencher
+        .counter(divan::counter::ItemsCount::new(N))
+        .bench_local(|| {
+            light_vertices(
+                black_box(&setup),
+                black_box(&eye),
+                black_box(&normals),
+                black_box(&colors),
+                &mut out,
+            );
+            black_box(&out);
+        });
 }
 
 #[divan::bench]
@@ -104,7 +119,10 @@ fn directional_1_color_material(bencher: Bencher) {
 #[divan::bench]
 fn directional_1_default_material(bencher: Bencher) {
     // Default material: black specular, shininess 0 (the common case), no pow at all.
-    let mut s = LightingState { enabled: true, ..Default::default() };
+    let mut s = LightingState {
+        enabled: true,
+        ..Default::default()
+    };
     s.lights[0].enabled = true;
     bench_state(bencher, s);
 }

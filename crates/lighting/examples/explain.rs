@@ -4,7 +4,10 @@ use glimmer_lighting::explain;
 use glimmer_state::{ColorControl, LightingState, Vec3, Vec4};
 
 fn main() {
-    let mut s = LightingState { enabled: true, ..Default::default() };
+    let mut s = LightingState {
+        enabled: true,
+        ..Default::default()
+    };
     s.lights[0].enabled = true;
     s.lights[1].enabled = true;
     s.lights[1].position = Vec4::new(1.0, 2.0, 0.0, 1.0);
@@ -18,5 +21,13 @@ fn main() {
     s.front.shininess = 30.0;
     s.model.two_side = true;
     s.model.color_control = ColorControl::SeparateSpecularColor;
-    println!("{}", explain(&s, Vec4::new(0.2, 0.3, -3.0, 1.0), Vec3::new(0.0, 0.6, 0.8), Vec4::ONE));
+    println!(
+        "{}",
+        explain(
+            &s,
+            Vec4::new(0.2, 0.3, -3.0, 1.0),
+            Vec3::new(0.0, 0.6, 0.8),
+            Vec4::ONE
+        )
+    );
 }

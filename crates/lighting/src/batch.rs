@@ -2,9 +2,9 @@
 
 use crate::color_material::replace_tracked;
 use crate::explain::vertex_point;
-use crate::setup::{base_color, FaceSetup, LightGeometry, LightingSetup, Products};
 use crate::face::shade_face;
-use glimmer_state::{Vec3, Vec4, VertexColors, MAX_LIGHTS};
+use crate::setup::{FaceSetup, LightGeometry, LightingSetup, Products, base_color};
+use glimmer_state::{MAX_LIGHTS, Vec3, Vec4, VertexColors};
 
 /// Light a batch of vertices (§2.14.1) and clamp (§2.14.6).
 ///
@@ -16,7 +16,13 @@ use glimmer_state::{Vec3, Vec4, VertexColors, MAX_LIGHTS};
 /// Lights `n` vertices and returns `n`: the length of `out` and `normals`, further limited by
 /// `eye` only if [`LightingSetup::needs_positions`] and by `colors` only if
 /// [`LightingSetup::needs_colors`] (so unused inputs may be empty slices).
-pub fn light_vertices(setup: &LightingSetup, eye: &[Vec4], normals: &[Vec3], colors: &[Vec4], out: &mut [VertexColors]) -> usize {
+pub fn light_vertices(
+    setup: &LightingSetup,
+    eye: &[Vec4],
+    normals: &[Vec3],
+    colors: &[Vec4],
+    out: &mut [VertexColors],
+) -> usize {
     let mut n = out.len().min(normals.len());
     if setup.needs_position {
         n = n.min(eye.len());
@@ -25,7 +31,12 @@ pub fn light_vertices(setup: &LightingSetup, eye: &[Vec4], normals: &[Vec3], col
     if track {
         n = n.min(colors.len());
     }
-    let (eye, normals, colors, out) = (&eye[..n.min(eye.len())], &normals[..n], &colors[..n.min(colors.len())], &mut out[..n]);
+    let (eye, normals, colors, out) = (
+        &eye[..n.min(eye.len())],
+        &normals[..n],
+        &colors[..n.min(colors.len())],
+        &mut out[..n],
+    );
     // Specialise the loop on the per-draw flags so the hot loop has no per-vertex mode tests.
     match (setup.needs_position, track, setup.two_side) {
         (false, false, false) => run::<false, false, false>(setup, eye, normals, colors, out),
@@ -42,7 +53,12 @@ pub fn light_vertices(setup: &LightingSetup, eye: &[Vec4], normals: &[Vec3], col
 
 /// The constants of one face for one vertex: the setup's, or rebuilt from the tracked colour.
 #[inline(always)]
-fn face_constants<'a>(setup: &'a LightingSetup, face: &'a FaceSetup, color: Vec4, scratch: &'a mut [Products; MAX_LIGHTS]) -> (Vec3, f32, &'a [Products]) {
+fn face_constants<'a>(
+    setup: &'a LightingSetup,
+    face: &'a FaceSetup,
+    color: Vec4,
+    scratch: &'a mut [Products; MAX_LIGHTS],
+) -> (Vec3, f32, &'a [Products]) {
     let count = setup.light_count;
     match face.tracked {
         None => (face.base, face.alpha, &face.products[..count]),
@@ -53,15 +69,26 @@ fn face_constants<'a>(setup: &'a LightingSetup, face: &'a FaceSetup, color: Vec4
             for (p, l) in scratch.iter_mut().zip(&setup.lights[..count]) {
                 *p = Products::of(l, &m);
             }
-            (base_color(&m, setup.scene_ambient), m.diffuse.w, &scratch[..count])
+            (
+                base_color(&m, setup.scene_ambient),
+                m.diffuse.w,
+                &scratch[..count],
+            )
         }
     }
 }
 
 #[inline(always)]
 fn finish(setup: &LightingSetup, color: Vec3, specular: Vec3, alpha: f32) -> (Vec4, Vec4) {
-    let (primary, secondary) = if setup.separate_specular { (color, specular) } else { (color + specular, Vec3::ZERO) };
-    (primary.extend(alpha).clamp(Vec4::ZERO, Vec4::ONE), secondary.extend(1.0).clamp(Vec4::ZERO, Vec4::ONE))
+    let (primary, secondary) = if setup.separate_specular {
+        (color, specular)
+    } else {
+        (color + specular, Vec3::ZERO)
+    };
+    (
+        primary.extend(alpha).clamp(Vec4::ZERO, Vec4::ONE),
+        secondary.extend(1.0).clamp(Vec4::ZERO, Vec4::ONE),
+    )
 }
 
 fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
@@ -82,16 +109,43 @@ fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
         let color = if TRACK { colors[i] } else { Vec4::ZERO };
         let geo = &geometry[..count];
 
-        let (base, alpha, products) = if TRACK { face_constants(setup, front, color, &mut scratch) } else { (front.base, front.alpha, &front.products[..count]) };
-        let (c, s) = shade_face(base, products, geo, n, front.shininess, setup.all_shininess_zero);
+        let (base, alpha, products) = if TRACK {
+            face_constants(setup, front, color, &mut scratch)
+        } else {
+            (front.base, front.alpha, &front.products[..count])
+        };
+        let (c, s) = shade_face(
+            base,
+            products,
+            geo,
+            n,
+            front.shininess,
+            setup.all_shininess_zero,
+        );
         let (fp, fs) = finish(setup, c, s, alpha);
 
         if TWO_SIDE {
             // §2.14.1: the back colour uses the back material and −n.
-            let (base, alpha, products) = if TRACK { face_constants(setup, back, color, &mut scratch) } else { (back.base, back.alpha, &back.products[..count]) };
-            let (c, s) = shade_face(base, products, geo, -n, back.shininess, setup.all_shininess_zero);
+            let (base, alpha, products) = if TRACK {
+                face_constants(setup, back, color, &mut scratch)
+            } else {
+                (back.base, back.alpha, &back.products[..count])
+            };
+            let (c, s) = shade_face(
+                base,
+                products,
+                geo,
+                -n,
+                back.shininess,
+                setup.all_shininess_zero,
+            );
             let (bp, bs) = finish(setup, c, s, alpha);
-            *o = VertexColors { front_primary: fp, front_secondary: fs, back_primary: bp, back_secondary: bs };
+            *o = VertexColors {
+                front_primary: fp,
+                front_secondary: fs,
+                back_primary: bp,
+                back_secondary: bs,
+            };
         } else {
             *o = VertexColors::both(fp, fs);
         }

@@ -34,6 +34,10 @@ pub fn light_vertex_index(state: &LightingState, eye: Vec4, normal: Vec3) -> (f3
         c.min(sm)
     };
     let front = index(true);
-    let back = if state.model.two_side { index(false) } else { front };
+    let back = if state.model.two_side {
+        index(false)
+    } else {
+        front
+    };
     (front, back)
 }

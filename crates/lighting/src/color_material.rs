@@ -15,12 +15,21 @@ pub fn material_for_vertex(state: &LightingState, color: Vec4, front: bool) -> M
 /// Which parameter of this face tracks the vertex colour, if any.
 pub(crate) fn tracked_mode(state: &LightingState, front: bool) -> Option<ColorMaterialMode> {
     let cm = &state.color_material;
-    let face_tracked = if front { cm.face.includes_front() } else { cm.face.includes_back() };
+    let face_tracked = if front {
+        cm.face.includes_front()
+    } else {
+        cm.face.includes_back()
+    };
     (cm.enabled && face_tracked).then_some(cm.mode)
 }
 
 /// Put `color` into the parameter(s) `mode` names.
 #[inline(always)]
 pub(crate) fn replace_tracked(mode: ColorMaterialMode, color: Vec4, material: &mut Material) {
-    ColorMaterial { enabled: true, face: Face::FrontAndBack, mode }.apply(color, material, true);
+    ColorMaterial {
+        enabled: true,
+        face: Face::FrontAndBack,
+        mode,
+    }
+    .apply(color, material, true);
 }

@@ -6,7 +6,9 @@ use crate::attenuation::{distance_attenuation, is_unattenuated};
 use crate::color_material::material_for_vertex;
 use crate::specular::{shininess_is_zero, specular_factor};
 use crate::spot::{cos_cutoff, spot_factor};
-use glimmer_state::{ColorControl, Light, LightingState, Material, Vec3, Vec4, VertexColors, MAX_LIGHTS};
+use glimmer_state::{
+    ColorControl, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4, VertexColors,
+};
 use std::fmt;
 
 /// The terms one light contributes to one face. The three colour contributions already
@@ -105,19 +107,39 @@ impl Explanation {
 /// position); for w = 1, the usual case, both agree.
 #[inline]
 pub(crate) fn vertex_point(eye: Vec4) -> Vec3 {
-    if eye.w != 0.0 && eye.w != 1.0 { eye.truncate() / eye.w } else { eye.truncate() }
+    if eye.w != 0.0 && eye.w != 1.0 {
+        eye.truncate() / eye.w
+    } else {
+        eye.truncate()
+    }
 }
 
 /// The light-dependent, face-independent part of one light's terms.
-fn light_geometry(light: &Light, index: usize, v: Vec3, local_viewer: bool, need_half: bool) -> LightTerms {
-    let mut t = LightTerms { light: index, positional: light.is_positional(), attenuation: 1.0, spot: 1.0, ..Default::default() };
+fn light_geometry(
+    light: &Light,
+    index: usize,
+    v: Vec3,
+    local_viewer: bool,
+    need_half: bool,
+) -> LightTerms {
+    let mut t = LightTerms {
+        light: index,
+        positional: light.is_positional(),
+        attenuation: 1.0,
+        spot: 1.0,
+        ..Default::default()
+    };
     if t.positional {
         let p = light.position.truncate() / light.position.w;
         let to_light = p - v;
         let d = to_light.length();
         t.vp = if d > 0.0 { to_light / d } else { Vec3::ZERO };
         t.distance = Some(d);
-        let k = [light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation];
+        let k = [
+            light.constant_attenuation,
+            light.linear_attenuation,
+            light.quadratic_attenuation,
+        ];
         if !is_unattenuated(k) {
             t.attenuation = distance_attenuation(k, d);
         }
@@ -131,13 +153,23 @@ fn light_geometry(light: &Light, index: usize, v: Vec3, local_viewer: bool, need
     }
     if need_half {
         // eq. 2.3: the eye direction is VP̂e = normalize(−V) with a local viewer, else (0,0,1).
-        let eye_dir = if local_viewer { (-v).normalize_or_zero() } else { Vec3::Z };
+        let eye_dir = if local_viewer {
+            (-v).normalize_or_zero()
+        } else {
+            Vec3::Z
+        };
         t.half = Some((t.vp + eye_dir).normalize_or_zero());
     }
     t
 }
 
-fn face_terms(light: &Light, t: &LightTerms, m: &Material, n: Vec3, all_zero: bool) -> FaceLightTerms {
+fn face_terms(
+    light: &Light,
+    t: &LightTerms,
+    m: &Material,
+    n: Vec3,
+    all_zero: bool,
+) -> FaceLightTerms {
     let n_dot_vp = n.dot(t.vp);
     let n_dot_h = t.half.map_or(0.0, |h| n.dot(h));
     let sf = specular_factor(n_dot_vp, n_dot_h, m.shininess, all_zero);
@@ -154,7 +186,12 @@ fn face_terms(light: &Light, t: &LightTerms, m: &Material, n: Vec3, all_zero: bo
     }
 }
 
-fn face_sums(state: &LightingState, m: Material, terms: &[LightTerms], front: bool) -> FaceExplanation {
+fn face_sums(
+    state: &LightingState,
+    m: Material,
+    terms: &[LightTerms],
+    front: bool,
+) -> FaceExplanation {
     let separate = state.model.color_control == ColorControl::SeparateSpecularColor;
     let emission = m.emission.truncate();
     let scene_ambient = m.ambient.truncate() * state.model.ambient.truncate();
@@ -239,11 +276,30 @@ impl fmt::Display for V3 {
 }
 
 impl Explanation {
-    fn fmt_face(&self, f: &mut fmt::Formatter<'_>, name: &str, fe: &FaceExplanation, front: bool) -> fmt::Result {
-        writeln!(f, "{name} face (normal {}):", V3(if front { self.normal } else { -self.normal }))?;
+    fn fmt_face(
+        &self,
+        f: &mut fmt::Formatter<'_>,
+        name: &str,
+        fe: &FaceExplanation,
+        front: bool,
+    ) -> fmt::Result {
+        writeln!(
+            f,
+            "{name} face (normal {}):",
+            V3(if front { self.normal } else { -self.normal })
+        )?;
         writeln!(f, "  {:<24}{}", "emission ecm", V3(fe.emission))?;
-        writeln!(f, "  {:<24}{}", "scene ambient acm*acs", V3(fe.scene_ambient))?;
-        writeln!(f, "  light   n.VP     f    n.h   spec^s  {:<31}{:<31}specular", "ambient", "diffuse")?;
+        writeln!(
+            f,
+            "  {:<24}{}",
+            "scene ambient acm*acs",
+            V3(fe.scene_ambient)
+        )?;
+        writeln!(
+            f,
+            "  light   n.VP     f    n.h   spec^s  {:<31}{:<31}specular",
+            "ambient", "diffuse"
+        )?;
         for t in self.lights() {
             let ft = if front { &t.front } else { &t.back };
             writeln!(
@@ -259,10 +315,27 @@ impl Explanation {
                 V3(ft.specular)
             )?;
         }
-        writeln!(f, "  {:<24}{}  alpha {:.4}", "primary sum", V3(fe.primary_sum), fe.alpha)?;
+        writeln!(
+            f,
+            "  {:<24}{}  alpha {:.4}",
+            "primary sum",
+            V3(fe.primary_sum),
+            fe.alpha
+        )?;
         writeln!(f, "  {:<24}{}", "secondary sum", V3(fe.secondary_sum))?;
-        writeln!(f, "  {:<24}{}  alpha {:.4}", "primary (clamped)", V3(fe.primary.truncate()), fe.primary.w)?;
-        writeln!(f, "  {:<24}{}", "secondary (clamped)", V3(fe.secondary.truncate()))
+        writeln!(
+            f,
+            "  {:<24}{}  alpha {:.4}",
+            "primary (clamped)",
+            V3(fe.primary.truncate()),
+            fe.primary.w
+        )?;
+        writeln!(
+            f,
+            "  {:<24}{}",
+            "secondary (clamped)",
+            V3(fe.secondary.truncate())
+        )
     }
 }
 
@@ -280,12 +353,29 @@ impl fmt::Display for Explanation {
             "model: local_viewer={} two_side={} separate_specular={} all_shininess_zero={}",
             self.local_viewer, self.two_side, self.separate_specular, self.all_shininess_zero
         )?;
-        writeln!(f, "light  kind        VP                              dist     att      spot     h")?;
+        writeln!(
+            f,
+            "light  kind        VP                              dist     att      spot     h"
+        )?;
         for t in self.lights() {
-            let kind = if t.positional { "positional" } else { "directional" };
+            let kind = if t.positional {
+                "positional"
+            } else {
+                "directional"
+            };
             let dist = t.distance.map_or("-".to_string(), |d| format!("{d:.4}"));
             let half = t.half.map_or("(unused)".to_string(), |h| V3(h).to_string());
-            writeln!(f, "{:<6} {:<11} {} {:>8} {:>8.5} {:>8.5} {}", t.light, kind, V3(t.vp), dist, t.attenuation, t.spot, half)?;
+            writeln!(
+                f,
+                "{:<6} {:<11} {} {:>8} {:>8.5} {:>8.5} {}",
+                t.light,
+                kind,
+                V3(t.vp),
+                dist,
+                t.attenuation,
+                t.spot,
+                half
+            )?;
         }
         self.fmt_face(f, "front", &self.front, true)?;
         if let Some(b) = &self.back {

@@ -32,7 +32,7 @@ pub use batch::light_vertices;
 pub use color_index::light_vertex_index;
 pub use color_material::material_for_vertex;
 pub use equation::light_vertex;
-pub use explain::{explain, Explanation, FaceExplanation, FaceLightTerms, LightTerms};
+pub use explain::{Explanation, FaceExplanation, FaceLightTerms, LightTerms, explain};
 pub use setup::LightingSetup;
 pub use specular::{shininess_is_zero, specular_factor};
 pub use spot::{cos_cutoff, spot_factor};

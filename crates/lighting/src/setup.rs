@@ -4,7 +4,9 @@ use crate::attenuation::is_unattenuated;
 use crate::color_material::tracked_mode;
 use crate::specular::shininess_is_zero;
 use crate::spot::{cos_cutoff, spot_factor};
-use glimmer_state::{ColorControl, ColorMaterialMode, Light, LightingState, Material, Vec3, Vec4, MAX_LIGHTS};
+use glimmer_state::{
+    ColorControl, ColorMaterialMode, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4,
+};
 
 /// Light colour × material colour, per term (Mesa's "light products").
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -48,7 +50,11 @@ pub(crate) struct PreparedLight {
 impl PreparedLight {
     fn new(l: &Light) -> Self {
         let positional = l.is_positional();
-        let attenuation = [l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation];
+        let attenuation = [
+            l.constant_attenuation,
+            l.linear_attenuation,
+            l.quadratic_attenuation,
+        ];
         PreparedLight {
             positional,
             position: if positional {
@@ -162,7 +168,15 @@ impl LightingSetup {
             }
             // A directional light: VP̂ is its direction, att = 1, and the spot factor is constant.
             g.vp = l.position;
-            g.scale = if l.spot { spot_factor((-l.position).dot(l.spot_direction), l.cos_cutoff, l.spot_exponent) } else { 1.0 };
+            g.scale = if l.spot {
+                spot_factor(
+                    (-l.position).dot(l.spot_direction),
+                    l.cos_cutoff,
+                    l.spot_exponent,
+                )
+            } else {
+                1.0
+            };
             if need_half && !local_viewer {
                 g.half = (l.position + Vec3::Z).normalize_or_zero();
             }
@@ -172,7 +186,10 @@ impl LightingSetup {
         LightingSetup {
             lights,
             light_count,
-            faces: [FaceSetup::new(state, active, true), FaceSetup::new(state, active, false)],
+            faces: [
+                FaceSetup::new(state, active, true),
+                FaceSetup::new(state, active, false),
+            ],
             scene_ambient: state.model.ambient,
             two_side: state.model.two_side,
             separate_specular: state.model.color_control == ColorControl::SeparateSpecularColor,

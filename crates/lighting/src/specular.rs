@@ -20,7 +20,12 @@ pub fn shininess_is_zero(state: &LightingState) -> bool {
 ///   - otherwise it is pow(max(n·ĥ, 0), srm) with pow(0, y) = 0 for every y (gallivm's pow
 ///     returns 0 for a zero base), so a face with srm = 0 gets 0 where n·ĥ ≤ 0 and 1 elsewhere.
 #[inline]
-pub fn specular_factor(n_dot_vp: f32, n_dot_h: f32, shininess: f32, all_shininess_zero: bool) -> f32 {
+pub fn specular_factor(
+    n_dot_vp: f32,
+    n_dot_h: f32,
+    shininess: f32,
+    all_shininess_zero: bool,
+) -> f32 {
     if n_dot_vp.is_nan() || n_dot_vp <= 0.0 {
         return 0.0;
     }

@@ -20,7 +20,11 @@ pub fn cos_cutoff(cutoff_degrees: f32) -> f32 {
 #[inline]
 pub fn spot_factor(x: f32, cos_cutoff: f32, exponent: f32) -> f32 {
     if x > cos_cutoff {
-        if exponent == 0.0 { 1.0 } else { x.powf(exponent) }
+        if exponent == 0.0 {
+            1.0
+        } else {
+            x.powf(exponent)
+        }
     } else {
         0.0
     }

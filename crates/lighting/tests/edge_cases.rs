@@ -4,7 +4,7 @@
 
 mod common;
 use common::*;
-use glimmer_lighting::{explain, light_vertices, LightingSetup};
+use glimmer_lighting::{LightingSetup, explain, light_vertices};
 use glimmer_state::{ColorMaterialMode, LightingState, Vec3, Vec4, VertexColors};
 
 #[test]
@@ -70,7 +70,11 @@ fn edge_03_cutoff_90_exponent_0_vertex_behind_or_beside_the_light() {
     l.spot_cutoff = 90.0;
     // In front of the light (x = 1/√2·… > 0): spot = x⁰ = 1 → ambient 0.5.
     let c = lit(&s, point(0.5, 0.0, -0.5), Vec3::Z, Vec4::ONE);
-    assert_close(c.front_primary.truncate().extend(0.0), rgba(0.5, 0.5, 0.5, 0.0), 1e-6);
+    assert_close(
+        c.front_primary.truncate().extend(0.0),
+        rgba(0.5, 0.5, 0.5, 0.0),
+        1e-6,
+    );
     // Behind (x < 0): 0. Exactly beside (x = 0; cos 90° is taken as exactly 0): the spec's
     // clamped dot gives 0 ≥ 0 → 0⁰ = 1, but Mesa llvmpipe's strict test gives 0. (OSMesa: 0, 0.)
     for v in [point(-0.5, 0.0, -0.5), point(0.0, 0.5, -0.5)] {
@@ -179,7 +183,12 @@ fn edge_10_each_vertex_is_lit_independently() {
     s.front.diffuse = Vec4::ONE;
     s.lights[0].position = rgba(1.0, 1.0, 1.0, 1.0);
     s.lights[0].linear_attenuation = 0.3;
-    let eye = [point(0.0, 0.0, -1.0), point(1.0, 0.0, -2.0), point(0.0, 1.0, -3.0), point(-1.0, -1.0, -1.0)];
+    let eye = [
+        point(0.0, 0.0, -1.0),
+        point(1.0, 0.0, -2.0),
+        point(0.0, 1.0, -3.0),
+        point(-1.0, -1.0, -1.0),
+    ];
     let normals = [Vec3::Z, Vec3::X, Vec3::Y, v3(0.6, 0.0, 0.8)];
     let setup = LightingSetup::new(&s);
     let mut out = [VertexColors::default(); 4];
@@ -230,7 +239,10 @@ fn edge_13_rejected_scalar_position_leaves_the_default_light_from_plus_z() {
     // glLightf(GL_POSITION, x) must raise INVALID_ENUM and change nothing (the Context's job;
     // Mesa instead accepts it as (x,0,0,0)). Lighting's part: the untouched default position
     // (0,0,1,0) lights +z fully and +x not at all.
-    let mut s = LightingState { enabled: true, ..Default::default() };
+    let mut s = LightingState {
+        enabled: true,
+        ..Default::default()
+    };
     s.lights[0].enabled = true;
     s.model.ambient = BLACK;
     s.front.ambient = BLACK;

@@ -35,7 +35,11 @@ fn mesa_separate_specular_values() {
     s.model.color_control = ColorControl::SeparateSpecularColor;
     let c = lit(&s, point(0.0, 0.5, -0.5), Vec3::Z, Vec4::ONE);
     assert_close(c.front_primary, rgba(0.0, 0.0, 0.0, 0.5), 0.0);
-    assert_close(c.front_secondary, rgba(0.590490, 0.295245, 0.147623, 1.0), 2e-6);
+    assert_close(
+        c.front_secondary,
+        rgba(0.590490, 0.295245, 0.147623, 1.0),
+        2e-6,
+    );
 }
 
 #[test]
@@ -49,9 +53,17 @@ fn mesa_local_viewer_values() {
     s.front.specular = Vec4::ONE;
     s.front.shininess = 20.0;
     let v = point(0.5, 0.5, -0.5);
-    assert_close(lit(&s, v, Vec3::Z, Vec4::ONE).front_primary, rgba(0.581407, 0.581407, 0.581407, 1.0), 3e-6);
+    assert_close(
+        lit(&s, v, Vec3::Z, Vec4::ONE).front_primary,
+        rgba(0.581407, 0.581407, 0.581407, 1.0),
+        3e-6,
+    );
     s.model.local_viewer = true;
-    assert_close(lit(&s, v, Vec3::Z, Vec4::ONE).front_primary, rgba(0.223383, 0.223383, 0.223383, 1.0), 3e-6);
+    assert_close(
+        lit(&s, v, Vec3::Z, Vec4::ONE).front_primary,
+        rgba(0.223383, 0.223383, 0.223383, 1.0),
+        3e-6,
+    );
 }
 
 #[test]
@@ -104,18 +116,30 @@ fn mesa_back_color_material_is_per_spec_not_mesa_bug() {
     s.color_material.enabled = true;
     s.color_material.face = Face::Back;
     s.color_material.mode = ColorMaterialMode::Diffuse;
-    let c = lit(&s, point(0.0, 0.5, -0.5), -Vec3::Z, rgba(0.5, 0.7, 0.9, 0.4));
+    let c = lit(
+        &s,
+        point(0.0, 0.5, -0.5),
+        -Vec3::Z,
+        rgba(0.5, 0.7, 0.9, 0.4),
+    );
     assert_close(c.back_primary, rgba(0.5, 0.7, 0.9, 0.4), 1e-6);
 }
 
 /// Three lights (a directional spot, an attenuated positional spot, a plain positional light),
 /// two-sided, distinct front/back materials.
 fn mesa_scene(local_viewer: bool, separate: bool) -> LightingState {
-    let mut s = LightingState { enabled: true, ..Default::default() };
+    let mut s = LightingState {
+        enabled: true,
+        ..Default::default()
+    };
     s.model.ambient = rgba(0.1, 0.15, 0.2, 1.0);
     s.model.two_side = true;
     s.model.local_viewer = local_viewer;
-    s.model.color_control = if separate { ColorControl::SeparateSpecularColor } else { ColorControl::SingleColor };
+    s.model.color_control = if separate {
+        ColorControl::SeparateSpecularColor
+    } else {
+        ColorControl::SingleColor
+    };
     let l = &mut s.lights[0];
     l.enabled = true;
     l.position = rgba(0.2, 0.3, 1.0, 0.0);
@@ -193,16 +217,34 @@ const MESA_SCENE: [[f32; 8]; 32] = [
 
 #[test]
 fn mesa_three_light_scene_matches_llvmpipe() {
-    let vertices = [point(0.0, 0.5, -0.5), point(0.3, 0.2, -1.2), point(-0.4, 0.6, -0.3), point(0.1, 0.9, -2.0)];
-    let normals = [v3(0.0, 0.0, 1.0), v3(0.36, 0.48, 0.8), v3(-0.6, 0.0, 0.8), v3(0.0, -0.6, -0.8)];
+    let vertices = [
+        point(0.0, 0.5, -0.5),
+        point(0.3, 0.2, -1.2),
+        point(-0.4, 0.6, -0.3),
+        point(0.1, 0.9, -2.0),
+    ];
+    let normals = [
+        v3(0.0, 0.0, 1.0),
+        v3(0.36, 0.48, 0.8),
+        v3(-0.6, 0.0, 0.8),
+        v3(0.0, -0.6, -0.8),
+    ];
     for row in MESA_SCENE {
         let s = mesa_scene(row[0] != 0.0, row[1] != 0.0);
         let i = row[2] as usize;
         let c = lit(&s, vertices[i], normals[i], Vec4::ONE);
-        let (p, q) = if row[3] != 0.0 { (c.back_primary, c.back_secondary) } else { (c.front_primary, c.front_secondary) };
+        let (p, q) = if row[3] != 0.0 {
+            (c.back_primary, c.back_secondary)
+        } else {
+            (c.front_primary, c.front_secondary)
+        };
         let ours = (p.truncate() + q.truncate()).extend(p.w);
         let mesa = Vec4::new(row[4], row[5], row[6], row[7]);
-        assert!((ours - mesa).abs().max_element() < 5e-6, "row {row:?}: ours {ours:?}\n{}", explain(&s, vertices[i], normals[i], Vec4::ONE));
+        assert!(
+            (ours - mesa).abs().max_element() < 5e-6,
+            "row {row:?}: ours {ours:?}\n{}",
+            explain(&s, vertices[i], normals[i], Vec4::ONE)
+        );
     }
 }
 
@@ -220,7 +262,11 @@ fn mesa_zero_shininess_face_beside_a_shiny_back_face() {
     let c = lit(&s, point(0.0, 0.5, -0.5), Vec3::Z, Vec4::ONE);
     assert_close(c.front_primary, rgba(0.5, 0.5, 0.5, 1.0), 1e-6);
     let c = lit(&s, point(0.0, 0.5, -0.5), -Vec3::Z, Vec4::ONE);
-    assert_close(c.back_primary, rgba(0.384217, 0.384217, 0.384217, 1.0), 2e-6);
+    assert_close(
+        c.back_primary,
+        rgba(0.384217, 0.384217, 0.384217, 1.0),
+        2e-6,
+    );
 }
 
 #[test]

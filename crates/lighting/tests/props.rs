@@ -3,8 +3,10 @@
 
 mod common;
 use common::*;
-use glimmer_lighting::{explain, light_vertex, light_vertices, LightingSetup};
-use glimmer_state::{ColorControl, ColorMaterialMode, Face, Light, LightingState, Material, Vec3, Vec4, VertexColors};
+use glimmer_lighting::{LightingSetup, explain, light_vertex, light_vertices};
+use glimmer_state::{
+    ColorControl, ColorMaterialMode, Face, Light, LightingState, Material, Vec3, Vec4, VertexColors,
+};
 use proptest::prelude::*;
 
 fn color(lo: f32, hi: f32) -> impl Strategy<Value = Vec4> {
@@ -22,41 +24,73 @@ fn light(colors: (f32, f32)) -> impl Strategy<Value = Light> {
     (
         any::<bool>(),
         (color(lo, hi), color(lo, hi), color(lo, hi)),
-        (-5.0f32..5.0, -5.0f32..5.0, -5.0f32..5.0, prop_oneof![Just(0.0f32), Just(1.0f32), 0.5f32..2.0]),
+        (
+            -5.0f32..5.0,
+            -5.0f32..5.0,
+            -5.0f32..5.0,
+            prop_oneof![Just(0.0f32), Just(1.0f32), 0.5f32..2.0],
+        ),
         (unit_vec(), 0.2f32..3.0),
-        (prop_oneof![Just(180.0f32), 0.0f32..=90.0, Just(90.0f32)], prop_oneof![Just(0.0f32), 0.0f32..=128.0]),
-        (prop_oneof![Just(1.0f32), 0.1f32..2.0], prop_oneof![Just(0.0f32), 0.0f32..1.0], prop_oneof![Just(0.0f32), 0.0f32..1.0]),
+        (
+            prop_oneof![Just(180.0f32), 0.0f32..=90.0, Just(90.0f32)],
+            prop_oneof![Just(0.0f32), 0.0f32..=128.0],
+        ),
+        (
+            prop_oneof![Just(1.0f32), 0.1f32..2.0],
+            prop_oneof![Just(0.0f32), 0.0f32..1.0],
+            prop_oneof![Just(0.0f32), 0.0f32..1.0],
+        ),
     )
-        .prop_map(|(enabled, (ambient, diffuse, specular), (x, y, z, w), (dir, len), (cutoff, exponent), (k0, k1, k2))| Light {
-            enabled,
-            ambient,
-            diffuse,
-            specular,
-            position: Vec4::new(x, y, z, w),
-            spot_direction: dir * len,
-            spot_exponent: exponent,
-            spot_cutoff: cutoff,
-            constant_attenuation: k0,
-            linear_attenuation: k1,
-            quadratic_attenuation: k2,
-        })
+        .prop_map(
+            |(
+                enabled,
+                (ambient, diffuse, specular),
+                (x, y, z, w),
+                (dir, len),
+                (cutoff, exponent),
+                (k0, k1, k2),
+            )| Light {
+                enabled,
+                ambient,
+                diffuse,
+                specular,
+                position: Vec4::new(x, y, z, w),
+                spot_direction: dir * len,
+                spot_exponent: exponent,
+                spot_cutoff: cutoff,
+                constant_attenuation: k0,
+                linear_attenuation: k1,
+                quadratic_attenuation: k2,
+            },
+        )
 }
 
 fn material(lo: f32, hi: f32) -> impl Strategy<Value = Material> {
-    (color(lo, hi), color(lo, hi), color(lo, hi), color(lo, hi), prop_oneof![Just(0.0f32), 0.0f32..=128.0]).prop_map(
-        |(ambient, diffuse, specular, emission, shininess)| Material {
-            ambient,
-            diffuse,
-            specular,
-            emission,
-            shininess,
-            color_indexes: [0.0, 1.0, 1.0],
-        },
+    (
+        color(lo, hi),
+        color(lo, hi),
+        color(lo, hi),
+        color(lo, hi),
+        prop_oneof![Just(0.0f32), 0.0f32..=128.0],
     )
+        .prop_map(
+            |(ambient, diffuse, specular, emission, shininess)| Material {
+                ambient,
+                diffuse,
+                specular,
+                emission,
+                shininess,
+                color_indexes: [0.0, 1.0, 1.0],
+            },
+        )
 }
 
 fn face() -> impl Strategy<Value = Face> {
-    prop_oneof![Just(Face::Front), Just(Face::Back), Just(Face::FrontAndBack)]
+    prop_oneof![
+        Just(Face::Front),
+        Just(Face::Back),
+        Just(Face::FrontAndBack)
+    ]
 }
 
 fn mode() -> impl Strategy<Value = ColorMaterialMode> {
@@ -71,7 +105,10 @@ fn mode() -> impl Strategy<Value = ColorMaterialMode> {
 
 /// Random states. `light_colors` bounds the light colours, `material_colors` the materials
 /// (scene ambient is bounded like the materials).
-fn state(light_colors: (f32, f32), material_colors: (f32, f32)) -> impl Strategy<Value = LightingState> {
+fn state(
+    light_colors: (f32, f32),
+    material_colors: (f32, f32),
+) -> impl Strategy<Value = LightingState> {
     let (lo, hi) = material_colors;
     (
         proptest::array::uniform8(light(light_colors)),
@@ -79,21 +116,47 @@ fn state(light_colors: (f32, f32), material_colors: (f32, f32)) -> impl Strategy
         (any::<bool>(), any::<bool>(), any::<bool>()),
         (any::<bool>(), face(), mode()),
     )
-        .prop_map(|(lights, (front, back, ambient), (local_viewer, two_side, separate), (cm, cm_face, cm_mode))| {
-            let mut s = LightingState { enabled: true, lights, front, back, ..Default::default() };
-            s.model.ambient = ambient;
-            s.model.local_viewer = local_viewer;
-            s.model.two_side = two_side;
-            s.model.color_control = if separate { ColorControl::SeparateSpecularColor } else { ColorControl::SingleColor };
-            s.color_material.enabled = cm;
-            s.color_material.face = cm_face;
-            s.color_material.mode = cm_mode;
-            s
-        })
+        .prop_map(
+            |(
+                lights,
+                (front, back, ambient),
+                (local_viewer, two_side, separate),
+                (cm, cm_face, cm_mode),
+            )| {
+                let mut s = LightingState {
+                    enabled: true,
+                    lights,
+                    front,
+                    back,
+                    ..Default::default()
+                };
+                s.model.ambient = ambient;
+                s.model.local_viewer = local_viewer;
+                s.model.two_side = two_side;
+                s.model.color_control = if separate {
+                    ColorControl::SeparateSpecularColor
+                } else {
+                    ColorControl::SingleColor
+                };
+                s.color_material.enabled = cm;
+                s.color_material.face = cm_face;
+                s.color_material.mode = cm_mode;
+                s
+            },
+        )
 }
 
 fn vertex() -> impl Strategy<Value = (Vec4, Vec3, Vec4)> {
-    ((-3.0f32..3.0, -3.0f32..3.0, -10.0f32..-0.5, prop_oneof![Just(1.0f32), 0.5f32..2.0]), unit_vec(), color(-0.2, 1.2))
+    (
+        (
+            -3.0f32..3.0,
+            -3.0f32..3.0,
+            -10.0f32..-0.5,
+            prop_oneof![Just(1.0f32), 0.5f32..2.0],
+        ),
+        unit_vec(),
+        color(-0.2, 1.2),
+    )
         .prop_map(|((x, y, z, w), n, c)| (Vec4::new(x * w, y * w, z * w, w), n, c))
 }
 
@@ -212,8 +275,16 @@ fn degenerate_inputs_give_finite_colours() {
         (rgba(0.0, 0.0, -1.0, 1.0), Vec3::Z),
     ] {
         let c = lit(&s, eye, n, Vec4::ONE);
-        for v in [c.front_primary, c.front_secondary, c.back_primary, c.back_secondary] {
-            assert!(v.is_finite() && v.min_element() >= 0.0 && v.max_element() <= 1.0, "{v:?}");
+        for v in [
+            c.front_primary,
+            c.front_secondary,
+            c.back_primary,
+            c.back_secondary,
+        ] {
+            assert!(
+                v.is_finite() && v.min_element() >= 0.0 && v.max_element() <= 1.0,
+                "{v:?}"
+            );
         }
     }
 }
@@ -226,7 +297,10 @@ fn batch_tolerates_short_or_unused_inputs() {
     let setup = LightingSetup::new(&s);
     assert!(!setup.needs_positions() && !setup.needs_colors());
     let mut out = [VertexColors::default(); 3];
-    assert_eq!(light_vertices(&setup, &[], &[Vec3::Z, Vec3::X], &[], &mut out), 2);
+    assert_eq!(
+        light_vertices(&setup, &[], &[Vec3::Z, Vec3::X], &[], &mut out),
+        2
+    );
     assert_close(out[0].front_primary, Vec4::ONE, 1e-6);
     assert_close(out[1].front_primary, rgba(0.0, 0.0, 0.0, 1.0), 1e-6);
     assert_eq!(out[2], VertexColors::default());
@@ -234,5 +308,14 @@ fn batch_tolerates_short_or_unused_inputs() {
     s.lights[0].position = rgba(0.0, 0.0, 1.0, 1.0);
     let setup = LightingSetup::new(&s);
     assert!(setup.needs_positions());
-    assert_eq!(light_vertices(&setup, &[point(0.0, 0.0, -1.0)], &[Vec3::Z, Vec3::Z], &[], &mut out), 1);
+    assert_eq!(
+        light_vertices(
+            &setup,
+            &[point(0.0, 0.0, -1.0)],
+            &[Vec3::Z, Vec3::Z],
+            &[],
+            &mut out
+        ),
+        1
+    );
 }

@@ -74,7 +74,11 @@ fn specular_with_known_half_vector() {
     // n·ĥ = 1.8/√3.6, (n·ĥ)² = 3.24/3.6 = 0.9, so (n·ĥ)^10 = 0.9^5 = 0.59049.
     // specular = 0.59049·(1, 0.5, 0.25) = (0.59049, 0.295245, 0.1476225).
     let c = lit(&s, point(0.0, 0.0, -1.0), N_Z, Vec4::ONE);
-    assert_close(c.front_primary, rgba(0.59049, 0.295245, 0.147_622_5, 1.0), 2e-6);
+    assert_close(
+        c.front_primary,
+        rgba(0.59049, 0.295245, 0.147_622_5, 1.0),
+        2e-6,
+    );
     // SINGLE_COLOR: the secondary colour is (0,0,0,1).
     assert_eq!(c.front_secondary, rgba(0.0, 0.0, 0.0, 1.0));
 }
@@ -164,7 +168,11 @@ fn separate_specular_goes_to_the_secondary_colour() {
     // primary = 0.8·0.5 = 0.4 (diffuse only); secondary = 0.59049·(1, 0.5, 0.25), alpha 1.
     let c = lit(&s, point(0.0, 0.0, -1.0), N_Z, Vec4::ONE);
     assert_close(c.front_primary, rgba(0.4, 0.4, 0.4, 1.0), 1e-6);
-    assert_close(c.front_secondary, rgba(0.59049, 0.295245, 0.147_622_5, 1.0), 2e-6);
+    assert_close(
+        c.front_secondary,
+        rgba(0.59049, 0.295245, 0.147_622_5, 1.0),
+        2e-6,
+    );
 }
 
 #[test]
@@ -206,19 +214,44 @@ fn color_material_all_modes() {
     let v = point(0.0, 0.0, -1.0);
     // n·VP̂ = 1, n·ĥ = 1, att = spot = 1.
     // EMISSION: c = ecm = col RGB; alpha is dcm.a = 1 (dcm = (0,0,0,1)) → (0.2, 0.4, 0.6, 1).
-    let c = lit(&cm_state(Face::FrontAndBack, ColorMaterialMode::Emission), v, N_Z, col);
+    let c = lit(
+        &cm_state(Face::FrontAndBack, ColorMaterialMode::Emission),
+        v,
+        N_Z,
+        col,
+    );
     assert_close(c.front_primary, rgba(0.2, 0.4, 0.6, 1.0), 1e-6);
     // AMBIENT: acm·acs + acm·acl = col·(0.5 + 0.25) = (0.15, 0.3, 0.45), alpha dcm.a = 1.
-    let c = lit(&cm_state(Face::FrontAndBack, ColorMaterialMode::Ambient), v, N_Z, col);
+    let c = lit(
+        &cm_state(Face::FrontAndBack, ColorMaterialMode::Ambient),
+        v,
+        N_Z,
+        col,
+    );
     assert_close(c.front_primary, rgba(0.15, 0.3, 0.45, 1.0), 1e-6);
     // DIFFUSE: 1·dcm·dcl = col, and the alpha is the colour's: (0.2, 0.4, 0.6, 0.5).
-    let c = lit(&cm_state(Face::FrontAndBack, ColorMaterialMode::Diffuse), v, N_Z, col);
+    let c = lit(
+        &cm_state(Face::FrontAndBack, ColorMaterialMode::Diffuse),
+        v,
+        N_Z,
+        col,
+    );
     assert_close(c.front_primary, col, 1e-6);
     // SPECULAR: 1^1·scm·scl = col; alpha dcm.a = 1.
-    let c = lit(&cm_state(Face::FrontAndBack, ColorMaterialMode::Specular), v, N_Z, col);
+    let c = lit(
+        &cm_state(Face::FrontAndBack, ColorMaterialMode::Specular),
+        v,
+        N_Z,
+        col,
+    );
     assert_close(c.front_primary, rgba(0.2, 0.4, 0.6, 1.0), 1e-6);
     // AMBIENT_AND_DIFFUSE: col·0.75 + col = col·1.75 = (0.35, 0.7, 1.05 → 1), alpha 0.5.
-    let c = lit(&cm_state(Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse), v, N_Z, col);
+    let c = lit(
+        &cm_state(Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse),
+        v,
+        N_Z,
+        col,
+    );
     assert_close(c.front_primary, rgba(0.35, 0.7, 1.0, 0.5), 1e-6);
 }
 

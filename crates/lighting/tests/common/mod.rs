@@ -6,7 +6,10 @@ pub const BLACK: Vec4 = Vec4::new(0.0, 0.0, 0.0, 1.0);
 /// Lighting on, every colour source black (scene ambient, material ambient/diffuse), light 0
 /// enabled with its defaults: tests switch on exactly the term they check.
 pub fn dark_state() -> LightingState {
-    let mut s = LightingState { enabled: true, ..Default::default() };
+    let mut s = LightingState {
+        enabled: true,
+        ..Default::default()
+    };
     s.model.ambient = BLACK;
     for m in [&mut s.front, &mut s.back] {
         m.ambient = BLACK;
@@ -31,11 +34,17 @@ pub fn point(x: f32, y: f32, z: f32) -> Vec4 {
 }
 
 pub fn assert_close(actual: Vec4, expected: Vec4, tol: f32) {
-    assert!((actual - expected).abs().max_element() <= tol, "got {actual:?}, expected {expected:?} (tol {tol})");
+    assert!(
+        (actual - expected).abs().max_element() <= tol,
+        "got {actual:?}, expected {expected:?} (tol {tol})"
+    );
 }
 
 pub fn assert_close3(actual: Vec3, expected: Vec3, tol: f32) {
-    assert!((actual - expected).abs().max_element() <= tol, "got {actual:?}, expected {expected:?} (tol {tol})");
+    assert!(
+        (actual - expected).abs().max_element() <= tol,
+        "got {actual:?}, expected {expected:?} (tol {tol})"
+    );
 }
 
 /// Light one vertex through both paths (scalar reference and batch) and check they agree.
@@ -43,7 +52,10 @@ pub fn lit(state: &LightingState, eye: Vec4, n: Vec3, color: Vec4) -> VertexColo
     let scalar = glimmer_lighting::light_vertex(state, eye, n, color);
     let setup = glimmer_lighting::LightingSetup::new(state);
     let mut out = [VertexColors::default()];
-    assert_eq!(glimmer_lighting::light_vertices(&setup, &[eye], &[n], &[color], &mut out), 1);
+    assert_eq!(
+        glimmer_lighting::light_vertices(&setup, &[eye], &[n], &[color], &mut out),
+        1
+    );
     for (a, b) in [
         (scalar.front_primary, out[0].front_primary),
         (scalar.front_secondary, out[0].front_secondary),
