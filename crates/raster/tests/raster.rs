@@ -1,0 +1,347 @@
+//! Hand-computed rasterization results (no Mesa needed).
+
+use glam::Vec4;
+use glimmer_raster::{FragmentState, Framebuffer, RasterVertex, Scene, color_to_unorm8, depth_to_unorm};
+use glimmer_state::{BlendFactor, DepthFunc};
+
+fn vert(x: f32, y: f32, z: f32, w_clip: f32, c: [f32; 4]) -> RasterVertex {
+    RasterVertex { position: Vec4::new(x, y, z, 1.0 / w_clip), primary: Vec4::from_array(c), secondary: Vec4::ZERO }
+}
+
+fn fb(w: u32, h: u32) -> Framebuffer {
+    Framebuffer::new(w, h, 24).unwrap()
+}
+
+/// A full-framebuffer rectangle (two triangles) of one colour and depth.
+fn quad(scene: &mut Scene, st: &FragmentState, w: f32, h: f32, z: f32, c: [f32; 4]) {
+    let (a, b, cc, d) = (vert(0.0, 0.0, z, 1.0, c), vert(w, 0.0, z, 1.0, c), vert(w, h, z, 1.0, c), vert(0.0, h, z, 1.0, c));
+    scene.triangle(st, [a, b, cc]);
+    scene.triangle(st, [a, cc, d]);
+}
+
+#[test]
+fn unorm_conversions() {
+    // round(x·255): 0.8 → 204, 0.2 → 51; 0.5 → 127.5, a tie that llvmpipe's f32 trick
+    // (x·255/256 + 32768) rounds to even: 128.
+    assert_eq!(color_to_unorm8(0.8), 204);
+    assert_eq!(color_to_unorm8(0.2), 51);
+    assert_eq!(color_to_unorm8(0.5), 128);
+    assert_eq!(color_to_unorm8(1.0), 255);
+    assert_eq!(color_to_unorm8(0.0), 0);
+    assert_eq!(color_to_unorm8(-3.0), 0);
+    assert_eq!(color_to_unorm8(7.0), 255);
+    assert_eq!(color_to_unorm8(f32::NAN), 0);
+    // 24-bit depth truncates z·(2^24 − 1): 0.5 → 8388607.5 → 8388607.
+    assert_eq!(depth_to_unorm(0.5, 24), 8_388_607);
+    assert_eq!(depth_to_unorm(1.0, 24), 0xff_ffff);
+    // 16-bit rounds: 0.5·65535 = 32767.5 → tie to even 32768; 0.25·65535 = 16383.75 → 16384.
+    assert_eq!(depth_to_unorm(0.5, 16), 32768);
+    assert_eq!(depth_to_unorm(0.25, 16), 16384);
+    assert_eq!(depth_to_unorm(1.0, 16), 0xffff);
+    assert_eq!(depth_to_unorm(1.0, 32), u32::MAX);
+    assert_eq!(depth_to_unorm(0.0, 32), 0);
+}
+
+#[test]
+fn smooth_colour_at_pixel_centres() {
+    // Red at (0,0), green at (8,0), blue at (0,8), all w = 1. At pixel centre (x, y) the
+    // weights are green = x/8, blue = y/8, red = 1 − x/8 − y/8.
+    let mut f = fb(8, 8);
+    let mut s = Scene::new();
+    let st = FragmentState::default();
+    s.triangle(
+        &st,
+        [vert(0.0, 0.0, 0.5, 1.0, [1.0, 0.0, 0.0, 1.0]), vert(8.0, 0.0, 0.5, 1.0, [0.0, 1.0, 0.0, 1.0]), vert(0.0, 8.0, 0.5, 1.0, [0.0, 0.0, 1.0, 1.0])],
+    );
+    s.render(&mut f);
+    // Pixel (1,1), centre (1.5,1.5): r = 0.625 → 159.375 → 159; g = b = 0.1875 → 47.8125 → 48.
+    assert_eq!(f.pixel(1, 1), [159, 48, 48, 255]);
+    // Pixel (3,2), centre (3.5,2.5): r = 0.25 → 63.75 → 64; g = 0.4375 → 111.5625 → 112;
+    // b = 0.3125 → 79.6875 → 80.
+    assert_eq!(f.pixel(3, 2), [64, 112, 80, 255]);
+    // Pixel (4,3): centre (4.5,3.5) lies on the hypotenuse x + y = 8, a right/top edge: not drawn.
+    assert_eq!(f.pixel(4, 3), [0, 0, 0, 0]);
+}
+
+#[test]
+fn perspective_correct_colour() {
+    // Same triangle, clip w = 1, 2, 4 at red, green, blue. At pixel (3,2) the screen weights
+    // are (0.25, 0.4375, 0.3125); perspective-correct colour = Σ bᵢcᵢ/wᵢ / Σ bᵢ/wᵢ with
+    // Σ bᵢ/wᵢ = 0.25 + 0.21875 + 0.078125 = 0.546875:
+    // r = 0.25/0.546875 = 0.457143 → 116.57 → 117; g = 0.21875/0.546875 = 0.4 → 102;
+    // b = 0.078125/0.546875 = 0.142857 → 36.43 → 36.
+    let mut f = fb(8, 8);
+    let mut s = Scene::new();
+    s.triangle(
+        &FragmentState::default(),
+        [vert(0.0, 0.0, 0.5, 1.0, [1.0, 0.0, 0.0, 1.0]), vert(8.0, 0.0, 0.5, 2.0, [0.0, 1.0, 0.0, 1.0]), vert(0.0, 8.0, 0.5, 4.0, [0.0, 0.0, 1.0, 1.0])],
+    );
+    s.render(&mut f);
+    assert_eq!(f.pixel(3, 2), [117, 102, 36, 255]);
+}
+
+#[test]
+fn flat_shading_and_colour_sum() {
+    let mut f = fb(8, 8);
+    let mut s = Scene::new();
+    let st = FragmentState { flat: true, color_sum: true, ..Default::default() };
+    let mut v = [vert(0.0, 0.0, 0.5, 1.0, [0.5; 4]), vert(8.0, 0.0, 0.5, 2.0, [0.5; 4]), vert(0.0, 8.0, 0.5, 4.0, [0.5; 4])];
+    for q in &mut v {
+        q.primary = Vec4::new(0.2, 0.4, 0.6, 0.8);
+        q.secondary = Vec4::new(0.3, 0.7, 0.1, 0.9);
+    }
+    s.triangle(&st, v);
+    s.render(&mut f);
+    // rgb = primary + secondary = (0.5, 1.1 → 1, 0.7), alpha from primary (0.8):
+    // 0.5 → 127.5 → 128 (tie to even), 255, 0.6f32 + 0.1f32 = 0.70000005 → 178.50001 → 179,
+    // 0.8·255 = 204.
+    assert_eq!(f.pixel(1, 1), [128, 255, 179, 204]);
+    assert_eq!(f.pixel(5, 1), [128, 255, 179, 204]);
+}
+
+#[test]
+fn depth_functions() {
+    // Stored depth 0.5 (cleared); fragments at z = 0.25, 0.5 and 0.75 (three horizontal bands).
+    let expected: [(DepthFunc, [bool; 3]); 8] = [
+        (DepthFunc::Never, [false, false, false]),
+        (DepthFunc::Less, [true, false, false]),
+        (DepthFunc::Equal, [false, true, false]),
+        (DepthFunc::Lequal, [true, true, false]),
+        (DepthFunc::Greater, [false, false, true]),
+        (DepthFunc::Notequal, [true, false, true]),
+        (DepthFunc::Gequal, [false, true, true]),
+        (DepthFunc::Always, [true, true, true]),
+    ];
+    for (func, pass) in expected {
+        for write in [true, false] {
+            let mut f = fb(4, 6);
+            let mut s = Scene::new();
+            s.clear(Some([0.0; 4]), Some(0.5), [true; 4]);
+            let st = FragmentState { depth_test: true, depth_func: func, depth_write: write, ..Default::default() };
+            for (band, z) in [0.25f32, 0.5, 0.75].into_iter().enumerate() {
+                let y0 = band as f32 * 2.0;
+                let c = [1.0; 4];
+                let (a, b, cc, d) = (vert(0.0, y0, z, 1.0, c), vert(4.0, y0, z, 1.0, c), vert(4.0, y0 + 2.0, z, 1.0, c), vert(0.0, y0 + 2.0, z, 1.0, c));
+                s.triangle(&st, [a, b, cc]);
+                s.triangle(&st, [a, cc, d]);
+            }
+            s.render(&mut f);
+            for band in 0..3 {
+                let y = band as u32 * 2;
+                let drawn = f.pixel(1, y) == [255; 4];
+                assert_eq!(drawn, pass[band], "{func:?} band {band}");
+                let stored = f.depth()[(y * 4 + 1) as usize];
+                // z = 0.25 → trunc(0.25·16777215) = 4194303; 0.5 → 8388607; 0.75 → 12582911.
+                let zs = [4_194_303u32, 8_388_607, 12_582_911][band];
+                let clear = 8_388_607; // trunc(0.5 · 16777215)
+                let want = if pass[band] && write { zs } else { clear };
+                assert_eq!(stored, want, "{func:?} write {write} band {band}");
+            }
+        }
+    }
+}
+
+#[test]
+fn depth_test_disabled_neither_tests_nor_writes() {
+    let mut f = fb(4, 4);
+    let mut s = Scene::new();
+    s.clear(None, Some(0.0), [true; 4]);
+    // Depth test off: drawn although z = 0.9 > 0, and depth stays 0 (GL: no depth writes).
+    let st = FragmentState { depth_test: false, ..Default::default() };
+    quad(&mut s, &st, 4.0, 4.0, 0.9, [1.0; 4]);
+    s.render(&mut f);
+    assert_eq!(f.pixel(2, 2), [255; 4]);
+    assert!(f.depth().iter().all(|&d| d == 0));
+}
+
+#[test]
+fn blend_factors_in_8_bit() {
+    // dst = clear (0.2, 0.6, 1, 1) = (51, 153, 255, 255); src = (0.8, 0.4, 0.2, 0.5) =
+    // (204, 102, 51, 128). Each product is round(a·b/255); the sum saturates.
+    let cases: [((BlendFactor, BlendFactor), [u8; 4]); 5] = [
+        // r: 204·128/255 = 102.4 → 102, + 51·127/255 = 25.4 → 25: 127
+        // g: 102·128/255 = 51.2 → 51, + 153·127/255 = 76.2 → 76: 127
+        // b: 51·128/255 = 25.6 → 26, + 255·127/255 = 127: 153
+        // a: 128·128/255 = 64.25 → 64, + 127: 191
+        ((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha), [127, 127, 153, 191]),
+        // saturating add: (255, 255, 255, 255)
+        ((BlendFactor::One, BlendFactor::One), [255, 255, 255, 255]),
+        // r: 204·51/255 = 40.8 → 41; g: 102·153/255 = 61.2 → 61; b: 51; a: 128
+        ((BlendFactor::DstColor, BlendFactor::Zero), [41, 61, 51, 128]),
+        // SRC_ALPHA_SATURATE: rgb factor min(As, 1 − Ad) = min(128, 0) = 0, alpha factor 1:
+        // rgb = dst, a = 128 + 255 → 255
+        ((BlendFactor::SrcAlphaSaturate, BlendFactor::One), [51, 153, 255, 255]),
+        // ZERO, ONE_MINUS_SRC_COLOR: r: 51·(255−204)/255 = 10.2 → 10; g: 153·153/255 = 91.8 → 92;
+        // b: 255·204/255 = 204; a: 255·127/255 = 127
+        ((BlendFactor::Zero, BlendFactor::OneMinusSrcColor), [10, 92, 204, 127]),
+    ];
+    for ((sf, df), want) in cases {
+        let mut f = fb(4, 4);
+        let mut s = Scene::new();
+        s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4]);
+        let st = FragmentState { blend: Some((sf, df)), ..Default::default() };
+        quad(&mut s, &st, 4.0, 4.0, 0.5, [0.8, 0.4, 0.2, 0.5]);
+        s.render(&mut f);
+        assert_eq!(f.pixel(1, 2), want, "{sf:?} {df:?}");
+    }
+}
+
+#[test]
+fn colour_mask_on_clear_and_draw() {
+    let mut f = fb(4, 4);
+    let mut s = Scene::new();
+    s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4]);
+    // Masked clear: only green and alpha change.
+    s.clear(Some([1.0, 0.0, 0.0, 0.0]), None, [false, true, false, true]);
+    let st = FragmentState { color_mask: [true, false, false, false], ..Default::default() };
+    quad(&mut s, &st, 4.0, 2.0, 0.5, [0.8, 0.4, 0.2, 0.5]);
+    s.render(&mut f);
+    assert_eq!(f.pixel(0, 3), [51, 0, 255, 0]); // after the masked clear
+    assert_eq!(f.pixel(0, 0), [204, 0, 255, 0]); // red from the quad
+}
+
+#[test]
+fn shared_diagonal_covers_square_once() {
+    // Square with corners on pixel corners (2,2)–(6,6), split along a diagonal through
+    // pixel centres? No: corners are integers, so the diagonal y = x passes through pixel
+    // corners only... plus pixel centres (k+½, k+½). Each of the 16 pixels is drawn once.
+    let mut f = fb(8, 8);
+    let mut s = Scene::new();
+    let st = FragmentState { blend: Some((BlendFactor::One, BlendFactor::One)), ..Default::default() };
+    let c = [1.0 / 255.0, 0.0, 0.0, 0.0];
+    let (a, b, cc, d) = (vert(2.0, 2.0, 0.5, 1.0, c), vert(6.0, 2.0, 0.5, 1.0, c), vert(6.0, 6.0, 0.5, 1.0, c), vert(2.0, 6.0, 0.5, 1.0, c));
+    s.triangle(&st, [a, b, cc]);
+    s.triangle(&st, [cc, d, a]);
+    s.render(&mut f);
+    for y in 0..8 {
+        for x in 0..8 {
+            let inside = (2..6).contains(&x) && (2..6).contains(&y);
+            assert_eq!(f.pixel(x, y)[0], inside as u8, "pixel ({x},{y})");
+        }
+    }
+}
+
+#[test]
+fn point_sizes() {
+    // Mesa's legacy points: size 1 at (4.0, 4.0) covers pixel (floor x, floor y) = (4,4);
+    // size 2 at (4.0, 4.0) covers x, y in 3..=4; size 3 at (4.5, 4.5) covers 3..=5.
+    for (size, (x, y), range) in [(1.0, (4.0, 4.0), 4..=4), (2.0, (4.0, 4.0), 3..=4), (3.0, (4.5, 4.5), 3..=5), (1.0, (4.9, 4.1), 4..=4)] {
+        let mut f = fb(8, 8);
+        let mut s = Scene::new();
+        s.point(&FragmentState::default(), vert(x, y, 0.5, 1.0, [1.0; 4]), size);
+        s.render(&mut f);
+        for py in 0..8 {
+            for px in 0..8 {
+                let want = range.contains(&px) && range.contains(&py);
+                assert_eq!(f.pixel(px, py) == [255; 4], want, "size {size} at ({x},{y}) pixel ({px},{py})");
+            }
+        }
+    }
+}
+
+#[test]
+fn horizontal_line_diamond_exit() {
+    // From (2.5, 3.5) to (6.5, 3.5): starts at the centre of pixel (2,3) (drawn) and ends at the
+    // centre of (6,3), inside its diamond, so the last pixel is not drawn: x = 2..=5.
+    let mut f = fb(8, 8);
+    let mut s = Scene::new();
+    s.line(&FragmentState::default(), [vert(2.5, 3.5, 0.5, 1.0, [1.0; 4]), vert(6.5, 3.5, 0.5, 1.0, [1.0; 4])], 1.0);
+    s.render(&mut f);
+    for y in 0..8 {
+        for x in 0..8 {
+            assert_eq!(f.pixel(x, y) == [255; 4], y == 3 && (2..=5).contains(&x), "({x},{y})");
+        }
+    }
+}
+
+#[test]
+fn bad_coordinates_are_dropped() {
+    let mut f = fb(16, 16);
+    let mut s = Scene::new();
+    let st = FragmentState::default();
+    let c = [1.0; 4];
+    for bad in [f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30, -1e12] {
+        s.triangle(&st, [vert(bad, 1.0, 0.5, 1.0, c), vert(8.0, 1.0, 0.5, 1.0, c), vert(1.0, 8.0, 0.5, 1.0, c)]);
+        if !bad.is_finite() {
+            s.triangle(&st, [vert(1.0, 1.0, bad, 1.0, c), vert(8.0, 1.0, 0.5, 1.0, c), vert(1.0, 8.0, 0.5, 1.0, c)]);
+            // 1/w_clip itself non-finite.
+            let mut v0 = vert(1.0, 1.0, 0.5, 1.0, c);
+            v0.position.w = bad;
+            s.triangle(&st, [v0, vert(8.0, 1.0, 0.5, 1.0, c), vert(1.0, 8.0, 0.5, 1.0, c)]);
+        }
+        s.line(&st, [vert(1.0, bad, 0.5, 1.0, c), vert(8.0, 1.0, 0.5, 1.0, c)], 1.0);
+        s.point(&st, vert(bad, bad, 0.5, 1.0, c), 4.0);
+    }
+    // Degenerate: zero area, zero length; entirely outside the framebuffer.
+    s.triangle(&st, [vert(1.0, 1.0, 0.5, 1.0, c), vert(5.0, 5.0, 0.5, 1.0, c), vert(9.0, 9.0, 0.5, 1.0, c)]);
+    s.line(&st, [vert(3.0, 3.0, 0.5, 1.0, c), vert(3.0, 3.0, 0.5, 1.0, c)], 1.0);
+    s.triangle(&st, [vert(-100.0, -100.0, 0.5, 1.0, c), vert(-50.0, -100.0, 0.5, 1.0, c), vert(-100.0, -50.0, 0.5, 1.0, c)]);
+    s.render(&mut f);
+    assert!(f.color().iter().all(|p| *p == [0; 4]), "nothing drawn");
+
+    // Bad sizes do not panic: NaN → 1, infinite → llvmpipe's maximum 255 (covers everything).
+    let mut s = Scene::new();
+    s.point(&st, vert(3.5, 3.5, 0.5, 1.0, c), f32::NAN);
+    s.render(&mut f);
+    assert_eq!(f.color().iter().filter(|p| **p == [255; 4]).count(), 1);
+    s.point(&st, vert(3.5, 3.5, 0.5, 1.0, c), f32::INFINITY);
+    s.line(&st, [vert(1.0, 1.0, 0.5, 1.0, c), vert(8.0, 9.0, 0.5, 1.0, c)], f32::NAN);
+    s.render(&mut f);
+    assert!(f.color().iter().all(|p| *p == [255; 4]));
+}
+
+#[test]
+fn scene_reuse_and_is_empty() {
+    let mut f = fb(4, 4);
+    let mut s = Scene::new();
+    assert!(s.is_empty());
+    s.clear(Some([1.0, 0.0, 0.0, 1.0]), None, [true; 4]);
+    assert!(!s.is_empty());
+    s.render(&mut f);
+    assert!(s.is_empty());
+    assert_eq!(f.pixel(3, 3), [255, 0, 0, 255]);
+    // A second render with nothing recorded changes nothing.
+    s.render(&mut f);
+    assert_eq!(f.pixel(3, 3), [255, 0, 0, 255]);
+}
+
+/// Pseudo-random overlapping blended triangles over several tiles: the image must not depend
+/// on the number of threads.
+#[test]
+fn thread_count_does_not_change_the_image() {
+    let mut rng = 7u32;
+    let mut rnd = move || {
+        rng ^= rng << 13;
+        rng ^= rng >> 17;
+        rng ^= rng << 5;
+        rng as f32 / u32::MAX as f32
+    };
+    let mut scene_data = Vec::new();
+    for _ in 0..400 {
+        let v: [RasterVertex; 3] = std::array::from_fn(|_| {
+            vert(rnd() * 300.0 - 20.0, rnd() * 200.0 - 20.0, rnd(), 0.5 + rnd() * 3.0, [rnd(), rnd(), rnd(), rnd()])
+        });
+        scene_data.push(v);
+    }
+    let render = |threads: usize| {
+        let mut f = Framebuffer::new(257, 190, 24).unwrap();
+        let mut s = Scene::new();
+        s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4]);
+        for (i, v) in scene_data.iter().enumerate() {
+            let st = FragmentState {
+                depth_test: i % 3 == 0,
+                blend: (i % 2 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                ..Default::default()
+            };
+            s.triangle(&st, *v);
+        }
+        s.render_with_threads(&mut f, threads);
+        f
+    };
+    let one = render(1);
+    assert!(one.color().iter().filter(|p| **p != one.color()[0]).count() > 10_000, "the scene draws something");
+    for t in [2, 4] {
+        let other = render(t);
+        assert!(one == other, "{t} threads differ from 1");
+    }
+}
