@@ -1,0 +1,87 @@
+//! Fill rate: large triangles and many small triangles, smooth-shaded, with and without
+//! depth test and blending. Throughput is reported in filled pixels per second.
+
+use divan::counter::ItemsCount;
+use divan::{Bencher, black_box};
+use glam::Vec4;
+use glimmer_raster::{FragmentState, Framebuffer, RasterVertex, Scene};
+use glimmer_state::{BlendFactor, DepthFunc};
+
+fn main() {
+    divan::main();
+}
+
+const W: u32 = 1024;
+const H: u32 = 768;
+
+fn vert(x: f32, y: f32, z: f32, c: [f32; 4]) -> RasterVertex {
+    RasterVertex { position: Vec4::new(x, y, z, 1.0), primary: Vec4::from_array(c), secondary: Vec4::ZERO }
+}
+
+fn state(kind: &str) -> FragmentState {
+    match kind {
+        "depth" => FragmentState { depth_test: true, depth_func: DepthFunc::Lequal, ..Default::default() },
+        "blend" => FragmentState { blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)), ..Default::default() },
+        _ => FragmentState::default(),
+    }
+}
+
+/// Two triangles covering the whole framebuffer, `layers` times.
+fn large(scene: &mut Scene, st: &FragmentState, layers: usize) -> usize {
+    let (w, h) = (W as f32, H as f32);
+    for i in 0..layers {
+        let z = 0.9 - i as f32 * 0.01;
+        let a = vert(0.0, 0.0, z, [1.0, 0.0, 0.0, 0.5]);
+        let b = vert(w, 0.0, z, [0.0, 1.0, 0.0, 0.5]);
+        let c = vert(w, h, z, [0.0, 0.0, 1.0, 0.5]);
+        let d = vert(0.0, h, z, [1.0, 1.0, 1.0, 0.5]);
+        scene.triangle(st, [a, b, c]);
+        scene.triangle(st, [a, c, d]);
+    }
+    layers * (W * H) as usize
+}
+
+/// A grid of small right triangles with legs of `leg` pixels, covering the framebuffer.
+fn small(scene: &mut Scene, st: &FragmentState, leg: f32) -> usize {
+    let mut n = 0;
+    let mut y = 0.0;
+    while y + leg <= H as f32 {
+        let mut x = 0.0;
+        while x + leg <= W as f32 {
+            let c = [x / W as f32, y / H as f32, 0.5, 0.7];
+            let (a, b, cc, d) = (vert(x, y, 0.5, c), vert(x + leg, y, 0.5, c), vert(x + leg, y + leg, 0.5, c), vert(x, y + leg, 0.5, c));
+            scene.triangle(st, [a, b, cc]);
+            scene.triangle(st, [a, cc, d]);
+            n += (leg * leg) as usize;
+            x += leg;
+        }
+        y += leg;
+    }
+    n
+}
+
+#[divan::bench(args = ["plain", "depth", "blend"])]
+fn large_triangles(bencher: Bencher, kind: &str) {
+    let st = state(kind);
+    let mut fb = Framebuffer::new(W, H, 24).unwrap();
+    let mut scene = Scene::new();
+    let pixels = large(&mut scene, &st, 4);
+    scene = Scene::new();
+    bencher.counter(ItemsCount::new(pixels)).bench_local(|| {
+        large(&mut scene, &st, 4);
+        scene.render(black_box(&mut fb));
+    });
+}
+
+#[divan::bench(args = [2.0, 4.0, 8.0, 16.0])]
+fn small_triangles(bencher: Bencher, leg: f32) {
+    let st = state("depth");
+    let mut fb = Framebuffer::new(W, H, 24).unwrap();
+    let mut scene = Scene::new();
+    let pixels = small(&mut scene, &st, leg);
+    scene = Scene::new();
+    bencher.counter(ItemsCount::new(pixels)).bench_local(|| {
+        small(&mut scene, &st, leg);
+        scene.render(black_box(&mut fb));
+    });
+}
