@@ -126,3 +126,28 @@ fn directional_1_default_material(bencher: Bencher) {
     s.lights[0].enabled = true;
     bench_state(bencher, s);
 }
+
+#[divan::bench]
+fn directional_1_flat_quads(bencher: Bencher) {
+    // Each normal repeated for the 4 vertices of a flat quad: lit once per quad.
+    let (eye, normals, colors) = vertices();
+    let normals: Vec<Vec3> = normals
+        .iter()
+        .enumerate()
+        .map(|(i, _)| normals[i / 4 * 4])
+        .collect();
+    let setup = LightingSetup::new(&one_directional());
+    let mut out = vec![VertexColors::default(); N];
+    bencher
+        .counter(divan::counter::ItemsCount::new(N))
+        .bench_local(|| {
+            light_vertices(
+                black_box(&setup),
+                black_box(&eye),
+                black_box(&normals),
+                black_box(&colors),
+                &mut out,
+            );
+            black_box(&out);
+        });
+}

@@ -102,7 +102,14 @@ fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     let mut geometry: [LightGeometry; MAX_LIGHTS] = setup.constant_geometry;
     let mut scratch = [Products::default(); MAX_LIGHTS];
     let [front, back] = &setup.faces;
-    for (i, (o, &n)) in out.iter_mut().zip(normals).enumerate() {
+    // Without positions or tracked colours a vertex's colours depend on its normal alone, so a
+    // run of equal normals (flat faces, a constant current normal) is lit once (as Mesa does).
+    for i in 0..out.len().min(normals.len()) {
+        let n = normals[i];
+        if !POSITION && !TRACK && i > 0 && normals[i - 1] == n {
+            out[i] = out[i - 1];
+            continue;
+        }
         if POSITION {
             setup.vertex_geometry(vertex_point(eye[i]), &mut geometry[..count]);
         }
@@ -140,14 +147,14 @@ fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
                 setup.all_shininess_zero,
             );
             let (bp, bs) = finish(setup, c, s, alpha);
-            *o = VertexColors {
+            out[i] = VertexColors {
                 front_primary: fp,
                 front_secondary: fs,
                 back_primary: bp,
                 back_secondary: bs,
             };
         } else {
-            *o = VertexColors::both(fp, fs);
+            out[i] = VertexColors::both(fp, fs);
         }
     }
 }

@@ -319,3 +319,27 @@ fn batch_tolerates_short_or_unused_inputs() {
         1
     );
 }
+
+proptest! {
+    /// Runs of repeated normals (which the batch path lights once) give the scalar results.
+    #[test]
+    fn repeated_normals_equal_scalar(s in state((-0.5, 1.5), (-0.5, 1.5)), verts in proptest::collection::vec((vertex(), 1usize..4), 1..6)) {
+        let mut eye = Vec::new();
+        let mut normals = Vec::new();
+        let mut colors = Vec::new();
+        for (v, repeat) in &verts {
+            for _ in 0..*repeat {
+                eye.push(v.0);
+                normals.push(v.1);
+                colors.push(v.2);
+            }
+        }
+        let setup = LightingSetup::new(&s);
+        let mut out = vec![VertexColors::default(); eye.len()];
+        light_vertices(&setup, &eye, &normals, &colors, &mut out);
+        for i in 0..eye.len() {
+            let r = light_vertex(&s, eye[i], normals[i], colors[i]);
+            prop_assert!(max_diff(r, out[i]) <= 1e-6, "vertex {}: scalar {:?} batch {:?}", i, r, out[i]);
+        }
+    }
+}
