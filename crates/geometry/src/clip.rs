@@ -38,6 +38,7 @@ pub const PLANES: [Vec4; 6] = [
 
 /// Which planes a clip-space position is outside of (bit i = plane i of [`PLANES`]).
 #[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail the inside tests
 pub fn clip_code(p: Vec4) -> u8 {
     // Written as negated "inside" tests so that NaN counts as outside, like Mesa's
     // unordered comparisons.

@@ -18,7 +18,7 @@ pub fn signed_area2(v0: Vec4, v1: Vec4, v2: Vec4) -> f32 {
 /// triangle, whose treatment is split (see [`ZeroArea`]).
 #[inline]
 pub fn facing(area2: f32, front_face: FrontFace) -> Option<Face> {
-    if area2 > 0.0 || area2 < 0.0 {
+    if area2 != 0.0 && !area2.is_nan() {
         let ccw = area2 > 0.0;
         Some(if ccw == (front_face == FrontFace::Ccw) { Face::Front } else { Face::Back })
     } else {

@@ -22,6 +22,7 @@ pub fn transform_positions(modelview: &Mat4, projection: &Mat4, object: &[Vec4],
 /// do too rather than produce infinities. Mesa's test depends on the matrix class; we use
 /// its two common ones: an affine matrix with a 3×3 part is singular when det² < 1e-25
 /// (invert_matrix_3d), a general one when the determinant is 0.
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN determinant is singular too
 pub fn mesa_inverse(m: &Mat4) -> Mat4 {
     let affine = m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0;
     if affine {

@@ -198,3 +198,38 @@ proptest! {
         }
     }
 }
+
+/// glViewport(16,16,32,32) + glOrtho(0,32,0,32,−1,1): the OSMesa experiment of the report.
+fn clipped_triangle_in(mode: glimmer_state::PolygonMode) -> Vec<Prim> {
+    let vp = Viewport { x: 16, y: 16, width: 32, height: 32, near: 0.0, far: 1.0 };
+    let obj = [(-10.0f32, 4.0f32), (28.0, 6.0), (14.0, 28.0)];
+    let clip: Vec<Vec4> = obj.iter().map(|&(x, y)| Vec4::new(x / 16.0 - 1.0, y / 16.0 - 1.0, 0.0, 1.0)).collect();
+    let s = PrimitiveState { polygon_mode: [mode; 2], ..PrimitiveState::default() };
+    let mut rec = Recorder::default();
+    glimmer_geometry::draw(PrimitiveMode::Triangles, &clip, &[colors(1.0); 3], None, None, &s, &vp, &Default::default(), &mut rec);
+    rec.prims
+}
+
+#[test]
+fn clipped_triangle_in_point_mode_marks_entry_vertices_only() {
+    // Mesa draws 3 points: pixels (16,20), (44,22), (30,44). The vertex where edge v0→v1
+    // enters at x = 16 is a polygon vertex; the one where v2→v0 leaves is not.
+    // Entry: t = 10/38 along v0→v1, y = 4 + 2·10/38 → window (16, 16 + 4.526).
+    let p = clipped_triangle_in(glimmer_state::PolygonMode::Point);
+    let pos: Vec<Vec4> = p.iter().map(|p| match p { Prim::Point { v, .. } => v.position, _ => panic!() }).collect();
+    assert_eq!(pos.len(), 3);
+    assert_eq!(pos[0].truncate().truncate(), glam::Vec2::new(44.0, 22.0));
+    assert!((pos[1].truncate().truncate() - glam::Vec2::new(16.0, 16.0 + 4.0 + 20.0 / 38.0)).abs().max_element() < 1e-4);
+    assert_eq!(pos[2].truncate().truncate(), glam::Vec2::new(30.0, 44.0));
+}
+
+#[test]
+fn clipped_triangle_in_line_mode_has_no_edge_along_the_clip_plane() {
+    // Mesa draws no line along x = 16 (the clip plane) in LINE mode.
+    let p = clipped_triangle_in(glimmer_state::PolygonMode::Line);
+    assert_eq!(p.len(), 3);
+    for prim in &p {
+        let Prim::Line { v, .. } = prim else { panic!() };
+        assert!(!(v[0].position.x <= 16.0 + 1e-4 && v[1].position.x <= 16.0 + 1e-4), "line along the clip plane: {v:?}");
+    }
+}
