@@ -13,7 +13,19 @@
 //!
 //! Where the spec leaves a choice, we do what Mesa llvmpipe (Mesa 22.3.6, whose
 //! fixed-function vertex program comes from `ffvertex_prog.c`) does; each such place says
-//! "Mesa llvmpipe" in a comment and has a test in `tests/mesa_choices.rs`.
+//! "Mesa llvmpipe" in a comment and has a test in `tests/mesa_choices.rs` or
+//! `tests/edge_cases.rs` (values measured with the OSMesa probes in `tests/osmesa/`):
+//!
+//! * spot cone test is strict, x > cos(cutoff), with cos(cutoff) clamped at 0 (so 90° with the
+//!   vertex beside the light, or 0° with the vertex on the axis, gives spot = 0);
+//! * 0^0: when every active shininess is 0 the specular factor is (n·VP > 0); otherwise it is
+//!   pow(max(n·ĥ, 0), srm) with pow(0, y) = 0 ([`specular_factor`]);
+//! * no small-attenuation cut-off; attenuation skipped for directional lights;
+//! * lit secondary colour with SINGLE_COLOR contributes nothing (RGB 0).
+//!
+//! Where Mesa 22.3.6 departs from the spec we follow the spec: the vertex w is divided out
+//! (Mesa ignores it), and back-face COLOR_MATERIAL light products are computed in full (Mesa
+//! computes only their red channel).
 
 mod attenuation;
 mod batch;
