@@ -51,6 +51,15 @@ fn truncate_like_x86(v: f64) -> i32 {
     if v > -2_147_483_649.0 && v < 2_147_483_648.0 { v as i32 } else { i32::MIN }
 }
 
+/// Mesa's range test `x < lo || x > hi`: true outside [lo, hi], and false for NaN (which is why
+/// this is not `!(lo..=hi).contains(&x)`: Mesa llvmpipe accepts NaN where the spec's ranges
+/// would not).
+#[inline]
+#[allow(clippy::manual_range_contains)]
+pub(crate) fn outside_like_mesa(x: f32, lo: f32, hi: f32) -> bool {
+    x < lo || x > hi
+}
+
 /// glGet of a boolean as float or integer (§6.1.2): TRUE is 1, FALSE is 0.
 #[inline]
 pub fn bool_to_f32(b: bool) -> f32 {

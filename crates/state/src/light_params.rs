@@ -4,7 +4,7 @@
 //! [`LightParam`] (INVALID_ENUM for an unknown pname) and hand it to [`Light::set`], which checks
 //! the ranges (INVALID_VALUE) before changing anything.
 
-use crate::int_conversion::{float_to_int_color, float_to_int_truncated, int_to_float_color, put, take};
+use crate::int_conversion::{float_to_int_color, float_to_int_truncated, int_to_float_color, outside_like_mesa, put, take};
 use crate::{gl, GlError, GlResult, Light, MAX_LIGHTS};
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
@@ -113,11 +113,11 @@ impl LightParam {
     /// with it.
     pub fn validate(&self) -> GlResult {
         let ok = match *self {
-            LightParam::SpotExponent(e) => !(e < 0.0 || e > MAX_SPOT_EXPONENT),
-            LightParam::SpotCutoff(c) => !((c < 0.0 || c > 90.0) && c != 180.0),
+            LightParam::SpotExponent(e) => !outside_like_mesa(e, 0.0, MAX_SPOT_EXPONENT),
+            LightParam::SpotCutoff(c) => !outside_like_mesa(c, 0.0, 90.0) || c == 180.0,
             LightParam::ConstantAttenuation(k)
             | LightParam::LinearAttenuation(k)
-            | LightParam::QuadraticAttenuation(k) => !(k < 0.0),
+            | LightParam::QuadraticAttenuation(k) => !outside_like_mesa(k, 0.0, f32::INFINITY),
             _ => true,
         };
         if ok { Ok(()) } else { Err(GlError::InvalidValue) }

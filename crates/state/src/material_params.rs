@@ -1,7 +1,7 @@
 //! glMaterial{if}[v] and glGetMaterial{if}v (§2.14.2, Table 2.10), and their typed form
 //! [`MaterialParam`].
 
-use crate::int_conversion::{float_to_int_color, float_to_int_rounded, int_to_float_color, put, take};
+use crate::int_conversion::{float_to_int_color, float_to_int_rounded, int_to_float_color, outside_like_mesa, put, take};
 use crate::{gl, ColorMaterial, ColorMaterialMode, Face, GlError, GlResult, Material};
 use glam::Vec4;
 
@@ -83,7 +83,7 @@ impl MaterialParam {
     /// llvmpipe (its check is `s < 0 || s > 128`); the spec's range would exclude it.
     pub fn validate(&self) -> GlResult {
         match *self {
-            MaterialParam::Shininess(s) if s < 0.0 || s > MAX_SHININESS => Err(GlError::InvalidValue),
+            MaterialParam::Shininess(s) if outside_like_mesa(s, 0.0, MAX_SHININESS) => Err(GlError::InvalidValue),
             _ => Ok(()),
         }
     }
