@@ -2,7 +2,7 @@
 
 use glam::Vec4;
 
-/// Front and back, primary and secondary colours of one vertex (§2.14.6: clamped to [0,1]).
+/// Front and back, primary and secondary colours of one vertex (§2.14.6: clamped to \[0,1\]).
 ///
 /// With lighting disabled, front and back are both the current colour and the
 /// secondary colour is the current secondary colour (black by default).
@@ -21,7 +21,7 @@ impl VertexColors {
         Self { front_primary: primary, front_secondary: secondary, back_primary: primary, back_secondary: secondary }
     }
 
-    /// Component-wise clamp of all four colours to [0,1] (§2.14.6).
+    /// Component-wise clamp of all four colours to \[0,1\] (§2.14.6).
     pub fn clamped(self) -> Self {
         let c = |v: Vec4| v.clamp(Vec4::ZERO, Vec4::ONE);
         Self {

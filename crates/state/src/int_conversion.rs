@@ -17,7 +17,7 @@ pub fn int_to_float_color(c: i32) -> f32 {
 
 /// glGet*iv of a colour component: Mesa's `FLOAT_TO_INT`, `(int)(2147483647.0 · (double)x)`.
 ///
-/// Values outside [−1, 1] (and NaN) overflow the conversion; Mesa llvmpipe on x86-64 then
+/// Values outside \[−1, 1\] (and NaN) overflow the conversion; Mesa llvmpipe on x86-64 then
 /// returns `i32::MIN` (the `cvttsd2si` result), and so do we.
 #[inline]
 pub fn float_to_int_color(x: f32) -> i32 {
@@ -51,7 +51,7 @@ fn truncate_like_x86(v: f64) -> i32 {
     if v > -2_147_483_649.0 && v < 2_147_483_648.0 { v as i32 } else { i32::MIN }
 }
 
-/// Mesa's range test `x < lo || x > hi`: true outside [lo, hi], and false for NaN (which is why
+/// Mesa's range test `x < lo || x > hi`: true outside \[lo, hi\], and false for NaN (which is why
 /// this is not `!(lo..=hi).contains(&x)`: Mesa llvmpipe accepts NaN where the spec's ranges
 /// would not).
 #[inline]

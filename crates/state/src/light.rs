@@ -20,9 +20,9 @@ pub struct Light {
     pub position: Vec4,
     /// sdli in eye coordinates, stored unnormalised (normalised when used).
     pub spot_direction: Vec3,
-    /// srli, in [0,128].
+    /// srli, in \[0,128\].
     pub spot_exponent: f32,
-    /// crli in degrees, in [0,90] or exactly 180.
+    /// crli in degrees, in \[0,90\] or exactly 180.
     pub spot_cutoff: f32,
     /// k0, k1, k2 ≥ 0.
     pub constant_attenuation: f32,

@@ -1,4 +1,4 @@
-//! glLightModel{if}[v] and the glGet queries of the light-model state (§2.14.2, Table 2.10),
+//! glLightModel{if}\[v\] and the glGet queries of the light-model state (§2.14.2, Table 2.10),
 //! and their typed form [`LightModelParam`].
 
 use crate::int_conversion::{bool_to_f32, float_to_int_color, int_to_float_color, put, take};

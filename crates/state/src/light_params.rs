@@ -1,4 +1,4 @@
-//! glLight{if}[v] and glGetLight{if}v (§2.14.2, Table 2.10), and their typed form [`LightParam`].
+//! glLight{if}\[v\] and glGetLight{if}v (§2.14.2, Table 2.10), and their typed form [`LightParam`].
 //!
 //! One validator serves both APIs: the GL-style calls decode `(pname, values)` into a
 //! [`LightParam`] (INVALID_ENUM for an unknown pname) and hand it to [`Light::set`], which checks
@@ -104,7 +104,7 @@ impl LightParam {
         Self::from_fv(pname, &floats[..count])
     }
 
-    /// §2.14.2 ranges: SPOT_EXPONENT in [0,128], SPOT_CUTOFF in [0,90] or exactly 180,
+    /// §2.14.2 ranges: SPOT_EXPONENT in \[0,128\], SPOT_CUTOFF in \[0,90\] or exactly 180,
     /// attenuations ≥ 0; INVALID_VALUE otherwise. Colours, positions and directions have no
     /// range.
     ///

@@ -13,7 +13,7 @@ pub struct Material {
     pub specular: Vec4,
     /// ecm
     pub emission: Vec4,
-    /// srm, in [0,128]
+    /// srm, in \[0,128\]
     pub shininess: f32,
     /// am, dm, sm: the ambient, diffuse and specular colour indexes (§2.14.5).
     pub color_indexes: [f32; 3],

@@ -1,4 +1,4 @@
-//! glMaterial{if}[v] and glGetMaterial{if}v (§2.14.2, Table 2.10), and their typed form
+//! glMaterial{if}\[v\] and glGetMaterial{if}v (§2.14.2, Table 2.10), and their typed form
 //! [`MaterialParam`].
 
 use crate::int_conversion::{float_to_int_color, float_to_int_rounded, int_to_float_color, outside_like_mesa, put, take};
@@ -79,7 +79,7 @@ impl MaterialParam {
         Self::from_fv(pname, &floats[..count])
     }
 
-    /// §2.14.2: SHININESS must be in [0,128], else INVALID_VALUE. NaN passes, as in Mesa
+    /// §2.14.2: SHININESS must be in \[0,128\], else INVALID_VALUE. NaN passes, as in Mesa
     /// llvmpipe (its check is `s < 0 || s > 128`); the spec's range would exclude it.
     pub fn validate(&self) -> GlResult {
         match *self {
@@ -118,7 +118,7 @@ impl MaterialParam {
 
 impl Material {
     /// Set one parameter of this face (the typed glMaterial). INVALID_VALUE for a shininess
-    /// outside [0,128]; on error nothing changes.
+    /// outside \[0,128\]; on error nothing changes.
     pub fn set(&mut self, p: MaterialParam) -> GlResult {
         p.validate()?;
         match p {
@@ -175,7 +175,7 @@ pub fn set_material(front: &mut Material, back: &mut Material, face: Face, p: Ma
 }
 
 /// glMaterialfv: face FRONT, BACK or FRONT_AND_BACK (else INVALID_ENUM), then the pname
-/// (INVALID_ENUM), then SHININESS ∈ [0,128] (INVALID_VALUE) — Mesa llvmpipe's order. On error
+/// (INVALID_ENUM), then SHININESS ∈ \[0,128\] (INVALID_VALUE) — Mesa llvmpipe's order. On error
 /// nothing changes.
 pub fn set_material_fv(front: &mut Material, back: &mut Material, face: u32, pname: u32, params: &[f32]) -> GlResult {
     let face = Face::from_gl(face).ok_or(GlError::InvalidEnum)?;
