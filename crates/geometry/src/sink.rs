@@ -12,3 +12,19 @@ pub trait PrimitiveSink {
     fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32);
     fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32);
 }
+
+/// The raster scene records what geometry emits.
+impl PrimitiveSink for glimmer_raster::Scene {
+    #[inline]
+    fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
+        glimmer_raster::Scene::triangle(self, state, v);
+    }
+    #[inline]
+    fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
+        glimmer_raster::Scene::line(self, state, v, width);
+    }
+    #[inline]
+    fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
+        glimmer_raster::Scene::point(self, state, v, size);
+    }
+}
