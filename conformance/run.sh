@@ -4,6 +4,7 @@
 #   --mesa-only     run only the Mesa side (reference generation); also MESA_ONLY=1
 #   --only NAME     only this program (repeatable; NAME without .c)
 #   --softpipe      also run Mesa with GALLIUM_DRIVER=softpipe and print llvmpipe-vs-softpipe as a column
+#   --update-scene-refs  with --mesa-only: copy the Mesa images of scenes/*.c into scenes/ref/ (committed refs)
 # Env: GLIMMER_DROPIN_DIR (default <repo>/target/dropin), CC (default gcc), LP_NUM_THREADS (default 1),
 #      GLIMMER_ALLOW_MESA=1 (harness self-test: accept a "glimmer" side that reports a Mesa renderer),
 #      GLIMMER_SIDE_ENV="VAR=value ..." (harness self-test: extra environment for the glimmer side only).
@@ -16,11 +17,13 @@ CC=${CC:-gcc}
 export LP_NUM_THREADS=${LP_NUM_THREADS:-1}
 MESA_ONLY=${MESA_ONLY:-0}
 SOFTPIPE=0
+UPDATE_REFS=0
 ONLY=()
 while [ $# -gt 0 ]; do
     case "$1" in
         --mesa-only) MESA_ONLY=1 ;;
         --softpipe) SOFTPIPE=1 ;;
+        --update-scene-refs) UPDATE_REFS=1 ;;
         --only) shift; ONLY+=("${1%.c}") ;;
         -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
         *) echo "unknown argument: $1" >&2; exit 2 ;;
@@ -123,6 +126,11 @@ if [ "$MESA_ONLY" = 1 ]; then
         fi
         printf '%-22s | %-6s | %-7s | %-7s | %s\n' "$n" "$RC" "$imgs" "$reps" "$verdict"
         case $verdict in OK*) PASSED=$((PASSED+1)) ;; *) FAILED=$((FAILED+1)) ;; esac
+        if [ $UPDATE_REFS = 1 ] && [ "$verdict" = OK ] && [ "${SRC[$n]}" = "$HERE/scenes/$n.c" ]; then
+            mkdir -p "$HERE/scenes/ref"
+            cp "$OUT/mesa/$n/"*.ppm "$OUT/mesa/$n/"*.pam "$HERE/scenes/ref/" 2>/dev/null
+            sed -n 's/^GL_RENDERER = //p' "$OUT/mesa/$n/stderr.log" | head -1 >"$HERE/scenes/ref/$n.renderer.txt"
+        fi
     done
     echo "$PASSED passed, $FAILED failed"
     [ $FAILED -eq 0 ]
