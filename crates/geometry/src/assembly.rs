@@ -36,7 +36,10 @@ pub enum Assembled {
     Line([usize; 2]),
     /// v[2] is the provoking vertex; `edges` says which edges belong to the original
     /// polygon's boundary (bit k = edge from v[k] to v[k+1]).
-    Triangle { v: [usize; 3], edges: u8 },
+    Triangle {
+        v: [usize; 3],
+        edges: u8,
+    },
 }
 
 impl Assembled {
@@ -46,7 +49,13 @@ impl Assembled {
         match self {
             Assembled::Point(a) => Assembled::Point(a + by),
             Assembled::Line([a, b]) => Assembled::Line([a + by, b + by]),
-            Assembled::Triangle { v: [a, b, c], edges } => Assembled::Triangle { v: [a + by, b + by, c + by], edges },
+            Assembled::Triangle {
+                v: [a, b, c],
+                edges,
+            } => Assembled::Triangle {
+                v: [a + by, b + by, c + by],
+                edges,
+            },
         }
     }
 }
@@ -61,8 +70,14 @@ impl Assembled {
 pub fn assemble_quads_split_02(count: usize, mut emit: impl FnMut(Assembled)) {
     let mut i = 0;
     while i + 3 < count {
-        emit(Assembled::Triangle { v: [i, i + 1, i + 2], edges: EDGE_0 | EDGE_1 });
-        emit(Assembled::Triangle { v: [i, i + 2, i + 3], edges: EDGE_1 | EDGE_2 });
+        emit(Assembled::Triangle {
+            v: [i, i + 1, i + 2],
+            edges: EDGE_0 | EDGE_1,
+        });
+        emit(Assembled::Triangle {
+            v: [i, i + 2, i + 3],
+            edges: EDGE_1 | EDGE_2,
+        });
         i += 4;
     }
 }
@@ -94,7 +109,10 @@ pub fn assemble(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(Assemble
         PrimitiveMode::Triangles => {
             let mut i = 0;
             while i + 2 < count {
-                emit(Triangle { v: [i, i + 1, i + 2], edges: EDGE_ALL });
+                emit(Triangle {
+                    v: [i, i + 1, i + 2],
+                    edges: EDGE_ALL,
+                });
                 i += 3;
             }
         }
@@ -102,28 +120,47 @@ pub fn assemble(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(Assemble
             for i in 0..count.saturating_sub(2) {
                 // Odd triangles swap their first two vertices, keeping the winding and the
                 // last (provoking) vertex i+2.
-                let v = if i & 1 == 1 { [i + 1, i, i + 2] } else { [i, i + 1, i + 2] };
+                let v = if i & 1 == 1 {
+                    [i + 1, i, i + 2]
+                } else {
+                    [i, i + 1, i + 2]
+                };
                 emit(Triangle { v, edges: EDGE_ALL });
             }
         }
         PrimitiveMode::TriangleFan => {
             for i in 0..count.saturating_sub(2) {
-                emit(Triangle { v: [0, i + 1, i + 2], edges: EDGE_ALL });
+                emit(Triangle {
+                    v: [0, i + 1, i + 2],
+                    edges: EDGE_ALL,
+                });
             }
         }
         PrimitiveMode::Quads => {
             let mut i = 0;
             while i + 3 < count {
-                emit(Triangle { v: [i, i + 1, i + 3], edges: EDGE_0 | EDGE_2 });
-                emit(Triangle { v: [i + 1, i + 2, i + 3], edges: EDGE_0 | EDGE_1 });
+                emit(Triangle {
+                    v: [i, i + 1, i + 3],
+                    edges: EDGE_0 | EDGE_2,
+                });
+                emit(Triangle {
+                    v: [i + 1, i + 2, i + 3],
+                    edges: EDGE_0 | EDGE_1,
+                });
                 i += 4;
             }
         }
         PrimitiveMode::QuadStrip => {
             let mut i = 0;
             while i + 3 < count {
-                emit(Triangle { v: [i + 2, i, i + 3], edges: EDGE_0 | EDGE_2 });
-                emit(Triangle { v: [i, i + 1, i + 3], edges: EDGE_0 | EDGE_1 });
+                emit(Triangle {
+                    v: [i + 2, i, i + 3],
+                    edges: EDGE_0 | EDGE_2,
+                });
+                emit(Triangle {
+                    v: [i, i + 1, i + 3],
+                    edges: EDGE_0 | EDGE_1,
+                });
                 i += 2;
             }
         }
@@ -139,7 +176,10 @@ pub fn assemble(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(Assemble
                     if i + 3 == count {
                         edges |= EDGE_1;
                     }
-                    emit(Triangle { v: [i + 1, i + 2, 0], edges });
+                    emit(Triangle {
+                        v: [i + 1, i + 2, 0],
+                        edges,
+                    });
                 }
             }
         }

@@ -72,7 +72,13 @@ fn linterp4(t: f32, out: Vec4, inside: Vec4) -> Vec4 {
 /// The vertex at `t` from `out` towards `inside`: out + t·(inside − out) for the position
 /// and every colour, with the window position recomputed from the new clip position.
 #[inline]
-pub fn interpolate(t: f32, out: &ClipVertex, inside: &ClipVertex, scale: [f32; 3], translate: [f32; 3]) -> ClipVertex {
+pub fn interpolate(
+    t: f32,
+    out: &ClipVertex,
+    inside: &ClipVertex,
+    scale: [f32; 3],
+    translate: [f32; 3],
+) -> ClipVertex {
     let clip = linterp4(t, out.clip, inside.clip);
     let (a, b) = (&out.colors, &inside.colors);
     ClipVertex {
@@ -101,7 +107,11 @@ pub struct ClippedPolygon {
 
 impl Default for ClippedPolygon {
     fn default() -> Self {
-        ClippedPolygon { vertices: [ClipVertex::default(); MAX_CLIPPED], edges: [false; MAX_CLIPPED], len: 0 }
+        ClippedPolygon {
+            vertices: [ClipVertex::default(); MAX_CLIPPED],
+            edges: [false; MAX_CLIPPED],
+            len: 0,
+        }
     }
 }
 
@@ -232,7 +242,15 @@ pub fn clip_line(
             return None;
         }
     }
-    let a = if codes[0] != 0 { interpolate(t0, &v[0], &v[1], scale, translate) } else { v[0] };
-    let b = if codes[1] != 0 { interpolate(t1, &v[1], &v[0], scale, translate) } else { v[1] };
+    let a = if codes[0] != 0 {
+        interpolate(t0, &v[0], &v[1], scale, translate)
+    } else {
+        v[0]
+    };
+    let b = if codes[1] != 0 {
+        interpolate(t1, &v[1], &v[0], scale, translate)
+    } else {
+        v[1]
+    };
     Some([a, b])
 }

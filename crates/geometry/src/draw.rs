@@ -38,7 +38,18 @@ pub fn draw<S: PrimitiveSink>(
     sink: &mut S,
 ) {
     let mut scratch = DrawScratch::default();
-    draw_with_scratch(&mut scratch, mode, clip, colors, edge_flags, indices, prim, viewport, fragment, sink);
+    draw_with_scratch(
+        &mut scratch,
+        mode,
+        clip,
+        colors,
+        edge_flags,
+        indices,
+        prim,
+        viewport,
+        fragment,
+        sink,
+    );
 }
 
 /// [`draw`] reusing the buffers of `scratch`.
@@ -59,12 +70,17 @@ pub fn draw_with_scratch<S: PrimitiveSink>(
     let clip = &clip[..n];
     let (scale, translate) = viewport.scale_translate();
     scratch.window.clear();
-    scratch.window.extend(clip.iter().map(|&c| window_position(c, scale, translate)));
+    scratch
+        .window
+        .extend(clip.iter().map(|&c| window_position(c, scale, translate)));
     scratch.codes.clear();
     scratch.codes.extend(clip.iter().map(|&c| clip_code(c)));
 
     // §2.14.7: flat shading; the rasterizer must not interpolate the copied colours.
-    let flat_state = FragmentState { flat: true, ..*fragment };
+    let flat_state = FragmentState {
+        flat: true,
+        ..*fragment
+    };
     let state = if prim.flat { &flat_state } else { fragment };
 
     let batch = Batch {
@@ -100,13 +116,20 @@ pub fn draw_with_scratch<S: PrimitiveSink>(
                 batch.line([a, b], sink);
             }
         }
-        Assembled::Triangle { v: [a, b, c], edges } => {
+        Assembled::Triangle {
+            v: [a, b, c],
+            edges,
+        } => {
             if let (Some(a), Some(b), Some(c)) = (vertex(a), vertex(b), vertex(c)) {
                 batch.triangle([a, b, c], edges, sink);
             }
         }
     };
-    if mode == PrimitiveMode::Quads && indices.is_none() && !prim.flat && batch.modes == [PolygonMode::Fill; 2] {
+    if mode == PrimitiveMode::Quads
+        && indices.is_none()
+        && !prim.flat
+        && batch.modes == [PolygonMode::Fill; 2]
+    {
         // Mesa llvmpipe: non-indexed draws are processed in segments of 4096 vertices; a
         // segment with no vertex outside the view volume (and no draw-pipeline stage, which
         // here means polygon mode FILL) goes straight to lp_setup_draw_arrays, which splits
@@ -151,18 +174,27 @@ fn raster(v: &ClipVertex, face: Face) -> RasterVertex {
         Face::Back => (c.back_primary, c.back_secondary),
         _ => (c.front_primary, c.front_secondary),
     };
-    RasterVertex { position: v.window, primary, secondary }
+    RasterVertex {
+        position: v.window,
+        primary,
+        secondary,
+    }
 }
 
 impl Batch<'_> {
     #[inline]
     fn edge_flag(&self, i: usize) -> bool {
-        self.edge_flags.is_none_or(|f| f.get(i).copied().unwrap_or(true))
+        self.edge_flags
+            .is_none_or(|f| f.get(i).copied().unwrap_or(true))
     }
 
     #[inline]
     fn vertex(&self, i: usize, colors: VertexColors) -> ClipVertex {
-        ClipVertex { clip: self.clip[i], window: self.window[i], colors }
+        ClipVertex {
+            clip: self.clip[i],
+            window: self.window[i],
+            colors,
+        }
     }
 
     fn point<S: PrimitiveSink>(&self, i: usize, sink: &mut S) {
@@ -183,8 +215,17 @@ impl Batch<'_> {
             return;
         }
         // §2.14.7: a flat line takes its second vertex's colours (before clipping).
-        let colors = |i: usize| if self.prim.flat { self.colors[v[1]] } else { self.colors[i] };
-        let mut ends = [self.vertex(v[0], colors(v[0])), self.vertex(v[1], colors(v[1]))];
+        let colors = |i: usize| {
+            if self.prim.flat {
+                self.colors[v[1]]
+            } else {
+                self.colors[i]
+            }
+        };
+        let mut ends = [
+            self.vertex(v[0], colors(v[0])),
+            self.vertex(v[1], colors(v[1])),
+        ];
         let mask = codes[0] | codes[1];
         if mask != 0 {
             match clip_line(ends, codes, mask, self.scale, self.translate) {
@@ -193,7 +234,11 @@ impl Batch<'_> {
             }
         }
         // §2.14.1: lines take the front colour.
-        sink.line(self.state, [raster(&ends[0], Face::Front), raster(&ends[1], Face::Front)], self.prim.line_width);
+        sink.line(
+            self.state,
+            [raster(&ends[0], Face::Front), raster(&ends[1], Face::Front)],
+            self.prim.line_width,
+        );
     }
 
     fn triangle<S: PrimitiveSink>(&self, v: [usize; 3], edges: u8, sink: &mut S) {
@@ -203,7 +248,13 @@ impl Batch<'_> {
         }
         // §2.14.7: flat shading copies the provoking (last) vertex's colours before clipping,
         // so vertices made by clipping carry them too.
-        let colors = |i: usize| if self.prim.flat { self.colors[v[2]] } else { self.colors[i] };
+        let colors = |i: usize| {
+            if self.prim.flat {
+                self.colors[v[2]]
+            } else {
+                self.colors[i]
+            }
+        };
         let verts = [
             self.vertex(v[0], colors(v[0])),
             self.vertex(v[1], colors(v[1])),
@@ -230,7 +281,11 @@ impl Batch<'_> {
         let p = poly.vertices();
         let n = p.len();
         for i in 2..n {
-            let f = [poly.edges[i - 1], i == n - 1 && poly.edges[i], i == 2 && poly.edges[0]];
+            let f = [
+                poly.edges[i - 1],
+                i == n - 1 && poly.edges[i],
+                i == 2 && poly.edges[0],
+            ];
             self.emit_triangle([&p[i - 1], &p[i], &p[0]], f, sink);
         }
     }
@@ -243,14 +298,22 @@ impl Batch<'_> {
         }
         let (cull_face, color_face, mode_face) = match facing(area2, self.prim.front_face) {
             Some(face) => (face, face, face),
-            None => (ZeroArea::CULL_FACE, ZeroArea::COLOR_FACE, ZeroArea::mode_face(self.prim.front_face)),
+            None => (
+                ZeroArea::CULL_FACE,
+                ZeroArea::COLOR_FACE,
+                ZeroArea::mode_face(self.prim.front_face),
+            ),
         };
         if is_culled(cull_face, self.prim.cull) {
             return;
         }
         // §2.14.1: a back-facing polygon takes the back colours (equal to the front ones
         // unless two-sided lighting computed them).
-        let r = [raster(v[0], color_face), raster(v[1], color_face), raster(v[2], color_face)];
+        let r = [
+            raster(v[0], color_face),
+            raster(v[1], color_face),
+            raster(v[2], color_face),
+        ];
         let mode = self.modes[if mode_face == Face::Front { 0 } else { 1 }];
         match mode {
             PolygonMode::Fill => sink.triangle(self.state, r),

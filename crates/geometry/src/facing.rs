@@ -20,7 +20,11 @@ pub fn signed_area2(v0: Vec4, v1: Vec4, v2: Vec4) -> f32 {
 pub fn facing(area2: f32, front_face: FrontFace) -> Option<Face> {
     if area2 != 0.0 && !area2.is_nan() {
         let ccw = area2 > 0.0;
-        Some(if ccw == (front_face == FrontFace::Ccw) { Face::Front } else { Face::Back })
+        Some(if ccw == (front_face == FrontFace::Ccw) {
+            Face::Front
+        } else {
+            Face::Back
+        })
     } else {
         None
     }

@@ -9,6 +9,14 @@
 //! Mesa 22.3): the triangle decomposition of every mode, the order of the vertices inside
 //! each emitted triangle (it decides rounding in interpolation), the clipper's interpolation
 //! parameter, and what happens to zero-area triangles.
+//!
+//! Notes for callers:
+//! - `indices: None` means a non-indexed draw (glBegin/glEnd, glDrawArrays). Mesa splits
+//!   smooth non-indexed GL_QUADS differently from indexed ones (see `draw`), and it replays
+//!   display lists as indexed draws: pass identity indices when replaying a display list.
+//! - Reuse a [`DrawScratch`] with [`draw_with_scratch`] to avoid two allocations per call.
+//! - Window coordinates are GL's (y up); raster converts to llvmpipe's y-down space.
+//! - Zero-area triangles reach the sink in FILL mode (they must rasterize to nothing).
 
 pub mod assembly;
 pub mod clip;

@@ -8,7 +8,13 @@ use glam::{Mat3, Mat4, Vec3, Vec4};
 /// object position: Mesa's fixed-function vertex program does the same (it transforms
 /// the position by the MVP matrix, not P·(M·v)), so the roundings agree.
 /// Only `min(object.len(), eye.len(), clip.len())` vertices are written.
-pub fn transform_positions(modelview: &Mat4, projection: &Mat4, object: &[Vec4], eye: &mut [Vec4], clip: &mut [Vec4]) {
+pub fn transform_positions(
+    modelview: &Mat4,
+    projection: &Mat4,
+    object: &[Vec4],
+    eye: &mut [Vec4],
+    clip: &mut [Vec4],
+) {
     let mvp = *projection * *modelview;
     let mv = *modelview;
     for ((o, e), c) in object.iter().zip(eye.iter_mut()).zip(clip.iter_mut()) {
@@ -71,7 +77,11 @@ impl NormalTransform {
         if self.normalize {
             let len2 = t.length_squared();
             // A zero normal stays zero instead of becoming NaN (Mesa's tnl skips it too).
-            if len2 > 1e-40 { t * (1.0 / len2.sqrt()) } else { t }
+            if len2 > 1e-40 {
+                t * (1.0 / len2.sqrt())
+            } else {
+                t
+            }
         } else {
             t
         }

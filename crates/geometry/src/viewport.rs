@@ -16,7 +16,14 @@ pub struct Viewport {
 impl Viewport {
     /// A viewport covering a `width`×`height` window with the default depth range [0,1].
     pub fn new(width: i32, height: i32) -> Self {
-        Viewport { x: 0, y: 0, width, height, near: 0.0, far: 1.0 }
+        Viewport {
+            x: 0,
+            y: 0,
+            width,
+            height,
+            near: 0.0,
+            far: 1.0,
+        }
     }
 
     /// Scale and translation per axis: window = ndc·scale + translate.

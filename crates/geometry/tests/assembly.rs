@@ -9,14 +9,23 @@ fn smooth() -> PrimitiveState {
     PrimitiveState::default()
 }
 fn flat() -> PrimitiveState {
-    PrimitiveState { flat: true, ..PrimitiveState::default() }
+    PrimitiveState {
+        flat: true,
+        ..PrimitiveState::default()
+    }
 }
 
 /// (vertex ids by position, colour ids) with flat shading, for `n` vertices.
 fn flat_run(mode: PrimitiveMode, n: usize, indexed: bool) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
     let clip = circle(n);
     let idx: Vec<u32> = (0..n as u32).collect();
-    let prims = run(mode, &clip, &id_colors(n), indexed.then_some(&idx[..]), &flat());
+    let prims = run(
+        mode,
+        &clip,
+        &id_colors(n),
+        indexed.then_some(&idx[..]),
+        &flat(),
+    );
     (pos_ids(&prims, &clip), ids(&prims))
 }
 
@@ -88,7 +97,10 @@ fn quads_split_along_second_fourth_diagonal() {
     // Mesa draw_decompose / lp_setup_draw_elements: (0,1,3), (1,2,3); 9th vertex ignored.
     for indexed in [false, true] {
         let (v, c) = flat_run(Quads, 9, indexed);
-        assert_eq!(v, vec![vec![0, 1, 3], vec![1, 2, 3], vec![4, 5, 7], vec![5, 6, 7]]);
+        assert_eq!(
+            v,
+            vec![vec![0, 1, 3], vec![1, 2, 3], vec![4, 5, 7], vec![5, 6, 7]]
+        );
         // Quad i provokes with 4i (1-based) → 3, 7, in both halves.
         assert_provoking(&c, &[3, 3, 7, 7]);
     }
@@ -99,7 +111,10 @@ fn smooth_indexed_quads_keep_the_second_fourth_diagonal() {
     let clip = circle(8);
     let idx: Vec<u32> = (0..8).collect();
     let prims = run(Quads, &clip, &id_colors(8), Some(&idx), &smooth());
-    assert_eq!(ids(&prims), vec![vec![0, 1, 3], vec![1, 2, 3], vec![4, 5, 7], vec![5, 6, 7]]);
+    assert_eq!(
+        ids(&prims),
+        vec![vec![0, 1, 3], vec![1, 2, 3], vec![4, 5, 7], vec![5, 6, 7]]
+    );
 }
 
 #[test]
@@ -108,13 +123,19 @@ fn smooth_non_indexed_quads_split_along_first_third_diagonal() {
     // Measured with OSMesa on a dart-shaped quad (see the report).
     let clip = circle(8);
     let prims = run(Quads, &clip, &id_colors(8), None, &smooth());
-    assert_eq!(ids(&prims), vec![vec![0, 1, 2], vec![0, 2, 3], vec![4, 5, 6], vec![4, 6, 7]]);
+    assert_eq!(
+        ids(&prims),
+        vec![vec![0, 1, 2], vec![0, 2, 3], vec![4, 5, 6], vec![4, 6, 7]]
+    );
 }
 
 #[test]
 fn quad_strip_split_along_2k_2k3_diagonal() {
     let (v, c) = flat_run(QuadStrip, 7, false);
-    assert_eq!(v, vec![vec![2, 0, 3], vec![0, 1, 3], vec![4, 2, 5], vec![2, 3, 5]]);
+    assert_eq!(
+        v,
+        vec![vec![2, 0, 3], vec![0, 1, 3], vec![4, 2, 5], vec![2, 3, 5]]
+    );
     // Quad-strip quad i provokes with 2i+2 (1-based) → 3, 5.
     assert_provoking(&c, &[3, 3, 5, 5]);
     assert!(flat_run(QuadStrip, 3, false).0.is_empty());
@@ -143,6 +164,12 @@ fn flat_sets_the_fragment_flag_only_when_flat() {
 #[test]
 fn indices_select_vertices_and_bad_indices_skip_the_primitive() {
     let clip = circle(4);
-    let prims = run(Triangles, &clip, &id_colors(4), Some(&[3, 1, 0, 0, 9, 1]), &smooth());
+    let prims = run(
+        Triangles,
+        &clip,
+        &id_colors(4),
+        Some(&[3, 1, 0, 0, 9, 1]),
+        &smooth(),
+    );
     assert_eq!(ids(&prims), vec![vec![3, 1, 0]]);
 }

@@ -24,9 +24,19 @@ fn close(a: Vec4, b: Vec4) -> bool {
 #[test]
 fn triangle_crossing_the_near_plane() {
     // v0 is behind the near plane (z + w = −2), v1 and v2 are inside (z + w = 1).
-    let clip = [Vec4::new(-0.5, -0.5, -3.0, 1.0), Vec4::new(0.5, -0.5, 0.0, 1.0), Vec4::new(0.0, 0.5, 0.0, 1.0)];
+    let clip = [
+        Vec4::new(-0.5, -0.5, -3.0, 1.0),
+        Vec4::new(0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.0, 0.5, 0.0, 1.0),
+    ];
     let cols = [colors(0.0), colors(0.3), colors(0.6)];
-    let prims = run(PrimitiveMode::Triangles, &clip, &cols, None, &PrimitiveState::default());
+    let prims = run(
+        PrimitiveMode::Triangles,
+        &clip,
+        &cols,
+        None,
+        &PrimitiveState::default(),
+    );
     // Entering on edge v0→v1: t = d0/(d0 − d1) = −2/(−2 − 1) = 2/3 from the outside vertex v0:
     //   A = v0 + 2/3·(v1 − v0) = (−0.5 + 2/3, −0.5, −3 + 2, 1) = (1/6, −0.5, −1, 1),
     //   colour 0 + 2/3·0.3 = 0.2.
@@ -39,8 +49,12 @@ fn triangle_crossing_the_near_plane() {
     let v1 = window(clip[1]);
     let v2 = window(clip[2]);
     assert_eq!(prims.len(), 2);
-    let Prim::Tri { v: t0, .. } = &prims[0] else { panic!() };
-    let Prim::Tri { v: t1, .. } = &prims[1] else { panic!() };
+    let Prim::Tri { v: t0, .. } = &prims[0] else {
+        panic!()
+    };
+    let Prim::Tri { v: t1, .. } = &prims[1] else {
+        panic!()
+    };
     assert_eq!(t0[0].position, v1);
     assert_eq!(t0[1].position, v2);
     assert!(close(t0[2].position, a), "{:?}", t0[2].position);
@@ -56,9 +70,19 @@ fn triangle_crossing_the_near_plane() {
 #[test]
 fn back_colours_are_interpolated_too() {
     // The same triangle wound clockwise: back-facing, back colours, same t = 2/3.
-    let clip = [Vec4::new(-0.5, -0.5, -3.0, 1.0), Vec4::new(0.0, 0.5, 0.0, 1.0), Vec4::new(0.5, -0.5, 0.0, 1.0)];
+    let clip = [
+        Vec4::new(-0.5, -0.5, -3.0, 1.0),
+        Vec4::new(0.0, 0.5, 0.0, 1.0),
+        Vec4::new(0.5, -0.5, 0.0, 1.0),
+    ];
     let cols = [colors(0.0), colors(0.6), colors(0.3)];
-    let prims = run(PrimitiveMode::Triangles, &clip, &cols, None, &PrimitiveState::default());
+    let prims = run(
+        PrimitiveMode::Triangles,
+        &clip,
+        &cols,
+        None,
+        &PrimitiveState::default(),
+    );
     let got: Vec<f32> = prims
         .iter()
         .flat_map(|p| match p {
@@ -69,7 +93,10 @@ fn back_colours_are_interpolated_too() {
         .collect();
     // Vertices: entering on v0→v1 at 2/3·0.6 = 0.4, leaving on v2→v0 at 2/3·0.3 = 0.2.
     for want in [0.4f32, 0.2, 0.6, 0.3] {
-        assert!(got.iter().any(|g| (g - want).abs() < 1e-6), "{want} not in {got:?}");
+        assert!(
+            got.iter().any(|g| (g - want).abs() < 1e-6),
+            "{want} not in {got:?}"
+        );
     }
     assert!(got.iter().all(|&g| g <= 0.6 + 1e-6));
 }
@@ -77,20 +104,58 @@ fn back_colours_are_interpolated_too() {
 #[test]
 fn triangle_fully_outside_yields_nothing() {
     // All three right of x = w.
-    let clip = [Vec4::new(2.0, 0.0, 0.0, 1.0), Vec4::new(3.0, 0.5, 0.0, 1.0), Vec4::new(2.5, -0.5, 0.0, 1.0)];
-    assert!(run(PrimitiveMode::Triangles, &clip, &[colors(0.0); 3], None, &PrimitiveState::default()).is_empty());
+    let clip = [
+        Vec4::new(2.0, 0.0, 0.0, 1.0),
+        Vec4::new(3.0, 0.5, 0.0, 1.0),
+        Vec4::new(2.5, -0.5, 0.0, 1.0),
+    ];
+    assert!(
+        run(
+            PrimitiveMode::Triangles,
+            &clip,
+            &[colors(0.0); 3],
+            None,
+            &PrimitiveState::default()
+        )
+        .is_empty()
+    );
     // Outside on different planes but not all on one: clipped to nothing is fine, never a panic.
-    let clip = [Vec4::new(2.0, 2.0, 0.0, 1.0), Vec4::new(-2.0, 2.0, 0.0, 1.0), Vec4::new(0.0, 3.0, 0.0, 1.0)];
-    assert!(run(PrimitiveMode::Triangles, &clip, &[colors(0.0); 3], None, &PrimitiveState::default()).is_empty());
+    let clip = [
+        Vec4::new(2.0, 2.0, 0.0, 1.0),
+        Vec4::new(-2.0, 2.0, 0.0, 1.0),
+        Vec4::new(0.0, 3.0, 0.0, 1.0),
+    ];
+    assert!(
+        run(
+            PrimitiveMode::Triangles,
+            &clip,
+            &[colors(0.0); 3],
+            None,
+            &PrimitiveState::default()
+        )
+        .is_empty()
+    );
 }
 
 #[test]
 fn triangle_inside_is_untouched() {
-    let clip = [Vec4::new(-0.5, -0.5, 0.2, 1.0), Vec4::new(0.5, -0.5, 0.2, 1.0), Vec4::new(0.0, 1.0, -1.0, 1.0)];
+    let clip = [
+        Vec4::new(-0.5, -0.5, 0.2, 1.0),
+        Vec4::new(0.5, -0.5, 0.2, 1.0),
+        Vec4::new(0.0, 1.0, -1.0, 1.0),
+    ];
     let cols = [colors(0.1), colors(0.2), colors(0.3)];
-    let prims = run(PrimitiveMode::Triangles, &clip, &cols, None, &PrimitiveState::default());
+    let prims = run(
+        PrimitiveMode::Triangles,
+        &clip,
+        &cols,
+        None,
+        &PrimitiveState::default(),
+    );
     assert_eq!(prims.len(), 1);
-    let Prim::Tri { v, .. } = &prims[0] else { panic!() };
+    let Prim::Tri { v, .. } = &prims[0] else {
+        panic!()
+    };
     for k in 0..3 {
         assert_eq!(v[k].position, window(clip[k]));
         assert_eq!(v[k].primary, cols[k].front_primary);
@@ -102,12 +167,27 @@ fn triangle_inside_is_untouched() {
 fn line_clipped_at_the_left_plane() {
     // d = x + w: d0 = −1, d1 = 1.5 → t0 = d0/(d0 − d1) = 0.4;
     // v0' = v0 + 0.4·(v1 − v0) = (−2 + 0.4·2.5, 0 + 0.4·0.5) = (−1, 0.2) → window (0, 60).
-    let clip = [Vec4::new(-2.0, 0.0, 0.0, 1.0), Vec4::new(0.5, 0.5, 0.0, 1.0)];
+    let clip = [
+        Vec4::new(-2.0, 0.0, 0.0, 1.0),
+        Vec4::new(0.5, 0.5, 0.0, 1.0),
+    ];
     let cols = [colors(0.0), colors(1.0)];
-    let prims = run(PrimitiveMode::Lines, &clip, &cols, None, &PrimitiveState::default());
+    let prims = run(
+        PrimitiveMode::Lines,
+        &clip,
+        &cols,
+        None,
+        &PrimitiveState::default(),
+    );
     assert_eq!(prims.len(), 1);
-    let Prim::Line { v, width, .. } = &prims[0] else { panic!() };
-    assert!(close(v[0].position, Vec4::new(0.0, 60.0, 0.5, 1.0)), "{:?}", v[0].position);
+    let Prim::Line { v, width, .. } = &prims[0] else {
+        panic!()
+    };
+    assert!(
+        close(v[0].position, Vec4::new(0.0, 60.0, 0.5, 1.0)),
+        "{:?}",
+        v[0].position
+    );
     assert!((v[0].primary.x - 0.4).abs() < 1e-6);
     assert_eq!(v[1].position, window(clip[1]));
     assert_eq!(*width, 1.0);
@@ -116,22 +196,51 @@ fn line_clipped_at_the_left_plane() {
 #[test]
 fn line_outside_two_planes_is_dropped() {
     // Crosses the corner region outside the view: t0 + t1 ≥ 1.
-    let clip = [Vec4::new(-3.0, 0.5, 0.0, 1.0), Vec4::new(0.5, 3.0, 0.0, 1.0)];
-    assert!(run(PrimitiveMode::Lines, &clip, &[colors(0.0); 2], None, &PrimitiveState::default()).is_empty());
+    let clip = [
+        Vec4::new(-3.0, 0.5, 0.0, 1.0),
+        Vec4::new(0.5, 3.0, 0.0, 1.0),
+    ];
+    assert!(
+        run(
+            PrimitiveMode::Lines,
+            &clip,
+            &[colors(0.0); 2],
+            None,
+            &PrimitiveState::default()
+        )
+        .is_empty()
+    );
 }
 
 #[test]
 fn points_outside_are_dropped() {
-    let clip = [Vec4::new(0.0, 0.0, 0.0, 1.0), Vec4::new(-1.02, 0.0, 0.0, 1.0), Vec4::new(0.0, 0.0, 1.5, 1.0)];
-    let prims = run(PrimitiveMode::Points, &clip, &[colors(0.0); 3], None, &PrimitiveState::default());
+    let clip = [
+        Vec4::new(0.0, 0.0, 0.0, 1.0),
+        Vec4::new(-1.02, 0.0, 0.0, 1.0),
+        Vec4::new(0.0, 0.0, 1.5, 1.0),
+    ];
+    let prims = run(
+        PrimitiveMode::Points,
+        &clip,
+        &[colors(0.0); 3],
+        None,
+        &PrimitiveState::default(),
+    );
     assert_eq!(prims.len(), 1);
 }
 
 #[test]
 fn flat_colours_survive_clipping() {
-    let clip = [Vec4::new(-0.5, -0.5, -3.0, 1.0), Vec4::new(0.5, -0.5, 0.0, 1.0), Vec4::new(0.0, 0.5, 0.0, 1.0)];
+    let clip = [
+        Vec4::new(-0.5, -0.5, -3.0, 1.0),
+        Vec4::new(0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.0, 0.5, 0.0, 1.0),
+    ];
     let cols = [colors(0.0), colors(0.3), colors(0.6)];
-    let prim = PrimitiveState { flat: true, ..PrimitiveState::default() };
+    let prim = PrimitiveState {
+        flat: true,
+        ..PrimitiveState::default()
+    };
     let prims = run(PrimitiveMode::Triangles, &clip, &cols, None, &prim);
     assert_eq!(prims.len(), 2);
     for p in &prims {
@@ -156,8 +265,21 @@ fn clip_codes_follow_mesa_plane_order() {
 
 #[test]
 fn nan_vertex_discards_the_triangle_without_panicking() {
-    let clip = [Vec4::new(f32::NAN, 0.0, 0.0, 1.0), Vec4::new(0.5, -0.5, 0.0, 1.0), Vec4::new(0.0, 0.5, 0.0, 1.0)];
-    assert!(run(PrimitiveMode::Triangles, &clip, &[colors(0.0); 3], None, &PrimitiveState::default()).is_empty());
+    let clip = [
+        Vec4::new(f32::NAN, 0.0, 0.0, 1.0),
+        Vec4::new(0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.0, 0.5, 0.0, 1.0),
+    ];
+    assert!(
+        run(
+            PrimitiveMode::Triangles,
+            &clip,
+            &[colors(0.0); 3],
+            None,
+            &PrimitiveState::default()
+        )
+        .is_empty()
+    );
 }
 
 /// Colours that are an affine function of the clip position: clipping must keep that
@@ -165,7 +287,12 @@ fn nan_vertex_discards_the_triangle_without_panicking() {
 /// and position with the same t (§2.14.8).
 fn affine_colors(p: Vec4, m: [f32; 4]) -> VertexColors {
     let f = |k: f32| Vec4::new(m[0] * p.x + k, m[1] * p.y - k, m[2] * p.z + m[3] * p.w, k);
-    VertexColors { front_primary: f(0.0), front_secondary: f(1.0), back_primary: f(2.0), back_secondary: f(3.0) }
+    VertexColors {
+        front_primary: f(0.0),
+        front_secondary: f(1.0),
+        back_primary: f(2.0),
+        back_secondary: f(3.0),
+    }
 }
 
 proptest! {
@@ -201,12 +328,35 @@ proptest! {
 
 /// glViewport(16,16,32,32) + glOrtho(0,32,0,32,−1,1): the OSMesa experiment of the report.
 fn clipped_triangle_in(mode: glimmer_state::PolygonMode) -> Vec<Prim> {
-    let vp = Viewport { x: 16, y: 16, width: 32, height: 32, near: 0.0, far: 1.0 };
+    let vp = Viewport {
+        x: 16,
+        y: 16,
+        width: 32,
+        height: 32,
+        near: 0.0,
+        far: 1.0,
+    };
     let obj = [(-10.0f32, 4.0f32), (28.0, 6.0), (14.0, 28.0)];
-    let clip: Vec<Vec4> = obj.iter().map(|&(x, y)| Vec4::new(x / 16.0 - 1.0, y / 16.0 - 1.0, 0.0, 1.0)).collect();
-    let s = PrimitiveState { polygon_mode: [mode; 2], ..PrimitiveState::default() };
+    let clip: Vec<Vec4> = obj
+        .iter()
+        .map(|&(x, y)| Vec4::new(x / 16.0 - 1.0, y / 16.0 - 1.0, 0.0, 1.0))
+        .collect();
+    let s = PrimitiveState {
+        polygon_mode: [mode; 2],
+        ..PrimitiveState::default()
+    };
     let mut rec = Recorder::default();
-    glimmer_geometry::draw(PrimitiveMode::Triangles, &clip, &[colors(1.0); 3], None, None, &s, &vp, &Default::default(), &mut rec);
+    glimmer_geometry::draw(
+        PrimitiveMode::Triangles,
+        &clip,
+        &[colors(1.0); 3],
+        None,
+        None,
+        &s,
+        &vp,
+        &Default::default(),
+        &mut rec,
+    );
     rec.prims
 }
 
@@ -216,10 +366,21 @@ fn clipped_triangle_in_point_mode_marks_entry_vertices_only() {
     // enters at x = 16 is a polygon vertex; the one where v2→v0 leaves is not.
     // Entry: t = 10/38 along v0→v1, y = 4 + 2·10/38 → window (16, 16 + 4.526).
     let p = clipped_triangle_in(glimmer_state::PolygonMode::Point);
-    let pos: Vec<Vec4> = p.iter().map(|p| match p { Prim::Point { v, .. } => v.position, _ => panic!() }).collect();
+    let pos: Vec<Vec4> = p
+        .iter()
+        .map(|p| match p {
+            Prim::Point { v, .. } => v.position,
+            _ => panic!(),
+        })
+        .collect();
     assert_eq!(pos.len(), 3);
     assert_eq!(pos[0].truncate().truncate(), glam::Vec2::new(44.0, 22.0));
-    assert!((pos[1].truncate().truncate() - glam::Vec2::new(16.0, 16.0 + 4.0 + 20.0 / 38.0)).abs().max_element() < 1e-4);
+    assert!(
+        (pos[1].truncate().truncate() - glam::Vec2::new(16.0, 16.0 + 4.0 + 20.0 / 38.0))
+            .abs()
+            .max_element()
+            < 1e-4
+    );
     assert_eq!(pos[2].truncate().truncate(), glam::Vec2::new(30.0, 44.0));
 }
 
@@ -230,6 +391,9 @@ fn clipped_triangle_in_line_mode_has_no_edge_along_the_clip_plane() {
     assert_eq!(p.len(), 3);
     for prim in &p {
         let Prim::Line { v, .. } = prim else { panic!() };
-        assert!(!(v[0].position.x <= 16.0 + 1e-4 && v[1].position.x <= 16.0 + 1e-4), "line along the clip plane: {v:?}");
+        assert!(
+            !(v[0].position.x <= 16.0 + 1e-4 && v[1].position.x <= 16.0 + 1e-4),
+            "line along the clip plane: {v:?}"
+        );
     }
 }

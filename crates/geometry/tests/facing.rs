@@ -9,7 +9,11 @@ use glimmer_state::{Face, FrontFace, PolygonMode, PrimitiveMode};
 
 /// Counter-clockwise in window coordinates (y up).
 fn ccw() -> Vec<Vec4> {
-    vec![Vec4::new(-0.5, -0.5, 0.0, 1.0), Vec4::new(0.5, -0.5, 0.0, 1.0), Vec4::new(0.0, 0.5, 0.0, 1.0)]
+    vec![
+        Vec4::new(-0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.0, 0.5, 0.0, 1.0),
+    ]
 }
 fn cw() -> Vec<Vec4> {
     let mut v = ccw();
@@ -18,16 +22,31 @@ fn cw() -> Vec<Vec4> {
 }
 /// Three collinear points.
 fn zero_area() -> Vec<Vec4> {
-    vec![Vec4::new(-0.5, -0.5, 0.0, 1.0), Vec4::new(0.0, 0.0, 0.0, 1.0), Vec4::new(0.5, 0.5, 0.0, 1.0)]
+    vec![
+        Vec4::new(-0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.0, 0.0, 0.0, 1.0),
+        Vec4::new(0.5, 0.5, 0.0, 1.0),
+    ]
 }
 
 fn state(front_face: FrontFace, cull: Option<Face>, modes: [PolygonMode; 2]) -> PrimitiveState {
-    PrimitiveState { front_face, cull, polygon_mode: modes, ..PrimitiveState::default() }
+    PrimitiveState {
+        front_face,
+        cull,
+        polygon_mode: modes,
+        ..PrimitiveState::default()
+    }
 }
 const FILL: [PolygonMode; 2] = [PolygonMode::Fill; 2];
 
 fn tris(clip: &[Vec4], s: &PrimitiveState) -> Vec<Prim> {
-    run(PrimitiveMode::Triangles, clip, &id_colors(clip.len()), None, s)
+    run(
+        PrimitiveMode::Triangles,
+        clip,
+        &id_colors(clip.len()),
+        None,
+        s,
+    )
 }
 
 #[test]
@@ -64,14 +83,24 @@ fn culling_each_face() {
     assert!(tris(&cw(), &s(Face::FrontAndBack)).is_empty());
     // Lines and points are never culled.
     let clip = ccw();
-    let p = run(PrimitiveMode::LineLoop, &clip, &id_colors(3), None, &s(Face::FrontAndBack));
+    let p = run(
+        PrimitiveMode::LineLoop,
+        &clip,
+        &id_colors(3),
+        None,
+        &s(Face::FrontAndBack),
+    );
     assert_eq!(p.len(), 3);
 }
 
 #[test]
 fn lines_and_points_take_the_front_colour() {
     let clip = ccw();
-    for mode in [PrimitiveMode::Lines, PrimitiveMode::LineStrip, PrimitiveMode::Points] {
+    for mode in [
+        PrimitiveMode::Lines,
+        PrimitiveMode::LineStrip,
+        PrimitiveMode::Points,
+    ] {
         let p = run(mode, &clip, &id_colors(3), None, &PrimitiveState::default());
         assert!(!p.is_empty());
         for prim in &p {
@@ -86,7 +115,10 @@ fn lines_and_points_take_the_front_colour() {
 
 #[test]
 fn polygon_mode_line_draws_the_triangle_edges_in_mesa_order() {
-    let s = PrimitiveState { line_width: 3.0, ..state(FrontFace::Ccw, None, [PolygonMode::Line, PolygonMode::Fill]) };
+    let s = PrimitiveState {
+        line_width: 3.0,
+        ..state(FrontFace::Ccw, None, [PolygonMode::Line, PolygonMode::Fill])
+    };
     let p = tris(&ccw(), &s);
     // draw_pipe_unfilled: edge 2 (v2→v0), edge 0 (v0→v1), edge 1 (v1→v2).
     assert_eq!(ids(&p), vec![vec![2, 0], vec![0, 1], vec![1, 2]]);
@@ -98,17 +130,31 @@ fn polygon_mode_line_draws_the_triangle_edges_in_mesa_order() {
 #[test]
 fn polygon_mode_line_skips_quad_and_polygon_diagonals() {
     let s = state(FrontFace::Ccw, None, [PolygonMode::Line; 2]);
-    let quad = [Vec4::new(-0.5, -0.5, 0.0, 1.0), Vec4::new(0.5, -0.5, 0.0, 1.0), Vec4::new(0.5, 0.5, 0.0, 1.0), Vec4::new(-0.5, 0.5, 0.0, 1.0)];
+    let quad = [
+        Vec4::new(-0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.5, 0.5, 0.0, 1.0),
+        Vec4::new(-0.5, 0.5, 0.0, 1.0),
+    ];
     let p = run(PrimitiveMode::Quads, &quad, &id_colors(4), None, &s);
     // (0,1,3): edge 2 = 3→0, edge 0 = 0→1; (1,2,3): edge 0 = 1→2, edge 1 = 2→3.
-    assert_eq!(ids(&p), vec![vec![3, 0], vec![0, 1], vec![1, 2], vec![2, 3]]);
+    assert_eq!(
+        ids(&p),
+        vec![vec![3, 0], vec![0, 1], vec![1, 2], vec![2, 3]]
+    );
     let p = run(PrimitiveMode::Polygon, &quad, &id_colors(4), None, &s);
     // (1,2,0): edge 2 = 0→1, edge 0 = 1→2; (2,3,0): edge 0 = 2→3, edge 1 = 3→0.
-    assert_eq!(ids(&p), vec![vec![0, 1], vec![1, 2], vec![2, 3], vec![3, 0]]);
+    assert_eq!(
+        ids(&p),
+        vec![vec![0, 1], vec![1, 2], vec![2, 3], vec![3, 0]]
+    );
     let strip = [quad[0], quad[1], quad[3], quad[2]];
     let p = run(PrimitiveMode::QuadStrip, &strip, &id_colors(4), None, &s);
     // (2,0,3): edge 2 = 3→2, edge 0 = 2→0; (0,1,3): edge 0 = 0→1, edge 1 = 1→3.
-    assert_eq!(ids(&p), vec![vec![3, 2], vec![2, 0], vec![0, 1], vec![1, 3]]);
+    assert_eq!(
+        ids(&p),
+        vec![vec![3, 2], vec![2, 0], vec![0, 1], vec![1, 3]]
+    );
 }
 
 #[test]
@@ -117,19 +163,47 @@ fn edge_flags_hide_edges_that_start_at_a_flagged_vertex() {
     let clip = ccw();
     let mut rec = Recorder::default();
     let flags = [true, false, true];
-    draw(PrimitiveMode::Triangles, &clip, &id_colors(3), Some(&flags), None, &s, &viewport(), &FragmentState::default(), &mut rec);
+    draw(
+        PrimitiveMode::Triangles,
+        &clip,
+        &id_colors(3),
+        Some(&flags),
+        None,
+        &s,
+        &viewport(),
+        &FragmentState::default(),
+        &mut rec,
+    );
     // The edge 1→2 starts at vertex 1 (flag false): gone.
     assert_eq!(ids(&rec.prims), vec![vec![2, 0], vec![0, 1]]);
     let s = state(FrontFace::Ccw, None, [PolygonMode::Point; 2]);
     let mut rec = Recorder::default();
-    draw(PrimitiveMode::Triangles, &clip, &id_colors(3), Some(&flags), None, &s, &viewport(), &FragmentState::default(), &mut rec);
+    draw(
+        PrimitiveMode::Triangles,
+        &clip,
+        &id_colors(3),
+        Some(&flags),
+        None,
+        &s,
+        &viewport(),
+        &FragmentState::default(),
+        &mut rec,
+    );
     assert_eq!(ids(&rec.prims), vec![vec![0], vec![2]]);
 }
 
 #[test]
 fn polygon_mode_point_draws_each_polygon_vertex_once() {
-    let s = PrimitiveState { point_size: 4.0, ..state(FrontFace::Ccw, None, [PolygonMode::Point; 2]) };
-    let quad = [Vec4::new(-0.5, -0.5, 0.0, 1.0), Vec4::new(0.5, -0.5, 0.0, 1.0), Vec4::new(0.5, 0.5, 0.0, 1.0), Vec4::new(-0.5, 0.5, 0.0, 1.0)];
+    let s = PrimitiveState {
+        point_size: 4.0,
+        ..state(FrontFace::Ccw, None, [PolygonMode::Point; 2])
+    };
+    let quad = [
+        Vec4::new(-0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.5, -0.5, 0.0, 1.0),
+        Vec4::new(0.5, 0.5, 0.0, 1.0),
+        Vec4::new(-0.5, 0.5, 0.0, 1.0),
+    ];
     let p = run(PrimitiveMode::Quads, &quad, &id_colors(4), None, &s);
     // (0,1,3) owns edges 0 and 2 → points 0 and 3; (1,2,3) owns edges 0 and 1 → points 1 and 2.
     assert_eq!(ids(&p), vec![vec![0], vec![3], vec![1], vec![2]]);
@@ -163,10 +237,16 @@ fn zero_area_mode_colour_and_culling_follow_mesa() {
     let modes = [PolygonMode::Line, PolygonMode::Point];
     let p = tris(&zero_area(), &state(FrontFace::Ccw, None, modes));
     assert_eq!(p.len(), 3);
-    assert!(p.iter().all(|p| matches!(p, Prim::Point { v, .. } if !is_back(v))));
+    assert!(
+        p.iter()
+            .all(|p| matches!(p, Prim::Point { v, .. } if !is_back(v)))
+    );
     let p = tris(&zero_area(), &state(FrontFace::Cw, None, modes));
     assert_eq!(p.len(), 3);
-    assert!(p.iter().all(|p| matches!(p, Prim::Line { v, .. } if v.iter().all(|v| !is_back(v)))));
+    assert!(
+        p.iter()
+            .all(|p| matches!(p, Prim::Line { v, .. } if v.iter().all(|v| !is_back(v))))
+    );
     // Culling sees a back face under both conventions: cull BACK removes it, cull FRONT keeps
     // it, and with FRONT culled the front mode is replaced by the back mode (POINT).
     for ff in [FrontFace::Ccw, FrontFace::Cw] {

@@ -8,10 +8,29 @@ use glimmer_geometry::{PrimitiveState, Viewport, draw};
 use glimmer_raster::{FragmentState, Framebuffer, Scene};
 use glimmer_state::{PolygonMode, PrimitiveMode, VertexColors};
 
-const QUAD: [[f32; 4]; 4] = [[-0.9, -0.8, 0.0, 1.0], [0.85, -0.9, 0.0, 1.0], [0.9, 0.9, 0.0, 1.0], [-0.8, 0.85, 0.0, 1.0]];
-const COL: [[f32; 3]; 4] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]];
-const NEAR_TRI: [[f32; 4]; 3] = [[-0.5, -0.7, -2.0, 1.0], [1.6, -1.2, 1.0, 2.0], [0.1, 1.5, 0.5, 1.8]];
-const SIDE_QUAD: [[f32; 4]; 4] = [[-0.9, -0.8, 0.0, 1.0], [1.4, -0.9, 0.0, 1.0], [0.9, 0.9, 0.0, 1.0], [-0.8, 0.85, 0.0, 1.0]];
+const QUAD: [[f32; 4]; 4] = [
+    [-0.9, -0.8, 0.0, 1.0],
+    [0.85, -0.9, 0.0, 1.0],
+    [0.9, 0.9, 0.0, 1.0],
+    [-0.8, 0.85, 0.0, 1.0],
+];
+const COL: [[f32; 3]; 4] = [
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [1.0, 1.0, 1.0],
+];
+const NEAR_TRI: [[f32; 4]; 3] = [
+    [-0.5, -0.7, -2.0, 1.0],
+    [1.6, -1.2, 1.0, 2.0],
+    [0.1, 1.5, 0.5, 1.8],
+];
+const SIDE_QUAD: [[f32; 4]; 4] = [
+    [-0.9, -0.8, 0.0, 1.0],
+    [1.4, -0.9, 0.0, 1.0],
+    [0.9, 0.9, 0.0, 1.0],
+    [-0.8, 0.85, 0.0, 1.0],
+];
 const STRIP: [[f32; 4]; 8] = [
     [-0.9, -0.9, 0.0, 1.0],
     [-0.9, 0.9, 0.0, 1.0],
@@ -35,14 +54,38 @@ const SCOL: [[f32; 3]; 8] = [
 
 fn verts(p: &[[f32; 4]], c: &[[f32; 3]]) -> (Vec<Vec4>, Vec<VertexColors>) {
     let clip = p.iter().map(|v| Vec4::from_array(*v)).collect();
-    let colors = c.iter().map(|c| VertexColors::both(Vec4::new(c[0], c[1], c[2], 1.0), Vec4::new(0.0, 0.0, 0.0, 1.0))).collect();
+    let colors = c
+        .iter()
+        .map(|c| {
+            VertexColors::both(
+                Vec4::new(c[0], c[1], c[2], 1.0),
+                Vec4::new(0.0, 0.0, 0.0, 1.0),
+            )
+        })
+        .collect();
     (clip, colors)
 }
 
-fn render(mode: PrimitiveMode, p: &[[f32; 4]], c: &[[f32; 3]], indices: Option<&[u32]>, prim: PrimitiveState) -> Framebuffer {
+fn render(
+    mode: PrimitiveMode,
+    p: &[[f32; 4]],
+    c: &[[f32; 3]],
+    indices: Option<&[u32]>,
+    prim: PrimitiveState,
+) -> Framebuffer {
     let (clip, colors) = verts(p, c);
     let mut scene = Scene::new();
-    draw(mode, &clip, &colors, None, indices, &prim, &Viewport::new(64, 64), &FragmentState::default(), &mut scene);
+    draw(
+        mode,
+        &clip,
+        &colors,
+        None,
+        indices,
+        &prim,
+        &Viewport::new(64, 64),
+        &FragmentState::default(),
+        &mut scene,
+    );
     let mut fb = Framebuffer::new(64, 64, 24).expect("framebuffer");
     scene.render_with_threads(&mut fb, 1);
     fb
@@ -59,7 +102,13 @@ fn mismatches(name: &str, fb: &Framebuffer) -> usize {
         inexact += usize::from(px[..] != w[..]);
         if px.iter().zip(w).any(|(a, b)| a.abs_diff(*b) > 1) {
             if bad < 5 {
-                eprintln!("{name}: pixel ({}, {}) ours {:?} mesa {:?}", i % 64, i / 64, px, w);
+                eprintln!(
+                    "{name}: pixel ({}, {}) ours {:?} mesa {:?}",
+                    i % 64,
+                    i / 64,
+                    px,
+                    w
+                );
             }
             bad += 1;
         }
@@ -72,7 +121,10 @@ fn smooth() -> PrimitiveState {
     PrimitiveState::default()
 }
 fn flat() -> PrimitiveState {
-    PrimitiveState { flat: true, ..PrimitiveState::default() }
+    PrimitiveState {
+        flat: true,
+        ..PrimitiveState::default()
+    }
 }
 
 #[test]
@@ -83,7 +135,13 @@ fn smooth_quad_non_indexed_matches_mesa() {
 
 #[test]
 fn smooth_quad_display_list_matches_mesa_when_indexed() {
-    let fb = render(PrimitiveMode::Quads, &QUAD, &COL, Some(&[0, 1, 2, 3]), smooth());
+    let fb = render(
+        PrimitiveMode::Quads,
+        &QUAD,
+        &COL,
+        Some(&[0, 1, 2, 3]),
+        smooth(),
+    );
     assert_eq!(mismatches("quad_smooth_indexed", &fb), 0);
     // And the two Mesa paths really differ: the non-indexed split is visibly different.
     let other = render(PrimitiveMode::Quads, &QUAD, &COL, None, smooth());
@@ -92,13 +150,22 @@ fn smooth_quad_display_list_matches_mesa_when_indexed() {
 
 #[test]
 fn near_clipped_triangle_matches_mesa() {
-    let fb = render(PrimitiveMode::Triangles, &NEAR_TRI, &COL[..3], None, smooth());
+    let fb = render(
+        PrimitiveMode::Triangles,
+        &NEAR_TRI,
+        &COL[..3],
+        None,
+        smooth(),
+    );
     assert_eq!(mismatches("near_clipped_triangle", &fb), 0);
 }
 
 #[test]
 fn near_clipped_triangle_in_line_mode_matches_mesa() {
-    let prim = PrimitiveState { polygon_mode: [PolygonMode::Line; 2], ..smooth() };
+    let prim = PrimitiveState {
+        polygon_mode: [PolygonMode::Line; 2],
+        ..smooth()
+    };
     let fb = render(PrimitiveMode::Triangles, &NEAR_TRI, &COL[..3], None, prim);
     assert_eq!(mismatches("near_clipped_triangle_lines", &fb), 0);
 }
@@ -149,11 +216,27 @@ fn two_sided(mode: PolygonMode) -> Framebuffer {
         back_secondary: Vec4::new(0.0, 0.0, 0.0, 1.0),
     };
     let colors = vec![c; clip.len()];
-    let prim = PrimitiveState { polygon_mode: [mode; 2], ..smooth() };
+    let prim = PrimitiveState {
+        polygon_mode: [mode; 2],
+        ..smooth()
+    };
     // Lighting on: colour sum is on (the secondary is black here).
-    let fragment = FragmentState { color_sum: true, ..FragmentState::default() };
+    let fragment = FragmentState {
+        color_sum: true,
+        ..FragmentState::default()
+    };
     let mut scene = Scene::new();
-    draw(PrimitiveMode::Triangles, &clip, &colors, None, None, &prim, &Viewport::new(64, 64), &fragment, &mut scene);
+    draw(
+        PrimitiveMode::Triangles,
+        &clip,
+        &colors,
+        None,
+        None,
+        &prim,
+        &Viewport::new(64, 64),
+        &fragment,
+        &mut scene,
+    );
     let mut fb = Framebuffer::new(64, 64, 24).expect("framebuffer");
     scene.render_with_threads(&mut fb, 1);
     fb
@@ -161,10 +244,16 @@ fn two_sided(mode: PolygonMode) -> Framebuffer {
 
 #[test]
 fn two_sided_fill_matches_mesa() {
-    assert_eq!(mismatches("two_sided_fill", &two_sided(PolygonMode::Fill)), 0);
+    assert_eq!(
+        mismatches("two_sided_fill", &two_sided(PolygonMode::Fill)),
+        0
+    );
 }
 
 #[test]
 fn two_sided_lines_with_a_zero_area_triangle_match_mesa() {
-    assert_eq!(mismatches("two_sided_lines", &two_sided(PolygonMode::Line)), 0);
+    assert_eq!(
+        mismatches("two_sided_lines", &two_sided(PolygonMode::Line)),
+        0
+    );
 }

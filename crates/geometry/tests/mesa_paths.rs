@@ -17,7 +17,13 @@ fn quads(n: usize) -> Vec<Vec4> {
 }
 
 fn first_quad(clip: &[Vec4], prim: &PrimitiveState) -> Vec<Vec<usize>> {
-    let p = run(PrimitiveMode::Quads, clip, &id_colors(clip.len()), None, prim);
+    let p = run(
+        PrimitiveMode::Quads,
+        clip,
+        &id_colors(clip.len()),
+        None,
+        prim,
+    );
     ids(&p[..2])
 }
 
@@ -55,7 +61,10 @@ fn non_fill_polygon_modes_use_the_pipeline_split() {
     let rev: Vec<Vec4> = v.iter().rev().copied().collect();
     let p = run(PrimitiveMode::Quads, &rev, &id_colors(4), None, &culled);
     assert_eq!(ids(&p), vec![vec![0, 1, 2], vec![0, 2, 3]]);
-    let line = PrimitiveState { polygon_mode: [PolygonMode::Fill, PolygonMode::Line], ..PrimitiveState::default() };
+    let line = PrimitiveState {
+        polygon_mode: [PolygonMode::Fill, PolygonMode::Line],
+        ..PrimitiveState::default()
+    };
     let p = run(PrimitiveMode::Quads, &v, &id_colors(4), None, &line);
     assert_eq!(ids(&p), vec![vec![0, 1, 3], vec![1, 2, 3]]);
 }

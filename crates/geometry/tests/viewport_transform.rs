@@ -5,16 +5,36 @@ use glimmer_geometry::{NormalTransform, Viewport, transform_positions};
 
 #[test]
 fn viewport_and_depth_range() {
-    let vp = Viewport { x: 10, y: 20, width: 200, height: 100, near: 0.25, far: 0.75 };
+    let vp = Viewport {
+        x: 10,
+        y: 20,
+        width: 200,
+        height: 100,
+        near: 0.25,
+        far: 0.75,
+    };
     // ndc = (0.5, −0.5, 0.5)/2 = (0.25, −0.25, 0.25)
     // x_w = 0.25·100 + (10 + 100) = 135; y_w = −0.25·50 + (20 + 50) = 57.5;
     // z_w = 0.25·(0.75 − 0.25)/2 + (0.25 + 0.75)/2 = 0.0625 + 0.5 = 0.5625; w = 1/2.
-    assert_eq!(vp.to_window(Vec4::new(0.5, -0.5, 0.5, 2.0)), Vec4::new(135.0, 57.5, 0.5625, 0.5));
+    assert_eq!(
+        vp.to_window(Vec4::new(0.5, -0.5, 0.5, 2.0)),
+        Vec4::new(135.0, 57.5, 0.5625, 0.5)
+    );
     // The corners of the view volume land on the viewport's edges and the depth range ends.
-    assert_eq!(vp.to_window(Vec4::new(-1.0, -1.0, -1.0, 1.0)), Vec4::new(10.0, 20.0, 0.25, 1.0));
-    assert_eq!(vp.to_window(Vec4::new(1.0, 1.0, 1.0, 1.0)), Vec4::new(210.0, 120.0, 0.75, 1.0));
+    assert_eq!(
+        vp.to_window(Vec4::new(-1.0, -1.0, -1.0, 1.0)),
+        Vec4::new(10.0, 20.0, 0.25, 1.0)
+    );
+    assert_eq!(
+        vp.to_window(Vec4::new(1.0, 1.0, 1.0, 1.0)),
+        Vec4::new(210.0, 120.0, 0.75, 1.0)
+    );
     // A reversed depth range maps near to 1.
-    let rev = Viewport { near: 1.0, far: 0.0, ..Viewport::new(4, 4) };
+    let rev = Viewport {
+        near: 1.0,
+        far: 0.0,
+        ..Viewport::new(4, 4)
+    };
     assert_eq!(rev.to_window(Vec4::new(0.0, 0.0, -1.0, 1.0)).z, 1.0);
 }
 
@@ -27,7 +47,12 @@ fn positions_use_the_mvp_product() {
     transform_positions(&mv, &p, &obj, &mut eye, &mut clip);
     // eye = 2·(1,1,1) + (1,2,3) = (3,4,5); clip = (3/4, 4/4, −5/10, 1).
     assert_eq!(eye[0], Vec4::new(3.0, 4.0, 5.0, 1.0));
-    assert!((clip[0] - Vec4::new(0.75, 1.0, -0.5, 1.0)).abs().max_element() < 1e-6);
+    assert!(
+        (clip[0] - Vec4::new(0.75, 1.0, -0.5, 1.0))
+            .abs()
+            .max_element()
+            < 1e-6
+    );
 }
 
 #[test]
@@ -39,11 +64,21 @@ fn normals_use_the_inverse_transpose_under_non_uniform_scale() {
     // (1,0,0) → (1,−1,0): the plane x = 0 becomes x' = y'.
     let shear = Mat4::from_cols(Vec4::X, Vec4::new(1.0, 1.0, 0.0, 0.0), Vec4::Z, Vec4::W);
     let t = NormalTransform::new(&shear, false, false);
-    assert!((t.apply(Vec3::X) - Vec3::new(1.0, -1.0, 0.0)).abs().max_element() < 1e-6);
+    assert!(
+        (t.apply(Vec3::X) - Vec3::new(1.0, -1.0, 0.0))
+            .abs()
+            .max_element()
+            < 1e-6
+    );
     // NORMALIZE: (1,−1,0)/√2.
     let t = NormalTransform::new(&shear, true, false);
     let h = std::f32::consts::FRAC_1_SQRT_2;
-    assert!((t.apply(Vec3::X) - Vec3::new(h, -h, 0.0)).abs().max_element() < 1e-6);
+    assert!(
+        (t.apply(Vec3::X) - Vec3::new(h, -h, 0.0))
+            .abs()
+            .max_element()
+            < 1e-6
+    );
 }
 
 #[test]

@@ -8,9 +8,20 @@ use glimmer_state::{PrimitiveMode, VertexColors};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Prim {
-    Tri { flat: bool, v: [RasterVertex; 3] },
-    Line { flat: bool, v: [RasterVertex; 2], width: f32 },
-    Point { flat: bool, v: RasterVertex, size: f32 },
+    Tri {
+        flat: bool,
+        v: [RasterVertex; 3],
+    },
+    Line {
+        flat: bool,
+        v: [RasterVertex; 2],
+        width: f32,
+    },
+    Point {
+        flat: bool,
+        v: RasterVertex,
+        size: f32,
+    },
 }
 
 #[derive(Default, Debug)]
@@ -20,13 +31,24 @@ pub struct Recorder {
 
 impl PrimitiveSink for Recorder {
     fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
-        self.prims.push(Prim::Tri { flat: state.flat, v });
+        self.prims.push(Prim::Tri {
+            flat: state.flat,
+            v,
+        });
     }
     fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
-        self.prims.push(Prim::Line { flat: state.flat, v, width });
+        self.prims.push(Prim::Line {
+            flat: state.flat,
+            v,
+            width,
+        });
     }
     fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
-        self.prims.push(Prim::Point { flat: state.flat, v, size });
+        self.prims.push(Prim::Point {
+            flat: state.flat,
+            v,
+            size,
+        });
     }
 }
 
@@ -36,7 +58,12 @@ pub fn id_colors(n: usize) -> Vec<VertexColors> {
     (0..n)
         .map(|i| {
             let c = |base: f32| Vec4::new(base + i as f32, 0.0, 0.0, 1.0);
-            VertexColors { front_primary: c(0.0), front_secondary: c(200.0), back_primary: c(100.0), back_secondary: c(300.0) }
+            VertexColors {
+                front_primary: c(0.0),
+                front_secondary: c(200.0),
+                back_primary: c(100.0),
+                back_secondary: c(300.0),
+            }
         })
         .collect()
 }
@@ -65,9 +92,25 @@ pub fn viewport() -> Viewport {
     Viewport::new(100, 100)
 }
 
-pub fn run(mode: PrimitiveMode, clip: &[Vec4], colors: &[VertexColors], indices: Option<&[u32]>, prim: &PrimitiveState) -> Vec<Prim> {
+pub fn run(
+    mode: PrimitiveMode,
+    clip: &[Vec4],
+    colors: &[VertexColors],
+    indices: Option<&[u32]>,
+    prim: &PrimitiveState,
+) -> Vec<Prim> {
     let mut rec = Recorder::default();
-    draw(mode, clip, colors, None, indices, prim, &viewport(), &FragmentState::default(), &mut rec);
+    draw(
+        mode,
+        clip,
+        colors,
+        None,
+        indices,
+        prim,
+        &viewport(),
+        &FragmentState::default(),
+        &mut rec,
+    );
     rec.prims
 }
 
@@ -90,7 +133,11 @@ pub fn window(p: Vec4) -> Vec4 {
 
 /// The vertex ids of each primitive found by window position (works under flat shading).
 pub fn pos_ids(prims: &[Prim], clip: &[Vec4]) -> Vec<Vec<usize>> {
-    let find = |v: &RasterVertex| clip.iter().position(|&c| window(c) == v.position).expect("vertex not from the input");
+    let find = |v: &RasterVertex| {
+        clip.iter()
+            .position(|&c| window(c) == v.position)
+            .expect("vertex not from the input")
+    };
     prims
         .iter()
         .map(|p| match p {
