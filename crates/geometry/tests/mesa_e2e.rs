@@ -257,3 +257,36 @@ fn two_sided_lines_with_a_zero_area_triangle_match_mesa() {
         0
     );
 }
+
+const LINES: [[f32; 4]; 6] = [
+    [-1.6, -0.5, 0.0, 1.0],
+    [0.6, 0.3, 0.0, 1.0],
+    [0.2, -0.8, -1.8, 1.0],
+    [-0.3, 0.6, 0.4, 1.5],
+    [0.5, -0.2, 0.3, 1.2],
+    [0.9, 2.3, 0.1, 1.7],
+];
+const POINTS: [[f32; 4]; 6] = [
+    [-0.98, 0.0, 0.0, 1.0],
+    [-1.01, 0.5, 0.0, 1.0],
+    [0.97, -0.97, 0.0, 1.0],
+    [0.0, 0.99, 0.0, 1.0],
+    [0.3, 0.3, 1.2, 1.0],
+    [0.5, -0.5, 0.9, 1.0],
+];
+
+#[test]
+fn clipped_lines_match_mesa() {
+    let fb = render(PrimitiveMode::Lines, &LINES, &SCOL[..6], None, smooth());
+    assert_eq!(mismatches("clipped_lines", &fb), 0);
+    let wide = PrimitiveState { line_width: 3.0, ..smooth() };
+    let fb = render(PrimitiveMode::Lines, &LINES, &SCOL[..6], None, wide);
+    assert_eq!(mismatches("clipped_lines_wide", &fb), 0);
+}
+
+#[test]
+fn points_near_the_edges_match_mesa() {
+    let prim = PrimitiveState { point_size: 5.0, ..smooth() };
+    let fb = render(PrimitiveMode::Points, &POINTS, &SCOL[..6], None, prim);
+    assert_eq!(mismatches("points_near_edges", &fb), 0);
+}

@@ -33,6 +33,13 @@ static const float TWO_SIDED[9][4] = {{-0.9f,-0.9f,0,1},{-0.1f,-0.9f,0,1},{-0.5f
                                       {0.1f,-0.9f,-1.5f,1},{0.5f,0.2f,0.5f,1},{0.9f,-0.9f,0,1},
                                       {-0.9f,0.1f,0,1},{-0.5f,0.5f,0,1},{-0.1f,0.9f,0,1}};
 
+/* Lines crossing the left plane, the near plane, and the top plane (with w != 1). */
+static const float LINES[6][4] = {{-1.6f,-0.5f,0,1},{0.6f,0.3f,0,1},{0.2f,-0.8f,-1.8f,1},{-0.3f,0.6f,0.4f,1.5f},
+                                  {0.5f,-0.2f,0.3f,1.2f},{0.9f,2.3f,0.1f,1.7f}};
+/* Points inside near the edges, one just outside left, one beyond far. */
+static const float POINTS[6][4] = {{-0.98f,0.0f,0,1},{-1.01f,0.5f,0,1},{0.97f,-0.97f,0,1},{0.0f,0.99f,0,1},
+                                   {0.3f,0.3f,1.2f,1},{0.5f,-0.5f,0.9f,1}};
+
 int main(void) {
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
   if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) return 1;
@@ -62,6 +69,17 @@ int main(void) {
   glBegin(GL_TRIANGLE_STRIP); for (int i = 0; i < 8; i++) { glColor3fv(SCOL[i]); glVertex4fv(STRIP[i]); } glEnd();
   save("triangle_strip_smooth");
   glShadeModel(GL_SMOOTH);
+
+  for (int wide = 0; wide < 2; wide++) {
+    glLineWidth(wide ? 3.0f : 1.0f);
+    glBegin(GL_LINES); for (int i = 0; i < 6; i++) { glColor3fv(SCOL[i]); glVertex4fv(LINES[i]); } glEnd();
+    save(wide ? "clipped_lines_wide" : "clipped_lines");
+  }
+  glLineWidth(1.0f);
+  glPointSize(5.0f);
+  glBegin(GL_POINTS); for (int i = 0; i < 6; i++) { glColor3fv(SCOL[i]); glVertex4fv(POINTS[i]); } glEnd();
+  save("points_near_edges");
+  glPointSize(1.0f);
 
   /* Two-sided lighting with ambient-only materials: front colour (1,0,0,1), back (0,0,1,1). */
   { GLfloat red[4] = {1,0,0,1}, blue[4] = {0,0,1,1}, black[4] = {0,0,0,1}, one[4] = {1,1,1,1};
