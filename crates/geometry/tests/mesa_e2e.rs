@@ -279,14 +279,83 @@ const POINTS: [[f32; 4]; 6] = [
 fn clipped_lines_match_mesa() {
     let fb = render(PrimitiveMode::Lines, &LINES, &SCOL[..6], None, smooth());
     assert_eq!(mismatches("clipped_lines", &fb), 0);
-    let wide = PrimitiveState { line_width: 3.0, ..smooth() };
+    let wide = PrimitiveState {
+        line_width: 3.0,
+        ..smooth()
+    };
     let fb = render(PrimitiveMode::Lines, &LINES, &SCOL[..6], None, wide);
     assert_eq!(mismatches("clipped_lines_wide", &fb), 0);
 }
 
 #[test]
 fn points_near_the_edges_match_mesa() {
-    let prim = PrimitiveState { point_size: 5.0, ..smooth() };
+    let prim = PrimitiveState {
+        point_size: 5.0,
+        ..smooth()
+    };
     let fb = render(PrimitiveMode::Points, &POINTS, &SCOL[..6], None, prim);
     assert_eq!(mismatches("points_near_edges", &fb), 0);
+}
+
+#[test]
+fn flat_quad_non_indexed_matches_mesa() {
+    let fb = render(PrimitiveMode::Quads, &QUAD, &COL, None, flat());
+    assert_eq!(mismatches("quad_flat_arrays", &fb), 0);
+}
+
+/// Several draws into one framebuffer.
+fn render_many(draws: &[(PrimitiveMode, &[[f32; 4]], &[[f32; 3]], PrimitiveState)]) -> Framebuffer {
+    let mut scene = Scene::new();
+    for (mode, p, c, prim) in draws {
+        let (clip, colors) = verts(p, c);
+        draw(
+            *mode,
+            &clip,
+            &colors,
+            None,
+            None,
+            prim,
+            &Viewport::new(64, 64),
+            &FragmentState::default(),
+            &mut scene,
+        );
+    }
+    let mut fb = Framebuffer::new(64, 64, 24).expect("framebuffer");
+    scene.render_with_threads(&mut fb, 1);
+    fb
+}
+
+#[test]
+fn front_line_back_point_matches_mesa() {
+    let prim = PrimitiveState {
+        polygon_mode: [PolygonMode::Line, PolygonMode::Point],
+        point_size: 3.0,
+        ..smooth()
+    };
+    let fb = render_many(&[
+        (PrimitiveMode::Quads, &SIDE_QUAD, &COL, prim),
+        (PrimitiveMode::TriangleStrip, &STRIP, &SCOL, prim),
+    ]);
+    assert_eq!(mismatches("front_line_back_point", &fb), 0);
+}
+
+#[test]
+fn culling_matches_mesa() {
+    // The strip is clockwise, the quad counter-clockwise: only the quad survives.
+    let back = PrimitiveState {
+        cull: Some(glimmer_state::Face::Back),
+        ..smooth()
+    };
+    let front_cw = PrimitiveState {
+        cull: Some(glimmer_state::Face::Front),
+        front_face: glimmer_state::FrontFace::Cw,
+        ..smooth()
+    };
+    let fb = render_many(&[
+        (PrimitiveMode::TriangleStrip, &STRIP, &SCOL, back),
+        (PrimitiveMode::Quads, &QUAD, &COL, back),
+        (PrimitiveMode::TriangleStrip, &STRIP, &SCOL, front_cw),
+    ]);
+    assert!(fb.color().iter().filter(|p| p[..3] != [0, 0, 0]).count() > 1000);
+    assert_eq!(mismatches("cull_back", &fb), 0);
 }

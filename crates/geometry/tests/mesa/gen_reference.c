@@ -81,6 +81,24 @@ int main(void) {
   save("points_near_edges");
   glPointSize(1.0f);
 
+  glShadeModel(GL_FLAT);
+  glBegin(GL_QUADS); for (int i = 0; i < 4; i++) { glColor3fv(COL[i]); glVertex4fv(QUAD[i]); } glEnd();
+  save("quad_flat_arrays");
+  glShadeModel(GL_SMOOTH);
+  glPolygonMode(GL_FRONT, GL_LINE); glPolygonMode(GL_BACK, GL_POINT); glPointSize(3.0f);
+  glBegin(GL_QUADS); for (int i = 0; i < 4; i++) { glColor3fv(COL[i]); glVertex4fv(SIDE_QUAD[i]); } glEnd();
+  glBegin(GL_TRIANGLE_STRIP); for (int i = 0; i < 8; i++) { glColor3fv(SCOL[i]); glVertex4fv(STRIP[i]); } glEnd();
+  save("front_line_back_point");
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL); glPointSize(1.0f);
+  /* The strip is clockwise, the quad counter-clockwise: only the quad survives. */
+  glEnable(GL_CULL_FACE); glCullFace(GL_BACK);
+  glBegin(GL_TRIANGLE_STRIP); for (int i = 0; i < 8; i++) { glColor3fv(SCOL[i]); glVertex4fv(STRIP[i]); } glEnd();
+  glBegin(GL_QUADS); for (int i = 0; i < 4; i++) { glColor3fv(COL[i]); glVertex4fv(QUAD[i]); } glEnd();
+  glFrontFace(GL_CW); glCullFace(GL_FRONT);
+  glBegin(GL_TRIANGLE_STRIP); for (int i = 0; i < 8; i++) { glColor3fv(SCOL[i]); glVertex4fv(STRIP[i]); } glEnd();
+  glFrontFace(GL_CCW); glDisable(GL_CULL_FACE);
+  save("cull_back");
+
   /* Two-sided lighting with ambient-only materials: front colour (1,0,0,1), back (0,0,1,1). */
   { GLfloat red[4] = {1,0,0,1}, blue[4] = {0,0,1,1}, black[4] = {0,0,0,1}, one[4] = {1,1,1,1};
     glEnable(GL_LIGHTING); glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1); glLightModelfv(GL_LIGHT_MODEL_AMBIENT, one);
