@@ -82,6 +82,26 @@ pub fn assemble_quads_split_02(count: usize, mut emit: impl FnMut(Assembled)) {
     }
 }
 
+/// QUAD_STRIP with each quad's two triangles in the other order: (2k, 2k+1, 2k+3), then
+/// (2k+2, 2k, 2k+3). Mesa llvmpipe's rasterizer front end (lp_setup_vbuf.c) emits this
+/// order when the draw pipeline is not needed; it only shows where the halves of a
+/// self-overlapping quad overlap (blending, depth ties). Measured with OSMesa.
+#[inline]
+pub fn assemble_quad_strip_unclipped(count: usize, mut emit: impl FnMut(Assembled)) {
+    let mut i = 0;
+    while i + 3 < count {
+        emit(Assembled::Triangle {
+            v: [i, i + 1, i + 3],
+            edges: EDGE_0 | EDGE_1,
+        });
+        emit(Assembled::Triangle {
+            v: [i + 2, i, i + 3],
+            edges: EDGE_0 | EDGE_2,
+        });
+        i += 2;
+    }
+}
+
 /// Calls `emit` for every primitive that `count` vertices of `mode` make, in Mesa's order.
 #[inline]
 pub fn assemble(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(Assembled)) {

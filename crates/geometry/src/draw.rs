@@ -4,7 +4,9 @@ use glam::Vec4;
 use glimmer_raster::{FragmentState, RasterVertex};
 use glimmer_state::{Face, PolygonMode, PrimitiveMode, VertexColors};
 
-use crate::assembly::{Assembled, assemble, assemble_quads_split_02};
+use crate::assembly::{
+    Assembled, assemble, assemble_quad_strip_unclipped, assemble_quads_split_02,
+};
 use crate::clip::{ClipVertex, ClippedPolygon, clip_code, clip_line, clip_triangle};
 use crate::facing::{ZeroArea, facing, is_culled, signed_area2};
 use crate::primitive_state::PrimitiveState;
@@ -125,25 +127,42 @@ pub fn draw_with_scratch<S: PrimitiveSink>(
             }
         }
     };
-    if mode == PrimitiveMode::Quads
-        && indices.is_none()
-        && !prim.flat
-        && batch.modes == [PolygonMode::Fill; 2]
-    {
-        // Mesa llvmpipe: non-indexed draws are processed in segments of 4096 vertices; a
-        // segment with no vertex outside the view volume (and no draw-pipeline stage, which
-        // here means polygon mode FILL) goes straight to lp_setup_draw_arrays, which splits
-        // smooth quads along 0–2. Other segments are decomposed as in `assemble` (1–3).
-        // Measured with OSMesa: a clipped vertex at index 4092 changes the split of quad 0, one
-        // at 4096 does not. Display lists are indexed in Mesa (pass `indices` for them).
+    // Mesa llvmpipe runs a draw in segments of 4096 vertices. A segment goes through its draw
+    // pipeline (clipping, polygon modes) only if it needs to; otherwise its primitives go
+    // straight to the rasterizer's front end (lp_setup_vbuf.c), which decomposes two modes
+    // differently (measured with OSMesa):
+    // - smooth non-indexed QUADS are split along 0–2 instead of 1–3 (it tries rectangles);
+    // - QUAD_STRIP quads emit their two triangles in the other order.
+    // A segment needs the pipeline when a vertex it fetches is outside the view volume or a
+    // polygon mode is not FILL. A clipped vertex at index 4092 changes the split of quad 0,
+    // one at 4096 does not. Display lists are indexed in Mesa (pass `indices` for them).
+    let fast_path_differs = match mode {
+        PrimitiveMode::Quads => indices.is_none() && !prim.flat,
+        PrimitiveMode::QuadStrip => true,
+        _ => false,
+    };
+    if fast_path_differs && batch.modes == [PolygonMode::Fill; 2] {
         const SEGMENT: usize = 4096;
         let mut start = 0;
         while start < count {
+            // Whole primitives stay in a segment: 4096 is a multiple of 4 and of 2.
             let len = (count - start).min(SEGMENT);
-            if batch.codes[start..start + len].iter().all(|&c| c == 0) {
-                assemble_quads_split_02(len, |p| run(p.offset(start)));
-            } else {
-                assemble(mode, len, |p| run(p.offset(start)));
+            let clipped = match indices {
+                None => batch.codes[start..start + len].iter().any(|&c| c != 0),
+                // Mesa fetches the whole index range [min, max] of the segment.
+                Some(ix) => {
+                    let seg = &ix[start..start + len];
+                    let lo = seg.iter().copied().min().unwrap_or(0) as usize;
+                    let hi =
+                        (seg.iter().copied().max().unwrap_or(0) as usize).min(n.saturating_sub(1));
+                    lo <= hi && batch.codes[lo..=hi].iter().any(|&c| c != 0)
+                }
+            };
+            let mut shifted = |p: Assembled| run(p.offset(start));
+            match (clipped, mode) {
+                (true, _) => assemble(mode, len, &mut shifted),
+                (false, PrimitiveMode::Quads) => assemble_quads_split_02(len, &mut shifted),
+                (false, _) => assemble_quad_strip_unclipped(len, &mut shifted),
             }
             start += len;
         }

@@ -27,7 +27,7 @@ pub mod sink;
 pub mod transform;
 pub mod viewport;
 
-pub use assembly::{Assembled, assemble, assemble_quads_split_02};
+pub use assembly::{Assembled, assemble, assemble_quad_strip_unclipped, assemble_quads_split_02};
 pub use draw::{DrawScratch, draw, draw_with_scratch};
 pub use primitive_state::PrimitiveState;
 pub use sink::PrimitiveSink;

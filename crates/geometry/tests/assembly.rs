@@ -2,7 +2,7 @@
 
 mod common;
 use common::*;
-use glimmer_geometry::PrimitiveState;
+use glimmer_geometry::{Assembled, PrimitiveState, assemble};
 use glimmer_state::PrimitiveMode::{self, *};
 
 fn smooth() -> PrimitiveState {
@@ -131,14 +131,39 @@ fn smooth_non_indexed_quads_split_along_first_third_diagonal() {
 
 #[test]
 fn quad_strip_split_along_2k_2k3_diagonal() {
+    // Through Mesa's rasterizer front end (nothing clipped): (2k, 2k+1, 2k+3), (2k+2, 2k, 2k+3).
     let (v, c) = flat_run(QuadStrip, 7, false);
     assert_eq!(
         v,
-        vec![vec![2, 0, 3], vec![0, 1, 3], vec![4, 2, 5], vec![2, 3, 5]]
+        vec![vec![0, 1, 3], vec![2, 0, 3], vec![2, 3, 5], vec![4, 2, 5]]
     );
     // Quad-strip quad i provokes with 2i+2 (1-based) → 3, 5.
     assert_provoking(&c, &[3, 3, 5, 5]);
     assert!(flat_run(QuadStrip, 3, false).0.is_empty());
+}
+
+#[test]
+fn quad_strip_through_the_pipeline_emits_the_halves_the_other_way() {
+    // With a vertex outside the view (here far beyond x = w, so its quad is just clipped
+    // away), Mesa's draw pipeline decomposes: (2k+2, 2k, 2k+3), (2k, 2k+1, 2k+3).
+    let mut clip = circle(8);
+    clip.push(glam::Vec4::new(9.0, 0.0, 0.0, 1.0));
+    clip.push(glam::Vec4::new(9.0, 0.1, 0.0, 1.0));
+    let prims = run(QuadStrip, &clip, &id_colors(10), None, &flat());
+    let v = pos_ids(&prims[..4], &clip);
+    assert_eq!(
+        &v[..4],
+        &[vec![2, 0, 3], vec![0, 1, 3], vec![4, 2, 5], vec![2, 3, 5]]
+    );
+    let mut order = Vec::new();
+    assemble(QuadStrip, 4, |p| order.push(p));
+    assert_eq!(
+        order[0],
+        Assembled::Triangle {
+            v: [2, 0, 3],
+            edges: 0b101
+        }
+    );
 }
 
 #[test]

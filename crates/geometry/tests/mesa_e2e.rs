@@ -359,3 +359,45 @@ fn culling_matches_mesa() {
     assert!(fb.color().iter().filter(|p| p[..3] != [0, 0, 0]).count() > 1000);
     assert_eq!(mismatches("cull_back", &fb), 0);
 }
+
+#[test]
+fn self_overlapping_quad_strip_blends_in_mesa_order() {
+    let clip = [
+        Vec4::new(0.0, 0.0, 0.0, 1.0),
+        Vec4::new(0.9, 0.0, 0.0, 1.0),
+        Vec4::new(0.0, 0.9, 0.0, 1.0),
+        Vec4::new(-0.5, 0.5, 0.0, 1.0),
+    ];
+    let c = [
+        [1.0, 0.0, 0.0, 0.5],
+        [1.0, 0.0, 0.0, 0.5],
+        [0.0, 0.0, 1.0, 0.5],
+        [0.0, 1.0, 0.0, 0.5f32],
+    ];
+    let colors: Vec<VertexColors> = c
+        .iter()
+        .map(|c| VertexColors::both(Vec4::from_array(*c), Vec4::new(0.0, 0.0, 0.0, 1.0)))
+        .collect();
+    let fragment = FragmentState {
+        blend: Some((
+            glimmer_state::BlendFactor::SrcAlpha,
+            glimmer_state::BlendFactor::OneMinusSrcAlpha,
+        )),
+        ..FragmentState::default()
+    };
+    let mut scene = Scene::new();
+    draw(
+        PrimitiveMode::QuadStrip,
+        &clip,
+        &colors,
+        None,
+        None,
+        &smooth(),
+        &Viewport::new(64, 64),
+        &fragment,
+        &mut scene,
+    );
+    let mut fb = Framebuffer::new(64, 64, 24).expect("framebuffer");
+    scene.render_with_threads(&mut fb, 1);
+    assert_eq!(mismatches("quad_strip_overlap_blend", &fb), 0);
+}

@@ -99,6 +99,14 @@ int main(void) {
   glFrontFace(GL_CCW); glDisable(GL_CULL_FACE);
   save("cull_back");
 
+  /* A self-overlapping quad-strip quad, blended: shows the order of its two triangles. */
+  { static const float P[4][4] = {{0,0,0,1},{0.9f,0,0,1},{0,0.9f,0,1},{-0.5f,0.5f,0,1}};
+    static const float C[4][4] = {{1,0,0,0.5f},{1,0,0,0.5f},{0,0,1,0.5f},{0,1,0,0.5f}};
+    glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBegin(GL_QUAD_STRIP); for (int i = 0; i < 4; i++) { glColor4fv(C[i]); glVertex4fv(P[i]); } glEnd();
+    glDisable(GL_BLEND);
+    save("quad_strip_overlap_blend"); }
+
   /* Two-sided lighting with ambient-only materials: front colour (1,0,0,1), back (0,0,1,1). */
   { GLfloat red[4] = {1,0,0,1}, blue[4] = {0,0,1,1}, black[4] = {0,0,0,1}, one[4] = {1,1,1,1};
     glEnable(GL_LIGHTING); glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1); glLightModelfv(GL_LIGHT_MODEL_AMBIENT, one);
