@@ -304,7 +304,10 @@ fn flat_quad_non_indexed_matches_mesa() {
 }
 
 /// Several draws into one framebuffer.
-fn render_many(draws: &[(PrimitiveMode, &[[f32; 4]], &[[f32; 3]], PrimitiveState)]) -> Framebuffer {
+/// One draw call: mode, clip positions, colours, state.
+type Draw<'a> = (PrimitiveMode, &'a [[f32; 4]], &'a [[f32; 3]], PrimitiveState);
+
+fn render_many(draws: &[Draw]) -> Framebuffer {
     let mut scene = Scene::new();
     for (mode, p, c, prim) in draws {
         let (clip, colors) = verts(p, c);
