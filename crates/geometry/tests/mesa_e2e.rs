@@ -305,7 +305,12 @@ fn flat_quad_non_indexed_matches_mesa() {
 
 /// Several draws into one framebuffer.
 /// One draw call: mode, clip positions, colours, state.
-type Draw<'a> = (PrimitiveMode, &'a [[f32; 4]], &'a [[f32; 3]], PrimitiveState);
+type Draw<'a> = (
+    PrimitiveMode,
+    &'a [[f32; 4]],
+    &'a [[f32; 3]],
+    PrimitiveState,
+);
 
 fn render_many(draws: &[Draw]) -> Framebuffer {
     let mut scene = Scene::new();
@@ -403,4 +408,45 @@ fn self_overlapping_quad_strip_blends_in_mesa_order() {
     let mut fb = Framebuffer::new(64, 64, 24).expect("framebuffer");
     scene.render_with_threads(&mut fb, 1);
     assert_eq!(mismatches("quad_strip_overlap_blend", &fb), 0);
+}
+
+#[test]
+fn edge_flags_match_mesa() {
+    let prim = PrimitiveState {
+        polygon_mode: [PolygonMode::Line, PolygonMode::Point],
+        point_size: 3.0,
+        ..smooth()
+    };
+    let mut scene = Scene::new();
+    let (clip, colors) = verts(&SIDE_QUAD, &COL);
+    let flags = [true, false, true, true];
+    draw(
+        PrimitiveMode::Quads,
+        &clip,
+        &colors,
+        Some(&flags),
+        None,
+        &prim,
+        &Viewport::new(64, 64),
+        &FragmentState::default(),
+        &mut scene,
+    );
+    let poly: Vec<[f32; 4]> = STRIP.iter().step_by(2).copied().collect();
+    let pcol: Vec<[f32; 3]> = SCOL.iter().step_by(2).copied().collect();
+    let (clip, colors) = verts(&poly, &pcol);
+    let flags = [true, true, false, true];
+    draw(
+        PrimitiveMode::Polygon,
+        &clip,
+        &colors,
+        Some(&flags),
+        None,
+        &prim,
+        &Viewport::new(64, 64),
+        &FragmentState::default(),
+        &mut scene,
+    );
+    let mut fb = Framebuffer::new(64, 64, 24).expect("framebuffer");
+    scene.render_with_threads(&mut fb, 1);
+    assert_eq!(mismatches("edge_flags", &fb), 0);
 }

@@ -99,6 +99,18 @@ int main(void) {
   glFrontFace(GL_CCW); glDisable(GL_CULL_FACE);
   save("cull_back");
 
+  /* Edge flags: vertex 1 of the quad and vertex 2 of the polygon start hidden edges. */
+  glPolygonMode(GL_FRONT, GL_LINE); glPolygonMode(GL_BACK, GL_POINT); glPointSize(3.0f);
+  glBegin(GL_QUADS);
+  for (int i = 0; i < 4; i++) { glEdgeFlag(i != 1); glColor3fv(COL[i]); glVertex4fv(SIDE_QUAD[i]); }
+  glEnd();
+  glBegin(GL_POLYGON);
+  for (int i = 0; i < 8; i += 2) { glEdgeFlag(i != 4); glColor3fv(SCOL[i]); glVertex4fv(STRIP[i]); }
+  glEnd();
+  glEdgeFlag(GL_TRUE);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL); glPointSize(1.0f);
+  save("edge_flags");
+
   /* A self-overlapping quad-strip quad, blended: shows the order of its two triangles. */
   { static const float P[4][4] = {{0,0,0,1},{0.9f,0,0,1},{0,0.9f,0,1},{-0.5f,0.5f,0,1}};
     static const float C[4][4] = {{1,0,0,0.5f},{1,0,0,0.5f},{0,0,1,0.5f},{0,1,0,0.5f}};
