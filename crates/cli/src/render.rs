@@ -252,17 +252,9 @@ pub fn render_frame(p: &Prepared, t: f32, size: Option<(u32, u32)>) -> Result<Fr
     if let Some(c) = lm.ambient {
         ctx.light_model(LightModel::Ambient(v4(c.0))).map_err(|e| gl_err(e, "glLightModel"))?;
     }
-    if let Some(b) = lm.local_viewer {
-        ctx.light_model(LightModel::LocalViewer(b)).map_err(|e| gl_err(e, "glLightModel"))?;
-    }
-    if let Some(c) = lm.color_control {
-        let c = match c {
-            ColorControlName::SingleColor => ColorControl::SingleColor,
-            ColorControlName::SeparateSpecularColor => ColorControl::SeparateSpecularColor,
-        };
-        ctx.light_model(LightModel::ColorControl(c)).map_err(|e| gl_err(e, "glLightModel"))?;
-    }
     let scene_two_side = lm.two_side.unwrap_or(false);
+    let scene_local_viewer = lm.local_viewer.unwrap_or(false);
+    let scene_color_control = lm.color_control.unwrap_or(ColorControlName::SingleColor);
 
     // Lights, each with the modelview of what it is attached to.
     for (i, l) in scene.lights.iter().enumerate() {
@@ -307,8 +299,17 @@ pub fn render_frame(p: &Prepared, t: f32, size: Option<(u32, u32)>) -> Result<Fr
         }
         let flat = o.shade == Some(ShadeName::Flat);
         ctx.shade_model(if flat { ShadeModel::Flat } else { ShadeModel::Smooth });
-        ctx.light_model(LightModel::TwoSide(o.two_sided.unwrap_or(scene_two_side)))
-            .map_err(|e| gl_err(e, "glLightModel"))?;
+        let color_control = match o.color_control.unwrap_or(scene_color_control) {
+            ColorControlName::SingleColor => ColorControl::SingleColor,
+            ColorControlName::SeparateSpecularColor => ColorControl::SeparateSpecularColor,
+        };
+        for param in [
+            LightModel::TwoSide(o.two_sided.unwrap_or(scene_two_side)),
+            LightModel::LocalViewer(o.local_viewer.unwrap_or(scene_local_viewer)),
+            LightModel::ColorControl(color_control),
+        ] {
+            ctx.light_model(param).map_err(|e| gl_err(e, "glLightModel"))?;
+        }
         let cull = match o.cull.unwrap_or(CullName::None) {
             CullName::None => None,
             CullName::Front => Some(Face::Front),

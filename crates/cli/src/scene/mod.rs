@@ -354,6 +354,13 @@ pub struct ObjectSpec {
     /// LIGHT_MODEL_TWO_SIDE for this object (default: the scene's light model).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub two_sided: Option<bool>,
+    /// LIGHT_MODEL_LOCAL_VIEWER for this object (default: the scene's light model), to put
+    /// both settings side by side in one image.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub local_viewer: Option<bool>,
+    /// LIGHT_MODEL_COLOR_CONTROL for this object (default: the scene's light model).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub color_control: Option<ColorControlName>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cull: Option<CullName>,
     /// glFrontFace; default: the shape's own (clockwise for the teapot, as GLUT's).
@@ -388,6 +395,8 @@ impl ObjectSpec {
             lit: true,
             shade: None,
             two_sided: None,
+            local_viewer: None,
+            color_control: None,
             cull: None,
             front_face: None,
             animate: None,
