@@ -7,24 +7,20 @@ use std::sync::Arc;
 
 use glimmer_state::{Mat4, Vec3, Vec4};
 
-/// Up to four parameters of a glLight/glMaterial/glLightModel call; `len` of them are valid.
+/// The parameters of a glLight/glMaterial/glLightModel call, padded with zeros to four
+/// values (as Mesa pads the scalar calls).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params<T> {
     pub values: [T; 4],
-    pub len: u8,
 }
 
 impl<T: Copy + Default> Params<T> {
-    /// The first (at most four) values of `v`.
+    /// The first (at most four) values of `v`, then zeros.
     pub fn from_slice(v: &[T]) -> Self {
         let mut values = [T::default(); 4];
         let len = v.len().min(4);
         values[..len].copy_from_slice(&v[..len]);
-        Params { values, len: len as u8 }
-    }
-
-    pub fn as_slice(&self) -> &[T] {
-        &self.values[..self.len as usize]
+        Params { values }
     }
 }
 

@@ -1,8 +1,7 @@
 //! Executing one [`Command`]: the semantics of each GL call.
 
-use glimmer_state::matrix_builders;
 use glimmer_state::{
-    gl, set_material_fv, set_material_iv, BlendFactor, DepthFunc, Face, FrontFace, GlError, GlResult, Mat4,
+    gl, set_material_fv_except_tracked, set_material_iv_except_tracked, BlendFactor, DepthFunc, Face, FrontFace, GlError, GlResult, Mat4,
     MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec4, MAX_LIGHTS,
 };
 
@@ -47,31 +46,37 @@ impl Context {
             }
             Command::Index(i) => self.state.current.index = i,
             Command::EdgeFlag(f) => self.state.current.edge_flag = f,
+            // Parameters are passed padded with zeros to four values: a scalar call such as
+            // glLightf(GL_POSITION, x) then acts as (x,0,0,0), which is what Mesa llvmpipe does
+            // (the spec would raise INVALID_ENUM; we match the reference implementation).
             Command::Materialfv { face, pname, params } => {
                 self.before_material_change();
                 let l = &mut self.state.lighting.lighting;
-                set_material_fv(&mut l.front, &mut l.back, face, pname, params.as_slice())?;
+                let cm = l.color_material;
+                // Mesa: while COLOR_MATERIAL is on, glMaterial leaves the tracked parameters alone.
+                set_material_fv_except_tracked(&mut l.front, &mut l.back, face, pname, &params.values, &cm)?;
             }
             Command::Materialiv { face, pname, params } => {
                 self.before_material_change();
                 let l = &mut self.state.lighting.lighting;
-                set_material_iv(&mut l.front, &mut l.back, face, pname, params.as_slice())?;
+                let cm = l.color_material;
+                set_material_iv_except_tracked(&mut l.front, &mut l.back, face, pname, &params.values, &cm)?;
             }
             Command::Lightfv { light, pname, params } => {
                 let index = light_index(light)?;
                 let mv = *self.modelview.top();
-                self.state.lighting.lighting.lights[index].set_fv(pname, params.as_slice(), &mv)?;
+                self.state.lighting.lighting.lights[index].set_fv(pname, &params.values, &mv)?;
             }
             Command::Lightiv { light, pname, params } => {
                 let index = light_index(light)?;
                 let mv = *self.modelview.top();
-                self.state.lighting.lighting.lights[index].set_iv(pname, params.as_slice(), &mv)?;
+                self.state.lighting.lighting.lights[index].set_iv(pname, &params.values, &mv)?;
             }
             Command::LightModelfv { pname, params } => {
-                self.state.lighting.lighting.model.set_fv(pname, params.as_slice())?;
+                self.state.lighting.lighting.model.set_fv(pname, &params.values)?;
             }
             Command::LightModeliv { pname, params } => {
-                self.state.lighting.lighting.model.set_iv(pname, params.as_slice())?;
+                self.state.lighting.lighting.model.set_iv(pname, &params.values)?;
             }
             Command::ColorMaterial { face, mode } => {
                 self.state.lighting.lighting.color_material.set(face, mode)?;
@@ -107,19 +112,12 @@ impl Context {
             Command::LoadIdentity => self.current_stack().load(Mat4::IDENTITY),
             Command::LoadMatrix(m) => self.current_stack().load(m),
             Command::MultMatrix(m) => self.current_stack().multiply(m),
-            Command::Translate(v) => self.current_stack().multiply(matrix_builders::translate(v.x, v.y, v.z)),
-            Command::Rotate { angle, axis } => {
-                self.current_stack().multiply(matrix_builders::rotate(angle, axis.x, axis.y, axis.z))
-            }
-            Command::Scale(v) => self.current_stack().multiply(matrix_builders::scale(v.x, v.y, v.z)),
-            Command::Frustum([l, r, b, t, n, f]) => {
-                let m = matrix_builders::frustum(l, r, b, t, n, f)?;
-                self.current_stack().multiply(m);
-            }
-            Command::Ortho([l, r, b, t, n, f]) => {
-                let m = matrix_builders::ortho(l, r, b, t, n, f)?;
-                self.current_stack().multiply(m);
-            }
+            // The stack applies these with Mesa's own arithmetic, so matrices match it to the bit.
+            Command::Translate(v) => self.current_stack().translate(v.x, v.y, v.z),
+            Command::Rotate { angle, axis } => self.current_stack().rotate(angle, axis.x, axis.y, axis.z),
+            Command::Scale(v) => self.current_stack().scale(v.x, v.y, v.z),
+            Command::Frustum([l, r, b, t, n, f]) => self.current_stack().frustum(l, r, b, t, n, f)?,
+            Command::Ortho([l, r, b, t, n, f]) => self.current_stack().ortho(l, r, b, t, n, f)?,
             Command::PushMatrix => self.current_stack().push()?,
             Command::PopMatrix => self.current_stack().pop()?,
             Command::Viewport { x, y, width, height } => {
@@ -137,7 +135,7 @@ impl Context {
                 v.near = near.clamp(0.0, 1.0);
                 v.far = far.clamp(0.0, 1.0);
             }
-            Command::Clear(mask) => self.clear(mask)?,
+            Command::Clear(mask) => self.execute_clear(mask)?,
             Command::ClearColor(c) => self.state.color_buffer.clear_color = c.clamp(Vec4::ZERO, Vec4::ONE),
             Command::ClearDepth(d) => self.state.depth.clear_depth = d.clamp(0.0, 1.0),
             Command::ClearIndex(i) => self.state.color_buffer.clear_index = i,
@@ -145,11 +143,9 @@ impl Context {
             Command::DepthMask(on) => self.state.depth.write_mask = on,
             Command::BlendFunc { src, dst } => {
                 let src = BlendFactor::from_gl(src).ok_or(GlError::InvalidEnum)?;
+                // GL 1.x makes SRC_ALPHA_SATURATE source-only; Mesa llvmpipe accepts it for the
+                // destination too, and so do we.
                 let dst = BlendFactor::from_gl(dst).ok_or(GlError::InvalidEnum)?;
-                // SRC_ALPHA_SATURATE is a source factor only (§4.1.8).
-                if dst == BlendFactor::SrcAlphaSaturate {
-                    return Err(GlError::InvalidEnum);
-                }
                 self.state.color_buffer.blend_src = src;
                 self.state.color_buffer.blend_dst = dst;
             }
@@ -198,7 +194,7 @@ impl Context {
         }
     }
 
-    fn clear(&mut self, mask: u32) -> GlResult {
+    fn execute_clear(&mut self, mask: u32) -> GlResult {
         let known = gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | gl::ACCUM_BUFFER_BIT;
         if mask & !known != 0 {
             return Err(GlError::InvalidValue);

@@ -286,6 +286,17 @@ impl Context {
         }
     }
 
+    /// For the C ABI (glimmer-osmesa): record an error found outside the Context (client-state
+    /// calls, pointer checks), with the same first-error-wins rule.
+    pub fn gl_record_error(&mut self, e: GlError) {
+        self.record_error(e);
+    }
+
+    /// For the C ABI: true between glBegin and glEnd (client-side calls check it themselves).
+    pub fn gl_inside_begin_end(&self) -> bool {
+        self.begin_mode.is_some()
+    }
+
     /// glReadPixels as RGBA8, rows bottom-up; the part outside the framebuffer reads as 0.
     pub fn gl_read_pixels_rgba8(&mut self, x: i32, y: i32, width: u32, height: u32) -> Vec<u8> {
         if self.outside_begin_end().is_err() {

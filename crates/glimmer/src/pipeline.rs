@@ -101,7 +101,7 @@ impl Context {
         self.light_pending();
         let fragment = self.fragment_state();
         let primitive = self.primitive_state();
-        let viewport = self.viewport();
+        let viewport = self.viewport_state();
         let batch = &self.batch;
         glimmer_geometry::draw(
             mode,
@@ -146,7 +146,7 @@ impl Context {
         }
     }
 
-    pub(crate) fn viewport(&self) -> Viewport {
+    pub(crate) fn viewport_state(&self) -> Viewport {
         let v = &self.state.viewport;
         Viewport { x: v.x, y: v.y, width: v.width, height: v.height, near: v.near, far: v.far }
     }

@@ -35,20 +35,11 @@ impl VertexBatch {
         self.object.len()
     }
 
-    pub fn is_empty(&self) -> bool {
-        self.object.is_empty()
-    }
-
     #[inline]
     pub fn push(&mut self, position: Vec4, normal: Vec3, color: Vec4, edge_flag: bool) {
         self.object.push(position);
         self.normals.push(normal);
         self.colors.push(color);
         self.edge_flags.push(edge_flag);
-    }
-
-    /// Number of vertices not yet transformed and lit.
-    pub fn pending(&self) -> usize {
-        self.object.len() - self.lit.len()
     }
 }

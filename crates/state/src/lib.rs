@@ -38,7 +38,7 @@ pub use lighting_state::LightingState;
 pub use material::Material;
 pub use material_params::{
     get_material_fv, get_material_iv, material_param_count, set_material, set_material_f, set_material_f_like_mesa,
-    set_material_fv, set_material_fv_except_tracked, set_material_i, set_material_i_like_mesa, set_material_iv,
+    set_material_fv, set_material_fv_except_tracked, set_material_iv_except_tracked, set_material_i, set_material_i_like_mesa, set_material_iv,
     MaterialParam, MAX_SHININESS,
 };
 pub use matrix_stack::MatrixStack;

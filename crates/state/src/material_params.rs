@@ -238,6 +238,22 @@ pub fn set_material_fv_except_tracked(
     Ok(())
 }
 
+/// glMaterialiv with the same COLOR_MATERIAL rule as [`set_material_fv_except_tracked`].
+pub fn set_material_iv_except_tracked(
+    front: &mut Material,
+    back: &mut Material,
+    face: u32,
+    pname: u32,
+    params: &[i32],
+    tracking: &ColorMaterial,
+) -> GlResult {
+    let (old_front, old_back) = (*front, *back);
+    set_material_iv(front, back, face, pname, params)?;
+    restore_tracked(tracking, true, &old_front, front);
+    restore_tracked(tracking, false, &old_back, back);
+    Ok(())
+}
+
 /// Put back the parameters of `material` that `tracking` keeps equal to the current colour.
 fn restore_tracked(tracking: &ColorMaterial, is_front: bool, before: &Material, material: &mut Material) {
     let face_tracked = if is_front { tracking.face.includes_front() } else { tracking.face.includes_back() };
