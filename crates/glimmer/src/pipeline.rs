@@ -1,8 +1,8 @@
 //! Vertex batch → transform → lighting → geometry → raster scene.
 
-use glimmer_geometry::{NormalTransform, PrimitiveSink, PrimitiveState, Viewport};
+use glimmer_geometry::{DrawScratch, NormalTransform, PrimitiveState, Viewport};
 use glimmer_lighting::LightingSetup;
-use glimmer_raster::{FragmentState, RasterVertex, Scene};
+use glimmer_raster::FragmentState;
 use glimmer_state::{LightingState, Mat4, PrimitiveMode, Vec4, VertexColors};
 
 use crate::Context;
@@ -12,6 +12,9 @@ use crate::Context;
 pub struct PipelineCache {
     lighting: Option<(LightingState, LightingSetup)>,
     normals: Option<(Mat4, bool, bool, NormalTransform)>,
+    /// Geometry's reusable buffers, and identity indices for replaying display lists.
+    draw: DrawScratch,
+    identity: Vec<u32>,
 }
 
 impl PipelineCache {
@@ -29,24 +32,6 @@ impl PipelineCache {
             self.normals = Some((*modelview, normalize, rescale, NormalTransform::new(modelview, normalize, rescale)));
         }
         &self.normals.as_ref().expect("just built").3
-    }
-}
-
-/// Hands geometry's window-space primitives to the raster scene.
-struct SceneSink<'a>(&'a mut Scene);
-
-impl PrimitiveSink for SceneSink<'_> {
-    #[inline]
-    fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
-        self.0.triangle(state, v);
-    }
-    #[inline]
-    fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
-        self.0.line(state, v, width);
-    }
-    #[inline]
-    fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
-        self.0.point(state, v, size);
     }
 }
 
@@ -103,7 +88,21 @@ impl Context {
         let primitive = self.primitive_state();
         let viewport = self.viewport_state();
         let batch = &self.batch;
-        glimmer_geometry::draw(
+        // Mesa llvmpipe replays display lists as indexed draws, and its indexed path splits smooth
+        // quads along the other diagonal than its in-order path: replay lists with identity indices.
+        let cache = &mut self.cache;
+        let indices = match indices {
+            None if self.lists.nesting > 0 => {
+                let n = batch.len() as u32;
+                if cache.identity.len() < n as usize {
+                    cache.identity = (0..n).collect();
+                }
+                Some(&cache.identity[..n as usize])
+            }
+            other => other,
+        };
+        glimmer_geometry::draw_with_scratch(
+            &mut cache.draw,
             mode,
             &batch.clip,
             &batch.lit,
@@ -112,7 +111,7 @@ impl Context {
             &primitive,
             &viewport,
             &fragment,
-            &mut SceneSink(&mut self.scene),
+            &mut self.scene,
         );
         self.batch.clear();
     }
