@@ -1,0 +1,136 @@
+//! Reading the application's vertex arrays (§2.8) into glimmer's [`ArrayData`].
+//!
+//! All reads are unaligned-safe and bounded by the element range the draw call uses; the
+//! pointers themselves are the application's promise, as in any GL.
+
+use glimmer::{gl, ArrayData, Vec3, Vec4};
+
+use crate::client_state::{ArrayPointer, ClientArrays};
+use crate::convert;
+
+/// How integer components become floats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rule {
+    /// Positions (and texture coordinates): the integer value itself.
+    Unnormalized,
+    /// Colours and normals from glDrawArrays / glDrawElements: llvmpipe's SNORM / UNORM fetch.
+    ArrayNormalized,
+    /// Colours and normals through glArrayElement: the immediate-mode Table 2.9 rule.
+    ImmediateNormalized,
+}
+
+/// Call `emit(i, components)` for elements `first..first + count` of `a` (`size` components
+/// each, at most 4), converted by `rule`.
+///
+/// # Safety
+/// `a.ptr` must be readable for every element in the range (the application's promise).
+pub unsafe fn for_each_element(a: &ArrayPointer, first: usize, count: usize, rule: Rule, mut emit: impl FnMut(usize, &[f32])) {
+    let size = (a.size.clamp(1, 4)) as usize;
+    let stride = a.byte_stride();
+    let base = a.ptr as *const u8;
+    macro_rules! walk {
+        ($t:ty, $conv:expr) => {{
+            let conv = $conv;
+            let mut v = [0f32; 4];
+            for i in 0..count {
+                // SAFETY: the caller guarantees the element lies in the application's array.
+                let p = unsafe { base.add((first + i) * stride) } as *const $t;
+                for (c, out) in v[..size].iter_mut().enumerate() {
+                    *out = conv(unsafe { std::ptr::read_unaligned(p.add(c)) });
+                }
+                emit(i, &v[..size]);
+            }
+        }};
+    }
+    use Rule::*;
+    match (a.ty, rule) {
+        (gl::FLOAT, _) => walk!(f32, |x: f32| x),
+        (gl::DOUBLE, _) => walk!(f64, |x: f64| x as f32),
+        (gl::BYTE, Unnormalized) => walk!(i8, |x: i8| x as f32),
+        (gl::BYTE, ArrayNormalized) => walk!(i8, convert::snorm8),
+        (gl::BYTE, ImmediateNormalized) => walk!(i8, convert::byte_to_float),
+        (gl::UNSIGNED_BYTE, Unnormalized) => walk!(u8, |x: u8| x as f32),
+        (gl::UNSIGNED_BYTE, _) => walk!(u8, convert::ubyte_to_float),
+        (gl::SHORT, Unnormalized) => walk!(i16, |x: i16| x as f32),
+        (gl::SHORT, ArrayNormalized) => walk!(i16, convert::snorm16),
+        (gl::SHORT, ImmediateNormalized) => walk!(i16, convert::short_to_float),
+        (gl::UNSIGNED_SHORT, Unnormalized) => walk!(u16, |x: u16| x as f32),
+        (gl::UNSIGNED_SHORT, _) => walk!(u16, convert::ushort_to_float),
+        (gl::INT, Unnormalized) => walk!(i32, |x: i32| x as f32),
+        (gl::INT, ArrayNormalized) => walk!(i32, convert::snorm32),
+        (gl::INT, ImmediateNormalized) => walk!(i32, convert::int_to_float),
+        (gl::UNSIGNED_INT, Unnormalized) => walk!(u32, |x: u32| x as f32),
+        (gl::UNSIGNED_INT, _) => walk!(u32, convert::uint_to_float),
+        _ => {}
+    }
+}
+
+/// A position with GL's defaults for missing components: z = 0, w = 1.
+#[inline]
+pub fn position(v: &[f32]) -> Vec4 {
+    Vec4::new(v[0], v.get(1).copied().unwrap_or(0.0), v.get(2).copied().unwrap_or(0.0), v.get(3).copied().unwrap_or(1.0))
+}
+
+/// A colour with alpha 1 when the array has three components.
+#[inline]
+pub fn color(v: &[f32]) -> Vec4 {
+    Vec4::new(v[0], v.get(1).copied().unwrap_or(0.0), v.get(2).copied().unwrap_or(0.0), v.get(3).copied().unwrap_or(1.0))
+}
+
+/// The vertices `first..first + count` of the enabled arrays, as glDrawArrays draws them.
+/// None when the vertex array is disabled (nothing is drawn then).
+///
+/// # Safety
+/// Every enabled array must be readable for the range.
+pub unsafe fn fetch(arrays: &ClientArrays, first: usize, count: usize) -> Option<ArrayData> {
+    if !arrays.vertex.active() {
+        return None;
+    }
+    let mut data = ArrayData { positions: Vec::with_capacity(count), ..ArrayData::default() };
+    unsafe {
+        for_each_element(&arrays.vertex, first, count, Rule::Unnormalized, |_, v| data.positions.push(position(v)));
+        if arrays.normal.active() {
+            let mut normals = Vec::with_capacity(count);
+            let n = ArrayPointer { size: 3, ..arrays.normal };
+            for_each_element(&n, first, count, Rule::ArrayNormalized, |_, v| normals.push(Vec3::new(v[0], v[1], v[2])));
+            data.normals = Some(normals);
+        }
+        if arrays.color.active() {
+            let mut colors = Vec::with_capacity(count);
+            for_each_element(&arrays.color, first, count, Rule::ArrayNormalized, |_, v| colors.push(color(v)));
+            data.colors = Some(colors);
+        }
+        if arrays.edge_flag.active() {
+            let stride = arrays.edge_flag.byte_stride().max(1);
+            let base = arrays.edge_flag.ptr as *const u8;
+            data.edge_flags = Some((0..count).map(|i| *base.add((first + i) * stride) != 0).collect());
+        }
+    }
+    Some(data)
+}
+
+/// Read `count` indices of type `ty` (UNSIGNED_BYTE / SHORT / INT) from `indices`.
+///
+/// # Safety
+/// `indices` must hold `count` values of `ty`.
+pub unsafe fn read_indices(ty: u32, indices: *const std::ffi::c_void, count: usize) -> Option<Vec<u32>> {
+    let mut out = Vec::with_capacity(count);
+    unsafe {
+        match ty {
+            gl::UNSIGNED_BYTE => {
+                let p = indices as *const u8;
+                out.extend((0..count).map(|i| *p.add(i) as u32));
+            }
+            gl::UNSIGNED_SHORT => {
+                let p = indices as *const u16;
+                out.extend((0..count).map(|i| std::ptr::read_unaligned(p.add(i)) as u32));
+            }
+            gl::UNSIGNED_INT => {
+                let p = indices as *const u32;
+                out.extend((0..count).map(|i| std::ptr::read_unaligned(p.add(i))));
+            }
+            _ => return None,
+        }
+    }
+    Some(out)
+}

@@ -1,0 +1,236 @@
+//! Copying the context's RGBA8 colour buffer into the application's buffer, in the OSMesa
+//! pixel format, as Mesa's OSMesa does at glFlush / glFinish.
+
+use crate::types::*;
+
+/// The OSMesa colour formats with GL_UNSIGNED_BYTE components.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OsFormat {
+    /// Bytes R, G, B, A.
+    Rgba,
+    /// Bytes B, G, R, A.
+    Bgra,
+    /// Bytes A, R, G, B.
+    Argb,
+    /// Bytes R, G, B.
+    Rgb,
+    /// Bytes B, G, R. Mesa 22.3.6 (gallium OSMesa) has no such format: its OSMesaMakeCurrent
+    /// fails for it. glimmer supports it, as classic Mesa did.
+    Bgr,
+}
+
+impl OsFormat {
+    pub fn from_gl(format: GLenum) -> Option<Self> {
+        Some(match format {
+            OSMESA_RGBA => OsFormat::Rgba,
+            OSMESA_BGRA => OsFormat::Bgra,
+            OSMESA_ARGB => OsFormat::Argb,
+            OSMESA_RGB => OsFormat::Rgb,
+            OSMESA_BGR => OsFormat::Bgr,
+            _ => return None,
+        })
+    }
+
+    pub fn to_gl(self) -> GLenum {
+        match self {
+            OsFormat::Rgba => OSMESA_RGBA,
+            OsFormat::Bgra => OSMESA_BGRA,
+            OsFormat::Argb => OSMESA_ARGB,
+            OsFormat::Rgb => OSMESA_RGB,
+            OsFormat::Bgr => OSMESA_BGR,
+        }
+    }
+
+    /// RGB and BGR buffers store no alpha.
+    pub fn has_alpha(self) -> bool {
+        self.bytes_per_pixel() == 4
+    }
+
+    pub fn bytes_per_pixel(self) -> usize {
+        match self {
+            OsFormat::Rgba | OsFormat::Bgra | OsFormat::Argb => 4,
+            OsFormat::Rgb | OsFormat::Bgr => 3,
+        }
+    }
+}
+
+/// Where the rows of a `width`×`height` image go in the application's buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UserLayout {
+    pub format: OsFormat,
+    pub width: usize,
+    pub height: usize,
+    /// OSMESA_ROW_LENGTH in pixels; 0 means `width` (Mesa ignores it when 0).
+    pub row_length: usize,
+    /// OSMESA_Y_UP: the first row in memory is the bottom one (the default).
+    pub y_up: bool,
+}
+
+impl UserLayout {
+    /// Bytes from one row to the next.
+    pub fn stride(&self) -> usize {
+        let pixels = if self.row_length > 0 { self.row_length } else { self.width };
+        pixels * self.format.bytes_per_pixel()
+    }
+
+    /// The bytes the copy touches: every row but the last is `stride` long, the last one
+    /// only `width` pixels (padding beyond it is never written).
+    pub fn byte_len(&self) -> usize {
+        if self.width == 0 || self.height == 0 {
+            return 0;
+        }
+        let row = self.width * self.format.bytes_per_pixel();
+        // With ROW_LENGTH < width rows overlap; the furthest byte is still the last row's end.
+        (self.height - 1) * self.stride() + row
+    }
+}
+
+/// Copy `color` (RGBA8, rows bottom-up, `layout.width`×`layout.height`) into `dst`.
+///
+/// Mesa llvmpipe copies the image top row first and writes only `width` pixels of each row,
+/// leaving ROW_LENGTH padding untouched; with overlapping rows (ROW_LENGTH < width) the later
+/// (lower) rows win. We write in the same order.
+pub fn copy_to_user(color: &[[u8; 4]], layout: &UserLayout, dst: &mut [u8]) {
+    let (w, h) = (layout.width, layout.height);
+    if w == 0 || h == 0 || color.len() < w * h || dst.len() < layout.byte_len() {
+        return;
+    }
+    let stride = layout.stride();
+    let bpp = layout.format.bytes_per_pixel();
+    for fb_row in (0..h).rev() {
+        let dst_row = if layout.y_up { fb_row } else { h - 1 - fb_row };
+        let src = &color[fb_row * w..(fb_row + 1) * w];
+        let out = &mut dst[dst_row * stride..dst_row * stride + w * bpp];
+        write_row(layout.format, src, out);
+    }
+}
+
+fn write_row(format: OsFormat, src: &[[u8; 4]], out: &mut [u8]) {
+    match format {
+        OsFormat::Rgba => {
+            for (o, &[r, g, b, a]) in out.chunks_exact_mut(4).zip(src) {
+                o.copy_from_slice(&[r, g, b, a]);
+            }
+        }
+        OsFormat::Bgra => {
+            for (o, &[r, g, b, a]) in out.chunks_exact_mut(4).zip(src) {
+                o.copy_from_slice(&[b, g, r, a]);
+            }
+        }
+        OsFormat::Argb => {
+            for (o, &[r, g, b, a]) in out.chunks_exact_mut(4).zip(src) {
+                o.copy_from_slice(&[a, r, g, b]);
+            }
+        }
+        OsFormat::Rgb => {
+            for (o, &[r, g, b, _]) in out.chunks_exact_mut(3).zip(src) {
+                o.copy_from_slice(&[r, g, b]);
+            }
+        }
+        OsFormat::Bgr => {
+            for (o, &[r, g, b, _]) in out.chunks_exact_mut(3).zip(src) {
+                o.copy_from_slice(&[b, g, r]);
+            }
+        }
+    }
+}
+
+/// The depth buffer as OSMesaGetDepthBuffer exposes it in Mesa llvmpipe: rows bottom-up,
+/// `bytes_per_value` (2 for a 16-bit buffer, 4 for 24 bits: the value in the low 24 bits,
+/// the top byte 0 — PIPE_FORMAT_Z24X8_UNORM / Z24_UNORM_S8_UINT with stencil 0), little endian.
+pub fn copy_depth(depth: &[u32], bytes_per_value: usize, dst: &mut [u8]) {
+    match bytes_per_value {
+        2 => {
+            for (o, &d) in dst.chunks_exact_mut(2).zip(depth) {
+                o.copy_from_slice(&(d as u16).to_le_bytes());
+            }
+        }
+        4 => {
+            for (o, &d) in dst.chunks_exact_mut(4).zip(depth) {
+                o.copy_from_slice(&(d & 0x00ff_ffff).to_le_bytes());
+            }
+        }
+        _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // A 3×2 image: bottom row (fb row 0) = P, Q, Q; top row = Q, Q, Q. These are the values of
+    // our Mesa probe: clear (0.2, 0.4, 0.6, 0.8) → (0x33, 0x66, 0x99, 0xcc) and a point of
+    // colour (1, 0, 0, 0.5) → (0xff, 0, 0, 0x80) at window pixel (0, 0).
+    const P: [u8; 4] = [0xff, 0x00, 0x00, 0x80];
+    const Q: [u8; 4] = [0x33, 0x66, 0x99, 0xcc];
+
+    fn image() -> Vec<[u8; 4]> {
+        vec![P, Q, Q, Q, Q, Q]
+    }
+
+    fn copy(format: OsFormat, y_up: bool, row_length: usize) -> Vec<u8> {
+        let layout = UserLayout { format, width: 3, height: 2, row_length, y_up };
+        let mut dst = vec![0xee; 48];
+        copy_to_user(&image(), &layout, &mut dst);
+        dst
+    }
+
+    fn hex(s: &str) -> Vec<u8> {
+        s.split_whitespace().map(|b| u8::from_str_radix(b, 16).unwrap()).collect()
+    }
+
+    // Expected bytes are Mesa 22.3.6 llvmpipe's output for the same scene (3×2 buffer,
+    // OSMESA_ROW_LENGTH 5, buffer prefilled with 0xee).
+    #[test]
+    fn rgba_row_length_y_down_matches_mesa() {
+        let want = hex("33 66 99 cc 33 66 99 cc 33 66 99 cc ee ee ee ee ee ee ee ee ff 00 00 80 33 66 99 cc 33 66 99 cc ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee");
+        assert_eq!(copy(OsFormat::Rgba, false, 5), want);
+    }
+
+    #[test]
+    fn rgba_row_length_y_up_matches_mesa() {
+        let want = hex("ff 00 00 80 33 66 99 cc 33 66 99 cc ee ee ee ee ee ee ee ee 33 66 99 cc 33 66 99 cc 33 66 99 cc ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee");
+        assert_eq!(copy(OsFormat::Rgba, true, 5), want);
+    }
+
+    #[test]
+    fn bgra_and_argb_match_mesa() {
+        let bgra = hex("00 00 ff 80 99 66 33 cc 99 66 33 cc ee ee ee ee ee ee ee ee 99 66 33 cc 99 66 33 cc 99 66 33 cc ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee");
+        assert_eq!(copy(OsFormat::Bgra, true, 5), bgra);
+        let argb = hex("cc 33 66 99 cc 33 66 99 cc 33 66 99 ee ee ee ee ee ee ee ee 80 ff 00 00 cc 33 66 99 cc 33 66 99 ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee");
+        assert_eq!(copy(OsFormat::Argb, false, 5), argb);
+    }
+
+    #[test]
+    fn rgb_stride_is_three_bytes_per_row_pixel_like_mesa() {
+        let want = hex("ff 00 00 33 66 99 33 66 99 ee ee ee ee ee ee 33 66 99 33 66 99 33 66 99 ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee");
+        assert_eq!(copy(OsFormat::Rgb, true, 5), want);
+    }
+
+    #[test]
+    fn bgr_swaps_red_and_blue() {
+        let out = copy(OsFormat::Bgr, true, 0);
+        assert_eq!(&out[..9], &[0x00, 0x00, 0xff, 0x99, 0x66, 0x33, 0x99, 0x66, 0x33]);
+        assert_eq!(out[18], 0xee, "2 rows × 9 bytes, nothing beyond");
+    }
+
+    #[test]
+    fn short_destination_is_not_written() {
+        let layout = UserLayout { format: OsFormat::Rgba, width: 3, height: 2, row_length: 0, y_up: true };
+        assert_eq!(layout.byte_len(), 24);
+        let mut dst = vec![0u8; 23];
+        copy_to_user(&image(), &layout, &mut dst);
+        assert!(dst.iter().all(|&b| b == 0));
+    }
+
+    #[test]
+    fn depth_layouts_match_mesa() {
+        // Mesa probe: clear depth 0.5 → 16-bit 0x8000, 24-bit 0x800000 (bytes 00 00 80 00).
+        let mut d2 = [0u8; 4];
+        copy_depth(&[0x8000, 0x4000], 2, &mut d2);
+        assert_eq!(d2, [0x00, 0x80, 0x00, 0x40]);
+        let mut d4 = [0u8; 8];
+        copy_depth(&[0x80_0000, 0xff_ffff], 4, &mut d4);
+        assert_eq!(d4, [0x00, 0x00, 0x80, 0x00, 0xff, 0xff, 0xff, 0x00]);
+    }
+}

@@ -1,0 +1,78 @@
+//! OSMesaGetProcAddress's table: every exported function, by name.
+//!
+//! The ABI test (tests/abi.rs) checks that this list is exactly the set of symbols the
+//! library exports, so a new entry point must be added here.
+
+use crate::gl_arrays::*;
+use crate::gl_immediate::*;
+use crate::gl_lists::*;
+use crate::gl_pixels::*;
+use crate::gl_query::*;
+use crate::gl_state::*;
+use crate::gl_unsupported::*;
+use crate::osmesa_api::*;
+use crate::types::OSMESAproc;
+
+macro_rules! proc_table {
+    ($($name:ident,)*) => {
+        /// The names of all exported functions.
+        pub const EXPORTED_NAMES: &[&str] = &[$(stringify!($name)),*];
+
+        /// The address of the exported function `name`.
+        pub fn lookup(name: &str) -> OSMESAproc {
+            let f: *const () = match name {
+                $(stringify!($name) => $name as *const (),)*
+                _ => return None,
+            };
+            // SAFETY: `f` is one of our `extern "C"` functions; OSMESAproc is the C generic
+            // function pointer type the caller casts back to the real prototype.
+            Some(unsafe { std::mem::transmute::<*const (), unsafe extern "C" fn()>(f) })
+        }
+    };
+}
+
+proc_table! {
+    // gl_arrays.rs
+    glVertexPointer, glNormalPointer, glColorPointer, glIndexPointer, glEdgeFlagPointer,
+    glEnableClientState, glDisableClientState, glPushClientAttrib, glPopClientAttrib, glDrawArrays,
+    glDrawElements, glArrayElement, glInterleavedArrays, glGetPointerv,
+    // gl_immediate.rs
+    glVertex2s, glVertex2sv, glVertex2i, glVertex2iv, glVertex2f, glVertex2fv, glVertex2d,
+    glVertex2dv, glVertex3s, glVertex3sv, glVertex3i, glVertex3iv, glVertex3f, glVertex3fv,
+    glVertex3d, glVertex3dv, glVertex4s, glVertex4sv, glVertex4i, glVertex4iv, glVertex4f,
+    glVertex4fv, glVertex4d, glVertex4dv, glNormal3b, glNormal3bv, glNormal3s, glNormal3sv,
+    glNormal3i, glNormal3iv, glNormal3f, glNormal3fv, glNormal3d, glNormal3dv, glColor3b,
+    glColor3bv, glColor3s, glColor3sv, glColor3i, glColor3iv, glColor3f, glColor3fv, glColor3d,
+    glColor3dv, glColor3ub, glColor3ubv, glColor3us, glColor3usv, glColor3ui, glColor3uiv,
+    glColor4b, glColor4bv, glColor4s, glColor4sv, glColor4i, glColor4iv, glColor4f, glColor4fv,
+    glColor4d, glColor4dv, glColor4ub, glColor4ubv, glColor4us, glColor4usv, glColor4ui,
+    glColor4uiv, glIndexs, glIndexsv, glIndexi, glIndexiv, glIndexf, glIndexfv, glIndexd, glIndexdv,
+    glIndexub, glIndexubv, glEdgeFlag, glEdgeFlagv, glRects, glRectsv, glRecti, glRectiv, glRectf,
+    glRectfv, glRectd, glRectdv,
+    // gl_lists.rs
+    glGenLists, glNewList, glEndList, glCallList, glDeleteLists, glIsList, glListBase, glCallLists,
+    // gl_pixels.rs
+    glPixelStorei, glPixelStoref, glReadPixels,
+    // gl_query.rs
+    glGetBooleanv, glGetIntegerv, glGetFloatv, glGetDoublev, glIsEnabled, glGetError, glGetString,
+    glGetLightfv, glGetLightiv, glGetMaterialfv, glGetMaterialiv,
+    // gl_state.rs
+    glMaterialf, glMateriali, glMaterialfv, glMaterialiv, glLightf, glLighti, glLightfv, glLightiv,
+    glLightModelf, glLightModeli, glLightModelfv, glLightModeliv, glColorMaterial, glShadeModel,
+    glFrontFace, glCullFace, glPolygonMode, glPointSize, glLineWidth, glHint, glEnable, glDisable,
+    glMatrixMode, glLoadIdentity, glLoadMatrixf, glLoadMatrixd, glMultMatrixf, glMultMatrixd,
+    glLoadTransposeMatrixf, glLoadTransposeMatrixd, glMultTransposeMatrixf, glMultTransposeMatrixd,
+    glPushMatrix, glPopMatrix, glTranslatef, glTranslated, glRotatef, glRotated, glScalef, glScaled,
+    glFrustum, glOrtho, glViewport, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
+    glDepthFunc, glDepthMask, glBlendFunc, glColorMask, glPushAttrib, glPopAttrib, glBegin, glEnd,
+    glFinish, glFlush,
+    // gl_unsupported.rs
+    glTexCoord2f, glEvalCoord1f, glEvalCoord2f, glEvalMesh1, glEvalMesh2, glEvalPoint1,
+    glEvalPoint2, glMap1f, glMap2f, glMapGrid1f, glMapGrid2f, glMapGrid2d, glGetTexLevelParameteriv,
+    glTexImage1D, glTexImage2D, glTexImage3D,
+    // osmesa_api.rs
+    OSMesaCreateContext, OSMesaCreateContextExt, OSMesaCreateContextAttribs, OSMesaDestroyContext,
+    OSMesaMakeCurrent, OSMesaGetCurrentContext, OSMesaPixelStore, OSMesaGetIntegerv,
+    OSMesaGetDepthBuffer, OSMesaGetColorBuffer, OSMesaGetProcAddress, OSMesaColorClamp,
+    OSMesaPostprocess,
+}
