@@ -90,9 +90,10 @@ fn factor(f: BlendFactor, src: [u8; 4], dst: [u8; 4], ch: usize) -> u8 {
     }
 }
 
-/// FUNC_ADD blending of unorm8 colours: `sat(src·sf + dst·df)` with each product rounded
+/// FUNC_ADD blending of one unorm8 pixel (the reference for the span version in span.rs): `sat(src·sf + dst·df)` with each product rounded
 /// (llvmpipe blends RGBA8 render targets in 8-bit fixed point).
 #[inline]
+#[allow(dead_code)]
 pub(crate) fn blend(src: [u8; 4], dst: [u8; 4], sf: BlendFactor, df: BlendFactor) -> [u8; 4] {
     let mut out = [0u8; 4];
     for ch in 0..4 {

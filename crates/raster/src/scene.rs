@@ -23,8 +23,9 @@ pub struct Scene {
     commands: Vec<Command>,
     /// Distinct consecutive fragment states; commands refer to them by index.
     states: Vec<FragmentState>,
-    // Reused across renders.
-    ops: Vec<Op>,
+    // Reused across renders: the set-up form of each command (None: draws nothing), and
+    // the tile bins that index it.
+    ops: Vec<Option<Op>>,
     bins: Bins,
 }
 
@@ -87,48 +88,25 @@ impl Scene {
         (self.states.len() - 1) as u32
     }
 
-    /// Set up every command and bin it.
+    /// Set up every command (in parallel: setup is independent per primitive), then bin the
+    /// results in submission order.
     fn prepare(&mut self, fb: &Framebuffer) {
         let (w, h) = (fb.width() as i32, fb.height() as i32);
         let depth_bits = fb.depth_bits();
         self.ops.clear();
         self.bins.reset(w, h);
-        let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
-        for cmd in &self.commands {
-            let (op, bbox) = match *cmd {
-                Command::Clear { color, depth, color_mask } => {
-                    let op = ClearOp {
-                        color: color.map(clear_color_to_unorm8),
-                        color_mask,
-                        depth: if depth_bits == 0 { None } else { depth.map(|d| clear_depth_to_unorm(d, depth_bits)) },
-                    };
-                    if op.depth.is_none() && (op.color.is_none() || color_mask == [false; 4]) {
-                        continue;
-                    }
-                    (Op::Clear(op), full)
-                }
-                Command::Triangle { state, v } => {
-                    let flat = self.states[state as usize].flat;
-                    match crate::setup_tri::setup_triangle(&v, flat, w, h, state) {
-                        Some(p) => (Op::Prim(p), p.bbox),
-                        None => continue,
-                    }
-                }
-                Command::Line { state, v, width } => {
-                    let flat = self.states[state as usize].flat;
-                    match crate::setup_line::setup_line(&v, width, flat, w, h, state) {
-                        Some(p) => (Op::Prim(p), p.bbox),
-                        None => continue,
-                    }
-                }
-                Command::Point { state, v, size } => match crate::setup_point::setup_point(&v, size, w, h, state) {
-                    Some(p) => (Op::Prim(p), p.bbox),
-                    None => continue,
-                },
-            };
-            let index = self.ops.len() as u32;
-            self.ops.push(op);
-            self.bins.add(index, bbox);
+        let states = &self.states;
+        self.commands
+            .par_iter()
+            .with_min_len(256)
+            .map(|cmd| setup_command(cmd, states, w, h, depth_bits))
+            .collect_into_vec(&mut self.ops);
+        for (index, op) in self.ops.iter().enumerate() {
+            match op {
+                Some(Op::Clear(_)) => self.bins.add(index as u32, Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 }),
+                Some(Op::Prim(p)) => self.bins.add(index as u32, p.bbox),
+                None => {}
+            }
         }
     }
 
@@ -190,12 +168,38 @@ impl Scene {
             let rect = Rect { x0, y0, x1: (x0 + TILE_SIZE).min(geom.width as i32) - 1, y1: y0 + rows - 1 };
             for &i in &self.bins.lists[ty * self.bins.tiles_x + tx] {
                 match &self.ops[i as usize] {
-                    Op::Clear(c) => clear_rect(&mut target, rect, c),
-                    Op::Prim(p) => draw_prim(&mut target, rect, p, &self.states[p.state as usize]),
+                    Some(Op::Clear(c)) => clear_rect(&mut target, rect, c),
+                    Some(Op::Prim(p)) => draw_prim(&mut target, rect, p, &self.states[p.state as usize]),
+                    None => {}
                 }
             }
         }
     }
+}
+
+/// Set up one command: the operation to bin, or None when it draws nothing.
+fn setup_command(cmd: &Command, states: &[FragmentState], w: i32, h: i32, depth_bits: u32) -> Option<Op> {
+    let prim = match *cmd {
+        Command::Clear { color, depth, color_mask } => {
+            let op = ClearOp {
+                color: color.map(clear_color_to_unorm8),
+                color_mask,
+                depth: if depth_bits == 0 { None } else { depth.map(|d| clear_depth_to_unorm(d, depth_bits)) },
+            };
+            if op.depth.is_none() && (op.color.is_none() || color_mask == [false; 4]) {
+                return None;
+            }
+            return Some(Op::Clear(op));
+        }
+        Command::Triangle { state, v } => {
+            crate::setup_tri::setup_triangle(&v, states[state as usize].flat, w, h, state)
+        }
+        Command::Line { state, v, width } => {
+            crate::setup_line::setup_line(&v, width, states[state as usize].flat, w, h, state)
+        }
+        Command::Point { state, v, size } => crate::setup_point::setup_point(&v, size, w, h, state),
+    }?;
+    Some(Op::Prim(prim))
 }
 
 struct Geometry {
