@@ -122,7 +122,7 @@ pub fn load_input(path: &Path) -> Result<Prepared> {
         crate::obj_scene::prepare_obj(path)?
     } else {
         let (scene, source) = load_scene(path)?;
-        prepare(scene, &source.dir())?
+        prepare(scene, &source.dir()).with_context(|| path.display().to_string())?
     };
     for w in &prepared.warnings {
         eprintln!("{w}");
