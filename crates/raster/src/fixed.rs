@@ -26,10 +26,15 @@ pub(crate) const BOTTOM_EDGE_RULE: bool = true;
 /// view volume, and this keeps every edge function far inside i64.
 pub(crate) const MAX_COORD: f32 = (1 << 20) as f32;
 
-/// llvmpipe's `subpixel_snap`: round(256·a) to nearest, ties to even.
+/// llvmpipe's `subpixel_snap`: round(256·a) to nearest, ties to even. (Adding and
+/// subtracting 1.5·2^52 in f64 rounds to an integer in the default ties-to-even mode, without
+/// the libm call `round_ties_even` becomes on baseline x86-64; `a` is finite and below
+/// 2^29 in magnitude here.)
 #[inline]
 pub(crate) fn snap(a: f32) -> i32 {
-    (a * FIXED_ONE as f32).round_ties_even() as i32
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    let scaled = (a * FIXED_ONE as f32) as f64;
+    ((scaled + ROUND) - ROUND) as i32
 }
 
 /// An edge half-plane in pixel units: covered where `c + dcdy·y − dcdx·x > 0`.
@@ -81,5 +86,33 @@ impl Rect {
     pub(crate) fn clip_to(self, w: i32, h: i32) -> Option<Rect> {
         let r = Rect { x0: self.x0.max(0), y0: self.y0.max(0), x1: self.x1.min(w - 1), y1: self.y1.min(h - 1) };
         (r.x0 <= r.x1 && r.y0 <= r.y1).then_some(r)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn snap_rounds_ties_to_even() {
+        // 256·a: 1.5 → 2, 2.5 → 2, −1.5 → −2, 0.25 → 0, 0.75 → 1.
+        assert_eq!(snap(1.5 / 256.0), 2);
+        assert_eq!(snap(2.5 / 256.0), 2);
+        assert_eq!(snap(-1.5 / 256.0), -2);
+        assert_eq!(snap(0.25 / 256.0), 0);
+        assert_eq!(snap(0.75 / 256.0), 1);
+        assert_eq!(snap(1000.5), 256_128);
+        for i in -5000..5000 {
+            let a = i as f32 * 0.37 + 0.001;
+            assert_eq!(snap(a), (a * 256.0).round_ties_even() as i32);
+        }
+    }
+
+    #[test]
+    fn floor_division() {
+        assert_eq!(floor_div(7, 2), 3);
+        assert_eq!(floor_div(-7, 2), -4);
+        assert_eq!(floor_div(-8, 2), -4);
+        assert_eq!(floor_div(0, 5), 0);
     }
 }

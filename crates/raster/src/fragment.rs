@@ -39,17 +39,19 @@ pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
     }
 }
 
-/// Clear value → depth buffer value, as Mesa's util_pack_z: trunc(z · max) in double
-/// (z clamped). Checked against OSMesa: glClearDepth(0.25) then EQUAL-testing a fragment
-/// at z = 0.25 passes, so the clear value is trunc(0.25 · 16777215) = 4194303.
+/// Clear value → depth buffer value, as Mesa's util_pack_z (z clamped to [0,1]):
+/// Z16 rounds, round(z · 65535); Z24 truncates, trunc(z · 16777215) (computed in double);
+/// Z32 rounds. Checked against OSMesa: after glClearDepth(0.25), a fragment at exactly
+/// z = 0.25 passes GL_EQUAL both with 16 bits (fragment round(16383.75) = 16384) and with
+/// 24 bits (fragment trunc(4194303.75) = 4194303), which only these two rules give.
 pub(crate) fn clear_depth_to_unorm(z: f64, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
-    let max = match bits {
-        0 => return 0,
-        32 => u32::MAX as f64,
-        b => ((1u64 << b) - 1) as f64,
-    };
-    (z * max) as u32
+    match bits {
+        16 => (z * 65535.0).round_ties_even() as u32,
+        24 => (z * 16777215.0) as u32,
+        32 => (z * 4294967295.0).round_ties_even() as u32,
+        _ => 0,
+    }
 }
 
 /// Clear colour → unorm8 (Mesa util_pack_color → float_to_ubyte: round(c·255)).

@@ -185,11 +185,12 @@ fn points_match_mesa() {
 }
 
 /// Two overlapping triangles with interpolated depth, for each depth function, with and
-/// without depth writes, after clearing depth to 1 and to 0.25.
+/// without depth writes, after clearing depth to 1 and to 0.25, with 16- and 24-bit depth.
 #[test]
 fn depth_functions_match_mesa() {
     let mut s = String::new();
-    for func in 0x200..=0x207u32 {
+    for (bits, func) in [16u32, 24].into_iter().flat_map(|b| (0x200..=0x207u32).map(move |f| (b, f))) {
+        s += &format!("Y {bits}\n");
         for write in [1, 0] {
             for clear in ["1", "0.25"] {
                 s += &format!("S 32 32\nK {clear}\nZ {func} {write}\n");
@@ -300,6 +301,50 @@ fn shading_and_masks_match_mesa() {
     let mesa = run_mesa(&s);
     let ours = run_ours(&s, None);
     if let Err(e) = compare(&ours, &mesa, TOL) {
+        panic!("{e}");
+    }
+}
+
+/// A larger framebuffer (not a multiple of the 64-pixel tile) with many overlapping
+/// depth-tested, partly blended, perspective-shaded triangles crossing tile boundaries.
+#[test]
+fn large_scene_matches_mesa() {
+    let mut rnd = xorshift(4242);
+    let q = |x: f32| (x * 64.0).round() / 64.0;
+    let mut s = String::from("S 200 150\nC 0.1 0.2 0.3 1\nZ 513 1\n");
+    for i in 0..150 {
+        if i == 100 {
+            s += "B 770 771\n"; // SRC_ALPHA, ONE_MINUS_SRC_ALPHA
+        }
+        let mut vs = Vec::new();
+        for _ in 0..3 {
+            let w = [1.0f32, 2.0, 0.5, 4.0][(rnd() * 3.99) as usize];
+            let c = [q(rnd()), q(rnd()), q(rnd()), q(rnd())];
+            vs.push(v(q(rnd() * 200.0), q(rnd() * 150.0), q(rnd()), w, c, [0.0; 3]));
+        }
+        s += &format!("T {} {} {}\n", vs[0], vs[1], vs[2]);
+    }
+    s += "F\n";
+    let mesa = run_mesa(&s);
+    let ours = run_ours(&s, None);
+    if let Err(e) = compare(&ours, &mesa, TOL) {
+        panic!("{e}");
+    }
+}
+
+/// glClearDepth conversion: a fragment at exactly the clear depth passes GL_EQUAL, for
+/// 16- and 24-bit depth buffers and several dyadic depths (exact through Mesa's transform).
+#[test]
+fn clear_depth_equal_matches_mesa() {
+    let mut s = String::new();
+    for bits in [16, 24] {
+        for z in [0.25f32, 0.75, 0.125, 0.5, 0.0625, 0.9375, 1.0, 0.0] {
+            s += &format!("Y {bits}\nS 4 4\nK {z}\nZ 514 1\nT {} {} {}\nF\n", v(0.0, 0.0, z, 1.0, [1.0; 4], [0.0; 3]), v(4.0, 0.0, z, 1.0, [1.0; 4], [0.0; 3]), v(4.0, 4.0, z, 1.0, [1.0; 4], [0.0; 3]));
+        }
+    }
+    let mesa = run_mesa(&s);
+    let ours = run_ours(&s, None);
+    if let Err(e) = compare(&ours, &mesa, 0) {
         panic!("{e}");
     }
 }

@@ -121,16 +121,18 @@ pub fn run_ours(script: &str, threads: Option<usize>) -> Vec<Frame> {
     let mut scene = Scene::new();
     let mut st = FragmentState::default();
     let mut clear_color = [0.0f32; 4];
+    let mut depth_bits = 24;
     while let Some(cmd) = toks.next() {
         let mut next = || toks.next().expect("truncated script");
         match cmd {
             "S" => {
                 let w: u32 = next().parse().unwrap();
                 let h: u32 = next().parse().unwrap();
-                fb = Some(Framebuffer::new(w, h, 24).unwrap());
+                fb = Some(Framebuffer::new(w, h, depth_bits).unwrap());
                 st = FragmentState::default();
                 clear_color = [0.0; 4];
             }
+            "Y" => depth_bits = next().parse().unwrap(),
             "C" => {
                 for c in &mut clear_color {
                     *c = next().parse().unwrap();

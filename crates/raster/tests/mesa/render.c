@@ -9,7 +9,8 @@
  * gives back x, y.
  *
  * Commands (one per line):
- *   S w h                 new w×h framebuffer (depth 24), cleared to 0 colour, depth 1
+ *   Y bits                depth buffer bits for the following S commands (default 24)
+ *   S w h                 new w×h framebuffer, cleared to 0 colour, depth 1
  *   C r g b a             glClearColor + glClear(COLOR)
  *   K z                   glClearDepth + glClear(DEPTH)
  *   T v v v               triangle
@@ -59,6 +60,17 @@ int main(void)
     }
     while (fscanf(in, "%7s", cmd) == 1) {
         switch (cmd[0]) {
+        case 'Y': {
+            int bits;
+            if (fscanf(in, "%d", &bits) != 1) return 2;
+            OSMesaDestroyContext(ctx);
+            ctx = OSMesaCreateContextExt(OSMESA_RGBA, bits, 0, 0, NULL);
+            if (!ctx) {
+                fprintf(stderr, "OSMesaCreateContextExt(depth %d) failed\n", bits);
+                return 1;
+            }
+            break;
+        }
         case 'S':
             if (fscanf(in, "%d %d", &W, &H) != 2) return 2;
             free(buf);
