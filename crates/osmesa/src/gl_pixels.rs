@@ -70,7 +70,7 @@ fn encode(ty: GLenum, value: u32, luminance: bool, out: &mut [u8]) {
         gl::UNSIGNED_SHORT => out.copy_from_slice(&(c8 as u16 * 257).to_ne_bytes()),
         gl::SHORT => out.copy_from_slice(&((f * 32767.0).round() as i16).to_ne_bytes()),
         gl::UNSIGNED_INT => out.copy_from_slice(&(c8 as u32 * 0x0101_0101).to_ne_bytes()),
-        gl::INT => out.copy_from_slice(&((f as f64 * 2147483647.0).round() as i32).to_ne_bytes()),
+        gl::INT => out.copy_from_slice(&((c8 as f64 / 255.0 * 2147483647.0).round() as i32).to_ne_bytes()),
         gl::FLOAT => out.copy_from_slice(&f.to_ne_bytes()),
         _ => {}
     }
@@ -87,8 +87,52 @@ pub fn pack_layout(modes: &PixelModes, width: usize, components: usize, type_byt
     (pixel, row, start)
 }
 
-/// glReadPixels of the colour buffer. Pixels outside the framebuffer are not written (Mesa
-/// clips the rectangle the same way).
+/// Packed pixel types: valid GL types Mesa also reads into, which glimmer does not pack.
+fn is_packed_type(ty: GLenum) -> bool {
+    matches!(
+        ty,
+        gl::UNSIGNED_BYTE_3_3_2
+            | gl::UNSIGNED_BYTE_2_3_3_REV
+            | gl::UNSIGNED_SHORT_5_6_5
+            | gl::UNSIGNED_SHORT_5_6_5_REV
+            | gl::UNSIGNED_SHORT_4_4_4_4
+            | gl::UNSIGNED_SHORT_4_4_4_4_REV
+            | gl::UNSIGNED_SHORT_5_5_5_1
+            | gl::UNSIGNED_SHORT_1_5_5_5_REV
+            | gl::UNSIGNED_INT_8_8_8_8
+            | gl::UNSIGNED_INT_8_8_8_8_REV
+            | gl::UNSIGNED_INT_10_10_10_2
+            | gl::UNSIGNED_INT_2_10_10_10_REV
+    )
+}
+
+/// One depth value (`d` of `bits` bits) in the destination type.
+fn encode_depth(ty: GLenum, d: u32, bits: u32, out: &mut [u8]) {
+    let max = if bits == 32 { u32::MAX } else { (1u32 << bits) - 1 };
+    let f = (d as f64 / max as f64) as f32;
+    // The value widened to 32 bits by bit replication (Mesa: 0x800000 of 24 bits → 0x80000080).
+    let u32v = match bits {
+        16 => (d << 16) | d,
+        24 => (d << 8) | (d >> 16),
+        _ => d,
+    };
+    match ty {
+        gl::UNSIGNED_BYTE => out[0] = (u32v >> 24) as u8,
+        gl::BYTE => out[0] = (f * 127.0).round() as i8 as u8,
+        gl::UNSIGNED_SHORT => out.copy_from_slice(&((u32v >> 16) as u16).to_ne_bytes()),
+        gl::SHORT => out.copy_from_slice(&((f * 32767.0).round() as i16).to_ne_bytes()),
+        gl::UNSIGNED_INT => out.copy_from_slice(&u32v.to_ne_bytes()),
+        gl::INT => out.copy_from_slice(&((d as f64 / max as f64 * 2147483647.0).round() as i32).to_ne_bytes()),
+        gl::FLOAT => out.copy_from_slice(&f.to_ne_bytes()),
+        _ => {}
+    }
+}
+
+/// glReadPixels of the colour buffer (and DEPTH_COMPONENT). Pixels outside the framebuffer are
+/// not written (Mesa clips the rectangle the same way). Errors in Mesa 22.3.6's order: Begin/End,
+/// negative size (INVALID_VALUE), a format that is unknown or cannot be read here
+/// (INVALID_OPERATION — Mesa reports a bad format as a bad format/type combination, even with
+/// a bad type too), then a type that is no pixel type (INVALID_ENUM). Packed types, which Mesa reads, are INVALID_OPERATION here.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glReadPixels(
     x: GLint,
@@ -101,15 +145,22 @@ pub unsafe extern "C" fn glReadPixels(
 ) {
     with_current(|os| {
         let Some(gl) = os.gl.as_mut() else { return };
-        let (Some(comps), Some(tb)) = (format_components(format), type_bytes(type_)) else {
-            return gl.gl_record_error(GlError::InvalidEnum);
-        };
-        if width < 0 || height < 0 {
-            return gl.gl_record_error(GlError::InvalidValue);
-        }
         if gl.gl_inside_begin_end() {
             return gl.gl_record_error(GlError::InvalidOperation);
         }
+        if width < 0 || height < 0 {
+            return gl.gl_record_error(GlError::InvalidValue);
+        }
+        let depth = format == gl::DEPTH_COMPONENT;
+        let comps: &[usize] = match format_components(format) {
+            Some(c) => c,
+            None if depth && gl.framebuffer().depth_bits() > 0 => &[0],
+            None => return gl.gl_record_error(GlError::InvalidOperation),
+        };
+        let Some(tb) = type_bytes(type_) else {
+            let e = if is_packed_type(type_) { GlError::InvalidOperation } else { GlError::InvalidEnum };
+            return gl.gl_record_error(e);
+        };
         if pixels.is_null() || width == 0 || height == 0 {
             return;
         }
@@ -119,7 +170,7 @@ pub unsafe extern "C" fn glReadPixels(
         let (pixel, row, start) = pack_layout(&modes, width as usize, comps.len(), tb);
         let fb = gl.framebuffer();
         let (fw, fh) = (fb.width() as i64, fb.height() as i64);
-        let color = fb.color();
+        let (color, depths, bits) = (fb.color(), fb.depth(), fb.depth_bits());
         let total = start + (height as usize - 1) * row + width as usize * pixel;
         // SAFETY: GL contract: `pixels` holds the packed image the pack state describes.
         let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, total) };
@@ -133,11 +184,20 @@ pub unsafe extern "C" fn glReadPixels(
                 if sx < 0 || sx >= fw {
                     continue;
                 }
-                let mut px = color[(sy * fw + sx) as usize];
+                let src = (sy * fw + sx) as usize;
+                let at = start + j as usize * row + i as usize * pixel;
+                if depth {
+                    let out = &mut dst[at..at + tb];
+                    encode_depth(type_, depths[src], bits, out);
+                    if modes.swap_bytes {
+                        out.reverse();
+                    }
+                    continue;
+                }
+                let mut px = color[src];
                 if !has_alpha {
                     px[3] = 255;
                 }
-                let at = start + j as usize * row + i as usize * pixel;
                 for (k, &c) in comps.iter().enumerate() {
                     let (value, lum) = if c == 4 { (px[0] as u32 + px[1] as u32 + px[2] as u32, true) } else { (px[c] as u32, false) };
                     let out = &mut dst[at + k * tb..at + (k + 1) * tb];
@@ -165,6 +225,37 @@ mod tests {
         // FLOAT components (4 bytes ≥ alignment 4): no padding; ROW_LENGTH 7 and skips.
         let m2 = PixelModes { row_length: 7, skip_rows: 2, skip_pixels: 1, alignment: 8, ..m };
         assert_eq!(pack_layout(&m2, 5, 4, 4), (16, 7 * 16, 2 * 112 + 16));
+    }
+
+    #[test]
+    fn depth_widens_like_mesa() {
+        // Mesa 22.3.6: a 24-bit depth of 0.5 (0x800000) reads as UNSIGNED_INT 2147483776
+        // (0x80000080) and FLOAT 0.50000006.
+        let mut b = [0u8; 4];
+        encode_depth(gl::UNSIGNED_INT, 0x80_0000, 24, &mut b);
+        assert_eq!(u32::from_ne_bytes(b), 2147483776);
+        encode_depth(gl::FLOAT, 0x80_0000, 24, &mut b);
+        assert_eq!(f32::from_ne_bytes(b), 0.50000006);
+        encode_depth(gl::UNSIGNED_SHORT, 0xffff, 16, &mut b[..2]);
+        assert_eq!(u16::from_ne_bytes([b[0], b[1]]), 0xffff);
+    }
+
+    #[test]
+    fn signed_types_match_mesa() {
+        // Mesa read a (0.2, 0.4, 0.6, 0.8) clear as BYTE 25 51 76 102, SHORT 6553 13107 19660 26214,
+        // INT 429496729 …, UNSIGNED_INT 858993459 … (= 51 · 0x01010101).
+        let mut b = [0u8; 4];
+        let bytes: Vec<i8> = [51u32, 102, 153, 204].iter().map(|&v| { encode(gl::BYTE, v, false, &mut b[..1]); b[0] as i8 }).collect();
+        assert_eq!(bytes, [25, 51, 76, 102]);
+        let shorts: Vec<i16> = [51u32, 102, 153, 204].iter().map(|&v| { encode(gl::SHORT, v, false, &mut b[..2]); i16::from_ne_bytes([b[0], b[1]]) }).collect();
+        assert_eq!(shorts, [6553, 13107, 19660, 26214]);
+        encode(gl::INT, 51, false, &mut b);
+        assert_eq!(i32::from_ne_bytes(b), 429496729);
+        encode(gl::UNSIGNED_INT, 51, false, &mut b);
+        assert_eq!(u32::from_ne_bytes(b), 858993459);
+        // Luminance sums the stored bytes: 26 + 26 + 26 = 78 (Mesa: 78 for a 0.1 grey).
+        encode(gl::UNSIGNED_BYTE, 78, true, &mut b[..1]);
+        assert_eq!(b[0], 78);
     }
 
     #[test]

@@ -271,11 +271,20 @@ fn errors_are_recorded() {
     assert_eq!(glGetError(), gl::INVALID_VALUE);
     glNormalPointer(gl::UNSIGNED_BYTE, 0, ptr::null());
     assert_eq!(glGetError(), gl::INVALID_ENUM);
+    // glReadPixels errors as Mesa 22.3.6 reports them.
     let mut px = [0u8; 4];
-    unsafe { glReadPixels(0, 0, 1, 1, gl::DEPTH_COMPONENT + 100, gl::UNSIGNED_BYTE, px.as_mut_ptr() as _) };
-    assert_eq!(glGetError(), gl::INVALID_ENUM);
-    unsafe { glReadPixels(0, 0, -1, 1, gl::RGBA, gl::UNSIGNED_BYTE, px.as_mut_ptr() as _) };
-    assert_eq!(glGetError(), gl::INVALID_VALUE);
+    let mut read = |format, ty, w| {
+        unsafe { glReadPixels(0, 0, w, 1, format, ty, px.as_mut_ptr() as _) };
+        glGetError()
+    };
+    assert_eq!(read(0x1234, gl::UNSIGNED_BYTE, 1), gl::INVALID_OPERATION, "bad format");
+    assert_eq!(read(gl::RGBA, 0x1234, 1), gl::INVALID_ENUM, "bad type");
+    assert_eq!(read(gl::RGBA, gl::DOUBLE, 1), gl::INVALID_ENUM);
+    assert_eq!(read(0x1234, 0x1234, 1), gl::INVALID_OPERATION);
+    assert_eq!(read(0x1234, gl::UNSIGNED_BYTE, -1), gl::INVALID_VALUE, "size is checked first");
+    assert_eq!(read(gl::COLOR_INDEX, gl::UNSIGNED_BYTE, 1), gl::INVALID_OPERATION);
+    assert_eq!(read(gl::STENCIL_INDEX, gl::UNSIGNED_BYTE, 1), gl::INVALID_OPERATION);
+    assert_eq!(read(gl::DEPTH_COMPONENT, gl::FLOAT, 1), 0);
     glPixelStorei(gl::PACK_ALIGNMENT, 3);
     assert_eq!(glGetError(), gl::INVALID_VALUE);
     glBegin(gl::TRIANGLES);
