@@ -118,8 +118,11 @@ pub extern "C" fn glPopClientAttrib() {
     client_call(|os| os.client.pop());
 }
 
-/// §2.8 validation shared by the draw calls.
-fn check_draw(mode: GLenum, count: GLsizei) -> GlResult {
+/// §2.8 validation shared by the draw calls (Begin/End first, as in Mesa).
+fn check_draw(os: &OsContext, mode: GLenum, count: GLsizei) -> GlResult {
+    if os.gl.as_ref().is_some_and(|gl| gl.gl_inside_begin_end()) {
+        return Err(GlError::InvalidOperation);
+    }
     if mode > gl::POLYGON {
         return Err(GlError::InvalidEnum);
     }
@@ -132,11 +135,9 @@ fn check_draw(mode: GLenum, count: GLsizei) -> GlResult {
 #[unsafe(no_mangle)]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     client_call(|os| {
-        check_draw(mode, count)?;
-        if first < 0 {
-            return Err(GlError::InvalidValue);
-        }
-        if count == 0 {
+        check_draw(os, mode, count)?;
+        // Mesa 22.3.6 raises no error for a negative `first` (GL 1.x has none); nothing is drawn.
+        if count == 0 || first < 0 {
             return Ok(());
         }
         // SAFETY: the application promises its enabled arrays hold `first + count` elements.
@@ -153,7 +154,7 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
     client_call(|os| {
-        check_draw(mode, count)?;
+        check_draw(os, mode, count)?;
         if !matches!(type_, gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT) {
             return Err(GlError::InvalidEnum);
         }

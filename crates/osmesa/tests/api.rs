@@ -263,6 +263,12 @@ fn errors_are_recorded() {
     assert_eq!(glGetError(), gl::INVALID_VALUE);
     glDrawArrays(0x20, 0, 3);
     assert_eq!(glGetError(), gl::INVALID_ENUM);
+    glDrawArrays(gl::POINTS, -1, 1);
+    assert_eq!(glGetError(), 0, "Mesa 22.3.6: no error for a negative first");
+    glBegin(gl::POINTS);
+    glDrawArrays(gl::POINTS, 0, 1);
+    glEnd();
+    assert_eq!(glGetError(), gl::INVALID_OPERATION, "even with the vertex array disabled (Mesa)");
     unsafe { glDrawElements(gl::TRIANGLES, 3, gl::FLOAT, [0u32; 3].as_ptr() as _) };
     assert_eq!(glGetError(), gl::INVALID_ENUM);
     glVertexPointer(5, gl::FLOAT, 0, ptr::null());
