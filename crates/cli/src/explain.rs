@@ -132,8 +132,9 @@ fn eye_normal(modelview: &glimmer::Mat4, n: Vec3, normalize: bool) -> Vec3 {
     if normalize { e.normalize_or_zero() } else { e }
 }
 
+/// Float colour to RGBA8 as the rasterizer converts it (Mesa llvmpipe: round to nearest, ties to even).
 fn to_u8(c: f64) -> u8 {
-    (c.clamp(0.0, 1.0) * 255.0).round() as u8
+    glimmer::raster::color_to_unorm8(c as f32)
 }
 
 fn fmt_v(v: &[f32]) -> String {
@@ -183,7 +184,8 @@ pub fn explain_pixel(p: &Prepared, frame: &Frame, x: u32, y: u32) -> PixelExplan
         }
     );
 
-    let mut colors = [Vec4::ZERO; 3];
+    let mut primaries = [Vec4::ZERO; 3];
+    let mut secondaries = [Vec4::ZERO; 3];
     for (k, &vi) in hit.vertices.iter().enumerate() {
         let obj = part.positions[vi as usize];
         let eye = rec.modelview * obj.extend(1.0);
@@ -203,10 +205,14 @@ pub fn explain_pixel(p: &Prepared, frame: &Frame, x: u32, y: u32) -> PixelExplan
             let _ = writeln!(t, "lighting disabled: the current colour {}", fmt_v(&rec.color.to_array()));
             (rec.color.clamp(Vec4::ZERO, Vec4::ONE), Vec4::new(0.0, 0.0, 0.0, 1.0))
         };
-        // §3.9 colour sum: primary + secondary RGB, primary alpha.
-        let sum = (primary.truncate() + secondary.truncate()).min(Vec3::ONE).extend(primary.w);
-        let _ = writeln!(t, "vertex colour: primary {} + secondary {} = {}", fmt_v(&primary.to_array()), fmt_v(&secondary.to_array()), fmt_v(&sum.to_array()));
-        colors[k] = sum;
+        let _ = writeln!(
+            t,
+            "vertex colours: primary {}, secondary {}",
+            fmt_v(&primary.to_array()),
+            fmt_v(&secondary.to_array())
+        );
+        primaries[k] = primary;
+        secondaries[k] = secondary;
     }
     let _ = writeln!(t, "\n--- interpolation ---");
     let _ = writeln!(
@@ -214,12 +220,26 @@ pub fn explain_pixel(p: &Prepared, frame: &Frame, x: u32, y: u32) -> PixelExplan
         "weights (perspective-correct) {:.6} {:.6} {:.6}; window-space barycentrics {:.6} {:.6} {:.6}",
         hit.weights[0], hit.weights[1], hit.weights[2], hit.screen_weights[0], hit.screen_weights[1], hit.screen_weights[2]
     );
-    let color: [f64; 4] = if rec.flat {
-        let _ = writeln!(t, "flat shading: the provoking (last) vertex's colour");
-        colors[2].to_array().map(f64::from)
-    } else {
-        std::array::from_fn(|c| (0..3).map(|k| hit.weights[k] * colors[k][c] as f64).sum())
+    let interpolate = |colors: &[Vec4; 3]| -> [f64; 4] {
+        if rec.flat {
+            colors[2].to_array().map(f64::from)
+        } else {
+            std::array::from_fn(|c| (0..3).map(|k| hit.weights[k] * colors[k][c] as f64).sum())
+        }
     };
+    if rec.flat {
+        let _ = writeln!(t, "flat shading: the provoking (last) vertex's colours");
+    }
+    let primary = interpolate(&primaries);
+    let secondary = interpolate(&secondaries);
+    // §3.9 colour sum, per fragment: primary + secondary RGB (clamped), primary alpha.
+    let color: [f64; 4] = std::array::from_fn(|c| if c == 3 { primary[3] } else { (primary[c] + secondary[c]).min(1.0) });
+    let _ = writeln!(
+        t,
+        "interpolated primary {} + secondary {} (colour sum, §3.9)",
+        fmt_v(&primary.map(|c| c as f32)),
+        fmt_v(&secondary.map(|c| c as f32))
+    );
     let computed = color.map(to_u8);
     let _ = writeln!(
         t,
