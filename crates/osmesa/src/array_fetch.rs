@@ -60,6 +60,7 @@ pub unsafe fn for_each_element(a: &ArrayPointer, first: usize, count: usize, rul
         (gl::INT, ArrayNormalized) => walk!(i32, convert::snorm32),
         (gl::INT, ImmediateNormalized) => walk!(i32, convert::int_to_float),
         (gl::UNSIGNED_INT, Unnormalized) => walk!(u32, |x: u32| x as f32),
+        (gl::UNSIGNED_INT, ArrayNormalized) => walk!(u32, convert::unorm32_fetch),
         (gl::UNSIGNED_INT, _) => walk!(u32, convert::uint_to_float),
         _ => {}
     }

@@ -33,6 +33,12 @@ pub fn uint_to_float(c: u32) -> f32 {
 }
 
 /// Vertex-array SNORM conversions (llvmpipe vertex fetch).
+/// UNSIGNED_INT arrays: llvmpipe keeps the top 23 bits (a float's mantissa) and normalizes
+/// those, so 2147483647 gives 0.49999994 (pixel 127), not 0.5 (128) — verified against Mesa.
+#[inline]
+pub fn unorm32_fetch(c: u32) -> f32 {
+    (c >> 9) as f32 / 8388607.0
+}
 #[inline]
 pub fn snorm8(c: i8) -> f32 {
     (c as f32 / 127.0).max(-1.0)
@@ -79,6 +85,9 @@ mod tests {
         assert_eq!([px(snorm16(1)), px(snorm16(16384))], [0, 128]);
         assert_eq!([px(snorm32(1 << 25)), px(snorm32(1 << 30))], [4, 128]);
         assert_eq!(snorm8(-128), -1.0);
+        // UNSIGNED_INT 2147483647: Mesa drew 127 (our f32 of c/(2³²−1) would give 0.5 → 128).
+        assert_eq!(px(unorm32_fetch(2147483647)), 127);
+        assert_eq!(unorm32_fetch(u32::MAX), 1.0);
         assert_eq!(snorm16(-32768), -1.0);
     }
 }

@@ -63,7 +63,8 @@ fn type_bytes(ty: GLenum) -> Option<usize> {
 fn encode(ty: GLenum, value: u32, luminance: bool, out: &mut [u8]) {
     // §4.3.2: luminance is R + G + B, clamped to [0, 1].
     let c8 = if luminance { value.min(255) } else { value } as u8;
-    let f = c8 as f32 / 255.0;
+    // Mesa converts through `c · (1/255)` in f32 (0.2 reads as 0x3e4cccce, not 0x3e4ccccd).
+    let f = c8 as f32 * (1.0 / 255.0);
     match ty {
         gl::UNSIGNED_BYTE => out[0] = c8,
         gl::BYTE => out[0] = (f * 127.0).round() as i8 as u8,
@@ -263,7 +264,8 @@ mod tests {
         let mut b = [0u8; 4];
         encode(gl::UNSIGNED_BYTE, 100 + 100 + 100, true, &mut b[..1]);
         assert_eq!(b[0], 255);
+        // Mesa read 51 as FLOAT bits 0x3e4cccce (51 · (1/255) in f32; 51/255 would be 0x3e4ccccd).
         encode(gl::FLOAT, 51, false, &mut b);
-        assert_eq!(f32::from_ne_bytes(b), 0.2);
+        assert_eq!(f32::from_ne_bytes(b).to_bits(), 0x3e4cccce);
     }
 }

@@ -4,8 +4,10 @@
 //!    prototype in `GL/gl.h` / `GL/osmesa.h` (`__builtin_types_compatible_p`), and a C program that
 //!    takes every function's address links against ONLY our `libOSMesa.so.8` and runs.
 //! 2. `nm -D --defined-only` lists exactly the functions we claim (the OSMesaGetProcAddress table).
-//! 3. An unmodified OSMesa + GLU program (tests/abi/quadrics.c) runs on Mesa and on glimmer; the
-//!    images must agree within 1/255.
+//! 3. Unmodified OSMesa programs run on Mesa and on glimmer: tests/abi/quadrics.c (GLU quadrics,
+//!    images within 1/255) and tests/abi/entry_points.c (every entry-point family: attribute
+//!    conversions, vertex/colour array types, interleaved formats, glCallLists types, glReadPixels
+//!    formats × types; its text output must be identical).
 //!
 //! The tests skip (with a message) when gcc or the Mesa development files are missing.
 
@@ -180,10 +182,11 @@ fn exported_symbols_are_exactly_the_claimed_list() {
     assert!(non_gl.is_empty(), "unexpected exports: {non_gl:?}");
 }
 
-/// Build tests/abi/quadrics.c against `-lOSMesa` found in `libdir` (None = the system's Mesa).
-fn run_quadrics(libdir: Option<&Path>, tag: &str) -> Option<Vec<u8>> {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/abi/quadrics.c");
-    let exe = std::env::temp_dir().join(format!("glimmer-quadrics-{tag}-{}", std::process::id()));
+/// Build tests/abi/<program>.c against `-lOSMesa` found in `libdir` (None = the system's Mesa),
+/// run it and return its stdout.
+fn run_program(program: &str, libdir: Option<&Path>, tag: &str) -> Option<Vec<u8>> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/abi/{program}.c"));
+    let exe = std::env::temp_dir().join(format!("glimmer-{program}-{tag}-{}", std::process::id()));
     let mut cc = Command::new("gcc");
     cc.args(["-O1", "-Wall", "-o"]).arg(&exe).arg(&src);
     if let Some(d) = libdir {
@@ -201,7 +204,7 @@ fn run_quadrics(libdir: Option<&Path>, tag: &str) -> Option<Vec<u8>> {
     }
     let out = run.output().unwrap();
     let _ = std::fs::remove_file(&exe);
-    assert!(out.status.success(), "quadrics ({tag}) exited with {:?}: {}", out.status, String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "{program} ({tag}) exited with {:?}: {}", out.status, String::from_utf8_lossy(&out.stderr));
     Some(out.stdout)
 }
 
@@ -211,8 +214,8 @@ fn unmodified_glu_program_matches_mesa() {
         return;
     }
     let dir = dropin_dir("glu");
-    let Some(ours) = run_quadrics(Some(&dir), "glimmer") else { return };
-    let mesa = run_quadrics(None, "mesa");
+    let Some(ours) = run_program("quadrics", Some(&dir), "glimmer") else { return };
+    let mesa = run_program("quadrics", None, "mesa");
     let _ = std::fs::remove_dir_all(&dir);
     let Some(mesa) = mesa else { return };
     assert_eq!(ours.len(), 160 * 120 * 4);
@@ -223,4 +226,22 @@ fn unmodified_glu_program_matches_mesa() {
     // Something is drawn (the background is (26, 38, 51)).
     assert!(ours.chunks(4).filter(|p| p[..3] != [26, 38, 51]).count() > 2000, "nothing drawn");
     assert!(pct >= 99.9, "only {pct:.3}% of pixels within 1/255 of Mesa");
+}
+
+#[test]
+fn every_entry_point_family_matches_mesa_exactly() {
+    if !have_toolchain() {
+        return;
+    }
+    let dir = dropin_dir("entry");
+    let ours = run_program("entry_points", Some(&dir), "glimmer");
+    let mesa = run_program("entry_points", None, "mesa");
+    let _ = std::fs::remove_dir_all(&dir);
+    let (Some(ours), Some(mesa)) = (ours, mesa) else { return };
+    let (ours, mesa) = (String::from_utf8_lossy(&ours), String::from_utf8_lossy(&mesa));
+    assert!(mesa.lines().count() > 300, "Mesa run incomplete");
+    for (i, (a, b)) in mesa.lines().zip(ours.lines()).enumerate() {
+        assert_eq!(b, a, "line {}: glimmer vs Mesa", i + 1);
+    }
+    assert_eq!(ours.lines().count(), mesa.lines().count());
 }
