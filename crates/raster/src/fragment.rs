@@ -8,7 +8,8 @@ use glimmer_state::BlendFactor;
 /// `x·(255/256) + 2^15` in f32, whose low 8 mantissa bits are round(x·255).
 #[inline]
 pub fn color_to_unorm8(x: f32) -> u8 {
-    // NaN → 0 (max/min order chosen so NaN maps to 0).
+    // Not `clamp`: max first maps NaN to 0.
+    #[allow(clippy::manual_clamp)]
     let x = x.max(0.0).min(1.0);
     let t = x * (255.0 / 256.0) + 32768.0;
     (t.to_bits() & 0xff) as u8
@@ -21,6 +22,8 @@ pub fn color_to_unorm8(x: f32) -> u8 {
 /// - 32 bits: `trunc(z · 2^31)`, shifted left once, its top bit copied into bit 0.
 #[inline]
 pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
+    // Not `clamp`: max first maps NaN to 0.
+    #[allow(clippy::manual_clamp)]
     let z = z.max(0.0).min(1.0);
     match bits {
         16 => {

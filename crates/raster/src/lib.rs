@@ -9,6 +9,12 @@
 //! rasterized tile-parallel; every tile runs its commands in submission order, so the
 //! image does not depend on the thread count.
 
+// Index loops over the structure-of-arrays span buffers read more clearly than zipped
+// iterators; the line setup keeps llvmpipe's decision ladder (some branches coincide).
+#![allow(clippy::needless_range_loop, clippy::if_same_then_else, clippy::manual_range_contains)]
+// Ops live in one Vec; boxing the large variant would allocate per primitive.
+#![allow(clippy::large_enum_variant)]
+
 mod bins;
 mod fixed;
 mod fragment;

@@ -3,7 +3,7 @@
 
 use crate::fixed::{Rect, floor_div};
 use crate::fragment::{color_to_unorm8, depth_to_unorm, mul_norm8};
-use glimmer_state::BlendFactor;
+use glimmer_state::{BlendFactor, DepthFunc};
 use crate::interp::{COLOR, ColorInterp, W, Z};
 use crate::prim::{ClearOp, Prim};
 use crate::FragmentState;
@@ -135,9 +135,17 @@ fn shade_span(
             bits => z[..n].iter_mut().zip(xs).for_each(|(zi, &x)| *zi = depth_to_unorm(ip.at(Z, x, fy), bits)),
         }
         let stored = &mut t.depth[start..start + n];
-        let func = state.depth_func;
-        for i in 0..n {
-            live[i] = func.passes(z[i], stored[i]);
+        let (z, live_n) = (&z[..n], &mut live[..n]);
+        // One loop per function, so the comparison is not re-dispatched per pixel.
+        match state.depth_func {
+            DepthFunc::Never => live_n.fill(false),
+            DepthFunc::Less => depth_pass(z, stored, live_n, |a, b| a < b),
+            DepthFunc::Equal => depth_pass(z, stored, live_n, |a, b| a == b),
+            DepthFunc::Lequal => depth_pass(z, stored, live_n, |a, b| a <= b),
+            DepthFunc::Greater => depth_pass(z, stored, live_n, |a, b| a > b),
+            DepthFunc::Notequal => depth_pass(z, stored, live_n, |a, b| a != b),
+            DepthFunc::Gequal => depth_pass(z, stored, live_n, |a, b| a >= b),
+            DepthFunc::Always => live_n.fill(true),
         }
         if write_depth {
             for i in 0..n {
@@ -155,9 +163,7 @@ fn shade_span(
     match ip.color {
         ColorInterp::Constant => {
             let mut c = [0.0f32; 4];
-            for ch in 0..4 {
-                c[ch] = ip.a0[COLOR + ch];
-            }
+            c.copy_from_slice(&ip.a0[COLOR..COLOR + 4]);
             if color_sum {
                 for ch in 0..3 {
                     c[ch] += ip.a0[COLOR + 4 + ch];
@@ -208,6 +214,13 @@ fn shade_span(
                 }
             }
         }
+    }
+}
+
+#[inline(always)]
+fn depth_pass(z: &[u32], stored: &[u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
+    for ((l, &zi), &si) in live.iter_mut().zip(z).zip(stored) {
+        *l = pass(zi, si);
     }
 }
 

@@ -89,7 +89,7 @@ fn random_triangles_match_mesa() {
             for _ in 0..3 {
                 // Quantize to 1/1024 so both sides see exactly the same float.
                 let q = |x: f32| (x * 1024.0).round() / 1024.0;
-                let c = [rnd(), rnd(), rnd(), 1.0].map(|x| q(x));
+                let c = [rnd(), rnd(), rnd(), 1.0].map(q);
                 vs.push(v(q(rnd() * 64.0), q(rnd() * 64.0), 0.5, 1.0, c, [0.0; 3]));
             }
             s += &format!("T {} {} {}\n", vs[0], vs[1], vs[2]);
@@ -129,8 +129,8 @@ fn lines_match_mesa() {
         [1.5, 2.5, 14.5, 6.5],
         [2.5, 1.5, 6.5, 14.5],
         // 1/256 multiples, so Mesa's f32 ortho + viewport transform reproduces them exactly
-        [1.203125, 2.69921875, 13.8984375, 5.30078125],
-        [2.69921875, 1.203125, 5.30078125, 13.8984375],
+        [308.0 / 256.0, 691.0 / 256.0, 3558.0 / 256.0, 1357.0 / 256.0],
+        [691.0 / 256.0, 308.0 / 256.0, 1357.0 / 256.0, 3558.0 / 256.0],
         [2.25, 7.75, 13.75, 2.25],
         [7.75, 2.25, 2.25, 13.75],
         [4.0, 4.5, 5.0, 4.5],
@@ -231,9 +231,6 @@ fn blend_factors_match_mesa() {
     let mut s = String::new();
     for &sf in &factors {
         for &df in &factors {
-            if sf == 0x308 && false {
-                continue;
-            }
             s += "S 16 16\n";
             s += &format!(
                 "T {} {} {}\n",
