@@ -133,3 +133,13 @@ fn gl_ranges_are_checked() {
     let nine_lights = "[[lights]]\n".repeat(9);
     assert!(parse_text(&nine_lights).unwrap_err().contains("GL has 8"));
 }
+
+#[test]
+fn the_readme_overview_is_a_valid_scene() {
+    let readme = std::fs::read_to_string(examples_dir().join("README.md")).unwrap();
+    let start = readme.find("```toml\n").expect("a toml block") + "```toml\n".len();
+    let end = start + readme[start..].find("```").unwrap();
+    let scene = parse_text(&readme[start..end]).unwrap_or_else(|e| panic!("README scene: {e}"));
+    assert_eq!(scene.objects[0].name.as_deref(), Some("pot"));
+    assert_eq!(scene.lights.len(), 1);
+}
