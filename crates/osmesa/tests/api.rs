@@ -550,3 +550,22 @@ fn proc_address_finds_every_export_and_nothing_else() {
         assert!(look(name).is_some(), "{name}");
     }
 }
+
+#[test]
+fn rebinding_to_a_same_size_buffer_keeps_the_image_and_does_not_flush() {
+    let (ctx, old) = make(OSMESA_RGBA, 16, 2, 1, 4, 0xaa);
+    glClearColor(0.0, 0.0, 1.0, 1.0);
+    glClear(gl::COLOR_BUFFER_BIT);
+    let mut new = vec![0xbbu8; 8];
+    assert_eq!(unsafe { OSMesaMakeCurrent(ctx, new.as_mut_ptr() as _, gl::UNSIGNED_BYTE, 2, 1) }, GL_TRUE);
+    // Mesa 22.3.6: the old buffer is not written; the new one gets the earlier drawing at glFinish.
+    assert!(old.iter().all(|&b| b == 0xaa));
+    assert!(new.iter().all(|&b| b == 0xbb));
+    glFinish();
+    assert_eq!(new, [0, 0, 255, 255].repeat(2));
+    let (mut w, mut h, mut f) = (0, 0, 0);
+    let mut p: *mut c_void = ptr::null_mut();
+    assert_eq!(unsafe { OSMesaGetColorBuffer(ctx, &mut w, &mut h, &mut f, &mut p) }, GL_TRUE);
+    assert_eq!((w, h, f, p as *const u8), (2, 1, OSMESA_RGBA as i32, new.as_ptr()));
+    destroy(ctx);
+}
