@@ -65,11 +65,10 @@ impl Checker<'_> {
     }
 
     fn range(&mut self, what: &str, v: Option<f32>, lo: f32, hi: f32) {
-        if let Some(v) = v {
-            if !(lo..=hi).contains(&v) {
+        if let Some(v) = v
+            && !(lo..=hi).contains(&v) {
                 self.fail(what, format!("{v} is out of range: must be in [{lo}, {hi}]"));
             }
-        }
     }
 }
 
@@ -84,16 +83,14 @@ pub fn validate(scene: &Scene, source: Option<&SceneSource>) -> Result<(), Scene
     if let Some(a) = scene.light_model.ambient {
         c.finite("light_model.ambient", &a.0);
     }
-    if let Some(fps) = scene.animation.fps {
-        if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
+    if let Some(fps) = scene.animation.fps
+        && !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
             c.fail("animation.fps", format!("{fps} must be in (0, 1000]"));
         }
-    }
-    if let Some(frames) = scene.animation.frames {
-        if frames == 0 || frames > MAX_FRAMES {
+    if let Some(frames) = scene.animation.frames
+        && (frames == 0 || frames > MAX_FRAMES) {
             c.fail("animation.frames", format!("{frames} must be in 1..={MAX_FRAMES}"));
         }
-    }
 
     let mut names = HashSet::new();
     for (i, o) in scene.objects.iter().enumerate() {
@@ -137,8 +134,8 @@ fn check_camera(c: &mut Checker, cam: &Camera) {
     if cam.perspective.is_some() && cam.ortho.is_some() {
         c.fail("camera", "give either `perspective` or `ortho`, not both");
     }
-    if let Some(p) = &cam.perspective {
-        if c.finite("camera.perspective", &[p.fovy, p.near, p.far, p.aspect.unwrap_or(1.0)]) {
+    if let Some(p) = &cam.perspective
+        && c.finite("camera.perspective", &[p.fovy, p.near, p.far, p.aspect.unwrap_or(1.0)]) {
             if !(p.fovy > 0.0 && p.fovy < 180.0) {
                 c.fail("camera.perspective.fovy", format!("{} must be in (0, 180) degrees", p.fovy));
             }
@@ -149,14 +146,11 @@ fn check_camera(c: &mut Checker, cam: &Camera) {
                 c.fail("camera.perspective.aspect", "must be positive");
             }
         }
-    }
-    if let Some(o) = &cam.ortho {
-        if c.finite("camera.ortho", &[o.left, o.right, o.bottom, o.top.unwrap_or(1.0), o.near, o.far]) {
-            if o.left == o.right || o.near == o.far || o.top == Some(o.bottom) {
+    if let Some(o) = &cam.ortho
+        && c.finite("camera.ortho", &[o.left, o.right, o.bottom, o.top.unwrap_or(1.0), o.near, o.far])
+            && (o.left == o.right || o.near == o.far || o.top == Some(o.bottom)) {
                 c.fail("camera.ortho", "left = right, bottom = top or near = far (GL_INVALID_VALUE)");
             }
-        }
-    }
     let eye = cam.eye;
     if eye.is_none() && (cam.center.is_some() || cam.up.is_some()) {
         c.fail("camera", "`center` and `up` need `eye` (the look-at is used only when `eye` is given)");
@@ -188,11 +182,10 @@ fn check_light(c: &mut Checker, what: &str, l: &LightSpec, names: &HashSet<&str>
         c.finite(&format!("{what}.spot_direction"), &d);
     }
     c.range(&format!("{what}.spot_exponent"), l.spot_exponent, 0.0, 128.0);
-    if let Some(cut) = l.spot_cutoff {
-        if !((0.0..=90.0).contains(&cut) || cut == 180.0) {
+    if let Some(cut) = l.spot_cutoff
+        && !((0.0..=90.0).contains(&cut) || cut == 180.0) {
             c.fail(&format!("{what}.spot_cutoff"), format!("{cut} must be in [0, 90] or exactly 180"));
         }
-    }
     for (field, v) in [
         ("constant_attenuation", l.constant_attenuation),
         ("linear_attenuation", l.linear_attenuation),
@@ -262,18 +255,16 @@ fn check_object(c: &mut Checker, what: &str, o: &ObjectSpec) {
         }
     }
     for (name, v) in floats {
-        if let Some(v) = v {
-            if !(v.is_finite() && v > 0.0) {
+        if let Some(v) = v
+            && !(v.is_finite() && v > 0.0) {
                 c.fail(&format!("{what}.{name}"), format!("{v} must be a positive number"));
             }
-        }
     }
     for (name, v) in counts {
-        if let Some(v) = v {
-            if v == 0 || v > MAX_TESSELLATION {
+        if let Some(v) = v
+            && (v == 0 || v > MAX_TESSELLATION) {
                 c.fail(&format!("{what}.{name}"), format!("{v} must be in 1..={MAX_TESSELLATION}"));
             }
-        }
     }
     if o.shape == ShapeKind::Obj && o.path.is_none() {
         c.fail(what, "an obj shape needs `path` (the OBJ file, relative to the scene file)");
@@ -306,15 +297,14 @@ pub fn known_material_names() -> String {
 }
 
 fn check_material(c: &mut Checker, what: &str, m: &Spanned<MaterialSpec>) {
-    if let Some(name) = m.get_ref().preset_name() {
-        if glimmer_mesh::find_material(name).is_none() {
+    if let Some(name) = m.get_ref().preset_name()
+        && glimmer_mesh::find_material(name).is_none() {
             c.fail_at(
                 m.span(),
                 what,
                 format!("unknown material {name:?}; known materials: {}", known_material_names()),
             );
         }
-    }
     if let MaterialSpec::Values(v) = m.get_ref() {
         for (field, col) in [("ambient", v.ambient), ("diffuse", v.diffuse), ("specular", v.specular), ("emission", v.emission)] {
             if let Some(col) = col {
@@ -326,8 +316,8 @@ fn check_material(c: &mut Checker, what: &str, m: &Spanned<MaterialSpec>) {
 }
 
 fn check_motion(c: &mut Checker, what: &str, m: &Motion) {
-    if let Some(o) = &m.orbit {
-        if c.finite(&format!("{what}.orbit"), &[o.center.as_slice(), &o.axis, &[o.radius, o.period, o.phase]].concat()) {
+    if let Some(o) = &m.orbit
+        && c.finite(&format!("{what}.orbit"), &[o.center.as_slice(), &o.axis, &[o.radius, o.period, o.phase]].concat()) {
             if o.period <= 0.0 {
                 c.fail(&format!("{what}.orbit.period"), "must be positive (seconds per revolution)");
             }
@@ -335,14 +325,12 @@ fn check_motion(c: &mut Checker, what: &str, m: &Motion) {
                 c.fail(&format!("{what}.orbit.axis"), "must not be zero");
             }
         }
-    }
-    if let Some(s) = &m.rotate {
-        if c.finite(&format!("{what}.rotate"), &[s.axis.as_slice(), &[s.degrees_per_second]].concat())
+    if let Some(s) = &m.rotate
+        && c.finite(&format!("{what}.rotate"), &[s.axis.as_slice(), &[s.degrees_per_second]].concat())
             && glimmer::Vec3::from(s.axis).length() == 0.0
         {
             c.fail(&format!("{what}.rotate.axis"), "must not be zero");
         }
-    }
     let mut last = f32::NEG_INFINITY;
     for (i, k) in m.keyframes.iter().enumerate() {
         let kw = format!("{what}.keyframes[{i}]");
