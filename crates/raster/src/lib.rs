@@ -5,9 +5,24 @@
 //! `y_rast = height − y_gl`. Mesa renders OSMesa's (window-system) framebuffer Y-flipped
 //! like this and sets the gallium rasterizer's `bottom_edge_rule`; see [`fixed`].
 //!
-//! Commands are recorded into a [`Scene`], set up once each, binned into 64×64 tiles and
-//! rasterized tile-parallel; every tile runs its commands in submission order, so the
-//! image does not depend on the thread count.
+//! Commands are recorded into a [`Scene`], set up once each (in parallel), binned into
+//! 64×64 tiles and rasterized by bands of tiles in parallel; every tile runs its commands in
+//! submission order, so the image does not depend on the thread count.
+//!
+//! Mesa llvmpipe (22.3) rules reproduced here, each checked bit for bit against OSMesa in
+//! tests/mesa_compare.rs:
+//! - Coverage ([`fixed`], setup_tri.rs): x, y snapped to 1/256 pixel after −½, 64-bit edge
+//!   functions; in GL window coordinates pixel centres on left and bottom edges are inside,
+//!   on right and top edges outside.
+//! - Lines (setup_line.rs): llvmpipe's diamond-exit parallelogram, width rounded to an integer.
+//! - Points (setup_point.rs): GL legacy squares of round(size) pixels; size 1 covers pixel
+//!   (floor x, floor y).
+//! - Attributes (interp.rs): plane equations relative to vertex 0 in f32, colours
+//!   perspective-correct (c·w planes divided by interpolated w), depth linear; evaluated at
+//!   pixel centres with fused multiply-adds `fma(dady, y, fma(dadx, x, a0))`.
+//! - Fragments (fragment.rs): colour → unorm8 by round-to-nearest-even of c·255, Z24 =
+//!   trunc(z·(2^24−1)), Z16 = round(z·65535); blending in 8-bit with round(a·b/255) products
+//!   and saturating adds; clears like util_pack_z (Z24 truncates, Z16 rounds).
 
 // Index loops over the structure-of-arrays span buffers read more clearly than zipped
 // iterators; the line setup keeps llvmpipe's decision ladder (some branches coincide).
