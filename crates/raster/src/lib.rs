@@ -3,7 +3,7 @@
 //!
 //! Everything runs in llvmpipe's rasterizer space, whose y axis points down:
 //! `y_rast = height − y_gl`. Mesa renders OSMesa's (window-system) framebuffer Y-flipped
-//! like this and sets the gallium rasterizer's `bottom_edge_rule`; see [`fixed`].
+//! like this and sets the gallium rasterizer's `bottom_edge_rule`; see fixed.rs.
 //!
 //! Commands are recorded into a [`Scene`], set up once each (in parallel), binned into
 //! 64×64 tiles and rasterized by bands of tiles in parallel; every tile runs its commands in
@@ -11,7 +11,7 @@
 //!
 //! Mesa llvmpipe (22.3) rules reproduced here, each checked bit for bit against OSMesa in
 //! tests/mesa_compare.rs:
-//! - Coverage ([`fixed`], setup_tri.rs): x, y snapped to 1/256 pixel after −½, 64-bit edge
+//! - Coverage (fixed.rs, setup_tri.rs): x, y snapped to 1/256 pixel after −½, 64-bit edge
 //!   functions; in GL window coordinates pixel centres on left and bottom edges are inside,
 //!   on right and top edges outside.
 //! - Lines (setup_line.rs): llvmpipe's diamond-exit parallelogram, width rounded to an integer.
