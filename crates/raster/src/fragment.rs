@@ -4,7 +4,7 @@
 use glimmer_state::BlendFactor;
 
 /// Float colour → unorm8 as llvmpipe converts fragment colours
-/// (lp_build_clamped_float_to_unsigned_norm): clamp to [0,1], then
+/// (lp_build_clamped_float_to_unsigned_norm): clamp to \[0, 1\], then
 /// `x·(255/256) + 2^15` in f32, whose low 8 mantissa bits are round(x·255).
 #[inline]
 pub fn color_to_unorm8(x: f32) -> u8 {
@@ -15,7 +15,7 @@ pub fn color_to_unorm8(x: f32) -> u8 {
     (t.to_bits() & 0xff) as u8
 }
 
-/// Window depth in [0,1] → the depth buffer's unorm value, as llvmpipe converts the
+/// Window depth in \[0, 1\] → the depth buffer's unorm value, as llvmpipe converts the
 /// interpolated fragment z (lp_build_clamped_float_to_unsigned_norm, 23-bit f32 mantissa):
 /// - 16 bits: `z·(65535/65536) + 2^7` in f32, low 16 bits: round(z·65535);
 /// - 24 bits: `trunc(z · 16777215)` in f32 (the width is mantissa + 1, so no rounding trick);
@@ -42,7 +42,7 @@ pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
     }
 }
 
-/// Clear value → depth buffer value, as Mesa's util_pack_z (z clamped to [0,1]):
+/// Clear value → depth buffer value, as Mesa's util_pack_z (z clamped to \[0, 1\]):
 /// Z16 rounds, round(z · 65535); Z24 truncates, trunc(z · 16777215) (computed in double);
 /// Z32 rounds. Checked against OSMesa: after glClearDepth(0.25), a fragment at exactly
 /// z = 0.25 passes GL_EQUAL both with 16 bits (fragment round(16383.75) = 16384) and with

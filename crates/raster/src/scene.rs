@@ -34,8 +34,8 @@ impl Scene {
         Self::default()
     }
 
-    /// glClear of the whole framebuffer: `color` (clamped to [0,1]) through `color_mask`,
-    /// and/or `depth` (clamped to [0,1]).
+    /// glClear of the whole framebuffer: `color` (clamped to \[0, 1\]) through `color_mask`,
+    /// and/or `depth` (clamped to \[0, 1\]).
     pub fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4]) {
         self.commands.push(Command::Clear { color, depth, color_mask });
     }
