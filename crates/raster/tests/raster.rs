@@ -345,3 +345,31 @@ fn thread_count_does_not_change_the_image() {
         assert!(one == other, "{t} threads differ from 1");
     }
 }
+
+#[test]
+fn depth_test_without_depth_buffer_always_passes() {
+    // GL: with no depth buffer the depth test passes unconditionally.
+    let mut f = Framebuffer::new(4, 4, 0).unwrap();
+    let mut s = Scene::new();
+    s.clear(Some([0.0; 4]), Some(0.0), [true; 4]);
+    let st = FragmentState { depth_test: true, depth_func: DepthFunc::Never, ..Default::default() };
+    quad(&mut s, &st, 4.0, 4.0, 0.5, [1.0; 4]);
+    s.render(&mut f);
+    assert_eq!(f.pixel(1, 1), [255; 4]);
+}
+
+#[test]
+fn sixteen_bit_depth() {
+    let mut f = Framebuffer::new(4, 4, 16).unwrap();
+    let mut s = Scene::new();
+    // Clear to 0.25: round(0.25·65535) = round(16383.75) = 16384.
+    s.clear(None, Some(0.25), [true; 4]);
+    let st = FragmentState { depth_test: true, depth_func: DepthFunc::Less, ..Default::default() };
+    quad(&mut s, &st, 4.0, 2.0, 0.125, [1.0; 4]); // passes: 0.125 → round(8191.875) = 8192
+    quad(&mut s, &st, 4.0, 4.0, 0.5, [0.0, 1.0, 0.0, 1.0]); // fails everywhere
+    s.render(&mut f);
+    assert_eq!(f.depth()[0], 8192);
+    assert_eq!(f.depth()[15], 16384);
+    assert_eq!(f.pixel(0, 0), [255; 4]);
+    assert_eq!(f.pixel(0, 3), [0; 4]);
+}
