@@ -8,6 +8,7 @@ pub mod animation;
 pub mod cli;
 pub mod default_scene;
 pub mod explain;
+pub mod gl_trace;
 pub mod material;
 pub mod obj_scene;
 pub mod output;

@@ -9,12 +9,13 @@ use std::path::Path;
 
 use anyhow::{Context as _, Result};
 use glimmer::{
-    Capability, ClearMask, ColorControl, ColorMaterialMode, Context, Face, FrontFace, Light, LightModel, Mat4,
+    Capability, ClearMask, ColorControl, ColorMaterialMode, Face, FrontFace, Light, LightModel, Mat4,
     Material, MatrixMode, PrimitiveMode, ShadeModel, Vec3, Vec4,
 };
 use glimmer_mesh::MeshPrimitive;
 
 use crate::animation::motion_matrix;
+use crate::gl_trace::Gl;
 use crate::material::MaterialValues;
 use crate::scene::{
     Attachment, ColorControlName, ColorMaterialModeName, CullName, FaceName, FrontFaceName, LightSpec, ObjectSpec,
@@ -149,7 +150,7 @@ fn gl_err(e: glimmer::GlError, what: &str) -> anyhow::Error {
 }
 
 /// The projection matrix calls for a `width`×`height` image.
-fn set_projection(ctx: &mut Context, scene: &Scene, width: u32, height: u32) -> Result<()> {
+fn set_projection(ctx: &mut Gl, scene: &Scene, width: u32, height: u32) -> Result<()> {
     ctx.matrix_mode(MatrixMode::Projection);
     ctx.load_identity();
     let aspect = width as f64 / height as f64;
@@ -166,7 +167,7 @@ fn set_projection(ctx: &mut Context, scene: &Scene, width: u32, height: u32) -> 
 }
 
 /// glTranslate, the motion at t, glRotate, glScale: the object's modelview from the current one.
-fn apply_object_transform(ctx: &mut Context, o: &ObjectSpec, t: f32) {
+fn apply_object_transform(ctx: &mut Gl, o: &ObjectSpec, t: f32) {
     if let Some([x, y, z]) = o.transform.translate {
         ctx.translate(x, y, z);
     }
@@ -186,7 +187,7 @@ fn light_index(i: usize, l: &LightSpec) -> usize {
 }
 
 /// Every given glLight parameter of one light, with the current modelview (times its motion).
-fn set_light(ctx: &mut Context, index: usize, l: &LightSpec, t: f32) -> Result<()> {
+fn set_light(ctx: &mut Gl, index: usize, l: &LightSpec, t: f32) -> Result<()> {
     let what = format!("glLight(GL_LIGHT{index})");
     ctx.push_matrix().map_err(|e| gl_err(e, "glPushMatrix"))?;
     if let Some(m) = &l.animate {
@@ -221,7 +222,7 @@ fn face(f: FaceName) -> Face {
     }
 }
 
-fn set_material(ctx: &mut Context, f: Face, m: &MaterialValues) -> Result<()> {
+fn set_material(ctx: &mut Gl, f: Face, m: &MaterialValues) -> Result<()> {
     for p in [
         Material::Ambient(v4(m.ambient)),
         Material::Diffuse(v4(m.diffuse)),
@@ -236,16 +237,22 @@ fn set_material(ctx: &mut Context, f: Face, m: &MaterialValues) -> Result<()> {
 
 /// Render frame at time `t` (seconds) at the scene's image size or `size`.
 pub fn render_frame(p: &Prepared, t: f32, size: Option<(u32, u32)>) -> Result<Frame> {
+    render_frame_traced(p, t, size, false).map(|(frame, _)| frame)
+}
+
+/// [`render_frame`], also returning the GL call trace when `trace` is set (see `gl_trace`).
+pub fn render_frame_traced(p: &Prepared, t: f32, size: Option<(u32, u32)>, trace: bool) -> Result<(Frame, Option<String>)> {
     let scene = &p.scene;
     let (width, height) = size.unwrap_or((scene.image.width, scene.image.height));
     crate::scene::check_size(width, height).map_err(anyhow::Error::msg)?;
-    let mut ctx = Context::new(width, height).context("cannot create the framebuffer")?;
+    let mut gl = Gl::new(width, height, trace).context("cannot create the framebuffer")?;
+    let ctx = &mut gl;
     ctx.viewport(0, 0, width as i32, height as i32);
     let [r, g, b, a] = scene.image.clear_color.0;
     ctx.clear_color(r, g, b, a);
     ctx.clear(ClearMask::COLOR_AND_DEPTH);
     ctx.enable(Capability::DepthTest);
-    set_projection(&mut ctx, scene, width, height)?;
+    set_projection(ctx, scene, width, height)?;
 
     // Light model (two_side may be overridden per object).
     let lm = &scene.light_model;
@@ -259,7 +266,7 @@ pub fn render_frame(p: &Prepared, t: f32, size: Option<(u32, u32)>) -> Result<Fr
     // Lights, each with the modelview of what it is attached to.
     for (i, l) in scene.lights.iter().enumerate() {
         if l.attachment() == Attachment::Camera {
-            set_light(&mut ctx, light_index(i, l), l, t)?;
+            set_light(ctx, light_index(i, l), l, t)?;
         }
     }
     if let Some(eye) = scene.camera.eye {
@@ -269,14 +276,14 @@ pub fn render_frame(p: &Prepared, t: f32, size: Option<(u32, u32)>) -> Result<Fr
     }
     for (i, l) in scene.lights.iter().enumerate() {
         match l.attachment() {
-            Attachment::World => set_light(&mut ctx, light_index(i, l), l, t)?,
+            Attachment::World => set_light(ctx, light_index(i, l), l, t)?,
             Attachment::Object(name) => {
                 let Some(o) = scene.objects.iter().find(|o| o.name.as_deref() == Some(name)) else {
                     anyhow::bail!("light {} is attached to unknown object {name:?}", light_index(i, l));
                 };
                 ctx.push_matrix().map_err(|e| gl_err(e, "glPushMatrix"))?;
-                apply_object_transform(&mut ctx, o, t);
-                set_light(&mut ctx, light_index(i, l), l, t)?;
+                apply_object_transform(ctx, o, t);
+                set_light(ctx, light_index(i, l), l, t)?;
                 ctx.pop_matrix().map_err(|e| gl_err(e, "glPopMatrix"))?;
             }
             Attachment::Camera => {}
@@ -286,7 +293,7 @@ pub fn render_frame(p: &Prepared, t: f32, size: Option<(u32, u32)>) -> Result<Fr
     let mut draws = Vec::new();
     for (oi, (o, parts)) in scene.objects.iter().zip(&p.objects).enumerate() {
         ctx.push_matrix().map_err(|e| gl_err(e, "glPushMatrix"))?;
-        apply_object_transform(&mut ctx, o, t);
+        apply_object_transform(ctx, o, t);
         if o.lit {
             ctx.enable(Capability::Lighting);
         } else {
@@ -339,10 +346,10 @@ pub fn render_frame(p: &Prepared, t: f32, size: Option<(u32, u32)>) -> Result<Fr
             let front = front_override.or(part.material).unwrap_or(MaterialValues::GL_DEFAULT);
             match back {
                 Some(b) => {
-                    set_material(&mut ctx, Face::Front, &front)?;
-                    set_material(&mut ctx, Face::Back, &b)?;
+                    set_material(ctx, Face::Front, &front)?;
+                    set_material(ctx, Face::Back, &b)?;
                 }
-                None => set_material(&mut ctx, Face::FrontAndBack, &front)?,
+                None => set_material(ctx, Face::FrontAndBack, &front)?,
             }
             if let Some(cm) = &o.color_material {
                 let mode = match cm.mode {
@@ -369,24 +376,24 @@ pub fn render_frame(p: &Prepared, t: f32, size: Option<(u32, u32)>) -> Result<Fr
                 cull,
                 front_face: front_ff,
             });
-            draw_part(&mut ctx, part);
+            draw_part(ctx, part);
         }
         ctx.pop_matrix().map_err(|e| gl_err(e, "glPopMatrix"))?;
     }
-    if let Some(e) = ctx.get_error() {
+    if let Some(e) = ctx.ctx.get_error() {
         anyhow::bail!("the scene raised {e}");
     }
-    let rgba = ctx.framebuffer().to_rgba8_top_down();
-    Ok(Frame { width, height, rgba, draws })
+    let rgba = ctx.ctx.framebuffer().to_rgba8_top_down();
+    let trace = ctx.take_trace();
+    Ok((Frame { width, height, rgba, draws }, trace))
 }
 
-fn draw_part(ctx: &mut Context, part: &DrawPart) {
-    let arrays = glimmer::VertexArrays { positions: &part.positions, normals: Some(&part.normals), colors: None };
+fn draw_part(ctx: &mut Gl, part: &DrawPart) {
     match part.strip_len {
-        None => ctx.draw_elements(PrimitiveMode::Triangles, &arrays, &part.indices),
+        None => ctx.draw_elements(PrimitiveMode::Triangles, &part.positions, &part.normals, &part.indices),
         Some(n) if n > 0 => {
             for strip in part.indices.chunks_exact(n) {
-                ctx.draw_elements(PrimitiveMode::TriangleStrip, &arrays, strip);
+                ctx.draw_elements(PrimitiveMode::TriangleStrip, &part.positions, &part.normals, strip);
             }
         }
         Some(_) => {}
