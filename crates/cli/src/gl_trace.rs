@@ -185,11 +185,10 @@ impl Gl {
 
     /// glDrawElements with `positions`/`normals` as the vertex and normal arrays.
     pub fn draw_elements(&mut self, mode: PrimitiveMode, positions: &[Vec3], normals: &[Vec3], indices: &[u32]) {
-        if self.trace.is_some() {
+        if let Some(t) = &mut self.trace {
             let key = positions.as_ptr() as usize;
             let next = self.arrays.len();
             let id = *self.arrays.entry(key).or_insert(next);
-            let t = self.trace.as_mut().expect("tracing");
             if id == next {
                 let _ = writeln!(t, "arrays {id} {}", positions.len());
                 for (p, n) in positions.iter().zip(normals) {
