@@ -34,7 +34,7 @@ fn build_replayer() -> Option<PathBuf> {
     Some(exe)
 }
 
-/// (pixels differing by more than 1/255, total, largest difference).
+/// (pixels differing by more than 1/255, total, largest difference); prints the worst pixel.
 fn compare_with_mesa(replayer: &Path, name: &str, size: (u32, u32), t: f32) -> (usize, usize, i32) {
     let (scene, source) = load_scene(&examples_dir().join(name)).unwrap();
     let prepared = prepare(scene, &source.dir()).unwrap();
@@ -48,8 +48,12 @@ fn compare_with_mesa(replayer: &Path, name: &str, size: (u32, u32), t: f32) -> (
     let mesa = std::fs::read(&out).unwrap();
     assert_eq!(mesa.len(), frame.rgba.len());
     let (mut off, mut worst) = (0, 0);
-    for (a, b) in mesa.chunks_exact(4).zip(frame.rgba.chunks_exact(4)) {
+    for (i, (a, b)) in mesa.chunks_exact(4).zip(frame.rgba.chunks_exact(4)).enumerate() {
         let d = (0..4).map(|c| (a[c] as i32 - b[c] as i32).abs()).max().unwrap();
+        if d > worst && d > 1 {
+            let (x, y) = (i as u32 % size.0, i as u32 / size.0);
+            println!("  {name} t={t}: image pixel ({x}, {y}): Mesa {a:?}, glimmer {b:?}");
+        }
         worst = worst.max(d);
         if d > 1 {
             off += 1;
