@@ -5,7 +5,7 @@
 #
 # Usage: bash bench/run.sh [--update] [--frames N] [--softpipe-frames N] [--no-softpipe] [--only NAME]...
 #   --update             also rewrite the "Latest results" section of BENCHMARKS.md
-#   --frames N           timed frames per run on llvmpipe and glimmer (default 10, at least 5)
+#   --frames N           timed frames per run on llvmpipe and glimmer (default 20, at least 5)
 #   --softpipe-frames N  timed frames per run on softpipe (default 5, at least 5)
 #   --no-softpipe        skip softpipe (column shows "skipped")
 #   --only NAME          only this scene (repeatable; names as in the table)
@@ -22,7 +22,7 @@ if [ -z "${GLIMMER_CLI:-}" ] && [ ! -x "$CLI" ] && [ -n "${CARGO_TARGET_DIR:-}" 
     CLI=$CARGO_TARGET_DIR/release/glimmer
 fi
 CC=${CC:-gcc}
-FRAMES=10
+FRAMES=20
 SP_FRAMES=5
 SOFTPIPE=1
 UPDATE=0
@@ -68,10 +68,17 @@ done
 # ---- glimmer side available? ----
 GLIMMER_OK=1
 GLIMMER_NOTE=""
+DROPIN_INFO="-"
 if [ ! -f "$DROPIN_DIR/libOSMesa.so.8" ]; then
     GLIMMER_OK=0
     GLIMMER_NOTE="glimmer drop-in missing: $DROPIN_DIR/libOSMesa.so.8 (build it with: bash tools/build-dropin.sh)"
     echo "$GLIMMER_NOTE" >&2
+else
+    # Snapshot the library so that a rebuild during the run cannot mix two versions in one table.
+    DROPIN_INFO="$(date -u -r "$DROPIN_DIR/libOSMesa.so.8" '+%Y-%m-%d %H:%M UTC'), sha256 $(sha256sum "$DROPIN_DIR/libOSMesa.so.8" | cut -c1-12)"
+    mkdir -p "$OUT/dropin"
+    cp "$DROPIN_DIR/libOSMesa.so.8" "$OUT/dropin/libOSMesa.so.8"
+    DROPIN_DIR=$OUT/dropin
 fi
 
 # run SIDE NAME PROG MODE FRAMES [VAR=value...]: sets LINE (the BENCH line or ""), RENDERER, RC
@@ -108,6 +115,8 @@ is_number() { [[ $1 =~ ^[0-9]+(\.[0-9]+)?$ ]]; }
 
 TABLE="| scene | size | llvmpipe ms | llvmpipe 1-thread ms | softpipe ms | glimmer ms | glimmer/llvmpipe speed | RSS llvmpipe | RSS glimmer | image match % |
 |---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+MINTABLE="| scene | llvmpipe min ms | glimmer min ms | speed ratio of the minima |
+|---|---:|---:|---:|"
 NOTES=()
 for s in "${SCENES[@]}"; do
     set -- $s
@@ -119,7 +128,7 @@ for s in "${SCENES[@]}"; do
     echo "running $name ..." >&2
 
     run llvmpipe "$name" "$prog" "$mode" "$FRAMES"
-    lp=$(ms_or_reason); size=$(field "$LINE" size); rss_lp=$(field "$LINE" rss_kb)
+    lp=$(ms_or_reason); size=$(field "$LINE" size); rss_lp=$(field "$LINE" rss_kb); lp_min=$(field "$LINE" min_ms)
     case $RENDERER in *llvmpipe*) ;; *) NOTES+=("$name: llvmpipe run reported GL_RENDERER '$RENDERER'") ;; esac
 
     run llvmpipe1 "$name" "$prog" "$mode" "$FRAMES" LP_NUM_THREADS=1
@@ -133,10 +142,10 @@ for s in "${SCENES[@]}"; do
         sp=skipped
     fi
 
-    gl=- ratio=- rss_gl=- match=-
+    gl=- ratio=- rss_gl=- match=- gl_min=""
     if [ $GLIMMER_OK = 1 ]; then
         run glimmer "$name" "$prog" "$mode" "$FRAMES" LD_LIBRARY_PATH="$DROPIN_DIR${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-        gl=$(ms_or_reason); rss_gl=$(field "$LINE" rss_kb)
+        gl=$(ms_or_reason); rss_gl=$(field "$LINE" rss_kb); gl_min=$(field "$LINE" min_ms)
         is_number "$gl" && case $RENDERER in
             *llvmpipe*|*softpipe*|"")
                 gl="not glimmer"; rss_gl=""
@@ -157,6 +166,12 @@ for s in "${SCENES[@]}"; do
     if grep -q 'unexpected GL error' "$OUT/llvmpipe/$name/stderr.log" 2>/dev/null; then
         NOTES+=("$name: llvmpipe raised $(grep 'unexpected GL error' "$OUT/llvmpipe/$name/stderr.log" | head -1)")
     fi
+    min_ratio=-
+    if is_number "$gl" && is_number "$lp" && [ -n "$gl_min" ] && [ -n "$lp_min" ]; then
+        min_ratio=$(awk -v a="$lp_min" -v b="$gl_min" 'BEGIN { if (b > 0) printf "%.2f×", a / b; else print "-" }')
+    fi
+    MINTABLE+="
+| $name | $(awk -v m="${lp_min:-0}" 'BEGIN { printf "%.1f", m }') | $( [ -n "$gl_min" ] && awk -v m="$gl_min" 'BEGIN { printf "%.1f", m }' || echo -) | $min_ratio |"
     TABLE+="
 | $name | ${size:--} | $lp | $lp1 | $sp | $gl | $ratio | $(mb "$rss_lp") | $(mb "$rss_gl") | $match |"
 done
@@ -197,8 +212,6 @@ COMMIT=$(git -C "$REPO" rev-parse --short HEAD 2>/dev/null || echo unknown)
 if [ -n "$(git -C "$REPO" status --porcelain --untracked-files=no -- crates 2>/dev/null)" ]; then
     COMMIT="$COMMIT (crates/ had uncommitted changes)"
 fi
-DROPIN_INFO="-"
-[ -f "$DROPIN_DIR/libOSMesa.so.8" ] && DROPIN_INFO="$(date -u -r "$DROPIN_DIR/libOSMesa.so.8" '+%Y-%m-%d %H:%M UTC')"
 LOAD=$(cut -d' ' -f1-3 /proc/loadavg)
 INFO="- date: $(date -u '+%Y-%m-%d %H:%M UTC'); git commit: $COMMIT; drop-in built: $DROPIN_INFO
 - machine: $(nproc) CPUs ($CPU); load average before the table was printed: $LOAD
@@ -213,7 +226,11 @@ for n in "${NOTES[@]}"; do INFO+="
 
 REPORT="$TABLE
 
-$INFO"
+$INFO
+
+Fastest frame of each run (less sensitive to the other users of this shared machine than the median):
+
+$MINTABLE"
 printf '%s\n' "$REPORT"
 
 if [ $UPDATE = 1 ]; then
