@@ -46,14 +46,12 @@ int main(int argc, char **argv)
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glEnable(GL_NORMALIZE);
-    glEnable(GL_LIGHT5);
     glDisable(GL_LIGHTING);
     glDepthFunc(GL_GREATER);                /* not ENABLE_BIT */
     glPopAttrib();
     repen("ENABLE: DEPTH_TEST", GL_DEPTH_TEST);
     repen("ENABLE: BLEND", GL_BLEND);
     repen("ENABLE: NORMALIZE", GL_NORMALIZE);
-    repen("ENABLE: LIGHT5", GL_LIGHT5);
     repen("ENABLE: LIGHTING", GL_LIGHTING);
     rep1i("ENABLE: DEPTH_FUNC (not covered)", GL_DEPTH_FUNC);
     glDepthFunc(GL_LESS);

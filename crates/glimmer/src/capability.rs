@@ -8,7 +8,14 @@ use glimmer_state::{gl, MAX_LIGHTS};
 /// `Texture2D` are accepted because, in glimmer, they have no visible effect in Mesa either:
 /// llvmpipe does not dither 8-bit buffers, AUTO_NORMAL only affects evaluators (not exported),
 /// and without any texture image the 2D texture is incomplete, so texturing acts as disabled.
-/// Anything else (fog, stencil, …) is INVALID_ENUM rather than a silently wrong image.
+///
+/// The [`INERT`] capabilities are valid GL enables whose feature glimmer does not implement.
+/// They are stored and queried like the others. With the entry points glimmer exports they
+/// keep their initial parameters (scissor box = window, alpha func ALWAYS, no stencil buffer,
+/// offset 0, stipple all ones, clip plane 0 = (0,0,0,0), no texture images, no evaluators),
+/// under which enabling them changes nothing in Mesa either — except fog and the smooth
+/// (antialiasing) modes, for which the context prints a warning once. Any other value is
+/// INVALID_ENUM.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Capability {
     Lighting,
@@ -23,7 +30,53 @@ pub enum Capability {
     Dither,
     AutoNormal,
     Texture2D,
+    /// One of [`INERT`], by its index there.
+    Inert(u8),
 }
+
+/// Valid capabilities that are stored but have no implementation (see [`Capability`]).
+pub const INERT: [u32; 32] = [
+    gl::ALPHA_TEST,
+    gl::SCISSOR_TEST,
+    gl::STENCIL_TEST,
+    gl::FOG,
+    gl::POLYGON_OFFSET_FILL,
+    gl::POLYGON_OFFSET_LINE,
+    gl::POLYGON_OFFSET_POINT,
+    gl::LINE_SMOOTH,
+    gl::POINT_SMOOTH,
+    gl::POLYGON_SMOOTH,
+    gl::LINE_STIPPLE,
+    gl::POLYGON_STIPPLE,
+    gl::CLIP_PLANE0,
+    gl::CLIP_PLANE0 + 1,
+    gl::CLIP_PLANE0 + 2,
+    gl::CLIP_PLANE0 + 3,
+    gl::CLIP_PLANE0 + 4,
+    gl::CLIP_PLANE0 + 5,
+    gl::TEXTURE_1D,
+    gl::TEXTURE_GEN_S,
+    gl::TEXTURE_GEN_T,
+    gl::TEXTURE_GEN_R,
+    gl::TEXTURE_GEN_Q,
+    gl::COLOR_LOGIC_OP,
+    gl::INDEX_LOGIC_OP,
+    gl::MULTISAMPLE,
+    gl::MAP1_VERTEX_3,
+    gl::MAP2_VERTEX_3,
+    gl::TEXTURE_CUBE_MAP,
+    gl::SAMPLE_ALPHA_TO_COVERAGE,
+    gl::SAMPLE_COVERAGE,
+    gl::SAMPLE_ALPHA_TO_ONE,
+];
+
+/// Inert capabilities that do change Mesa's image when enabled: glimmer warns about them.
+pub fn has_visible_effect(cap: u32) -> bool {
+    matches!(cap, gl::FOG | gl::LINE_SMOOTH | gl::POINT_SMOOTH | gl::POLYGON_SMOOTH)
+}
+
+/// GL_MULTISAMPLE is the one inert capability that starts enabled (§3.2.1).
+pub const INITIALLY_ENABLED_INERT: u32 = 1 << 25;
 
 impl Capability {
     pub fn from_gl(cap: u32) -> Option<Self> {
@@ -42,7 +95,7 @@ impl Capability {
             gl::DITHER => Capability::Dither,
             gl::AUTO_NORMAL => Capability::AutoNormal,
             gl::TEXTURE_2D => Capability::Texture2D,
-            _ => return None,
+            _ => Capability::Inert(INERT.iter().position(|&c| c == cap)? as u8),
         })
     }
 
@@ -60,6 +113,7 @@ impl Capability {
             Capability::Dither => gl::DITHER,
             Capability::AutoNormal => gl::AUTO_NORMAL,
             Capability::Texture2D => gl::TEXTURE_2D,
+            Capability::Inert(i) => INERT[i as usize],
         }
     }
 }

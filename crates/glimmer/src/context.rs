@@ -31,6 +31,8 @@ pub struct Context {
     pub(crate) framebuffer: Framebuffer,
     pub(crate) scene: Scene,
     pub(crate) cache: PipelineCache,
+    /// Inert capabilities (bits as in `MiscEnables::inert`) already warned about.
+    pub(crate) warned_inert: u32,
 }
 
 impl Context {
@@ -55,6 +57,7 @@ impl Context {
             framebuffer,
             scene: Scene::new(),
             cache: PipelineCache::default(),
+            warned_inert: 0,
         })
     }
 

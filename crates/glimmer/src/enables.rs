@@ -79,6 +79,22 @@ impl Context {
             Capability::Dither => s.color_buffer.dither = on,
             Capability::AutoNormal => s.misc_enables.auto_normal = on,
             Capability::Texture2D => s.misc_enables.texture_2d = on,
+            Capability::Inert(i) => {
+                let bit = 1u32 << i;
+                if on {
+                    s.misc_enables.inert |= bit;
+                } else {
+                    s.misc_enables.inert &= !bit;
+                }
+                let gl_cap = cap.to_gl();
+                if on && crate::capability::has_visible_effect(gl_cap) && self.warned_inert & bit == 0 {
+                    self.warned_inert |= bit;
+                    eprintln!(
+                        "glimmer: capability 0x{gl_cap:04X} is accepted but not implemented; \
+                         the image will not show its effect"
+                    );
+                }
+            }
         }
         Ok(())
     }
@@ -99,6 +115,7 @@ impl Context {
             Capability::Dither => s.color_buffer.dither,
             Capability::AutoNormal => s.misc_enables.auto_normal,
             Capability::Texture2D => s.misc_enables.texture_2d,
+            Capability::Inert(i) => s.misc_enables.inert & (1 << i) != 0,
         }
     }
 

@@ -86,8 +86,9 @@ fn v4(v: Vec4) -> Vec<f64> {
     v.to_array().iter().map(|&x| x as f64).collect()
 }
 
-fn matrix(m: &Mat4) -> Vec<f64> {
-    m.to_cols_array().iter().map(|&x| x as f64).collect()
+/// Matrices: Mesa llvmpipe's glGetIntegerv maps their elements like colours (identity → INT_MAX).
+fn matrix(m: &Mat4) -> StateValue {
+    StateValue::Normalized(m.to_cols_array().iter().map(|&x| x as f64).collect())
 }
 
 impl Context {
@@ -118,12 +119,12 @@ impl Context {
             gl::FRONT_FACE => Enums(vec![s.polygon.front_face.to_gl()]),
             gl::POLYGON_MODE => Enums(vec![s.polygon.mode[0].to_gl(), s.polygon.mode[1].to_gl()]),
             gl::MATRIX_MODE => Enums(vec![s.transform.matrix_mode.to_gl()]),
-            gl::MODELVIEW_MATRIX => Floats(matrix(self.modelview.top())),
-            gl::PROJECTION_MATRIX => Floats(matrix(self.projection.top())),
-            gl::TEXTURE_MATRIX => Floats(matrix(self.texture.top())),
-            gl::TRANSPOSE_MODELVIEW_MATRIX => Floats(matrix(&self.modelview.top().transpose())),
-            gl::TRANSPOSE_PROJECTION_MATRIX => Floats(matrix(&self.projection.top().transpose())),
-            gl::TRANSPOSE_TEXTURE_MATRIX => Floats(matrix(&self.texture.top().transpose())),
+            gl::MODELVIEW_MATRIX => matrix(self.modelview.top()),
+            gl::PROJECTION_MATRIX => matrix(self.projection.top()),
+            gl::TEXTURE_MATRIX => matrix(self.texture.top()),
+            gl::TRANSPOSE_MODELVIEW_MATRIX => matrix(&self.modelview.top().transpose()),
+            gl::TRANSPOSE_PROJECTION_MATRIX => matrix(&self.projection.top().transpose()),
+            gl::TRANSPOSE_TEXTURE_MATRIX => matrix(&self.texture.top().transpose()),
             gl::MODELVIEW_STACK_DEPTH => Integers(vec![self.modelview.depth() as i64]),
             gl::PROJECTION_STACK_DEPTH => Integers(vec![self.projection.depth() as i64]),
             gl::TEXTURE_STACK_DEPTH => Integers(vec![self.texture.depth() as i64]),
@@ -164,6 +165,15 @@ impl Context {
             gl::LIST_INDEX => Integers(vec![self.lists.compiling_name() as i64]),
             gl::LIST_MODE => Enums(vec![if self.lists.is_compiling() { self.lists.compiling_mode() } else { 0 }]),
             gl::MAX_LIST_NESTING => Integers(vec![MAX_LIST_NESTING as i64]),
+            // No glScissor is exported: the box stays the initial window rectangle (§4.1.2).
+            gl::SCISSOR_BOX => Integers(vec![0, 0, fb.width() as i64, fb.height() as i64]),
+            gl::MAX_CLIP_PLANES => Integers(vec![8]),
+            // No glRasterPos is exported: the raster position keeps its initial values (§2.13).
+            gl::CURRENT_RASTER_POSITION => Floats(vec![0.0, 0.0, 0.0, 1.0]),
+            gl::CURRENT_RASTER_POSITION_VALID => Booleans(vec![true]),
+            gl::CURRENT_RASTER_COLOR => Normalized(vec![1.0; 4]),
+            gl::CURRENT_RASTER_DISTANCE => Floats(vec![0.0]),
+            gl::CURRENT_RASTER_INDEX => Floats(vec![1.0]),
             _ => return Err(GlError::InvalidEnum),
         })
     }

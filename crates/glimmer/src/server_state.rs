@@ -125,11 +125,24 @@ impl Default for ColorBufferGroup {
 }
 
 /// Enables that belong to no other group here (ENABLE_BIT saves them with the rest).
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MiscEnables {
     pub color_sum: bool,
     pub auto_normal: bool,
     pub texture_2d: bool,
+    /// One bit per entry of `capability::INERT`.
+    pub inert: u32,
+}
+
+impl Default for MiscEnables {
+    fn default() -> Self {
+        MiscEnables {
+            color_sum: false,
+            auto_normal: false,
+            texture_2d: false,
+            inert: crate::capability::INITIALLY_ENABLED_INERT,
+        }
+    }
 }
 
 /// POINT_BIT / LINE_BIT sizes (only 1 is drawn exactly like Mesa; other sizes are rasterized as squares / wide lines).

@@ -165,11 +165,17 @@ fn get_conversions() {
     assert_eq!(c.get(gl::CURRENT_COLOR).unwrap().as_integers(), vec![i32::MAX; 4]);
     // The viewport is the framebuffer size initially.
     assert_eq!(c.get(gl::VIEWPORT).unwrap().as_integers(), vec![0, 0, 16, 16]);
-    // Matrices are floats that round to integers.
-    c.gl_translatef(2.4, -2.6, 0.5);
+    // Mesa llvmpipe maps matrix elements like colours for glGetIntegerv: 1 → INT_MAX, 0.5 → (2^32−1)·0.5−1)/2.
+    c.gl_translatef(0.5, -2.6, 0.0);
     let m = c.get(gl::MODELVIEW_MATRIX).unwrap();
-    assert_eq!(m.as_floats()[12..15], [2.4, -2.6, 0.5]);
-    assert_eq!(m.as_integers()[12..15], [2, -3, 1]);
+    assert_eq!(m.as_floats()[12..15], [0.5, -2.6, 0.0]);
+    assert_eq!(m.as_integers()[0], i32::MAX);
+    assert_eq!(m.as_integers()[12..15], [1073741823, i32::MIN, 0]);
+    // Valid capabilities without an implementation are stored (MULTISAMPLE starts enabled), not errors.
+    assert!(c.gl_is_enabled(gl::MULTISAMPLE) && !c.gl_is_enabled(gl::SCISSOR_TEST));
+    c.gl_enable(gl::SCISSOR_TEST);
+    assert!(c.gl_is_enabled(gl::SCISSOR_TEST));
+    assert_eq!(c.get_error(), None);
     assert_eq!(c.get(gl::DEPTH_BITS).unwrap().as_integers(), vec![24]);
     assert!(c.get(0x9999).is_none());
     assert_eq!(c.get_error(), Some(GlError::InvalidEnum));
@@ -196,15 +202,32 @@ fn color_material_latches_on_enable_and_tracks_color() {
 }
 
 #[test]
-fn unsupported_capability_is_invalid_enum() {
+fn unknown_capability_is_invalid_enum() {
     let mut c = ctx();
-    c.gl_enable(gl::FOG);
-    assert_eq!(c.get_error(), Some(GlError::InvalidEnum), "fog is not implemented: no silent no-op");
-    assert!(!c.gl_is_enabled(gl::FOG));
+    c.gl_enable(gl::LIGHT0 + 8); // GL_MAX_LIGHTS is 8
+    assert_eq!(c.get_error(), Some(GlError::InvalidEnum));
+    c.gl_enable(gl::VERTEX_ARRAY); // client state is not a server capability (the C ABI maps it)
+    assert_eq!(c.get_error(), Some(GlError::InvalidEnum));
+    assert!(!c.gl_is_enabled(0x1234));
+    assert_eq!(c.get_error(), Some(GlError::InvalidEnum));
 }
 
 #[test]
 fn absurd_sizes_are_refused_before_allocating() {
     assert!(Context::new(100_000, 100_000).is_err());
     assert!(Context::new(0, 10).is_err());
+}
+
+#[test]
+fn pop_enable_bit_restores_light_enables() {
+    // §6.1.14: ENABLE_BIT covers LIGHT0..7. Mesa 22.3.6 keeps LIGHT5 on here (a Mesa bug, documented
+    // in conformance/expected-differences.txt as quirk_pop_enable_lights); glimmer follows the spec.
+    let mut c = ctx();
+    c.gl_enable(gl::LIGHT2);
+    c.gl_push_attrib(gl::ENABLE_BIT);
+    c.gl_enable(gl::LIGHT5);
+    c.gl_disable(gl::LIGHT2);
+    c.gl_pop_attrib();
+    assert!(!c.is_enabled(Capability::Light(5)));
+    assert!(c.is_enabled(Capability::Light(2)));
 }
