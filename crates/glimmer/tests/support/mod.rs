@@ -93,7 +93,10 @@ pub fn compare(ours: &Image, mesa: &Image) -> Comparison {
 pub fn assert_matches_mesa(name: &str, ours: &Image) {
     let mesa = mesa_reference(name);
     let c = compare(ours, &mesa);
-    println!(
+    // Written past the test harness's capture so every `cargo test` run shows the numbers.
+    use std::io::Write;
+    let _ = writeln!(
+        std::io::stderr(),
         "{name}: {:.3} % of pixels within 1/255 of Mesa llvmpipe, max channel diff {}, mean {:.4}",
         c.within_one * 100.0,
         c.max_diff,
