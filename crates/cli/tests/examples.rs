@@ -196,6 +196,7 @@ fn movelight_light_moves_with_time() {
 fn every_assimp_test_obj_loads_or_fails_clearly() {
     let dir = Path::new("/usr/share/assimp/models/OBJ");
     if !dir.is_dir() {
+        assert!(std::env::var_os("CI").is_none(), "assimp-testmodels missing in CI (see .ci/run)");
         println!("note: skipped: Debian's assimp-testmodels is not installed (apt-get install assimp-testmodels)");
         return;
     }

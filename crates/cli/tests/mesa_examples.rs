@@ -13,6 +13,7 @@ use glimmer_cli::scene::load_scene;
 
 fn build_replayer() -> Option<PathBuf> {
     if !Path::new("/usr/include/GL/osmesa.h").exists() || !Path::new("/usr/include/GL/glu.h").exists() {
+        assert!(std::env::var_os("CI").is_none(), "OSMesa or GLU headers missing in CI (see .ci/run)");
         println!("note: skipped: OSMesa or GLU headers missing (apt-get install libosmesa6-dev libglu1-mesa-dev)");
         return None;
     }
@@ -28,6 +29,7 @@ fn build_replayer() -> Option<PathBuf> {
         .status()
         .is_ok_and(|s| s.success());
     if !ok {
+        assert!(std::env::var_os("CI").is_none(), "could not build {} against OSMesa and GLU in CI", src.display());
         println!("note: skipped: could not build {} against OSMesa and GLU", src.display());
         return None;
     }

@@ -12,6 +12,7 @@ use glimmer_cli::render::{prepare, render_frame};
 #[test]
 fn gallery_matches_mesa_llvmpipe() {
     if !Path::new("/usr/include/GL/osmesa.h").exists() {
+        assert!(std::env::var_os("CI").is_none(), "OSMesa headers missing in CI (see .ci/run)");
         println!("note: skipped: OSMesa headers missing (apt-get install libosmesa6-dev)");
         return;
     }
@@ -21,6 +22,7 @@ fn gallery_matches_mesa_llvmpipe() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/c/teapots_osmesa.c");
     let built = Command::new("cc").arg("-O1").arg("-o").arg(&exe).arg(&src).args(["-lOSMesa", "-lm"]).status();
     if !built.is_ok_and(|s| s.success()) {
+        assert!(std::env::var_os("CI").is_none(), "could not build {} against OSMesa in CI", src.display());
         println!("note: skipped: could not build {} against OSMesa", src.display());
         return;
     }

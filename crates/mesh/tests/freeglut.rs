@@ -114,6 +114,8 @@ fn ours(name: &str) -> Mesh {
 #[test]
 fn solids_match_freeglut_bit_for_bit() {
     let Some(shapes) = run_dump() else {
+        // CI installs everything (see .ci/run): there a missing tool is a failure, not a skip.
+        assert!(std::env::var_os("CI").is_none(), "freeglut comparison could not run (needs cc, libglut-dev, xvfb-run)");
         eprintln!("skipping freeglut comparison (needs cc, libglut-dev, xvfb-run)");
         return;
     };

@@ -42,6 +42,7 @@ fn have_toolchain() -> bool {
     let gcc = Command::new("gcc").arg("--version").output().is_ok_and(|o| o.status.success());
     let headers = Path::new("/usr/include/GL/gl.h").exists() && Path::new("/usr/include/GL/osmesa.h").exists();
     if !(gcc && headers) {
+        assert!(std::env::var_os("CI").is_none(), "gcc or the Mesa headers are missing in CI (see .ci/run)");
         eprintln!("skipping: needs gcc and /usr/include/GL/{{gl.h,osmesa.h}}");
     }
     gcc && headers
@@ -155,7 +156,10 @@ fn signatures_match_mesa_headers_and_link_against_only_our_library() {
 fn exported_symbols_are_exactly_the_claimed_list() {
     let nm = match Command::new("nm").args(["-D", "--defined-only"]).arg(cdylib()).output() {
         Ok(o) if o.status.success() => o,
-        _ => return eprintln!("skipping: nm not available"),
+        _ => {
+            assert!(std::env::var_os("CI").is_none(), "nm is missing in CI");
+            return eprintln!("skipping: nm not available");
+        }
     };
     let text = String::from_utf8_lossy(&nm.stdout);
     let symbols: BTreeSet<String> = text
@@ -194,6 +198,7 @@ fn run_program(program: &str, libdir: Option<&Path>, tag: &str) -> Option<Vec<u8
     }
     let build = cc.args(["-lOSMesa", "-lGLU", "-lm"]).output().ok()?;
     if !build.status.success() {
+        assert!(std::env::var_os("CI").is_none(), "building {tag} failed in CI: {}", String::from_utf8_lossy(&build.stderr));
         eprintln!("skipping ({tag}): {}", String::from_utf8_lossy(&build.stderr));
         return None;
     }
