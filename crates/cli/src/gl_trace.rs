@@ -26,32 +26,6 @@ fn nums(values: &[f32]) -> String {
     values.iter().map(|v| format!("{v:.8e}")).collect::<Vec<_>>().join(" ")
 }
 
-fn light_param(p: Light) -> (u32, Vec<f32>) {
-    match p {
-        Light::Ambient(c) => (gl::AMBIENT, c.to_array().to_vec()),
-        Light::Diffuse(c) => (gl::DIFFUSE, c.to_array().to_vec()),
-        Light::Specular(c) => (gl::SPECULAR, c.to_array().to_vec()),
-        Light::Position(c) => (gl::POSITION, c.to_array().to_vec()),
-        Light::SpotDirection(d) => (gl::SPOT_DIRECTION, d.to_array().to_vec()),
-        Light::SpotExponent(x) => (gl::SPOT_EXPONENT, vec![x]),
-        Light::SpotCutoff(x) => (gl::SPOT_CUTOFF, vec![x]),
-        Light::ConstantAttenuation(x) => (gl::CONSTANT_ATTENUATION, vec![x]),
-        Light::LinearAttenuation(x) => (gl::LINEAR_ATTENUATION, vec![x]),
-        Light::QuadraticAttenuation(x) => (gl::QUADRATIC_ATTENUATION, vec![x]),
-    }
-}
-
-fn material_param(p: Material) -> (u32, Vec<f32>) {
-    match p {
-        Material::Ambient(c) => (gl::AMBIENT, c.to_array().to_vec()),
-        Material::Diffuse(c) => (gl::DIFFUSE, c.to_array().to_vec()),
-        Material::AmbientAndDiffuse(c) => (gl::AMBIENT_AND_DIFFUSE, c.to_array().to_vec()),
-        Material::Specular(c) => (gl::SPECULAR, c.to_array().to_vec()),
-        Material::Emission(c) => (gl::EMISSION, c.to_array().to_vec()),
-        Material::Shininess(s) => (gl::SHININESS, vec![s]),
-        Material::ColorIndexes(i) => (gl::COLOR_INDEXES, i.to_vec()),
-    }
-}
 
 impl Gl {
     pub fn new(width: u32, height: u32, trace: bool) -> Result<Gl, FramebufferError> {
@@ -138,7 +112,7 @@ impl Gl {
     }
     pub fn light(&mut self, index: usize, p: Light) -> GlResult {
         self.log(|| {
-            let (pname, v) = light_param(p);
+            let (pname, v) = p.to_gl_params();
             format!("lightfv {} {pname} {} {}", gl::LIGHT0 as usize + index, v.len(), nums(&v))
         });
         self.ctx.light(index, p)
@@ -157,7 +131,7 @@ impl Gl {
     }
     pub fn material(&mut self, face: Face, p: Material) -> GlResult {
         self.log(|| {
-            let (pname, v) = material_param(p);
+            let (pname, v) = p.to_gl_params();
             format!("materialfv {} {pname} {} {}", face.to_gl(), v.len(), nums(&v))
         });
         self.ctx.material(face, p)

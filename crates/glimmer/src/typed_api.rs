@@ -29,6 +29,13 @@ pub enum Light {
 }
 
 impl Light {
+    /// The glLightfv pname and values of this parameter.
+    pub fn to_gl_params(self) -> (u32, Vec<f32>) {
+        let (pname, params) = self.to_gl();
+        let n = glimmer_state::light_param_count(pname).unwrap_or(4);
+        (pname, params.values[..n].to_vec())
+    }
+
     fn to_gl(self) -> (u32, Params<f32>) {
         let v4 = |v: Vec4| Params::from_slice(&v.to_array());
         let one = |x: f32| Params::from_slice(&[x]);
@@ -60,6 +67,13 @@ pub enum Material {
 }
 
 impl Material {
+    /// The glMaterialfv pname and values of this parameter.
+    pub fn to_gl_params(self) -> (u32, Vec<f32>) {
+        let (pname, params) = self.to_gl();
+        let n = glimmer_state::material_param_count(pname).unwrap_or(4);
+        (pname, params.values[..n].to_vec())
+    }
+
     fn to_gl(self) -> (u32, Params<f32>) {
         let v4 = |v: Vec4| Params::from_slice(&v.to_array());
         match self {
