@@ -151,3 +151,11 @@ fn directional_1_flat_quads(bencher: Bencher) {
             black_box(&out);
         });
 }
+
+#[divan::bench]
+fn mixed_8_local_viewer(bencher: Bencher) {
+    // Like bench/scenes/spheres_8lights: 8 lights, local viewer.
+    let mut s = eight_mixed();
+    s.model.local_viewer = true;
+    bench_state(bencher, s);
+}

@@ -1,10 +1,8 @@
 //! The batch path: light many vertices with one [`LightingSetup`].
 
-use crate::color_material::replace_tracked;
-use crate::explain::vertex_point;
-use crate::face::shade_face;
-use crate::setup::{FaceSetup, LightGeometry, LightingSetup, Products, base_color};
-use glimmer_state::{MAX_LIGHTS, Vec3, Vec4, VertexColors};
+use crate::lanes::{LANES, light_block};
+use crate::setup::LightingSetup;
+use glimmer_state::{Vec3, Vec4, VertexColors};
 
 /// Light a batch of vertices (§2.14.1) and clamp (§2.14.6).
 ///
@@ -51,46 +49,6 @@ pub fn light_vertices(
     n
 }
 
-/// The constants of one face for one vertex: the setup's, or rebuilt from the tracked colour.
-#[inline(always)]
-fn face_constants<'a>(
-    setup: &'a LightingSetup,
-    face: &'a FaceSetup,
-    color: Vec4,
-    scratch: &'a mut [Products; MAX_LIGHTS],
-) -> (Vec3, f32, &'a [Products]) {
-    let count = setup.light_count;
-    match face.tracked {
-        None => (face.base, face.alpha, &face.products[..count]),
-        Some(mode) => {
-            let mut m = face.material;
-            // COLOR_MATERIAL (§2.14.3): the tracked parameters are this vertex's colour.
-            replace_tracked(mode, color, &mut m);
-            for (p, l) in scratch.iter_mut().zip(&setup.lights[..count]) {
-                *p = Products::of(l, &m);
-            }
-            (
-                base_color(&m, setup.scene_ambient),
-                m.diffuse.w,
-                &scratch[..count],
-            )
-        }
-    }
-}
-
-#[inline(always)]
-fn finish(setup: &LightingSetup, color: Vec3, specular: Vec3, alpha: f32) -> (Vec4, Vec4) {
-    let (primary, secondary) = if setup.separate_specular {
-        (color, specular)
-    } else {
-        (color + specular, Vec3::ZERO)
-    };
-    (
-        primary.extend(alpha).clamp(Vec4::ZERO, Vec4::ONE),
-        secondary.extend(1.0).clamp(Vec4::ZERO, Vec4::ONE),
-    )
-}
-
 fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     setup: &LightingSetup,
     eye: &[Vec4],
@@ -98,63 +56,51 @@ fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     colors: &[Vec4],
     out: &mut [VertexColors],
 ) {
-    let count = setup.light_count;
-    let mut geometry: [LightGeometry; MAX_LIGHTS] = setup.constant_geometry;
-    let mut scratch = [Products::default(); MAX_LIGHTS];
-    let [front, back] = &setup.faces;
-    // Without positions or tracked colours a vertex's colours depend on its normal alone, so a
-    // run of equal normals (flat faces, a constant current normal) is lit once (as Mesa does).
-    for i in 0..out.len().min(normals.len()) {
-        let n = normals[i];
-        if !POSITION && !TRACK && i > 0 && normals[i - 1] == n {
-            out[i] = out[i - 1];
-            continue;
-        }
-        if POSITION {
-            setup.vertex_geometry(vertex_point(eye[i]), &mut geometry[..count]);
-        }
-        let color = if TRACK { colors[i] } else { Vec4::ZERO };
-        let geo = &geometry[..count];
+    if !POSITION && !TRACK {
+        return run_distinct_normals::<TWO_SIDE>(setup, normals, out);
+    }
+    for (block, (n, o)) in normals
+        .chunks(LANES)
+        .zip(out.chunks_mut(LANES))
+        .enumerate()
+    {
+        let range = block * LANES..block * LANES + n.len();
+        let eye = if POSITION { &eye[range.clone()] } else { &[] };
+        let colors = if TRACK { &colors[range] } else { &[] };
+        light_block::<POSITION, TRACK, TWO_SIDE>(setup, eye, n, colors, o);
+    }
+}
 
-        let (base, alpha, products) = if TRACK {
-            face_constants(setup, front, color, &mut scratch)
-        } else {
-            (front.base, front.alpha, &front.products[..count])
-        };
-        let (c, s) = shade_face(
-            base,
-            products,
-            geo,
-            n,
-            front.shininess,
-            setup.all_shininess_zero,
-        );
-        let (fp, fs) = finish(setup, c, s, alpha);
-
-        if TWO_SIDE {
-            // §2.14.1: the back colour uses the back material and −n.
-            let (base, alpha, products) = if TRACK {
-                face_constants(setup, back, color, &mut scratch)
-            } else {
-                (back.base, back.alpha, &back.products[..count])
-            };
-            let (c, s) = shade_face(
-                base,
-                products,
-                geo,
-                -n,
-                back.shininess,
-                setup.all_shininess_zero,
-            );
-            let (bp, bs) = finish(setup, c, s, alpha);
-            out[i] = VertexColors {
-                front_primary: fp,
-                front_secondary: fs,
-                back_primary: bp,
-                back_secondary: bs,
-            };
-        } else {
-            out[i] = VertexColors::both(fp, fs);
+/// Without positions or tracked colours a vertex's colours depend on its normal alone, so a
+/// run of equal normals (flat faces, a constant current normal) is lit once (as Mesa does):
+/// the first normal of each run goes into a block, the result fills the run.
+fn run_distinct_normals<const TWO_SIDE: bool>(
+    setup: &LightingSetup,
+    normals: &[Vec3],
+    out: &mut [VertexColors],
+) {
+    let n = normals.len().min(out.len());
+    let mut i = 0;
+    while i < n {
+        let mut starts = [0usize; LANES + 1];
+        let mut distinct = [Vec3::Z; LANES];
+        let mut k = 0;
+        let mut j = i;
+        while j < n && k < LANES {
+            starts[k] = j;
+            distinct[k] = normals[j];
+            k += 1;
+            j += 1;
+            while j < n && normals[j] == normals[j - 1] {
+                j += 1;
+            }
         }
+        starts[k] = j;
+        let mut lit = [VertexColors::default(); LANES];
+        light_block::<false, false, TWO_SIDE>(setup, &[], &distinct[..k], &[], &mut lit[..k]);
+        for r in 0..k {
+            out[starts[r]..starts[r + 1]].fill(lit[r]);
+        }
+        i = j;
     }
 }

@@ -1,0 +1,383 @@
+//! The batch kernel: the lighting equation for [`LANES`] vertices at a time, structure of
+//! arrays, so that every step is a loop over lanes that the compiler vectorises (pow
+//! included, see [`pow_positive`]).
+//!
+//! Every lane does exactly the f32 operations of the one-vertex formulation, in the same order
+//! (glam's `dot` is (x·x' + y·y') + z·z', `normalize_or_zero` multiplies by 1/length, …), and
+//! no multiply-add is fused (Rust never contracts a·b + c), so the result does not depend on
+//! the lane count or the instruction set.
+
+// Index loops over fixed-size lane arrays are the form the vectoriser handles best, and
+// `!(x > 0.0)` is meant: it is true for NaN.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
+use crate::color_material::replace_tracked;
+use crate::explain::vertex_point;
+use crate::pow::pow_positive_lanes;
+use crate::setup::{FaceSetup, LightingSetup, PreparedLight};
+use glimmer_state::{Vec3, Vec4, VertexColors};
+
+/// Vertices per block.
+pub(crate) const LANES: usize = 8;
+type Lanes = [f32; LANES];
+type Lanes3 = [Lanes; 3];
+
+const ZERO: Lanes = [0.0; LANES];
+
+#[inline(always)]
+fn splat(v: f32) -> Lanes {
+    [v; LANES]
+}
+
+#[inline(always)]
+fn splat3(v: Vec3) -> Lanes3 {
+    [splat(v.x), splat(v.y), splat(v.z)]
+}
+
+/// glam's `a.dot(b)` lane by lane.
+#[inline(always)]
+fn dot(a: &Lanes3, b: &Lanes3, out: &mut Lanes) {
+    for j in 0..LANES {
+        out[j] = (a[0][j] * b[0][j]) + (a[1][j] * b[1][j]) + (a[2][j] * b[2][j]);
+    }
+}
+
+/// glam's `normalize_or_zero` lane by lane.
+#[inline(always)]
+fn normalize_or_zero(v: &mut Lanes3) {
+    for j in 0..LANES {
+        let (x, y, z) = (v[0][j], v[1][j], v[2][j]);
+        let rcp = 1.0 / ((x * x) + (y * y) + (z * z)).sqrt();
+        let ok = rcp.is_finite() && rcp > 0.0;
+        v[0][j] = if ok { x * rcp } else { 0.0 };
+        v[1][j] = if ok { y * rcp } else { 0.0 };
+        v[2][j] = if ok { z * rcp } else { 0.0 };
+    }
+}
+
+/// x^y where `wanted` and x > 0, `at_zero` where x ≤ 0 or NaN, for the whole block; when no
+/// lane wants it (a light behind the whole block, a block outside a spot cone) no pow is
+/// computed and the unwanted lanes keep `at_zero`.
+#[inline(always)]
+fn pow_lanes(x: &Lanes, y: f32, at_zero: f32, wanted: &[bool; LANES], out: &mut Lanes) {
+    if !(0..LANES).any(|j| wanted[j] && x[j] > 0.0) {
+        *out = splat(at_zero);
+        return;
+    }
+    let safe: Lanes = core::array::from_fn(|j| if x[j] > 0.0 { x[j] } else { 1.0 });
+    pow_positive_lanes(&safe, y, out);
+    for j in 0..LANES {
+        if !(x[j] > 0.0) {
+            out[j] = at_zero;
+        }
+    }
+}
+
+/// One face's material-derived values for the block: constant (from the setup) or, under
+/// COLOR_MATERIAL, with the tracked parameter taken from each vertex's colour.
+struct FaceLanes {
+    base: Lanes3,
+    alpha: Lanes,
+    ambient: Lanes3,
+    diffuse: Lanes3,
+    specular: Lanes3,
+}
+
+impl FaceLanes {
+    fn tracked(setup: &LightingSetup, face: &FaceSetup, colors: &[Vec4; LANES]) -> Self {
+        let mut f = FaceLanes {
+            base: [ZERO; 3],
+            alpha: ZERO,
+            ambient: [ZERO; 3],
+            diffuse: [ZERO; 3],
+            specular: [ZERO; 3],
+        };
+        for (j, &color) in colors.iter().enumerate() {
+            let mut m = face.material;
+            if let Some(mode) = face.tracked {
+                // COLOR_MATERIAL (§2.14.3): the tracked parameters are this vertex's colour.
+                replace_tracked(mode, color, &mut m);
+            }
+            let base = crate::setup::base_color(&m, setup.scene_ambient);
+            for c in 0..3 {
+                f.base[c][j] = base[c];
+                f.ambient[c][j] = m.ambient[c];
+                f.diffuse[c][j] = m.diffuse[c];
+                f.specular[c][j] = m.specular[c];
+            }
+            f.alpha[j] = m.diffuse.w;
+        }
+        f
+    }
+}
+
+/// Per-light geometry for the block: VP̂, ĥ, att·spot.
+struct GeometryLanes {
+    vp: Lanes3,
+    half: Lanes3,
+    scale: Lanes,
+}
+
+/// The running sums of one face.
+struct Sums {
+    color: Lanes3,
+    specular: Lanes3,
+}
+
+/// Add one light's terms to one face (`sign` −1 for the back face: n → −n, which negates
+/// both dot products exactly).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn accumulate<const TRACK: bool>(
+    setup: &LightingSetup,
+    face: &FaceSetup,
+    lanes: Option<&FaceLanes>,
+    light_index: usize,
+    light: &PreparedLight,
+    geo: &GeometryLanes,
+    n_dot_vp: &Lanes,
+    n_dot_h: &Lanes,
+    sums: &mut Sums,
+) {
+    // The specular factor (specular_factor): 0 unless n·VP > 0; 1 if every shininess is 0;
+    // otherwise max(n·ĥ, 0)^srm with 0^y = 0 and x^0 = 1 for x > 0.
+    let mut sf = ZERO;
+    if setup.all_shininess_zero {
+        sf = splat(1.0);
+    } else if face.shininess == 0.0 {
+        for j in 0..LANES {
+            sf[j] = if n_dot_h[j] > 0.0 { 1.0 } else { 0.0 };
+        }
+    } else {
+        let lit: [bool; LANES] = core::array::from_fn(|j| n_dot_vp[j] > 0.0);
+        pow_lanes(n_dot_h, face.shininess, 0.0, &lit, &mut sf);
+    }
+    for j in 0..LANES {
+        if !(n_dot_vp[j] > 0.0) {
+            sf[j] = 0.0;
+        }
+    }
+    let p = &face.products[light_index];
+    for c in 0..3 {
+        let (pa, pd, ps) = match (TRACK, lanes) {
+            (true, Some(l)) => (
+                core::array::from_fn::<f32, LANES, _>(|j| light.ambient[c] * l.ambient[c][j]),
+                core::array::from_fn::<f32, LANES, _>(|j| light.diffuse[c] * l.diffuse[c][j]),
+                core::array::from_fn::<f32, LANES, _>(|j| light.specular[c] * l.specular[c][j]),
+            ),
+            _ => (splat(p.ambient[c]), splat(p.diffuse[c]), splat(p.specular[c])),
+        };
+        for j in 0..LANES {
+            let s = geo.scale[j];
+            sums.color[c][j] += pa[j] * s + pd[j] * (s * n_dot_vp[j].max(0.0));
+            sums.specular[c][j] += ps[j] * (s * sf[j]);
+        }
+    }
+}
+
+/// Clamp like glam's `Vec4::clamp(ZERO, ONE)` (SSE max/min: NaN → 0).
+#[inline(always)]
+fn clamp01(v: f32) -> f32 {
+    let lo = if v > 0.0 { v } else { 0.0 };
+    if lo < 1.0 { lo } else { 1.0 }
+}
+
+/// (primary, secondary) of one lane, clamped (§2.14.6).
+#[inline(always)]
+fn finish(setup: &LightingSetup, sums: &Sums, alpha: f32, j: usize) -> (Vec4, Vec4) {
+    let c = Vec3::new(sums.color[0][j], sums.color[1][j], sums.color[2][j]);
+    let s = Vec3::new(sums.specular[0][j], sums.specular[1][j], sums.specular[2][j]);
+    let (p, q) = if setup.separate_specular {
+        (c, s)
+    } else {
+        (c + s, Vec3::ZERO)
+    };
+    (
+        Vec4::new(clamp01(p.x), clamp01(p.y), clamp01(p.z), clamp01(alpha)),
+        Vec4::new(clamp01(q.x), clamp01(q.y), clamp01(q.z), 1.0),
+    )
+}
+
+/// Light `normals.len()` ≤ [`LANES`] vertices (the others lanes are padding).
+#[inline(always)]
+pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
+    setup: &LightingSetup,
+    eye: &[Vec4],
+    normals: &[Vec3],
+    colors: &[Vec4],
+    out: &mut [VertexColors],
+) {
+    let len = normals.len().min(out.len()).min(LANES);
+    let mut n: Lanes3 = [ZERO, ZERO, splat(1.0)];
+    let mut v: Lanes3 = [ZERO; 3];
+    let mut col = [Vec4::ZERO; LANES];
+    for j in 0..len {
+        let nj = normals[j];
+        (n[0][j], n[1][j], n[2][j]) = (nj.x, nj.y, nj.z);
+        if POSITION {
+            let p = vertex_point(eye[j]);
+            (v[0][j], v[1][j], v[2][j]) = (p.x, p.y, p.z);
+        }
+        if TRACK {
+            col[j] = colors[j];
+        }
+    }
+    let [front, back] = &setup.faces;
+    let front_lanes = TRACK.then(|| FaceLanes::tracked(setup, front, &col));
+    let back_lanes = (TRACK && TWO_SIDE).then(|| FaceLanes::tracked(setup, back, &col));
+    let base = |face: &FaceSetup, lanes: &Option<FaceLanes>| match lanes {
+        Some(l) => l.base,
+        None => splat3(face.base),
+    };
+    let mut sums_f = Sums {
+        color: base(front, &front_lanes),
+        specular: [ZERO; 3],
+    };
+    let mut sums_b = Sums {
+        color: base(back, &back_lanes),
+        specular: [ZERO; 3],
+    };
+
+    // The direction to the eye: (0,0,1), or −V̂ for a local viewer when ĥ is needed.
+    let local_eye = POSITION && setup.local_viewer && setup.need_half;
+    let mut eye_dir: Lanes3 = [ZERO, ZERO, splat(1.0)];
+    if local_eye {
+        for c in 0..3 {
+            for j in 0..LANES {
+                eye_dir[c][j] = -v[c][j];
+            }
+        }
+        normalize_or_zero(&mut eye_dir);
+    }
+
+    let count = setup.light_count;
+    let mut geo = GeometryLanes {
+        vp: [ZERO; 3],
+        half: [ZERO; 3],
+        scale: ZERO,
+    };
+    let mut n_dot_vp = ZERO;
+    let mut n_dot_h = ZERO;
+    for (i, light) in setup.lights[..count].iter().enumerate() {
+        let constant = &setup.constant_geometry[i];
+        if !POSITION || !light.positional {
+            geo.vp = splat3(constant.vp);
+            geo.scale = splat(constant.scale);
+            if local_eye {
+                for c in 0..3 {
+                    for j in 0..LANES {
+                        geo.half[c][j] = geo.vp[c][j] + eye_dir[c][j];
+                    }
+                }
+                normalize_or_zero(&mut geo.half);
+            } else {
+                geo.half = splat3(constant.half);
+            }
+        } else {
+            // Positional light: VP̂ = (P − V)/‖P − V‖, att, spot, ĥ (geometry.rs, per lane).
+            let mut d = ZERO;
+            for j in 0..LANES {
+                let tx = light.position.x - v[0][j];
+                let ty = light.position.y - v[1][j];
+                let tz = light.position.z - v[2][j];
+                let len = ((tx * tx) + (ty * ty) + (tz * tz)).sqrt();
+                d[j] = len;
+                let ok = len > 0.0;
+                geo.vp[0][j] = if ok { tx / len } else { 0.0 };
+                geo.vp[1][j] = if ok { ty / len } else { 0.0 };
+                geo.vp[2][j] = if ok { tz / len } else { 0.0 };
+            }
+            let mut att = splat(1.0);
+            if light.attenuated {
+                let [k0, k1, k2] = light.attenuation;
+                for j in 0..LANES {
+                    att[j] = 1.0 / (k0 + k1 * d[j] + k2 * d[j] * d[j]);
+                }
+            }
+            let mut spot = splat(1.0);
+            if light.spot {
+                // spot_factor: x > cos(cutoff) ⇒ x^e (x^0 = 1), else 0; x = −VP̂·ŝ.
+                let sd = light.spot_direction;
+                let mut x = ZERO;
+                for j in 0..LANES {
+                    x[j] = ((-geo.vp[0][j]) * sd.x)
+                        + ((-geo.vp[1][j]) * sd.y)
+                        + ((-geo.vp[2][j]) * sd.z);
+                }
+                if light.spot_exponent != 0.0 {
+                    let inside: [bool; LANES] = core::array::from_fn(|j| x[j] > light.cos_cutoff);
+                    pow_lanes(&x, light.spot_exponent, 0.0, &inside, &mut spot);
+                }
+                for j in 0..LANES {
+                    if !(x[j] > light.cos_cutoff) {
+                        spot[j] = 0.0;
+                    }
+                }
+            }
+            for j in 0..LANES {
+                geo.scale[j] = att[j] * spot[j];
+            }
+            if setup.need_half {
+                for c in 0..3 {
+                    for j in 0..LANES {
+                        geo.half[c][j] = geo.vp[c][j] + eye_dir[c][j];
+                    }
+                }
+                normalize_or_zero(&mut geo.half);
+            } else {
+                geo.half = [ZERO; 3];
+            }
+        }
+        dot(&n, &geo.vp, &mut n_dot_vp);
+        dot(&n, &geo.half, &mut n_dot_h);
+        accumulate::<TRACK>(
+            setup,
+            front,
+            front_lanes.as_ref(),
+            i,
+            light,
+            &geo,
+            &n_dot_vp,
+            &n_dot_h,
+            &mut sums_f,
+        );
+        if TWO_SIDE {
+            // §2.14.1: the back colour uses the back material and −n.
+            for j in 0..LANES {
+                n_dot_vp[j] = -n_dot_vp[j];
+                n_dot_h[j] = -n_dot_h[j];
+            }
+            let lanes = if TRACK { back_lanes.as_ref() } else { None };
+            accumulate::<TRACK>(
+                setup,
+                back,
+                lanes,
+                i,
+                light,
+                &geo,
+                &n_dot_vp,
+                &n_dot_h,
+                &mut sums_b,
+            );
+        }
+    }
+
+    let alpha = |face: &FaceSetup, lanes: &Option<FaceLanes>, j: usize| match lanes {
+        Some(l) => l.alpha[j],
+        None => face.alpha,
+    };
+    for j in 0..len {
+        let (fp, fs) = finish(setup, &sums_f, alpha(front, &front_lanes, j), j);
+        out[j] = if TWO_SIDE {
+            let (bp, bs) = finish(setup, &sums_b, alpha(back, &back_lanes, j), j);
+            VertexColors {
+                front_primary: fp,
+                front_secondary: fs,
+                back_primary: bp,
+                back_secondary: bs,
+            }
+        } else {
+            VertexColors::both(fp, fs)
+        };
+    }
+}

@@ -1,0 +1,147 @@
+//! x^y for the specular and spot exponents of the batch path, written so that a loop over
+//! lanes auto-vectorises (no libm call, no table lookup, no branch).
+//!
+//! Evaluated in double precision as 2^(y·log2 x): log2 from the atanh series of
+//! (m−1)/(m+1) with m ∈ [√½, √2), 2^r from its Taylor series on r ∈ [−½, ½]. Both series are
+//! truncated far below f32 resolution (relative error < 1e-11 before the final rounding to
+//! f32), so the result is powf's to within an f32 rounding step (tested against `powf` in
+//! tests/pow.rs). Mesa llvmpipe also uses its own exp2/log2 approximation, not libm.
+
+// Index loops over fixed-size lane arrays are the form the vectoriser handles best, and
+// `!(x > 0.0)` is meant: it is true for NaN.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
+/// Bits of √½ (f64), the lower end of the mantissa range.
+const SQRT_HALF_BITS: u64 = 0x3fe6_a09e_667f_3bcd;
+/// Adding this to the bits of x moves the exponent boundary from 1 to √½.
+const SHIFT: u64 = 0x3ff0_0000_0000_0000 - SQRT_HALF_BITS;
+const MANTISSA: u64 = 0x000f_ffff_ffff_ffff;
+/// 2^52 as the bits 0x4330…: OR-ing a small integer into the mantissa makes 2^52 + k.
+const TWO_52_BITS: u64 = 0x4330_0000_0000_0000;
+const TWO_52: f64 = 4_503_599_627_370_496.0;
+/// 1.5·2^52: adding and subtracting it rounds to the nearest integer (|t| < 2^51).
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+const INV_LN2_X2: f64 = 2.0 / std::f64::consts::LN_2;
+
+/// x^y for finite x > 0 and finite y (the callers guarantee both; x = 0, where the lighting
+/// equation wants 0 or 1, is handled by them).
+#[cfg(test)]
+pub fn pow_positive(x: f32, y: f32) -> f32 {
+    let mut out = [0.0f32; 1];
+    pow_positive_lanes(&[x], y, &mut out);
+    out[0]
+}
+
+/// `out[j] = x[j]^y` for every lane (x[j] > 0 finite), as separate simple loops over the
+/// lanes so that each one vectorises.
+#[inline(always)]
+pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; N]) {
+    let y = f64::from(y);
+    let mut t = [0.0f64; N];
+    for j in 0..N {
+        let bits = f64::from(x[j]).to_bits();
+        // x = 2^e · m, m ∈ [√½, √2).
+        let shifted = bits.wrapping_add(SHIFT);
+        let m = f64::from_bits((shifted & MANTISSA).wrapping_add(SQRT_HALF_BITS));
+        // Integer → f64 without a conversion instruction (vectorises on SSE2/AVX2).
+        let e = f64::from_bits(TWO_52_BITS | (shifted >> 52)) - (TWO_52 + 1023.0);
+        // ln m = 2·atanh(f), f = (m−1)/(m+1) ∈ [−0.172, 0.172]: the series to f^13 (the next
+        // term, f^15/15, is < 4e-14 relative; |y·ln x| grows the error by at most 128·0.35).
+        let f = (m - 1.0) / (m + 1.0);
+        let f2 = f * f;
+        let series = 1.0
+            + f2 * (1.0 / 3.0
+                + f2 * (1.0 / 5.0
+                    + f2 * (1.0 / 7.0 + f2 * (1.0 / 9.0 + f2 * (1.0 / 11.0 + f2 * (1.0 / 13.0))))));
+        let log2_x = e + f * series * INV_LN2_X2;
+        // 2^t, t clamped so that 2^k stays a normal f64 (beyond, the f32 result is 0 or ∞ anyway).
+        let v = y * log2_x;
+        let v = if v > -1020.0 { v } else { -1020.0 };
+        t[j] = if v < 1020.0 { v } else { 1020.0 };
+    }
+    for j in 0..N {
+        let kr = t[j] + ROUNDER;
+        let k = kr - ROUNDER;
+        let r = t[j] - k;
+        // Low bits of kr hold k (two's complement); 2^k = (k + 1023) << 52.
+        let scale = f64::from_bits(
+            (kr.to_bits().wrapping_sub(ROUNDER.to_bits()))
+                .wrapping_add(1023)
+                .wrapping_shl(52),
+        );
+        // e^u, u = r·ln2 ∈ [−0.347, 0.347]: Taylor to u^10 (the next term is < 3e-13
+        // relative, far below the f32 rounding step of 6e-8).
+        let u = r * std::f64::consts::LN_2;
+        let p = 1.0
+            + u * (1.0
+                + u * (1.0 / 2.0
+                    + u * (1.0 / 6.0
+                        + u * (1.0 / 24.0
+                            + u * (1.0 / 120.0
+                                + u * (1.0 / 720.0
+                                    + u * (1.0 / 5040.0
+                                        + u * (1.0 / 40320.0
+                                            + u * (1.0 / 362_880.0 + u * (1.0 / 3_628_800.0))))))))));
+        out[j] = (p * scale) as f32;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pow_positive;
+    use proptest::prelude::*;
+
+    /// |a − b| relative to powf's result; results below the smallest normal f32 are compared
+    /// absolutely (a subnormal step is 1.4e-45).
+    fn close(ours: f32, libm: f32) -> bool {
+        (ours - libm).abs() <= 1e-6 * libm.abs().max(f32::MIN_POSITIVE)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        /// The lighting domain: n·ĥ and spot cosines in (0, 1], exponents in [0, 128].
+        #[test]
+        fn matches_powf_in_the_lighting_domain(x in 1e-30f32..=1.0, y in 0.0f32..=128.0) {
+            let (ours, libm) = (pow_positive(x, y), x.powf(y));
+            prop_assert!(close(ours, libm), "{}^{}: {} vs powf {}", x, y, ours, libm);
+        }
+
+        /// Near 1, where highlights are: x = 1 − δ.
+        #[test]
+        fn matches_powf_near_one(delta in 0.0f32..0.01, y in 0.0f32..=128.0) {
+            let x = 1.0 - delta;
+            let (ours, libm) = (pow_positive(x, y), x.powf(y));
+            prop_assert!(close(ours, libm), "{}^{}: {} vs powf {}", x, y, ours, libm);
+        }
+
+        /// Unnormalised normals (GL_NORMALIZE off) can give n·ĥ > 1.
+        #[test]
+        fn matches_powf_above_one(x in 1.0f32..8.0, y in 0.0f32..=40.0) {
+            let (ours, libm) = (pow_positive(x, y), x.powf(y));
+            prop_assert!(close(ours, libm), "{}^{}: {} vs powf {}", x, y, ours, libm);
+        }
+    }
+
+    #[test]
+    fn exact_powers() {
+        // 0.5^2 = 0.25, 0.5^7 = 1/128, 1^y = 1, x^0 = 1, x^1 = x: all exactly representable.
+        assert_eq!(pow_positive(0.5, 2.0), 0.25);
+        assert_eq!(pow_positive(0.5, 7.0), 1.0 / 128.0);
+        assert_eq!(pow_positive(1.0, 77.5), 1.0);
+        assert_eq!(pow_positive(0.3, 0.0), 1.0);
+        assert_eq!(pow_positive(0.3, 1.0), 0.3);
+        // 0.25^0.5 = 0.5; 2^10 = 1024.
+        assert_eq!(pow_positive(0.25, 0.5), 0.5);
+        assert_eq!(pow_positive(2.0, 10.0), 1024.0);
+    }
+
+    #[test]
+    fn tiny_results_underflow_like_powf() {
+        // 1e-3^128 = 1e-384: 0 in f32, as powf gives.
+        assert_eq!(pow_positive(1e-3, 128.0), 0.0);
+        assert_eq!(1e-3f32.powf(128.0), 0.0);
+        // 0.5^140 = 2^-140: an f32 subnormal, exactly representable.
+        assert_eq!(pow_positive(0.5, 140.0), f32::from_bits(1 << 9)); // 2^9·2^-149
+    }
+}
