@@ -37,18 +37,38 @@ pub(crate) fn vertex_attrs(v: &crate::RasterVertex) -> [f32; N_ATTRS] {
 }
 
 /// `a·b + c` with a single rounding, as LLVM's `llvm.fmuladd` becomes an FMA instruction on
-/// the CPUs llvmpipe runs on. With the `fma` target feature this is one instruction;
-/// otherwise the exact product in f64 (24 + 24 bits fit in 53) plus c, rounded to f32
-/// (a double rounding that can differ from a true FMA only in vanishingly rare ties).
-#[inline(always)]
-pub(crate) fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
-    #[cfg(target_feature = "fma")]
-    {
+/// the CPUs llvmpipe runs on. The span kernels are compiled once per implementation:
+/// [`HardFma`] where the CPU has FMA (chosen at run time), [`SoftFma`] otherwise.
+pub(crate) trait MulAdd {
+    fn fmuladd(a: f32, b: f32, c: f32) -> f32;
+}
+
+/// The FMA instruction: only used in code compiled with the `fma` target feature (elsewhere
+/// `mul_add` would be a slow libm call, still exact).
+pub(crate) struct HardFma;
+
+impl MulAdd for HardFma {
+    #[inline(always)]
+    fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
         a.mul_add(b, c)
     }
-    #[cfg(not(target_feature = "fma"))]
-    {
-        (a as f64 * b as f64 + c as f64) as f32
+}
+
+/// Without FMA: the exact product in f64 (24 + 24 bits fit in 53) plus c, rounded to f32
+/// (a double rounding that can differ from a true FMA only in vanishingly rare ties).
+pub(crate) struct SoftFma;
+
+impl MulAdd for SoftFma {
+    #[inline(always)]
+    fn fmuladd(a: f32, b: f32, c: f32) -> f32 {
+        #[cfg(target_feature = "fma")]
+        {
+            a.mul_add(b, c)
+        }
+        #[cfg(not(target_feature = "fma"))]
+        {
+            (a as f64 * b as f64 + c as f64) as f32
+        }
     }
 }
 
@@ -57,8 +77,8 @@ impl Interp {
     /// (lp_bld_interp.c): `fmuladd(dady, y, fmuladd(dadx, x, a0))`. With that fused
     /// arithmetic our colours match OSMesa bit for bit (tests/mesa_compare.rs, tolerance 0).
     #[inline(always)]
-    pub(crate) fn at(&self, k: usize, x: f32, y: f32) -> f32 {
-        fmuladd(self.dady[k], y, fmuladd(self.dadx[k], x, self.a0[k]))
+    pub(crate) fn at<A: MulAdd>(&self, k: usize, x: f32, y: f32) -> f32 {
+        A::fmuladd(self.dady[k], y, A::fmuladd(self.dadx[k], x, self.a0[k]))
     }
 
     /// Every attribute constant (points; llvmpipe's constant_coef).

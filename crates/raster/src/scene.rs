@@ -4,7 +4,7 @@ use crate::bins::{Bins, TILE_SIZE};
 use crate::fixed::Rect;
 use crate::fragment::{clear_color_to_unorm8, clear_depth_to_unorm};
 use crate::prim::{ClearOp, Op};
-use crate::span::{BandTarget, clear_rect, draw_prim};
+use crate::span::{BandTarget, run_tile};
 use crate::{FragmentState, RasterVertex};
 use glimmer_framebuffer::Framebuffer;
 use rayon::prelude::*;
@@ -166,13 +166,7 @@ impl Scene {
         for tx in 0..self.bins.tiles_x {
             let x0 = tx as i32 * TILE_SIZE;
             let rect = Rect { x0, y0, x1: (x0 + TILE_SIZE).min(geom.width as i32) - 1, y1: y0 + rows - 1 };
-            for &i in &self.bins.lists[ty * self.bins.tiles_x + tx] {
-                match &self.ops[i as usize] {
-                    Some(Op::Clear(c)) => clear_rect(&mut target, rect, c),
-                    Some(Op::Prim(p)) => draw_prim(&mut target, rect, p, &self.states[p.state as usize]),
-                    None => {}
-                }
-            }
+            run_tile(&mut target, rect, &self.bins.lists[ty * self.bins.tiles_x + tx], &self.ops, &self.states);
         }
     }
 }

@@ -1,12 +1,20 @@
-//! Coverage and shading of one primitive inside one tile: exact spans from the edge
-//! functions, then the fragment pipeline per covered pixel.
+//! Coverage and shading of the primitives binned to one tile: exact spans from the edge
+//! functions, then the fragment pipeline on up to 16 pixels at a time.
+//!
+//! The kernels are compiled twice ([`run_tile`]): for x86-64 with AVX2 and FMA, chosen at
+//! run time when the CPU has them, and for the baseline target. Every per-pixel stage is a
+//! fixed 16-lane loop without branches (pixels past the end of a span are masked off), so
+//! LLVM vectorizes it; per-primitive decisions (depth function, colour source, blending,
+//! masks) are taken once per primitive or per span, never per pixel.
 
-use crate::fixed::{Rect, floor_div};
-use crate::fragment::{color_to_unorm8, depth_to_unorm, mul_norm8};
-use glimmer_state::{BlendFactor, DepthFunc};
-use crate::interp::{COLOR, ColorInterp, W, Z};
-use crate::prim::{ClearOp, Prim};
 use crate::FragmentState;
+use crate::fixed::{Rect, floor_div};
+use crate::fragment::{color_to_unorm8, depth_to_unorm};
+use crate::interp::{COLOR, ColorInterp, HardFma, Interp, MulAdd, SoftFma, W, Z};
+use crate::prim::{ClearOp, Op, Prim};
+use glimmer_state::{BlendFactor, DepthFunc};
+use multiversion::multiversion;
+use multiversion::target::target_cfg_f;
 
 /// The pixels of one band of rows (a row of tiles), in rasterizer row order.
 pub(crate) struct BandTarget<'a> {
@@ -31,39 +39,123 @@ impl BandTarget<'_> {
     }
 }
 
-/// Apply a glClear to the tile `rect`.
-pub(crate) fn clear_rect(t: &mut BandTarget, rect: Rect, op: &ClearOp) {
+/// Execute the operations `list` (indices into `ops`) on tile `rect`, in order.
+///
+/// Mesa llvmpipe evaluates attribute planes with fused multiply-adds; the FMA instruction
+/// gives them directly, and the baseline build computes them exactly in f64 (see
+/// [`SoftFma`]), so both versions draw the same image.
+#[multiversion(targets("x86_64+avx2+fma"))]
+pub(crate) fn run_tile(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Option<Op>], states: &[FragmentState]) {
+    if target_cfg_f!(target_feature = "fma") {
+        run_tile_with::<HardFma>(t, rect, list, ops, states)
+    } else {
+        run_tile_with::<SoftFma>(t, rect, list, ops, states)
+    }
+}
+
+#[inline(always)]
+fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Option<Op>], states: &[FragmentState]) {
+    for &i in list {
+        match &ops[i as usize] {
+            Some(Op::Clear(c)) => clear_rect(t, rect, c),
+            Some(Op::Prim(p)) => draw_prim::<A>(t, rect, p, &states[p.state as usize]),
+            None => {}
+        }
+    }
+}
+
+/// Packed RGBA8 pixel (R in the low byte, as `[u8; 4]` read little-endian).
+#[inline(always)]
+fn pack(px: [u8; 4]) -> u32 {
+    u32::from_le_bytes(px)
+}
+
+/// The packed-pixel bits glColorMask lets through.
+fn channel_bits(mask: [bool; 4]) -> u32 {
+    (0..4).filter(|&ch| mask[ch]).fold(0, |m, ch| m | 0xff << (8 * ch))
+}
+
+/// Apply a glClear to the tile `rect`: whole rows filled with the packed value.
+#[inline(always)]
+fn clear_rect(t: &mut BandTarget, rect: Rect, op: &ClearOp) {
+    let n = (rect.x1 - rect.x0 + 1) as usize;
+    let bits = channel_bits(op.color_mask);
+    let color = op.color.filter(|_| bits != 0).map(pack);
+    let depth = op.depth.filter(|_| !t.depth.is_empty());
     for y in rect.y0..=rect.y1 {
         let start = t.index(rect.x0, y);
-        let n = (rect.x1 - rect.x0 + 1) as usize;
-        if let Some(c) = op.color {
-            let m = op.color_mask;
-            for px in &mut t.color[start..start + n] {
-                for ch in 0..4 {
-                    if m[ch] {
-                        px[ch] = c[ch];
-                    }
+        if let Some(c) = color {
+            let row = &mut t.color[start..start + n];
+            if bits == u32::MAX {
+                row.fill(c.to_le_bytes());
+            } else {
+                for px in row {
+                    *px = ((pack(*px) & !bits) | (c & bits)).to_le_bytes();
                 }
             }
         }
-        if let Some(d) = op.depth
-            && !t.depth.is_empty()
-        {
+        if let Some(d) = depth {
             t.depth[start..start + n].fill(d);
         }
     }
 }
 
+/// Pixels shaded per batch (longer spans are split).
+const LANES: usize = 16;
+
+/// Where a primitive's fragment colours come from.
+#[derive(Clone, Copy)]
+enum SpanColor {
+    /// Flat shading and points: one packed colour for the whole primitive.
+    Constant(u32),
+    /// Perspective-correct planes; `sum`: add the secondary colour.
+    Perspective { sum: bool },
+}
+
+/// Everything the span shader needs, decided once per primitive.
+struct PrimShader<'p> {
+    ip: &'p Interp,
+    /// Depth function and depth write, when the depth test runs.
+    depth: Option<(DepthFunc, bool)>,
+    depth_bits: u32,
+    color: SpanColor,
+    blend: Option<(BlendFactor, BlendFactor)>,
+    /// Packed-pixel bits the colour mask lets through.
+    mask: u32,
+}
+
+impl<'p> PrimShader<'p> {
+    /// None when the primitive cannot change any pixel.
+    fn new(prim: &'p Prim, state: &FragmentState, t: &BandTarget) -> Option<PrimShader<'p>> {
+        let ip = &prim.interp;
+        let depth = (state.depth_test && !t.depth.is_empty()).then_some((state.depth_func, state.depth_write));
+        let mask = channel_bits(state.color_mask);
+        if depth.is_some_and(|(f, _)| f == DepthFunc::Never) || (mask == 0 && !depth.is_some_and(|(_, w)| w)) {
+            return None;
+        }
+        let color = match ip.color {
+            ColorInterp::Constant => {
+                let mut c = [0.0f32; 4];
+                c.copy_from_slice(&ip.a0[COLOR..COLOR + 4]);
+                if state.color_sum {
+                    for ch in 0..3 {
+                        c[ch] += ip.a0[COLOR + 4 + ch];
+                    }
+                }
+                SpanColor::Constant(pack(c.map(color_to_unorm8)))
+            }
+            ColorInterp::Perspective => SpanColor::Perspective { sum: state.color_sum },
+        };
+        Some(PrimShader { ip, depth, depth_bits: t.depth_bits, color, blend: state.blend, mask })
+    }
+}
+
 /// Rasterize `prim` within tile `rect` (rasterizer coordinates).
-pub(crate) fn draw_prim(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &FragmentState) {
+#[inline(always)]
+fn draw_prim<A: MulAdd>(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &FragmentState) {
     let Some(r) = intersect(rect, prim.bbox) else { return };
+    let Some(shader) = PrimShader::new(prim, state, t) else { return };
     let planes = &prim.planes[..prim.n_planes as usize];
-    let ip = &prim.interp;
-    let depth_on = state.depth_test && !t.depth.is_empty();
-    let write_depth = depth_on && state.depth_write;
-    let mask = state.color_mask;
-    let full_mask = mask == [true; 4];
-    let color_sum = state.color_sum;
     for y in r.y0..=r.y1 {
         // Span of x where every edge function is positive.
         let (mut xa, mut xb) = (r.x0 as i64, r.x1 as i64);
@@ -90,184 +182,222 @@ pub(crate) fn draw_prim(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &Fra
         let n = (xb - xa + 1) as usize;
         let mut done = 0;
         while done < n {
-            let len = (n - done).min(MAX_SPAN);
-            let x0 = (xa + done as i32) as f32;
-            shade_span(t, start + done, len, x0, y as f32, ip, state, depth_on, write_depth, color_sum, full_mask);
+            let len = (n - done).min(LANES);
+            shade_span::<A>(t, &shader, start + done, len, (xa + done as i32) as f32, y as f32);
             done += len;
         }
     }
 }
 
-/// Pixels shaded per batch (longer spans are split): small enough that the scratch arrays
-/// cost little for tiny triangles, long enough to vectorize.
-const MAX_SPAN: usize = 16;
-
-/// Shade the `n` pixels from `start` (rasterizer x = `x0`, row `fy`), structure-of-arrays so
-/// each stage is a simple loop the compiler vectorizes.
-#[allow(clippy::too_many_arguments)]
+/// The first `s.len()` (≤ 16) values of `s`, the other lanes zero.
 #[inline(always)]
-fn shade_span(
-    t: &mut BandTarget,
-    start: usize,
-    n: usize,
-    x0: f32,
-    fy: f32,
-    ip: &crate::interp::Interp,
-    state: &FragmentState,
-    depth_on: bool,
-    write_depth: bool,
-    color_sum: bool,
-    full_mask: bool,
-) {
-    let mut xs = [0.0f32; MAX_SPAN];
-    for (i, x) in xs[..n].iter_mut().enumerate() {
-        *x = x0 + i as f32;
+fn load_lanes(s: &[u32]) -> [u32; LANES] {
+    if let Ok(full) = <&[u32; LANES]>::try_from(s) {
+        return *full;
     }
-    let xs = &xs[..n];
-    // Depth test: a per-pixel pass flag.
-    let mut live = [true; MAX_SPAN];
-    if depth_on {
-        let mut z = [0u32; MAX_SPAN];
-        // One loop per depth format, so the conversion is not re-dispatched per pixel.
-        match t.depth_bits {
-            16 => z[..n].iter_mut().zip(xs).for_each(|(zi, &x)| *zi = depth_to_unorm(ip.at(Z, x, fy), 16)),
-            24 => z[..n].iter_mut().zip(xs).for_each(|(zi, &x)| *zi = depth_to_unorm(ip.at(Z, x, fy), 24)),
-            bits => z[..n].iter_mut().zip(xs).for_each(|(zi, &x)| *zi = depth_to_unorm(ip.at(Z, x, fy), bits)),
-        }
+    let mut a = [0u32; LANES];
+    a[..s.len()].copy_from_slice(s);
+    a
+}
+
+#[inline(always)]
+fn store_lanes(s: &mut [u32], a: &[u32; LANES]) {
+    if let Ok(full) = <&mut [u32; LANES]>::try_from(&mut *s) {
+        *full = *a;
+        return;
+    }
+    let n = s.len();
+    s.copy_from_slice(&a[..n]);
+}
+
+#[inline(always)]
+fn load_pixels(s: &[[u8; 4]]) -> [u32; LANES] {
+    if let Ok(full) = <&[[u8; 4]; LANES]>::try_from(s) {
+        return full.map(pack);
+    }
+    let mut a = [0u32; LANES];
+    for (o, &px) in a.iter_mut().zip(s) {
+        *o = pack(px);
+    }
+    a
+}
+
+#[inline(always)]
+fn store_pixels(s: &mut [[u8; 4]], a: &[u32; LANES]) {
+    if let Ok(full) = <&mut [[u8; 4]; LANES]>::try_from(&mut *s) {
+        *full = a.map(u32::to_le_bytes);
+        return;
+    }
+    for (px, &v) in s.iter_mut().zip(a) {
+        *px = v.to_le_bytes();
+    }
+}
+
+/// Attribute `k` at the 16 pixel centres `xs` of row `fy`.
+#[inline(always)]
+fn plane<A: MulAdd>(ip: &Interp, k: usize, xs: &[f32; LANES], fy: f32) -> [f32; LANES] {
+    let mut v = [0.0f32; LANES];
+    for i in 0..LANES {
+        v[i] = ip.at::<A>(k, xs[i], fy);
+    }
+    v
+}
+
+/// Shade the `n` (1..=16) pixels from `start` (rasterizer x = `x0`, row `fy`).
+#[inline(always)]
+fn shade_span<A: MulAdd>(t: &mut BandTarget, s: &PrimShader, start: usize, n: usize, x0: f32, fy: f32) {
+    let mut xs = [0.0f32; LANES];
+    let mut live = [0u32; LANES];
+    for i in 0..LANES {
+        xs[i] = x0 + i as f32;
+        live[i] = if i < n { u32::MAX } else { 0 };
+    }
+    if let Some((func, write)) = s.depth {
         let stored = &mut t.depth[start..start + n];
-        let (z, live_n) = (&z[..n], &mut live[..n]);
-        // One loop per function, so the comparison is not re-dispatched per pixel.
-        match state.depth_func {
-            DepthFunc::Never => live_n.fill(false),
-            DepthFunc::Less => depth_pass(z, stored, live_n, |a, b| a < b),
-            DepthFunc::Equal => depth_pass(z, stored, live_n, |a, b| a == b),
-            DepthFunc::Lequal => depth_pass(z, stored, live_n, |a, b| a <= b),
-            DepthFunc::Greater => depth_pass(z, stored, live_n, |a, b| a > b),
-            DepthFunc::Notequal => depth_pass(z, stored, live_n, |a, b| a != b),
-            DepthFunc::Gequal => depth_pass(z, stored, live_n, |a, b| a >= b),
-            DepthFunc::Always => live_n.fill(true),
+        let old = load_lanes(stored);
+        let zf = plane::<A>(s.ip, Z, &xs, fy);
+        let mut z = [0u32; LANES];
+        // One loop per depth format and per function: no dispatch inside the pixel loop.
+        match s.depth_bits {
+            16 => (0..LANES).for_each(|i| z[i] = depth_to_unorm(zf[i], 16)),
+            24 => (0..LANES).for_each(|i| z[i] = depth_to_unorm(zf[i], 24)),
+            bits => (0..LANES).for_each(|i| z[i] = depth_to_unorm(zf[i], bits)),
         }
-        if write_depth {
-            for i in 0..n {
-                if live[i] {
-                    stored[i] = z[i];
-                }
+        match func {
+            DepthFunc::Never => live = [0; LANES],
+            DepthFunc::Less => depth_pass(&mut live, &z, &old, |a, b| a < b),
+            DepthFunc::Equal => depth_pass(&mut live, &z, &old, |a, b| a == b),
+            DepthFunc::Lequal => depth_pass(&mut live, &z, &old, |a, b| a <= b),
+            DepthFunc::Greater => depth_pass(&mut live, &z, &old, |a, b| a > b),
+            DepthFunc::Notequal => depth_pass(&mut live, &z, &old, |a, b| a != b),
+            DepthFunc::Gequal => depth_pass(&mut live, &z, &old, |a, b| a >= b),
+            DepthFunc::Always => {}
+        }
+        if write {
+            let mut new = [0u32; LANES];
+            for i in 0..LANES {
+                new[i] = (z[i] & live[i]) | (old[i] & !live[i]);
             }
+            store_lanes(stored, &new);
         }
-        if !live[..n].contains(&true) {
+        if live.iter().fold(0, |a, &m| a | m) == 0 || s.mask == 0 {
             return;
         }
     }
-    // Colours, already converted to unorm8, channel-major.
-    let mut c8 = [[0u8; MAX_SPAN]; 4];
-    match ip.color {
-        ColorInterp::Constant => {
-            let mut c = [0.0f32; 4];
-            c.copy_from_slice(&ip.a0[COLOR..COLOR + 4]);
-            if color_sum {
-                for ch in 0..3 {
-                    c[ch] += ip.a0[COLOR + 4 + ch];
-                }
+    // Fragment colours, packed RGBA8.
+    let mut src = [0u32; LANES];
+    match s.color {
+        SpanColor::Constant(c) => src = [c; LANES],
+        SpanColor::Perspective { sum } => {
+            let w = plane::<A>(s.ip, W, &xs, fy);
+            let mut oow = [0.0f32; LANES];
+            for i in 0..LANES {
+                oow[i] = 1.0 / w[i];
             }
             for ch in 0..4 {
-                c8[ch][..n].fill(color_to_unorm8(c[ch]));
-            }
-        }
-        ColorInterp::Perspective => {
-            let mut oow = [0.0f32; MAX_SPAN];
-            for (o, &x) in oow[..n].iter_mut().zip(xs) {
-                *o = 1.0 / ip.at(W, x, fy);
-            }
-            for ch in 0..4 {
-                let mut v = [0.0f32; MAX_SPAN];
-                for i in 0..n {
-                    v[i] = ip.at(COLOR + ch, xs[i], fy) * oow[i];
+                let c = plane::<A>(s.ip, COLOR + ch, &xs, fy);
+                let mut v = [0.0f32; LANES];
+                for i in 0..LANES {
+                    v[i] = c[i] * oow[i];
                 }
-                if color_sum && ch < 3 {
-                    for i in 0..n {
-                        v[i] += ip.at(COLOR + 4 + ch, xs[i], fy) * oow[i];
+                if sum && ch < 3 {
+                    let c2 = plane::<A>(s.ip, COLOR + 4 + ch, &xs, fy);
+                    for i in 0..LANES {
+                        v[i] += c2[i] * oow[i];
                     }
                 }
-                for i in 0..n {
-                    c8[ch][i] = color_to_unorm8(v[i]);
+                for i in 0..LANES {
+                    src[i] |= (color_to_unorm8(v[i]) as u32) << (8 * ch);
                 }
             }
         }
     }
-    let dst_row = &mut t.color[start..start + n];
-    if let Some((sf, df)) = state.blend {
-        blend_span(&mut c8, dst_row, sf, df);
+    let dst = &mut t.color[start..start + n];
+    let old = load_pixels(dst);
+    if let Some((sf, df)) = s.blend {
+        src = blend_span(&src, &old, sf, df);
     }
-    let mask = state.color_mask;
-    for i in 0..n {
-        if !live[i] {
-            continue;
-        }
-        let out = [c8[0][i], c8[1][i], c8[2][i], c8[3][i]];
-        let px = &mut dst_row[i];
-        if full_mask {
-            *px = out;
-        } else {
-            for ch in 0..4 {
-                if mask[ch] {
-                    px[ch] = out[ch];
-                }
-            }
-        }
+    let mut out = [0u32; LANES];
+    for i in 0..LANES {
+        let m = live[i] & s.mask;
+        out[i] = (src[i] & m) | (old[i] & !m);
     }
+    store_pixels(dst, &out);
 }
 
 #[inline(always)]
-fn depth_pass(z: &[u32], stored: &[u32], live: &mut [bool], pass: impl Fn(u32, u32) -> bool) {
-    for ((l, &zi), &si) in live.iter_mut().zip(z).zip(stored) {
-        *l = pass(zi, si);
+fn depth_pass(live: &mut [u32; LANES], z: &[u32; LANES], stored: &[u32; LANES], pass: impl Fn(u32, u32) -> bool) {
+    for i in 0..LANES {
+        live[i] &= if pass(z[i], stored[i]) { u32::MAX } else { 0 };
     }
 }
 
-/// Blend the span's source colours (channel-major, replaced by the result) with `dst`:
-/// the 8-bit arithmetic of [`crate::fragment::blend`], one channel at a time.
+/// Channel `ch` of 16 packed pixels.
 #[inline(always)]
-fn blend_span(src: &mut [[u8; MAX_SPAN]; 4], dst: &[[u8; 4]], sf: BlendFactor, df: BlendFactor) {
-    let n = dst.len();
-    let mut d = [[0u8; MAX_SPAN]; 4];
-    for (i, px) in dst.iter().enumerate() {
-        for ch in 0..4 {
-            d[ch][i] = px[ch];
-        }
+fn channel(p: &[u32; LANES], ch: usize) -> [u32; LANES] {
+    let mut c = [0u32; LANES];
+    for i in 0..LANES {
+        c[i] = (p[i] >> (8 * ch)) & 0xff;
     }
-    let (sa, da) = (src[3], d[3]);
+    c
+}
+
+/// a·b/255 rounded to nearest for 8-bit a, b: the arithmetic of
+/// [`crate::fragment::mul_norm8`] (llvmpipe's lp_build_mul_norm) in 32-bit lanes.
+#[inline(always)]
+fn mul_norm(a: u32, b: u32) -> u32 {
+    let t = a * b;
+    (t + (t >> 8) + 0x80) >> 8
+}
+
+/// Blend 16 packed source colours with `dst`: the 8-bit arithmetic of
+/// [`crate::fragment::blend`], one channel at a time.
+#[inline(always)]
+fn blend_span(src: &[u32; LANES], dst: &[u32; LANES], sf: BlendFactor, df: BlendFactor) -> [u32; LANES] {
+    let (sa, da) = (channel(src, 3), channel(dst, 3));
+    let mut out = [0u32; LANES];
     for ch in 0..4 {
-        let mut fs = [0u8; MAX_SPAN];
-        let mut fd = [0u8; MAX_SPAN];
-        blend_factor_span(&mut fs[..n], sf, &src[ch][..n], &d[ch][..n], &sa[..n], &da[..n], ch == 3);
-        blend_factor_span(&mut fd[..n], df, &src[ch][..n], &d[ch][..n], &sa[..n], &da[..n], ch == 3);
-        for i in 0..n {
-            let v = mul_norm8(src[ch][i], fs[i]) as u32 + mul_norm8(d[ch][i], fd[i]) as u32;
-            src[ch][i] = v.min(255) as u8;
+        let (s, d) = (channel(src, ch), channel(dst, ch));
+        let fs = blend_factor(sf, &s, &d, &sa, &da, ch == 3);
+        let fd = blend_factor(df, &s, &d, &sa, &da, ch == 3);
+        for i in 0..LANES {
+            let v = mul_norm(s[i], fs[i]) + mul_norm(d[i], fd[i]);
+            out[i] |= v.min(255) << (8 * ch);
         }
     }
+    out
 }
 
-/// The 8-bit blend factor of one channel for every pixel of a span.
+/// The 8-bit blend factor of one channel for 16 pixels.
 #[inline(always)]
-fn blend_factor_span(out: &mut [u8], f: BlendFactor, s: &[u8], d: &[u8], sa: &[u8], da: &[u8], alpha: bool) {
+fn blend_factor(
+    f: BlendFactor,
+    s: &[u32; LANES],
+    d: &[u32; LANES],
+    sa: &[u32; LANES],
+    da: &[u32; LANES],
+    alpha: bool,
+) -> [u32; LANES] {
+    let inv = |x: &[u32; LANES]| x.map(|v| 255 - v);
     match f {
-        BlendFactor::Zero => out.fill(0),
-        BlendFactor::One => out.fill(255),
-        BlendFactor::SrcColor => out.copy_from_slice(s),
-        BlendFactor::OneMinusSrcColor => out.iter_mut().zip(s).for_each(|(o, &x)| *o = 255 - x),
-        BlendFactor::DstColor => out.copy_from_slice(d),
-        BlendFactor::OneMinusDstColor => out.iter_mut().zip(d).for_each(|(o, &x)| *o = 255 - x),
-        BlendFactor::SrcAlpha => out.copy_from_slice(sa),
-        BlendFactor::OneMinusSrcAlpha => out.iter_mut().zip(sa).for_each(|(o, &x)| *o = 255 - x),
-        BlendFactor::DstAlpha => out.copy_from_slice(da),
-        BlendFactor::OneMinusDstAlpha => out.iter_mut().zip(da).for_each(|(o, &x)| *o = 255 - x),
+        BlendFactor::Zero => [0; LANES],
+        BlendFactor::One => [255; LANES],
+        BlendFactor::SrcColor => *s,
+        BlendFactor::OneMinusSrcColor => inv(s),
+        BlendFactor::DstColor => *d,
+        BlendFactor::OneMinusDstColor => inv(d),
+        BlendFactor::SrcAlpha => *sa,
+        BlendFactor::OneMinusSrcAlpha => inv(sa),
+        BlendFactor::DstAlpha => *da,
+        BlendFactor::OneMinusDstAlpha => inv(da),
         // §4.1.8: min(As, 1 − Ad) for RGB, 1 for alpha.
-        BlendFactor::SrcAlphaSaturate if alpha => out.fill(255),
+        BlendFactor::SrcAlphaSaturate if alpha => [255; LANES],
         BlendFactor::SrcAlphaSaturate => {
-            for i in 0..out.len() {
+            let mut out = [0u32; LANES];
+            for i in 0..LANES {
                 out[i] = sa[i].min(255 - da[i]);
             }
+            out
         }
     }
 }
