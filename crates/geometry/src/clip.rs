@@ -56,7 +56,8 @@ pub fn plane_distance(p: Vec4, plane: Vec4) -> f32 {
     p.x * plane.x + p.y * plane.y + p.z * plane.z + p.w * plane.w
 }
 
-/// A vertex during clipping: its clip position, window position and all four colours.
+/// A vertex during clipping: its clip position, window position (rasterizer orientation,
+/// y down; see [`crate::Viewport::to_window`]) and all four colours.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct ClipVertex {
     pub clip: Vec4,

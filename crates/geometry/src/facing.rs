@@ -3,15 +3,20 @@
 use glam::Vec4;
 use glimmer_state::{Face, FrontFace};
 
-/// Twice the signed area of a window-space triangle, positive for counter-clockwise
-/// (y up). Mesa's cull stage computes it from the edges e = v0 − v2, f = v1 − v2 as
-/// e.x·f.y − e.y·f.x; we do the same so that the sign agrees to the last bit (Mesa's window y
-/// points down, which only flips the sign).
+/// Twice the signed area of a triangle, positive for counter-clockwise in GL window
+/// coordinates (y up), from window positions in rasterizer orientation (y down, as
+/// [`crate::Viewport::to_window`] makes them).
+///
+/// Mesa's draw module computes det = e.x·f.y − e.y·f.x from the edges e = v0 − v2,
+/// f = v1 − v2 of its y-down window positions (draw_pipe_cull.c), where det < 0 means
+/// counter-clockwise. We compute the same det on the same coordinates and negate it
+/// (exact), so that the sign agrees with Mesa's to the last bit.
 #[inline]
 pub fn signed_area2(v0: Vec4, v1: Vec4, v2: Vec4) -> f32 {
     let (ex, ey) = (v0.x - v2.x, v0.y - v2.y);
     let (fx, fy) = (v1.x - v2.x, v1.y - v2.y);
-    ex * fy - ey * fx
+    let det_y_down = ex * fy - ey * fx;
+    -det_y_down
 }
 
 /// The face of a triangle with doubled area `area2`, or None for a zero-area (or NaN)

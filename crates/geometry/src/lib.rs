@@ -15,7 +15,10 @@
 //!   smooth non-indexed GL_QUADS differently from indexed ones (see `draw`), and it replays
 //!   display lists as indexed draws: pass identity indices when replaying a display list.
 //! - Reuse a [`DrawScratch`] with [`draw_with_scratch`] to avoid two allocations per call.
-//! - Window coordinates are GL's (y up); raster converts to llvmpipe's y-down space.
+//! - Window positions handed to the sink are in rasterizer orientation: y measured down
+//!   from the top of the framebuffer (`Viewport::framebuffer_height`), computed with Mesa
+//!   llvmpipe's flipped viewport transform (see `Viewport::scale_translate`). Facing is still
+//!   defined in GL terms (counter-clockwise in GL window coordinates is positive area).
 //! - Zero-area triangles reach the sink in FILL mode (they must rasterize to nothing).
 
 pub mod assembly;

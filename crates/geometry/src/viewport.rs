@@ -1,8 +1,10 @@
-//! Perspective division and the viewport transformation (§2.11.1).
+//! Perspective division and the viewport transformation (§2.11.1), producing window
+//! positions in rasterizer orientation (y measured down from the top of the framebuffer).
 
 use glam::Vec4;
 
-/// glViewport(x, y, width, height) and glDepthRange(near, far).
+/// glViewport(x, y, width, height) and glDepthRange(near, far), plus the height of the
+/// framebuffer they apply to.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Viewport {
     pub x: i32,
@@ -11,10 +13,15 @@ pub struct Viewport {
     pub height: i32,
     pub near: f64,
     pub far: f64,
+    /// Height in pixels of the framebuffer drawn into. Mesa llvmpipe renders window-system
+    /// (OSMesa) framebuffers Y-flipped, with y measured down from the top row, and folds the
+    /// flip into its viewport transform; we need the height to do the same.
+    pub framebuffer_height: i32,
 }
 
 impl Viewport {
-    /// A viewport covering a `width`×`height` window with the default depth range [0,1].
+    /// A viewport covering a whole `width`×`height` framebuffer with the default depth
+    /// range [0,1].
     pub fn new(width: i32, height: i32) -> Self {
         Viewport {
             x: 0,
@@ -23,23 +30,33 @@ impl Viewport {
             height,
             near: 0.0,
             far: 1.0,
+            framebuffer_height: height,
         }
     }
 
-    /// Scale and translation per axis: window = ndc·scale + translate.
+    /// Scale and translation per axis: window = ndc·scale + translate, y in rasterizer
+    /// orientation (down from the top row of the framebuffer).
     ///
     /// Mesa (_mesa_get_viewport_xform) computes these once in float:
     /// scale = (w/2, h/2, (f−n)/2), translate = (x + w/2, y + h/2, (n+f)/2), the depth terms in
-    /// double and rounded to float.
+    /// double and rounded to float. Its state tracker then flips y for a window-system
+    /// framebuffer of height H (st_atom_viewport.c): scale_y = −h/2, translate_y =
+    /// H − (y + h/2), both in float. We compute the same, in the same order, so that the
+    /// rasterizer gets Mesa's y bit for bit (H − y_gl can differ from it by an ulp).
     pub fn scale_translate(&self) -> ([f32; 3], [f32; 3]) {
         let hw = self.width as f32 * 0.5;
         let hh = self.height as f32 * 0.5;
         let sz = ((self.far - self.near) / 2.0) as f32;
         let tz = ((self.near + self.far) / 2.0) as f32;
-        ([hw, hh, sz], [hw + self.x as f32, hh + self.y as f32, tz])
+        let gl_ty = hh + self.y as f32;
+        (
+            [hw, -hh, sz],
+            [hw + self.x as f32, self.framebuffer_height as f32 - gl_ty, tz],
+        )
     }
 
-    /// The window position of a clip-space position: (x_w, y_w, z_w, 1/w_c).
+    /// The window position of a clip-space position in rasterizer orientation:
+    /// (x_w, y down from the top, z_w, 1/w_c).
     #[inline]
     pub fn to_window(&self, clip: Vec4) -> Vec4 {
         let (s, t) = self.scale_translate();

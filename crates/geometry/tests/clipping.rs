@@ -43,7 +43,7 @@ fn triangle_crossing_the_near_plane() {
     // Leaving on edge v2→v0: t = d0/(d0 − d2) = 2/3 from v0: B = v0 + 2/3·(v2 − v0)
     //   = (−1/6, 1/6, −1, 1), colour 2/3·0.6 = 0.4.
     // Polygon [A, v1, v2, B], fanned as (v1, v2, A), (v2, B, A).
-    // Window (100×100, depth [0,1]): x = (x+1)·50, y = (y+1)·50, z = z·0.5 + 0.5.
+    // GL window (100×100, depth [0,1]): x = (x+1)·50, y = (y+1)·50, z = z·0.5 + 0.5.
     let a = Vec4::new((1.0 / 6.0 + 1.0) * 50.0, 25.0, 0.0, 1.0);
     let b = Vec4::new((1.0 - 1.0 / 6.0) * 50.0, (1.0 / 6.0 + 1.0) * 50.0, 0.0, 1.0);
     let v1 = window(clip[1]);
@@ -57,10 +57,10 @@ fn triangle_crossing_the_near_plane() {
     };
     assert_eq!(t0[0].position, v1);
     assert_eq!(t0[1].position, v2);
-    assert!(close(t0[2].position, a), "{:?}", t0[2].position);
+    assert!(close(gl(t0[2].position), a), "{:?}", t0[2].position);
     assert_eq!(t1[0].position, v2);
-    assert!(close(t1[1].position, b), "{:?}", t1[1].position);
-    assert!(close(t1[2].position, a));
+    assert!(close(gl(t1[1].position), b), "{:?}", t1[1].position);
+    assert!(close(gl(t1[2].position), a));
     // Front-facing (counter-clockwise), so front colours; the secondary follows the same t.
     assert!((t0[2].primary.x - 0.2).abs() < 1e-6 && (t0[2].secondary.y - 0.2).abs() < 1e-6);
     assert!((t1[1].primary.x - 0.4).abs() < 1e-6 && (t1[1].secondary.y - 0.4).abs() < 1e-6);
@@ -184,7 +184,7 @@ fn line_clipped_at_the_left_plane() {
         panic!()
     };
     assert!(
-        close(v[0].position, Vec4::new(0.0, 60.0, 0.5, 1.0)),
+        close(gl(v[0].position), Vec4::new(0.0, 60.0, 0.5, 1.0)),
         "{:?}",
         v[0].position
     );
@@ -335,6 +335,7 @@ fn clipped_triangle_in(mode: glimmer_state::PolygonMode) -> Vec<Prim> {
         height: 32,
         near: 0.0,
         far: 1.0,
+        framebuffer_height: 64,
     };
     let obj = [(-10.0f32, 4.0f32), (28.0, 6.0), (14.0, 28.0)];
     let clip: Vec<Vec4> = obj
@@ -369,7 +370,7 @@ fn clipped_triangle_in_point_mode_marks_entry_vertices_only() {
     let pos: Vec<Vec4> = p
         .iter()
         .map(|p| match p {
-            Prim::Point { v, .. } => v.position,
+            Prim::Point { v, .. } => v.gl_window_position(64),
             _ => panic!(),
         })
         .collect();

@@ -256,3 +256,16 @@ fn zero_area_mode_colour_and_culling_follow_mesa() {
         assert!(p.iter().all(|p| matches!(p, Prim::Point { .. })));
     }
 }
+
+#[test]
+fn signed_area_is_positive_for_gl_counter_clockwise_from_y_down_positions() {
+    // GL window (0,0), (4,0), (0,2) is counter-clockwise with doubled area 4·2 = 8. In a
+    // 10-row framebuffer the rasterizer-orientation positions are (0,10), (4,10), (0,8):
+    // Mesa's det there is e.x·f.y − e.y·f.x with e = v0 − v2 = (0, 2), f = v1 − v2 = (4, 2):
+    // 0·2 − 2·4 = −8 (negative = counter-clockwise in its y-down window); we return +8.
+    let p = |x: f32, y: f32| Vec4::new(x, y, 0.0, 1.0);
+    let a = glimmer_geometry::facing::signed_area2(p(0.0, 10.0), p(4.0, 10.0), p(0.0, 8.0));
+    assert_eq!(a, 8.0);
+    let b = glimmer_geometry::facing::signed_area2(p(0.0, 10.0), p(0.0, 8.0), p(4.0, 10.0));
+    assert_eq!(b, -8.0);
+}

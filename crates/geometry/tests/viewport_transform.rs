@@ -3,6 +3,11 @@
 use glam::{Mat4, Vec3, Vec4};
 use glimmer_geometry::{NormalTransform, Viewport, transform_positions};
 
+/// GL window coordinates (y up) of a window position in rasterizer orientation.
+fn gl(vp: &Viewport, p: Vec4) -> Vec4 {
+    Vec4::new(p.x, vp.framebuffer_height as f32 - p.y, p.z, p.w)
+}
+
 #[test]
 fn viewport_and_depth_range() {
     let vp = Viewport {
@@ -12,21 +17,22 @@ fn viewport_and_depth_range() {
         height: 100,
         near: 0.25,
         far: 0.75,
+        framebuffer_height: 150,
     };
     // ndc = (0.5, −0.5, 0.5)/2 = (0.25, −0.25, 0.25)
     // x_w = 0.25·100 + (10 + 100) = 135; y_w = −0.25·50 + (20 + 50) = 57.5;
     // z_w = 0.25·(0.75 − 0.25)/2 + (0.25 + 0.75)/2 = 0.0625 + 0.5 = 0.5625; w = 1/2.
-    assert_eq!(
-        vp.to_window(Vec4::new(0.5, -0.5, 0.5, 2.0)),
-        Vec4::new(135.0, 57.5, 0.5625, 0.5)
-    );
+    let p = vp.to_window(Vec4::new(0.5, -0.5, 0.5, 2.0));
+    assert_eq!(gl(&vp, p), Vec4::new(135.0, 57.5, 0.5625, 0.5));
+    // In rasterizer orientation (Mesa's flipped viewport): y = −0.25·(−50) + (150 − 70) = 92.5.
+    assert_eq!(p.y, 92.5);
     // The corners of the view volume land on the viewport's edges and the depth range ends.
     assert_eq!(
-        vp.to_window(Vec4::new(-1.0, -1.0, -1.0, 1.0)),
+        gl(&vp, vp.to_window(Vec4::new(-1.0, -1.0, -1.0, 1.0))),
         Vec4::new(10.0, 20.0, 0.25, 1.0)
     );
     assert_eq!(
-        vp.to_window(Vec4::new(1.0, 1.0, 1.0, 1.0)),
+        gl(&vp, vp.to_window(Vec4::new(1.0, 1.0, 1.0, 1.0))),
         Vec4::new(210.0, 120.0, 0.75, 1.0)
     );
     // A reversed depth range maps near to 1.
@@ -36,6 +42,37 @@ fn viewport_and_depth_range() {
         ..Viewport::new(4, 4)
     };
     assert_eq!(rev.to_window(Vec4::new(0.0, 0.0, -1.0, 1.0)).z, 1.0);
+}
+
+#[test]
+fn flipped_y_uses_mesas_operation_order() {
+    // Mesa's state tracker flips y for a window-system framebuffer of height H:
+    // y_rast = y_ndc·(−h/2) + (H − (y_vp + h/2)) in f32. Viewport (0, 48, 48, 48), H = 96:
+    // y_rast = y_ndc·(−24) + 24, scale and translate exact.
+    let vp = Viewport {
+        x: 0,
+        y: 48,
+        width: 48,
+        height: 48,
+        near: 0.0,
+        far: 1.0,
+        framebuffer_height: 96,
+    };
+    let (s, t) = vp.scale_translate();
+    assert_eq!((s[1], t[1]), (-24.0, 24.0));
+    // The order matters: for y_ndc = −1 + 667·0.001 = −0.33299994… (f32), Mesa's order gives
+    // −0.33299994·(−24) + 24 = 31.991998672… while GL-then-flip gives
+    // 96 − (−0.33299994·24 + 72) = 31.991996765… (one f32 ulp, 2^−19, apart).
+    let y_ndc = -1.0 + 667.0f32 * 0.001;
+    let p = vp.to_window(Vec4::new(0.0, y_ndc, 0.0, 1.0));
+    assert_eq!(p.y, 31.991998672);
+    assert_ne!(p.y, 96.0 - (y_ndc * 24.0 + 72.0));
+    assert_eq!(96.0 - (y_ndc * 24.0 + 72.0), 31.991996765f32);
+    for k in 0..2000 {
+        let y_ndc = -1.0 + k as f32 * 0.001;
+        let p = vp.to_window(Vec4::new(0.0, y_ndc, 0.0, 1.0));
+        assert_eq!(p.y, y_ndc * -24.0 + 24.0, "y_ndc {y_ndc}");
+    }
 }
 
 #[test]

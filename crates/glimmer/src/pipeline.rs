@@ -147,6 +147,14 @@ impl Context {
 
     pub(crate) fn viewport_state(&self) -> Viewport {
         let v = &self.state.viewport;
-        Viewport { x: v.x, y: v.y, width: v.width, height: v.height, near: v.near, far: v.far }
+        Viewport {
+            x: v.x,
+            y: v.y,
+            width: v.width,
+            height: v.height,
+            near: v.near,
+            far: v.far,
+            framebuffer_height: self.framebuffer.height() as i32,
+        }
     }
 }

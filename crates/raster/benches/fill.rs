@@ -14,8 +14,9 @@ fn main() {
 const W: u32 = 1024;
 const H: u32 = 768;
 
+/// A vertex at GL window position (x, y) of the W×H framebuffer.
 fn vert(x: f32, y: f32, z: f32, c: [f32; 4]) -> RasterVertex {
-    RasterVertex { position: Vec4::new(x, y, z, 1.0), primary: Vec4::from_array(c), secondary: Vec4::ZERO }
+    RasterVertex::from_gl_window(Vec4::new(x, y, z, 1.0), Vec4::from_array(c), Vec4::ZERO, H)
 }
 
 fn state(kind: &str) -> FragmentState {

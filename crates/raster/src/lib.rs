@@ -1,9 +1,11 @@
 //! Rasterization with Mesa llvmpipe's rules: triangles, lines and points, depth test,
 //! colour sum, blending and colour mask, into a [`Framebuffer`].
 //!
-//! Everything runs in llvmpipe's rasterizer space, whose y axis points down:
-//! `y_rast = height − y_gl`. Mesa renders OSMesa's (window-system) framebuffer Y-flipped
-//! like this and sets the gallium rasterizer's `bottom_edge_rule`; see fixed.rs.
+//! Everything runs in llvmpipe's rasterizer space, whose y axis points down from the top
+//! row. Mesa renders OSMesa's (window-system) framebuffer Y-flipped like this and sets the
+//! gallium rasterizer's `bottom_edge_rule`; see fixed.rs. [`RasterVertex`] positions arrive
+//! already in this orientation (geometry's viewport transform produces them the way Mesa's
+//! does; [`RasterVertex::from_gl_window`] converts GL window coordinates).
 //!
 //! Commands are recorded into a [`Scene`], set up once each (in parallel), binned into
 //! 64×64 tiles and rasterized by bands of tiles in parallel; every tile runs its commands in

@@ -42,8 +42,8 @@ pub(crate) fn setup_line(
         }
     }
     let line_width = if line_width.is_nan() { 1.0 } else { line_width.clamp(1.0, 255.0) };
-    let p1 = [v[0].position.x, height as f32 - v[0].position.y];
-    let p2 = [v[1].position.x, height as f32 - v[1].position.y];
+    let p1 = [v[0].position.x, v[0].position.y];
+    let p2 = [v[1].position.x, v[1].position.y];
     let a1 = vertex_attrs(&v[0]);
     let a2 = vertex_attrs(&v[1]);
 

@@ -16,7 +16,7 @@ pub(crate) fn setup_point(v: &RasterVertex, size: f32, width: i32, height: i32, 
     }
     // llvmpipe clamps to LP_MAX_POINT_WIDTH (255); NaN sizes become 1.
     let size = if size.is_nan() { 1.0 } else { size.min(255.0) };
-    let (px, py) = (pos.x, height as f32 - pos.y);
+    let (px, py) = (pos.x, pos.y);
     let adj = BOTTOM_EDGE_RULE as i32;
     // Mesa's GL legacy (non-sprite) point rule: the size is rounded to a whole number of
     // pixels; odd sizes centre on the pixel containing the vertex, even sizes on the pixel

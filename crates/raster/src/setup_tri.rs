@@ -5,7 +5,8 @@ use crate::interp::{Interp, N_ATTRS, vertex_attrs};
 use crate::prim::Prim;
 use crate::RasterVertex;
 
-/// Set up a triangle of either winding. `height` is the framebuffer height (for the y flip).
+/// Set up a triangle of either winding in a `width`×`height` framebuffer (positions in
+/// rasterizer orientation, y down).
 /// Returns None for triangles that cover no pixel (zero area after snapping, outside the
 /// framebuffer) or have non-finite / absurdly large coordinates.
 pub(crate) fn setup_triangle(v: &[RasterVertex; 3], flat: bool, width: i32, height: i32, state: u32) -> Option<Prim> {
@@ -15,8 +16,7 @@ pub(crate) fn setup_triangle(v: &[RasterVertex; 3], flat: bool, width: i32, heig
         if !(pos.x.abs() <= MAX_COORD && pos.y.abs() <= MAX_COORD && pos.z.is_finite() && pos.w.is_finite()) {
             return None;
         }
-        // Rasterizer space: y down (Mesa renders window-system framebuffers Y-flipped).
-        p[i] = [pos.x, height as f32 - pos.y];
+        p[i] = [pos.x, pos.y];
     }
     let mut attrs = [vertex_attrs(&v[0]), vertex_attrs(&v[1]), vertex_attrs(&v[2])];
     // Provoking vertex: the last one (GL's default convention), as llvmpipe's flatshade_first = false.

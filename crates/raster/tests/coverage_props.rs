@@ -9,8 +9,10 @@ use proptest::prelude::*;
 const W: u32 = 48;
 const H: u32 = 40;
 
+/// A vertex at GL window position (x, y) of the W×H framebuffer (y up; the expectations
+/// below are in GL terms, like `Framebuffer::pixel`), converted to rasterizer orientation.
 fn vert(x: f32, y: f32, c: f32) -> RasterVertex {
-    RasterVertex { position: Vec4::new(x, y, 0.5, 1.0), primary: Vec4::new(c, 0.0, 0.0, 0.0), secondary: Vec4::ZERO }
+    RasterVertex::from_gl_window(Vec4::new(x, y, 0.5, 1.0), Vec4::new(c, 0.0, 0.0, 0.0), Vec4::ZERO, H)
 }
 
 /// Additive blending of 1/255 per triangle: the red channel counts how often a pixel was drawn.
@@ -92,8 +94,9 @@ proptest! {
         let (mut x0, mut y0, mut x1, mut y1) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
         let used = match kind { 0 => 3, 1 => 2, _ => 1 };
         for q in &v[..used] {
-            x0 = x0.min(q.position.x); x1 = x1.max(q.position.x);
-            y0 = y0.min(q.position.y); y1 = y1.max(q.position.y);
+            let p = q.gl_window_position(H);
+            x0 = x0.min(p.x); x1 = x1.max(p.x);
+            y0 = y0.min(p.y); y1 = y1.max(p.y);
         }
         let pad = match kind { 0 => 0.0, _ => size / 2.0 + 1.0 };
         match kind {

@@ -4,8 +4,72 @@ use glam::Vec4;
 use glimmer_raster::{FragmentState, Framebuffer, RasterVertex, Scene, color_to_unorm8, depth_to_unorm};
 use glimmer_state::{BlendFactor, DepthFunc};
 
+/// A vertex at GL window position (x, y) (y up; [`GlScene`] converts it to rasterizer
+/// orientation when it is submitted).
 fn vert(x: f32, y: f32, z: f32, w_clip: f32, c: [f32; 4]) -> RasterVertex {
     RasterVertex { position: Vec4::new(x, y, z, 1.0 / w_clip), primary: Vec4::from_array(c), secondary: Vec4::ZERO }
+}
+
+/// A [`Scene`] fed with vertices in GL window coordinates of a framebuffer `height` rows
+/// high: the hand-computed expectations below are in GL terms (`Framebuffer::pixel` rows
+/// count up from the bottom), the conversion happens here.
+struct GlScene {
+    scene: Scene,
+    height: u32,
+}
+
+impl GlScene {
+    fn new(height: u32) -> Self {
+        GlScene { scene: Scene::new(), height }
+    }
+    fn gl(&self, v: RasterVertex) -> RasterVertex {
+        RasterVertex::from_gl_window(v.position, v.primary, v.secondary, self.height)
+    }
+    fn triangle(&mut self, st: &FragmentState, v: [RasterVertex; 3]) {
+        let v = v.map(|q| self.gl(q));
+        self.scene.triangle(st, v);
+    }
+    fn line(&mut self, st: &FragmentState, v: [RasterVertex; 2], width: f32) {
+        let v = v.map(|q| self.gl(q));
+        self.scene.line(st, v, width);
+    }
+    fn point(&mut self, st: &FragmentState, v: RasterVertex, size: f32) {
+        let v = self.gl(v);
+        self.scene.point(st, v, size);
+    }
+    fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, mask: [bool; 4]) {
+        self.scene.clear(color, depth, mask);
+    }
+    fn is_empty(&self) -> bool {
+        self.scene.is_empty()
+    }
+    fn render(&mut self, fb: &mut Framebuffer) {
+        assert_eq!(fb.height(), self.height);
+        self.scene.render(fb);
+    }
+    fn render_with_threads(&mut self, fb: &mut Framebuffer, threads: usize) {
+        assert_eq!(fb.height(), self.height);
+        self.scene.render_with_threads(fb, threads);
+    }
+}
+
+#[test]
+fn gl_window_conversion() {
+    // y_rast = H − y_gl: in an 8-row framebuffer GL y = 1.5 (centre of the second row from the
+    // bottom) is rasterizer y = 6.5 (centre of the second row from the top); x, z, w stay.
+    let c = Vec4::new(0.2, 0.4, 0.6, 0.8);
+    let v = RasterVertex::from_gl_window(Vec4::new(2.5, 1.5, 0.25, 0.5), c, Vec4::ZERO, 8);
+    assert_eq!(v.position, Vec4::new(2.5, 6.5, 0.25, 0.5));
+    assert_eq!((v.primary, v.secondary), (c, Vec4::ZERO));
+    assert_eq!(v.gl_window_position(8), Vec4::new(2.5, 1.5, 0.25, 0.5));
+    // A size-1 point at GL (2.5, 1.5) lights pixel (2, 1) counted from the bottom.
+    let mut f = fb(4, 8);
+    let mut s = Scene::new();
+    s.point(&FragmentState::default(), v, 1.0);
+    s.render(&mut f);
+    // 0.2, 0.4, 0.6, 0.8 → round(c·255) = 51, 102, 153, 204.
+    assert_eq!(f.pixel(2, 1), [51, 102, 153, 204]);
+    assert_eq!(f.color().iter().filter(|p| **p != [0; 4]).count(), 1);
 }
 
 fn fb(w: u32, h: u32) -> Framebuffer {
@@ -13,7 +77,7 @@ fn fb(w: u32, h: u32) -> Framebuffer {
 }
 
 /// A full-framebuffer rectangle (two triangles) of one colour and depth.
-fn quad(scene: &mut Scene, st: &FragmentState, w: f32, h: f32, z: f32, c: [f32; 4]) {
+fn quad(scene: &mut GlScene, st: &FragmentState, w: f32, h: f32, z: f32, c: [f32; 4]) {
     let (a, b, cc, d) = (vert(0.0, 0.0, z, 1.0, c), vert(w, 0.0, z, 1.0, c), vert(w, h, z, 1.0, c), vert(0.0, h, z, 1.0, c));
     scene.triangle(st, [a, b, cc]);
     scene.triangle(st, [a, cc, d]);
@@ -47,7 +111,7 @@ fn smooth_colour_at_pixel_centres() {
     // Red at (0,0), green at (8,0), blue at (0,8), all w = 1. At pixel centre (x, y) the
     // weights are green = x/8, blue = y/8, red = 1 − x/8 − y/8.
     let mut f = fb(8, 8);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(8);
     let st = FragmentState::default();
     s.triangle(
         &st,
@@ -71,7 +135,7 @@ fn perspective_correct_colour() {
     // r = 0.25/0.546875 = 0.457143 → 116.57 → 117; g = 0.21875/0.546875 = 0.4 → 102;
     // b = 0.078125/0.546875 = 0.142857 → 36.43 → 36.
     let mut f = fb(8, 8);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(8);
     s.triangle(
         &FragmentState::default(),
         [vert(0.0, 0.0, 0.5, 1.0, [1.0, 0.0, 0.0, 1.0]), vert(8.0, 0.0, 0.5, 2.0, [0.0, 1.0, 0.0, 1.0]), vert(0.0, 8.0, 0.5, 4.0, [0.0, 0.0, 1.0, 1.0])],
@@ -83,7 +147,7 @@ fn perspective_correct_colour() {
 #[test]
 fn flat_shading_and_colour_sum() {
     let mut f = fb(8, 8);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(8);
     let st = FragmentState { flat: true, color_sum: true, ..Default::default() };
     let mut v = [vert(0.0, 0.0, 0.5, 1.0, [0.5; 4]), vert(8.0, 0.0, 0.5, 2.0, [0.5; 4]), vert(0.0, 8.0, 0.5, 4.0, [0.5; 4])];
     for q in &mut v {
@@ -115,7 +179,7 @@ fn depth_functions() {
     for (func, pass) in expected {
         for write in [true, false] {
             let mut f = fb(4, 6);
-            let mut s = Scene::new();
+            let mut s = GlScene::new(6);
             s.clear(Some([0.0; 4]), Some(0.5), [true; 4]);
             let st = FragmentState { depth_test: true, depth_func: func, depth_write: write, ..Default::default() };
             for (band, z) in [0.25f32, 0.5, 0.75].into_iter().enumerate() {
@@ -144,7 +208,7 @@ fn depth_functions() {
 #[test]
 fn depth_test_disabled_neither_tests_nor_writes() {
     let mut f = fb(4, 4);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(4);
     s.clear(None, Some(0.0), [true; 4]);
     // Depth test off: drawn although z = 0.9 > 0, and depth stays 0 (GL: no depth writes).
     let st = FragmentState { depth_test: false, ..Default::default() };
@@ -177,7 +241,7 @@ fn blend_factors_in_8_bit() {
     ];
     for ((sf, df), want) in cases {
         let mut f = fb(4, 4);
-        let mut s = Scene::new();
+        let mut s = GlScene::new(4);
         s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4]);
         let st = FragmentState { blend: Some((sf, df)), ..Default::default() };
         quad(&mut s, &st, 4.0, 4.0, 0.5, [0.8, 0.4, 0.2, 0.5]);
@@ -189,7 +253,7 @@ fn blend_factors_in_8_bit() {
 #[test]
 fn colour_mask_on_clear_and_draw() {
     let mut f = fb(4, 4);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(4);
     s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4]);
     // Masked clear: only green and alpha change.
     s.clear(Some([1.0, 0.0, 0.0, 0.0]), None, [false, true, false, true]);
@@ -206,7 +270,7 @@ fn shared_diagonal_covers_square_once() {
     // pixel centres? No: corners are integers, so the diagonal y = x passes through pixel
     // corners only... plus pixel centres (k+½, k+½). Each of the 16 pixels is drawn once.
     let mut f = fb(8, 8);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(8);
     let st = FragmentState { blend: Some((BlendFactor::One, BlendFactor::One)), ..Default::default() };
     let c = [1.0 / 255.0, 0.0, 0.0, 0.0];
     let (a, b, cc, d) = (vert(2.0, 2.0, 0.5, 1.0, c), vert(6.0, 2.0, 0.5, 1.0, c), vert(6.0, 6.0, 0.5, 1.0, c), vert(2.0, 6.0, 0.5, 1.0, c));
@@ -227,7 +291,7 @@ fn point_sizes() {
     // size 2 at (4.0, 4.0) covers x, y in 3..=4; size 3 at (4.5, 4.5) covers 3..=5.
     for (size, (x, y), range) in [(1.0, (4.0, 4.0), 4..=4), (2.0, (4.0, 4.0), 3..=4), (3.0, (4.5, 4.5), 3..=5), (1.0, (4.9, 4.1), 4..=4)] {
         let mut f = fb(8, 8);
-        let mut s = Scene::new();
+        let mut s = GlScene::new(8);
         s.point(&FragmentState::default(), vert(x, y, 0.5, 1.0, [1.0; 4]), size);
         s.render(&mut f);
         for py in 0..8 {
@@ -244,7 +308,7 @@ fn horizontal_line_diamond_exit() {
     // From (2.5, 3.5) to (6.5, 3.5): starts at the centre of pixel (2,3) (drawn) and ends at the
     // centre of (6,3), inside its diamond, so the last pixel is not drawn: x = 2..=5.
     let mut f = fb(8, 8);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(8);
     s.line(&FragmentState::default(), [vert(2.5, 3.5, 0.5, 1.0, [1.0; 4]), vert(6.5, 3.5, 0.5, 1.0, [1.0; 4])], 1.0);
     s.render(&mut f);
     for y in 0..8 {
@@ -257,7 +321,7 @@ fn horizontal_line_diamond_exit() {
 #[test]
 fn bad_coordinates_are_dropped() {
     let mut f = fb(16, 16);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(16);
     let st = FragmentState::default();
     let c = [1.0; 4];
     for bad in [f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30, -1e12] {
@@ -280,7 +344,7 @@ fn bad_coordinates_are_dropped() {
     assert!(f.color().iter().all(|p| *p == [0; 4]), "nothing drawn");
 
     // Bad sizes do not panic: NaN → 1, infinite → llvmpipe's maximum 255 (covers everything).
-    let mut s = Scene::new();
+    let mut s = GlScene::new(16);
     s.point(&st, vert(3.5, 3.5, 0.5, 1.0, c), f32::NAN);
     s.render(&mut f);
     assert_eq!(f.color().iter().filter(|p| **p == [255; 4]).count(), 1);
@@ -293,7 +357,7 @@ fn bad_coordinates_are_dropped() {
 #[test]
 fn scene_reuse_and_is_empty() {
     let mut f = fb(4, 4);
-    let mut s = Scene::new();
+    let mut s = GlScene::new(4);
     assert!(s.is_empty());
     s.clear(Some([1.0, 0.0, 0.0, 1.0]), None, [true; 4]);
     assert!(!s.is_empty());
@@ -325,7 +389,7 @@ fn thread_count_does_not_change_the_image() {
     }
     let render = |threads: usize| {
         let mut f = Framebuffer::new(257, 190, 24).unwrap();
-        let mut s = Scene::new();
+        let mut s = GlScene::new(190);
         s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4]);
         for (i, v) in scene_data.iter().enumerate() {
             let st = FragmentState {
@@ -350,7 +414,7 @@ fn thread_count_does_not_change_the_image() {
 fn depth_test_without_depth_buffer_always_passes() {
     // GL: with no depth buffer the depth test passes unconditionally.
     let mut f = Framebuffer::new(4, 4, 0).unwrap();
-    let mut s = Scene::new();
+    let mut s = GlScene::new(4);
     s.clear(Some([0.0; 4]), Some(0.0), [true; 4]);
     let st = FragmentState { depth_test: true, depth_func: DepthFunc::Never, ..Default::default() };
     quad(&mut s, &st, 4.0, 4.0, 0.5, [1.0; 4]);
@@ -361,7 +425,7 @@ fn depth_test_without_depth_buffer_always_passes() {
 #[test]
 fn sixteen_bit_depth() {
     let mut f = Framebuffer::new(4, 4, 16).unwrap();
-    let mut s = Scene::new();
+    let mut s = GlScene::new(4);
     // Clear to 0.25: round(0.25·65535) = round(16383.75) = 16384.
     s.clear(None, Some(0.25), [true; 4]);
     let st = FragmentState { depth_test: true, depth_func: DepthFunc::Less, ..Default::default() };

@@ -126,9 +126,15 @@ pub fn ids(prims: &[Prim]) -> Vec<Vec<usize>> {
         .collect()
 }
 
-/// Window position of vertex `i` of `clip` in the test viewport.
+/// Window position (rasterizer orientation, y down) of a clip position in the test viewport.
 pub fn window(p: Vec4) -> Vec4 {
     viewport().to_window(p)
+}
+
+/// A window position in rasterizer orientation as GL window coordinates (y up) of the test
+/// viewport's 100-row framebuffer: y_gl = 100 − y_rast (exact for the values tested).
+pub fn gl(p: Vec4) -> Vec4 {
+    Vec4::new(p.x, viewport().framebuffer_height as f32 - p.y, p.z, p.w)
 }
 
 /// The vertex ids of each primitive found by window position (works under flat shading).

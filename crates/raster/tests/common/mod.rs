@@ -156,11 +156,15 @@ pub fn run_ours(script: &str, threads: Option<usize>) -> Vec<Frame> {
                     for x in &mut vals {
                         *x = next().parse().unwrap();
                     }
-                    *v = RasterVertex {
-                        position: Vec4::new(vals[0], vals[1], vals[2], 1.0 / vals[3]),
-                        primary: Vec4::new(vals[4], vals[5], vals[6], vals[7]),
-                        secondary: Vec4::new(vals[8], vals[9], vals[10], 1.0),
-                    };
+                    // Script positions are GL window coordinates; render.c's glOrtho maps
+                    // them exactly, and Mesa's flipped viewport gives H − y for them.
+                    let height = fb.as_ref().expect("S before primitives").height();
+                    *v = RasterVertex::from_gl_window(
+                        Vec4::new(vals[0], vals[1], vals[2], 1.0 / vals[3]),
+                        Vec4::new(vals[4], vals[5], vals[6], vals[7]),
+                        Vec4::new(vals[8], vals[9], vals[10], 1.0),
+                        height,
+                    );
                 }
                 match cmd {
                     "T" => scene.triangle(&st, vs),
