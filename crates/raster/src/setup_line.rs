@@ -106,7 +106,11 @@ pub(crate) fn setup_line(
                 x_off_end = -x1diff - 0.5;
                 y_off_end = x_off_end * dydx;
             }
-            let will_draw_end = x2diff > 0.0;
+            // Mesa 22.3 counts an end exactly on a pixel centre column (x2diff = 0) as
+            // already drawn here (`sign(x2diff) == sign(-dx) || x2diff == 0`; later Mesa
+            // versions test x2diff > 0). Measured with OSMesa: tests/mesa_compare.rs,
+            // lines_ending_on_pixel_centres_match_mesa.
+            let will_draw_end = x2diff >= 0.0;
             if will_draw_end != draw_end {
                 x_off = -x2diff - 0.5;
                 y_off = x_off * dydx;
@@ -160,7 +164,9 @@ pub(crate) fn setup_line(
         if dy > 0.0 {
             std::mem::swap(&mut s1, &mut s2);
             let (will_draw_start, will_draw_end) =
-                if BOTTOM_EDGE_RULE { (y1diff >= 0.0, y2diff < 0.0) } else { (y1diff > 0.0, y2diff <= 0.0) };
+                // Mesa 22.3: `sign(-y2diff) == sign(dy) || y2diff == 0`, so an end exactly
+                // on a pixel centre row counts as drawn (measured with OSMesa, as above).
+                if BOTTOM_EDGE_RULE { (y1diff >= 0.0, y2diff <= 0.0) } else { (y1diff > 0.0, y2diff <= 0.0) };
             if will_draw_start != draw_start {
                 y_off_end = -y1diff + 0.5;
                 x_off_end = y_off_end * dxdy;

@@ -182,6 +182,36 @@ fn lines_match_mesa() {
 }
 
 /// Points of sizes 1 to 4 (and fractional) at centres, corners and in between.
+/// Width-1 lines from a pixel centre in 16 directions (x- and y-major, every octant, both
+/// orders), each end on a pixel centre or ½ or ¼ pixel off it along x or y. An end exactly
+/// on a pixel centre row or column is the case where Mesa 22.3's "already drawing the end?"
+/// test (`|| x2diff == 0`, `|| y2diff == 0`) decides whether the end is shifted by half a
+/// pixel, which moves the snapped parallelogram by a fraction of 1/256 and flips the
+/// coverage of the pixel centres the line's long edges pass through exactly.
+#[test]
+fn lines_ending_on_pixel_centres_match_mesa() {
+    let mut s = String::from("S 64 64\n");
+    let ends = [(0.0f32, 0.0f32), (0.5, 0.0), (0.0, 0.5), (0.5, 0.5), (0.25, 0.0), (0.0, 0.25)];
+    let dirs = [
+        (20.0f32, 3.0f32), (3.0, 20.0), (-20.0, 3.0), (-3.0, 20.0), (20.0, -3.0), (3.0, -20.0),
+        (-20.0, -3.0), (-3.0, -20.0), (10.0, 10.0), (-10.0, 10.0), (10.0, -10.0), (-10.0, -10.0),
+        (20.0, 1.0), (1.0, 20.0), (-20.0, 2.0), (2.0, -20.0),
+    ];
+    for &(dx, dy) in &dirs {
+        for &(ox, oy) in &ends {
+            for &(ex, ey) in &ends {
+                let (x0, y0) = (32.5 + ox, 32.5 + oy);
+                s += &format!("C 0 0 0 0\nL 1 {} {}\nF\n", vw(x0, y0), vw(x0 + dx + ex, y0 + dy + ey));
+            }
+        }
+    }
+    let ours = run_ours(&s, None);
+    let mesa = run_mesa(&s);
+    if let Err(e) = compare(&ours, &mesa, TOL) {
+        panic!("{e}");
+    }
+}
+
 #[test]
 fn points_match_mesa() {
     let mut s = String::new();
