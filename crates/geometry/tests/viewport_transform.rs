@@ -65,9 +65,9 @@ fn flipped_y_uses_mesas_operation_order() {
     // 96 − (−0.33299994·24 + 72) = 31.991996765… (one f32 ulp, 2^−19, apart).
     let y_ndc = -1.0 + 667.0f32 * 0.001;
     let p = vp.to_window(Vec4::new(0.0, y_ndc, 0.0, 1.0));
-    assert_eq!(p.y, 31.991998672);
+    assert_eq!(p.y, 31.991_999); // the f32 31.991998672…
     assert_ne!(p.y, 96.0 - (y_ndc * 24.0 + 72.0));
-    assert_eq!(96.0 - (y_ndc * 24.0 + 72.0), 31.991996765f32);
+    assert_eq!(96.0 - (y_ndc * 24.0 + 72.0), 31.991_997_f32); // the f32 31.991996765…
     for k in 0..2000 {
         let y_ndc = -1.0 + k as f32 * 0.001;
         let p = vp.to_window(Vec4::new(0.0, y_ndc, 0.0, 1.0));
