@@ -65,9 +65,32 @@ impl Plane {
     }
 }
 
-/// Floor division for i64 with a positive divisor.
+/// Floor division for i64 with a positive divisor, exactly.
+///
+/// A 64-bit integer division costs tens of cycles and the span loop needs one per edge per
+/// row; an f64 division is a few. Its quotient is within one of the true one while it stays
+/// below 2^40 in magnitude (relative error ≤ 3·2^−53), and the remainder check corrects it.
 #[inline]
 pub(crate) fn floor_div(a: i64, b: i64) -> i64 {
+    const FAST_LIMIT: f64 = (1u64 << 40) as f64;
+    let qf = (a as f64 / b as f64).floor();
+    if !(qf.abs() < FAST_LIMIT) {
+        return floor_div_exact(a, b);
+    }
+    let q = qf as i64;
+    let r = a - q * b;
+    if r < 0 {
+        q - 1
+    } else if r >= b {
+        q + 1
+    } else {
+        q
+    }
+}
+
+/// Floor division in integer arithmetic (the reference for [`floor_div`]).
+#[inline]
+fn floor_div_exact(a: i64, b: i64) -> i64 {
     let q = a / b;
     if (a % b != 0) && (a < 0) { q - 1 } else { q }
 }
@@ -114,5 +137,19 @@ mod tests {
         assert_eq!(floor_div(-7, 2), -4);
         assert_eq!(floor_div(-8, 2), -4);
         assert_eq!(floor_div(0, 5), 0);
+        assert_eq!(floor_div(i64::MIN / 2, 3), floor_div_exact(i64::MIN / 2, 3));
+        assert_eq!(floor_div(i64::MAX / 2, 1), i64::MAX / 2);
+    }
+
+    proptest::proptest! {
+        /// The f64 fast path agrees with integer floor division over the whole range the
+        /// edge functions use (|a| < 2^60, 0 < b < 2^40), including the near-exact quotients
+        /// where the f64 rounding lands on the wrong side of an integer.
+        #[test]
+        fn floor_div_matches_integer_division(a in -(1i64 << 60)..(1i64 << 60), b in 1i64..(1i64 << 40), k in -(1i64 << 20)..(1i64 << 20), d in -2i64..=2) {
+            proptest::prop_assert_eq!(floor_div(a, b), floor_div_exact(a, b));
+            let near = k.saturating_mul(b).saturating_add(d);
+            proptest::prop_assert_eq!(floor_div(near, b), floor_div_exact(near, b));
+        }
     }
 }

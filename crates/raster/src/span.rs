@@ -1,5 +1,5 @@
 //! Coverage and shading of the primitives binned to one tile: exact spans from the edge
-//! functions, then the fragment pipeline on up to 16 pixels at a time.
+//! functions, then the fragment pipeline on up to 16 pixels at a time (4, 8 or 16 lanes).
 //!
 //! The kernels are compiled twice ([`run_tile`]): for x86-64 with AVX2 and FMA, chosen at
 //! run time when the CPU has them, and for the baseline target. Every per-pixel stage is a
@@ -183,26 +183,34 @@ fn draw_prim<A: MulAdd>(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &Fra
         let mut done = 0;
         while done < n {
             let len = (n - done).min(LANES);
-            shade_span::<A>(t, &shader, start + done, len, (xa + done as i32) as f32, y as f32);
+            let (start, x0, fy) = (start + done, (xa + done as i32) as f32, y as f32);
+            // Short spans (small triangles, triangle tips) in fewer lanes: one vector register
+            // of f32 (4 baseline, 8 with AVX2) or two.
+            match len {
+                0..=4 => shade_span::<A, 4>(t, &shader, start, len, x0, fy),
+                5..=8 => shade_span::<A, 8>(t, &shader, start, len, x0, fy),
+                _ => shade_span::<A, LANES>(t, &shader, start, len, x0, fy),
+            }
             done += len;
         }
     }
 }
 
-/// The first `s.len()` (≤ 16) values of `s`, the other lanes zero.
+/// The first `s.len()` (≤ L) values of `s`, the other lanes zero; a vector load when
+/// `s` has L values.
 #[inline(always)]
-fn load_lanes(s: &[u32]) -> [u32; LANES] {
-    if let Ok(full) = <&[u32; LANES]>::try_from(s) {
+fn load_lanes<const L: usize>(s: &[u32]) -> [u32; L] {
+    if let Ok(full) = <&[u32; L]>::try_from(s) {
         return *full;
     }
-    let mut a = [0u32; LANES];
+    let mut a = [0u32; L];
     a[..s.len()].copy_from_slice(s);
     a
 }
 
 #[inline(always)]
-fn store_lanes(s: &mut [u32], a: &[u32; LANES]) {
-    if let Ok(full) = <&mut [u32; LANES]>::try_from(&mut *s) {
+fn store_lanes<const L: usize>(s: &mut [u32], a: &[u32; L]) {
+    if let Ok(full) = <&mut [u32; L]>::try_from(&mut *s) {
         *full = *a;
         return;
     }
@@ -211,11 +219,11 @@ fn store_lanes(s: &mut [u32], a: &[u32; LANES]) {
 }
 
 #[inline(always)]
-fn load_pixels(s: &[[u8; 4]]) -> [u32; LANES] {
-    if let Ok(full) = <&[[u8; 4]; LANES]>::try_from(s) {
+fn load_pixels<const L: usize>(s: &[[u8; 4]]) -> [u32; L] {
+    if let Ok(full) = <&[[u8; 4]; L]>::try_from(s) {
         return full.map(pack);
     }
-    let mut a = [0u32; LANES];
+    let mut a = [0u32; L];
     for (o, &px) in a.iter_mut().zip(s) {
         *o = pack(px);
     }
@@ -223,8 +231,8 @@ fn load_pixels(s: &[[u8; 4]]) -> [u32; LANES] {
 }
 
 #[inline(always)]
-fn store_pixels(s: &mut [[u8; 4]], a: &[u32; LANES]) {
-    if let Ok(full) = <&mut [[u8; 4]; LANES]>::try_from(&mut *s) {
+fn store_pixels<const L: usize>(s: &mut [[u8; 4]], a: &[u32; L]) {
+    if let Ok(full) = <&mut [[u8; 4]; L]>::try_from(&mut *s) {
         *full = a.map(u32::to_le_bytes);
         return;
     }
@@ -233,38 +241,42 @@ fn store_pixels(s: &mut [[u8; 4]], a: &[u32; LANES]) {
     }
 }
 
-/// Attribute `k` at the 16 pixel centres `xs` of row `fy`.
+/// Attribute `k` at the L pixel centres `xs` of row `fy`.
 #[inline(always)]
-fn plane<A: MulAdd>(ip: &Interp, k: usize, xs: &[f32; LANES], fy: f32) -> [f32; LANES] {
-    let mut v = [0.0f32; LANES];
-    for i in 0..LANES {
+fn plane<A: MulAdd, const L: usize>(ip: &Interp, k: usize, xs: &[f32; L], fy: f32) -> [f32; L] {
+    let mut v = [0.0f32; L];
+    for i in 0..L {
         v[i] = ip.at::<A>(k, xs[i], fy);
     }
     v
 }
 
-/// Shade the `n` (1..=16) pixels from `start` (rasterizer x = `x0`, row `fy`).
+/// Shade the `n` (1..=L) pixels from `start` (rasterizer x = `x0`, row `fy`).
 #[inline(always)]
-fn shade_span<A: MulAdd>(t: &mut BandTarget, s: &PrimShader, start: usize, n: usize, x0: f32, fy: f32) {
-    let mut xs = [0.0f32; LANES];
-    let mut live = [0u32; LANES];
-    for i in 0..LANES {
+fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, start: usize, n: usize, x0: f32, fy: f32) {
+    let mut xs = [0.0f32; L];
+    let mut live = [0u32; L];
+    for i in 0..L {
         xs[i] = x0 + i as f32;
         live[i] = if i < n { u32::MAX } else { 0 };
     }
     if let Some((func, write)) = s.depth {
-        let stored = &mut t.depth[start..start + n];
+        // All L lanes are read and written back when the band has them (lanes past the span
+        // keep their values: the band belongs to this thread alone), so that the loads and
+        // stores are fixed-size vector moves, not memcpy calls.
+        let end = (start + L).min(t.depth.len());
+        let stored = &mut t.depth[start..end];
         let old = load_lanes(stored);
-        let zf = plane::<A>(s.ip, Z, &xs, fy);
-        let mut z = [0u32; LANES];
+        let zf = plane::<A, L>(s.ip, Z, &xs, fy);
+        let mut z = [0u32; L];
         // One loop per depth format and per function: no dispatch inside the pixel loop.
         match s.depth_bits {
-            16 => (0..LANES).for_each(|i| z[i] = depth_to_unorm(zf[i], 16)),
-            24 => (0..LANES).for_each(|i| z[i] = depth_to_unorm(zf[i], 24)),
-            bits => (0..LANES).for_each(|i| z[i] = depth_to_unorm(zf[i], bits)),
+            16 => (0..L).for_each(|i| z[i] = depth_to_unorm(zf[i], 16)),
+            24 => (0..L).for_each(|i| z[i] = depth_to_unorm(zf[i], 24)),
+            bits => (0..L).for_each(|i| z[i] = depth_to_unorm(zf[i], bits)),
         }
         match func {
-            DepthFunc::Never => live = [0; LANES],
+            DepthFunc::Never => live = [0; L],
             DepthFunc::Less => depth_pass(&mut live, &z, &old, |a, b| a < b),
             DepthFunc::Equal => depth_pass(&mut live, &z, &old, |a, b| a == b),
             DepthFunc::Lequal => depth_pass(&mut live, &z, &old, |a, b| a <= b),
@@ -274,8 +286,8 @@ fn shade_span<A: MulAdd>(t: &mut BandTarget, s: &PrimShader, start: usize, n: us
             DepthFunc::Always => {}
         }
         if write {
-            let mut new = [0u32; LANES];
-            for i in 0..LANES {
+            let mut new = [0u32; L];
+            for i in 0..L {
                 new[i] = (z[i] & live[i]) | (old[i] & !live[i]);
             }
             store_lanes(stored, &new);
@@ -285,40 +297,41 @@ fn shade_span<A: MulAdd>(t: &mut BandTarget, s: &PrimShader, start: usize, n: us
         }
     }
     // Fragment colours, packed RGBA8.
-    let mut src = [0u32; LANES];
+    let mut src = [0u32; L];
     match s.color {
-        SpanColor::Constant(c) => src = [c; LANES],
+        SpanColor::Constant(c) => src = [c; L],
         SpanColor::Perspective { sum } => {
-            let w = plane::<A>(s.ip, W, &xs, fy);
-            let mut oow = [0.0f32; LANES];
-            for i in 0..LANES {
+            let w = plane::<A, L>(s.ip, W, &xs, fy);
+            let mut oow = [0.0f32; L];
+            for i in 0..L {
                 oow[i] = 1.0 / w[i];
             }
             for ch in 0..4 {
-                let c = plane::<A>(s.ip, COLOR + ch, &xs, fy);
-                let mut v = [0.0f32; LANES];
-                for i in 0..LANES {
+                let c = plane::<A, L>(s.ip, COLOR + ch, &xs, fy);
+                let mut v = [0.0f32; L];
+                for i in 0..L {
                     v[i] = c[i] * oow[i];
                 }
                 if sum && ch < 3 {
-                    let c2 = plane::<A>(s.ip, COLOR + 4 + ch, &xs, fy);
-                    for i in 0..LANES {
+                    let c2 = plane::<A, L>(s.ip, COLOR + 4 + ch, &xs, fy);
+                    for i in 0..L {
                         v[i] += c2[i] * oow[i];
                     }
                 }
-                for i in 0..LANES {
+                for i in 0..L {
                     src[i] |= (color_to_unorm8(v[i]) as u32) << (8 * ch);
                 }
             }
         }
     }
-    let dst = &mut t.color[start..start + n];
+    let end = (start + L).min(t.color.len());
+    let dst = &mut t.color[start..end];
     let old = load_pixels(dst);
     if let Some((sf, df)) = s.blend {
         src = blend_span(&src, &old, sf, df);
     }
-    let mut out = [0u32; LANES];
-    for i in 0..LANES {
+    let mut out = [0u32; L];
+    for i in 0..L {
         let m = live[i] & s.mask;
         out[i] = (src[i] & m) | (old[i] & !m);
     }
@@ -326,17 +339,17 @@ fn shade_span<A: MulAdd>(t: &mut BandTarget, s: &PrimShader, start: usize, n: us
 }
 
 #[inline(always)]
-fn depth_pass(live: &mut [u32; LANES], z: &[u32; LANES], stored: &[u32; LANES], pass: impl Fn(u32, u32) -> bool) {
-    for i in 0..LANES {
+fn depth_pass<const L: usize>(live: &mut [u32; L], z: &[u32; L], stored: &[u32; L], pass: impl Fn(u32, u32) -> bool) {
+    for i in 0..L {
         live[i] &= if pass(z[i], stored[i]) { u32::MAX } else { 0 };
     }
 }
 
-/// Channel `ch` of 16 packed pixels.
+/// Channel `ch` of L packed pixels.
 #[inline(always)]
-fn channel(p: &[u32; LANES], ch: usize) -> [u32; LANES] {
-    let mut c = [0u32; LANES];
-    for i in 0..LANES {
+fn channel<const L: usize>(p: &[u32; L], ch: usize) -> [u32; L] {
+    let mut c = [0u32; L];
+    for i in 0..L {
         c[i] = (p[i] >> (8 * ch)) & 0xff;
     }
     c
@@ -350,17 +363,17 @@ fn mul_norm(a: u32, b: u32) -> u32 {
     (t + (t >> 8) + 0x80) >> 8
 }
 
-/// Blend 16 packed source colours with `dst`: the 8-bit arithmetic of
+/// Blend L packed source colours with `dst`: the 8-bit arithmetic of
 /// [`crate::fragment::blend`], one channel at a time.
 #[inline(always)]
-fn blend_span(src: &[u32; LANES], dst: &[u32; LANES], sf: BlendFactor, df: BlendFactor) -> [u32; LANES] {
+fn blend_span<const L: usize>(src: &[u32; L], dst: &[u32; L], sf: BlendFactor, df: BlendFactor) -> [u32; L] {
     let (sa, da) = (channel(src, 3), channel(dst, 3));
-    let mut out = [0u32; LANES];
+    let mut out = [0u32; L];
     for ch in 0..4 {
         let (s, d) = (channel(src, ch), channel(dst, ch));
         let fs = blend_factor(sf, &s, &d, &sa, &da, ch == 3);
         let fd = blend_factor(df, &s, &d, &sa, &da, ch == 3);
-        for i in 0..LANES {
+        for i in 0..L {
             let v = mul_norm(s[i], fs[i]) + mul_norm(d[i], fd[i]);
             out[i] |= v.min(255) << (8 * ch);
         }
@@ -368,20 +381,20 @@ fn blend_span(src: &[u32; LANES], dst: &[u32; LANES], sf: BlendFactor, df: Blend
     out
 }
 
-/// The 8-bit blend factor of one channel for 16 pixels.
+/// The 8-bit blend factor of one channel for L pixels.
 #[inline(always)]
-fn blend_factor(
+fn blend_factor<const L: usize>(
     f: BlendFactor,
-    s: &[u32; LANES],
-    d: &[u32; LANES],
-    sa: &[u32; LANES],
-    da: &[u32; LANES],
+    s: &[u32; L],
+    d: &[u32; L],
+    sa: &[u32; L],
+    da: &[u32; L],
     alpha: bool,
-) -> [u32; LANES] {
-    let inv = |x: &[u32; LANES]| x.map(|v| 255 - v);
+) -> [u32; L] {
+    let inv = |x: &[u32; L]| x.map(|v| 255 - v);
     match f {
-        BlendFactor::Zero => [0; LANES],
-        BlendFactor::One => [255; LANES],
+        BlendFactor::Zero => [0; L],
+        BlendFactor::One => [255; L],
         BlendFactor::SrcColor => *s,
         BlendFactor::OneMinusSrcColor => inv(s),
         BlendFactor::DstColor => *d,
@@ -391,10 +404,10 @@ fn blend_factor(
         BlendFactor::DstAlpha => *da,
         BlendFactor::OneMinusDstAlpha => inv(da),
         // §4.1.8: min(As, 1 − Ad) for RGB, 1 for alpha.
-        BlendFactor::SrcAlphaSaturate if alpha => [255; LANES],
+        BlendFactor::SrcAlphaSaturate if alpha => [255; L],
         BlendFactor::SrcAlphaSaturate => {
-            let mut out = [0u32; LANES];
-            for i in 0..LANES {
+            let mut out = [0u32; L];
+            for i in 0..L {
                 out[i] = sa[i].min(255 - da[i]);
             }
             out
