@@ -2,6 +2,7 @@
 
 use crate::lanes::{LANES, light_block};
 use crate::setup::LightingSetup;
+use multiversion::multiversion;
 use glimmer_state::{Vec3, Vec4, VertexColors};
 
 /// Light a batch of vertices (§2.14.1) and clamp (§2.14.6).
@@ -49,6 +50,10 @@ pub fn light_vertices(
     n
 }
 
+// Compiled twice: for AVX2 (8 f32 / 4 f64 lanes per instruction, 16 ymm registers) and for the
+// baseline (SSE2), chosen at run time. Both do the same IEEE operations (no FMA: Rust never
+// fuses a·b + c), so the colours are bit-identical whichever runs.
+#[multiversion(targets("x86_64+avx+avx2"))]
 fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     setup: &LightingSetup,
     eye: &[Vec4],

@@ -55,21 +55,23 @@ fn normalize_or_zero(v: &mut Lanes3) {
     }
 }
 
-/// x^y where `wanted` and x > 0, `at_zero` where x ≤ 0 or NaN, for the whole block; when no
-/// lane wants it (a light behind the whole block, a block outside a spot cone) no pow is
-/// computed and the unwanted lanes keep `at_zero`.
+/// x^y where x > 0 and 0 where x ≤ 0 or NaN, for the whole block; when no lane is `wanted`
+/// with x > 0 (a light behind the whole block, a block outside a spot cone) no pow is computed
+/// and every lane is 0.
 #[inline(always)]
-fn pow_lanes(x: &Lanes, y: f32, at_zero: f32, wanted: &[bool; LANES], out: &mut Lanes) {
+fn pow_lanes(x: &Lanes, y: f32, wanted: &[bool; LANES], out: &mut Lanes) {
     if !(0..LANES).any(|j| wanted[j] && x[j] > 0.0) {
-        *out = splat(at_zero);
+        *out = ZERO;
         return;
     }
     let safe: Lanes = core::array::from_fn(|j| if x[j] > 0.0 { x[j] } else { 1.0 });
-    pow_positive_lanes(&safe, y, out);
+    let mut p = ZERO;
+    pow_positive_lanes(&safe, y, &mut p);
+    // Zero the other lanes with a bit mask: a select here would make the compiler move the
+    // pow under a per-lane branch and give up vectorising it.
     for j in 0..LANES {
-        if !(x[j] > 0.0) {
-            out[j] = at_zero;
-        }
+        let keep = if x[j] > 0.0 { u32::MAX } else { 0 };
+        out[j] = f32::from_bits(p[j].to_bits() & keep);
     }
 }
 
@@ -150,7 +152,7 @@ fn accumulate<const TRACK: bool>(
         }
     } else {
         let lit: [bool; LANES] = core::array::from_fn(|j| n_dot_vp[j] > 0.0);
-        pow_lanes(n_dot_h, face.shininess, 0.0, &lit, &mut sf);
+        pow_lanes(n_dot_h, face.shininess, &lit, &mut sf);
     }
     for j in 0..LANES {
         if !(n_dot_vp[j] > 0.0) {
@@ -306,7 +308,7 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
                 }
                 if light.spot_exponent != 0.0 {
                     let inside: [bool; LANES] = core::array::from_fn(|j| x[j] > light.cos_cutoff);
-                    pow_lanes(&x, light.spot_exponent, 0.0, &inside, &mut spot);
+                    pow_lanes(&x, light.spot_exponent, &inside, &mut spot);
                 }
                 for j in 0..LANES {
                     if !(x[j] > light.cos_cutoff) {

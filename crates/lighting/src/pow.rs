@@ -39,7 +39,10 @@ pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; 
     let y = f64::from(y);
     let mut t = [0.0f64; N];
     for j in 0..N {
-        let bits = f64::from(x[j]).to_bits();
+        t[j] = f64::from(x[j]);
+    }
+    for j in 0..N {
+        let bits = t[j].to_bits();
         // x = 2^e · m, m ∈ [√½, √2).
         let shifted = bits.wrapping_add(SHIFT);
         let m = f64::from_bits((shifted & MANTISSA).wrapping_add(SQRT_HALF_BITS));
@@ -82,7 +85,10 @@ pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; 
                                     + u * (1.0 / 5040.0
                                         + u * (1.0 / 40320.0
                                             + u * (1.0 / 362_880.0 + u * (1.0 / 3_628_800.0))))))))));
-        out[j] = (p * scale) as f32;
+        t[j] = p * scale;
+    }
+    for j in 0..N {
+        out[j] = t[j] as f32;
     }
 }
 
