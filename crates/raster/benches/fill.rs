@@ -43,7 +43,8 @@ fn large(scene: &mut Scene, st: &FragmentState, layers: usize) -> usize {
 }
 
 /// A grid of small right triangles with legs of `leg` pixels, covering the framebuffer.
-fn small(scene: &mut Scene, st: &FragmentState, leg: f32) -> usize {
+/// With `chunked`, the scene is rendered into it whenever [`Scene::wants_render`].
+fn small(scene: &mut Scene, st: &FragmentState, leg: f32, mut chunked: Option<&mut Framebuffer>) -> usize {
     let mut n = 0;
     let mut y = 0.0;
     while y + leg <= H as f32 {
@@ -53,6 +54,11 @@ fn small(scene: &mut Scene, st: &FragmentState, leg: f32) -> usize {
             let (a, b, cc, d) = (vert(x, y, 0.5, c), vert(x + leg, y, 0.5, c), vert(x + leg, y + leg, 0.5, c), vert(x, y + leg, 0.5, c));
             scene.triangle(st, [a, b, cc]);
             scene.triangle(st, [a, cc, d]);
+            if let Some(fb) = chunked.as_deref_mut()
+                && scene.wants_render()
+            {
+                scene.render(fb);
+            }
             n += (leg * leg) as usize;
             x += leg;
         }
@@ -79,10 +85,24 @@ fn small_triangles(bencher: Bencher, leg: f32) {
     let st = state("depth");
     let mut fb = Framebuffer::new(W, H, 24).unwrap();
     let mut scene = Scene::new();
-    let pixels = small(&mut scene, &st, leg);
+    let pixels = small(&mut scene, &st, leg, None);
     scene = Scene::new();
     bencher.counter(ItemsCount::new(pixels)).bench_local(|| {
-        small(&mut scene, &st, leg);
+        small(&mut scene, &st, leg, None);
+        scene.render(black_box(&mut fb));
+    });
+}
+
+/// As `small_triangles`, rendering every `Scene::RENDER_THRESHOLD` triangles (bounded memory).
+#[divan::bench(args = [2.0, 4.0, 8.0, 16.0])]
+fn small_triangles_chunked(bencher: Bencher, leg: f32) {
+    let st = state("depth");
+    let mut fb = Framebuffer::new(W, H, 24).unwrap();
+    let mut scene = Scene::new();
+    let pixels = small(&mut scene, &st, leg, None);
+    scene = Scene::new();
+    bencher.counter(ItemsCount::new(pixels)).bench_local(|| {
+        small(&mut scene, &st, leg, Some(&mut fb));
         scene.render(black_box(&mut fb));
     });
 }

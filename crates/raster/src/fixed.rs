@@ -74,7 +74,7 @@ impl Plane {
 pub(crate) fn floor_div(a: i64, b: i64) -> i64 {
     const FAST_LIMIT: f64 = (1u64 << 40) as f64;
     let qf = (a as f64 / b as f64).floor();
-    if !(qf.abs() < FAST_LIMIT) {
+    if qf.abs() >= FAST_LIMIT {
         return floor_div_exact(a, b);
     }
     let q = qf as i64;

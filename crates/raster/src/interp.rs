@@ -101,24 +101,34 @@ impl Interp {
         let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
         let (dx01o, dy01o, dx20o, dy20o) = (dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa);
 
-        let mut out = Interp::constant([0.0; N_ATTRS]);
-        out.color = if flat_color.is_some() { ColorInterp::Constant } else { ColorInterp::Perspective };
-        for k in 0..N_ATTRS {
-            let is_color = k >= COLOR;
-            if is_color && let Some(fc) = flat_color {
-                out.a0[k] = fc[k];
-                continue;
+        // Elementwise over the attribute slots, without branches (the compiler vectorizes
+        // it): colours are premultiplied by w (= 1/w_clip) for perspective correction, z and w
+        // are multiplied by 1 (exact).
+        let mut val = [[0.0f32; N_ATTRS]; 3];
+        for i in 0..3 {
+            for k in 0..N_ATTRS {
+                let m = if k >= COLOR { a[i][W] } else { 1.0 };
+                val[i][k] = a[i][k] * m;
             }
-            // Colours are premultiplied by w (= 1/w_clip) for perspective correction.
-            let val = |i: usize| if is_color { a[i][k] * a[i][W] } else { a[i][k] };
-            let (a0, a1, a2) = (val(0), val(1), val(2));
-            let da01 = a0 - a1;
-            let da20 = a2 - a0;
+        }
+        let mut out = Interp::constant([0.0; N_ATTRS]);
+        for k in 0..N_ATTRS {
+            let da01 = val[0][k] - val[1][k];
+            let da20 = val[2][k] - val[0][k];
             let dadx = da01 * dy20o - da20 * dy01o;
             let dady = da20 * dx01o - da01 * dx20o;
             out.dadx[k] = dadx;
             out.dady[k] = dady;
-            out.a0[k] = a0 - (dadx * x0c + dady * y0c);
+            out.a0[k] = val[0][k] - (dadx * x0c + dady * y0c);
+        }
+        out.color = ColorInterp::Perspective;
+        if let Some(fc) = flat_color {
+            out.color = ColorInterp::Constant;
+            for k in COLOR..N_ATTRS {
+                out.a0[k] = fc[k];
+                out.dadx[k] = 0.0;
+                out.dady[k] = 0.0;
+            }
         }
         out
     }

@@ -59,6 +59,24 @@ impl Scene {
         self.commands.is_empty()
     }
 
+    /// Number of stored commands (clears and primitives).
+    pub fn len(&self) -> usize {
+        self.commands.len()
+    }
+
+    /// Whether the caller should [`Scene::render`] now, before storing more: true once
+    /// [`Scene::RENDER_THRESHOLD`] commands are stored. Rendering in chunks gives the same
+    /// image (every tile still runs its commands in submission order, and clears are
+    /// commands too) and bounds the scene's memory, about 0.4 kB per stored triangle
+    /// (Mesa llvmpipe likewise flushes its binned scene when it fills up).
+    pub fn wants_render(&self) -> bool {
+        self.commands.len() >= Self::RENDER_THRESHOLD
+    }
+
+    /// Stored commands after which [`Scene::wants_render`] is true: ~6 MB of commands, set-up
+    /// primitives and bins, small enough to stay in the last-level cache in part.
+    pub const RENDER_THRESHOLD: usize = 16 * 1024;
+
     /// Execute every command on `fb` in submission order (tiles in parallel on rayon's
     /// global pool), then empty the scene.
     pub fn render(&mut self, fb: &mut Framebuffer) {

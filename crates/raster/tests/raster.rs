@@ -437,3 +437,50 @@ fn sixteen_bit_depth() {
     assert_eq!(f.pixel(0, 0), [255; 4]);
     assert_eq!(f.pixel(0, 3), [0; 4]);
 }
+
+/// Rendering a scene in chunks (whenever `wants_render`) gives exactly the image of one
+/// render: tiles run their commands in submission order either way. Overlapping smooth
+/// triangles with depth test and blending make the order visible.
+#[test]
+fn chunked_rendering_matches_one_render() {
+    let (w, h) = (96u32, 80u32);
+    let depth = FragmentState { depth_test: true, depth_func: DepthFunc::Lequal, ..Default::default() };
+    let blend = FragmentState { blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)), ..depth };
+    let n = Scene::RENDER_THRESHOLD * 2 + 123;
+    let tri = |i: usize| {
+        // Deterministic pseudo-random triangles of a few pixels up to the whole frame.
+        let f = |k: usize| ((i * 7919 + k * 104_729) % 1000) as f32 / 1000.0;
+        let size = if i.is_multiple_of(97) { w as f32 } else { 6.0 };
+        let (cx, cy) = (f(1) * w as f32, f(2) * h as f32);
+        let c = [f(3), f(4), f(5), 0.25 + 0.5 * f(6)];
+        [
+            vert(cx, cy, f(7), 1.0, c),
+            vert(cx + size, cy + f(8) * size, f(9), 2.0, [c[1], c[2], c[0], c[3]]),
+            vert(cx + f(10) * size, cy + size, f(11), 1.5, [c[2], c[0], c[1], 1.0]),
+        ]
+    };
+    let mut one = Framebuffer::new(w, h, 24).unwrap();
+    let mut chunked = Framebuffer::new(w, h, 24).unwrap();
+    let mut s1 = Scene::new();
+    let mut s2 = Scene::new();
+    let mut renders = 0;
+    for i in 0..n {
+        let st = if i % 3 == 0 { &blend } else { &depth };
+        if i == n / 2 {
+            // A clear in the middle of a chunk.
+            s1.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(0.75), [true, false, true, true]);
+            s2.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(0.75), [true, false, true, true]);
+        }
+        s1.triangle(st, tri(i));
+        s2.triangle(st, tri(i));
+        if s2.wants_render() {
+            s2.render(&mut chunked);
+            renders += 1;
+        }
+    }
+    s1.render(&mut one);
+    s2.render(&mut chunked);
+    assert_eq!(renders, 2, "the scene was rendered in three chunks");
+    assert!(one.color().iter().any(|&p| p != [0; 4]));
+    assert!(one == chunked, "chunked rendering changed the image");
+}
