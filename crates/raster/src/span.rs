@@ -419,3 +419,57 @@ fn intersect(a: Rect, b: Rect) -> Option<Rect> {
     let r = Rect { x0: a.x0.max(b.x0), y0: a.y0.max(b.y0), x1: a.x1.min(b.x1), y1: a.y1.min(b.y1) };
     (r.x0 <= r.x1 && r.y0 <= r.y1).then_some(r)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::RasterVertex;
+    use crate::setup_tri::setup_triangle;
+    use glam::Vec4;
+    use glimmer_framebuffer::Framebuffer;
+
+    /// Draw `ops` into a fresh 64×64 framebuffer (one tile, one band) with kernel `A`.
+    fn draw<A: MulAdd>(ops: &[Option<Op>], states: &[FragmentState]) -> Framebuffer {
+        let mut fb = Framebuffer::new(64, 64, 24).unwrap();
+        let (color, depth) = fb.color_and_depth_mut();
+        let mut t = BandTarget { color, depth, width: 64, height: 64, depth_bits: 24, gl_row0: 0 };
+        let list: Vec<u32> = (0..ops.len() as u32).collect();
+        run_tile_with::<A>(&mut t, Rect { x0: 0, y0: 0, x1: 63, y1: 63 }, &list, ops, states);
+        fb
+    }
+
+    /// The portable kernel (fused multiply-adds computed in f64) draws exactly what the FMA
+    /// kernel draws, on smooth perspective triangles with depth test and blending.
+    #[test]
+    fn portable_kernel_matches_fma_kernel() {
+        let states = [
+            FragmentState { depth_test: true, depth_func: DepthFunc::Lequal, color_sum: true, ..Default::default() },
+            FragmentState {
+                depth_test: true,
+                blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                ..Default::default()
+            },
+        ];
+        let mut seed = 0x2545_f491u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        let mut ops = Vec::new();
+        for i in 0..400 {
+            let v: [RasterVertex; 3] = std::array::from_fn(|_| RasterVertex {
+                position: Vec4::new(rnd() * 80.0 - 8.0, rnd() * 80.0 - 8.0, rnd(), 0.2 + rnd()),
+                primary: Vec4::new(rnd(), rnd(), rnd(), rnd()),
+                secondary: Vec4::new(rnd() * 0.3, rnd() * 0.3, rnd() * 0.3, 0.0),
+            });
+            ops.push(setup_triangle(&v, false, 64, 64, (i % 2) as u32).map(Op::Prim));
+        }
+        assert!(ops.iter().filter(|o| o.is_some()).count() > 300);
+        let soft = draw::<SoftFma>(&ops, &states);
+        let hard = draw::<HardFma>(&ops, &states);
+        assert!(soft.color().iter().filter(|&&p| p != [0; 4]).count() > 3000);
+        assert!(soft == hard, "the portable and FMA kernels differ");
+    }
+}
