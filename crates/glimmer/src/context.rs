@@ -9,6 +9,7 @@ use crate::attrib_stack::AttribStack;
 use crate::command::Command;
 use crate::display_lists::DisplayLists;
 use crate::pipeline::PipelineCache;
+use crate::material_flush::{MaterialFlush, MesaFlush};
 use crate::server_state::ServerState;
 use crate::vertex_batch::VertexBatch;
 
@@ -31,6 +32,8 @@ pub struct Context {
     pub(crate) framebuffer: Framebuffer,
     pub(crate) scene: Scene,
     pub(crate) cache: PipelineCache,
+    /// Mesa's pending glMaterial/glColor values (see `material_flush`).
+    pub(crate) material_flush: MaterialFlush,
     /// Inert capabilities (bits as in `MiscEnables::inert`) already warned about.
     pub(crate) warned_inert: u32,
 }
@@ -57,6 +60,7 @@ impl Context {
             framebuffer,
             scene: Scene::new(),
             cache: PipelineCache::default(),
+            material_flush: MaterialFlush::default(),
             warned_inert: 0,
         })
     }
@@ -152,6 +156,7 @@ impl Context {
     /// glFinish / glFlush: all drawing is complete in the framebuffer when this returns.
     pub fn finish(&mut self) {
         if self.outside_begin_end().is_ok() {
+            self.mesa_flush(MesaFlush::Vertices);
             self.flush_scene();
         }
     }

@@ -3,6 +3,7 @@
 use glimmer_state::{GlError, GlResult, MAX_LIGHTS};
 
 use crate::capability::Capability;
+use crate::material_flush::MesaFlush;
 use crate::server_state::ServerState;
 use crate::Context;
 
@@ -65,11 +66,17 @@ impl Context {
             Capability::Normalize => s.transform.normalize = on,
             Capability::RescaleNormal => s.transform.rescale_normal = on,
             Capability::ColorMaterial => {
-                let was = s.lighting.lighting.color_material.enabled;
-                s.lighting.lighting.color_material.enabled = on;
-                // §2.14.3: once enabled, the tracked parameters take the current colour at once.
-                if on && !was {
-                    self.apply_color_material();
+                if s.lighting.lighting.color_material.enabled == on {
+                    return Ok(()); // Mesa: no change, no flush
+                }
+                // Mesa llvmpipe (not §2.14.3's reading): a full flush only if vertices are stored,
+                // then a copy that keeps the pending values, then the latch of the current colour —
+                // which a still-pending glMaterial of a tracked parameter overrides (material_flush).
+                self.mesa_flush(MesaFlush::Vertices);
+                self.mesa_flush(MesaFlush::Current);
+                self.state.lighting.lighting.color_material.enabled = on;
+                if on {
+                    self.latch_color_material();
                 }
             }
             Capability::CullFace => s.polygon.cull_enabled = on,
@@ -117,14 +124,5 @@ impl Context {
             Capability::Texture2D => s.misc_enables.texture_2d,
             Capability::Inert(i) => s.misc_enables.inert & (1 << i) != 0,
         }
-    }
-
-    /// Copy the current colour into the material parameters COLOR_MATERIAL tracks (§2.14.3).
-    pub(crate) fn apply_color_material(&mut self) {
-        let color = self.state.current.color;
-        let l = &mut self.state.lighting.lighting;
-        let cm = l.color_material;
-        cm.apply(color, &mut l.front, true);
-        cm.apply(color, &mut l.back, false);
     }
 }

@@ -7,6 +7,7 @@ use glimmer_state::{
 
 use crate::command::{ArrayData, Command};
 use crate::display_lists::MAX_LIST_NESTING;
+use crate::material_flush::{MesaFlush, TrackableParam};
 use crate::Context;
 
 /// GL_MAX_VIEWPORT_DIMS.
@@ -17,35 +18,101 @@ impl Context {
         if self.begin_mode.is_some() && !cmd.allowed_inside_begin_end() {
             return Err(GlError::InvalidOperation);
         }
+        // Mesa llvmpipe flushes its pending attributes before a call that changes state (it
+        // returns early, without flushing, when the call changes nothing): see material_flush.
+        let flush = match &cmd {
+            Command::Begin(_)
+            | Command::End
+            | Command::Vertex(_)
+            | Command::Normal(_)
+            | Command::Color(_)
+            | Command::Index(_)
+            | Command::EdgeFlag(_)
+            | Command::Materialfv { .. }
+            | Command::Materialiv { .. }
+            | Command::ColorMaterial { .. }
+            | Command::PushAttrib(_)
+            | Command::PopAttrib
+            | Command::CallList(_)
+            | Command::DrawArrays { .. }
+            | Command::Rect { .. } => None,
+            // set_capability does its own flushes for COLOR_MATERIAL.
+            Command::Enable(gl::COLOR_MATERIAL) | Command::Disable(gl::COLOR_MATERIAL) => None,
+            Command::LoadIdentity
+            | Command::LoadMatrix(_)
+            | Command::MultMatrix(_)
+            | Command::Translate(_)
+            | Command::Rotate { .. }
+            | Command::Scale(_)
+            | Command::Frustum(_)
+            | Command::Ortho(_)
+            | Command::PushMatrix
+            | Command::PopMatrix
+            | Command::Clear(_)
+            | Command::ListBase(_) => Some(None),
+            _ => Some(Some(self.state)),
+        };
+        self.execute_command(cmd)?;
+        match flush {
+            Some(Some(before)) if before == self.state => {}
+            Some(_) => self.mesa_flush(MesaFlush::Vertices),
+            None => {}
+        }
+        Ok(())
+    }
+
+    fn execute_command(&mut self, cmd: Command) -> GlResult {
         match cmd {
             Command::Begin(mode) => {
                 let mode = PrimitiveMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
                 if self.begin_mode.is_some() {
                     return Err(GlError::InvalidOperation);
                 }
+                self.mesa_begin();
                 self.batch.clear();
                 self.begin_mode = Some(mode);
             }
             Command::End => {
                 let mode = self.begin_mode.take().ok_or(GlError::InvalidOperation)?;
-                self.draw_batch(mode, None);
+                if self.batch.len() > 0 {
+                    self.material_flush.primitive_ended();
+                }
+                let has_colors = self.material_flush.draw_has_colors();
+                self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(mode, None));
             }
             Command::Vertex(v) => {
                 // Outside Begin/End a vertex has no effect (Mesa ignores it too).
                 if self.begin_mode.is_some() {
+                    self.material_flush.vertex_given();
                     let c = &self.state.current;
                     self.batch.push(v, c.normal, c.color, c.edge_flag);
                 }
             }
-            Command::Normal(n) => self.state.current.normal = n,
+            Command::Normal(n) => {
+                self.material_flush.attrib_given(false);
+                self.state.current.normal = n;
+            }
             Command::Color(c) => {
+                if self.begin_mode.is_some() && !self.material_flush.draw_has_colors() {
+                    // Mesa draws the vertices before the primitive's first glColor on their own,
+                    // without a colour attribute: light them now, as such.
+                    self.light_like_mesa(false, |ctx| ctx.light_pending());
+                }
+                self.material_flush.attrib_given(true);
                 self.state.current.color = c;
+                // §2.14.3 tracking, as Mesa's next copy of the pending colour does it.
                 if self.state.lighting.lighting.color_material.enabled {
-                    self.apply_color_material();
+                    self.settle_materials();
                 }
             }
-            Command::Index(i) => self.state.current.index = i,
-            Command::EdgeFlag(f) => self.state.current.edge_flag = f,
+            Command::Index(i) => {
+                self.material_flush.attrib_given(false);
+                self.state.current.index = i;
+            }
+            Command::EdgeFlag(f) => {
+                self.material_flush.attrib_given(false);
+                self.state.current.edge_flag = f;
+            }
             // Parameters are passed padded with zeros to four values: a scalar call such as
             // glLightf(GL_POSITION, x) then acts as (x,0,0,0), which is what Mesa llvmpipe does
             // (the spec would raise INVALID_ENUM; we match the reference implementation).
@@ -55,12 +122,14 @@ impl Context {
                 let cm = l.color_material;
                 // Mesa: while COLOR_MATERIAL is on, glMaterial leaves the tracked parameters alone.
                 set_material_fv_except_tracked(&mut l.front, &mut l.back, face, pname, &params.values, &cm)?;
+                self.material_given(face, pname);
             }
             Command::Materialiv { face, pname, params } => {
                 self.before_material_change();
                 let l = &mut self.state.lighting.lighting;
                 let cm = l.color_material;
                 set_material_iv_except_tracked(&mut l.front, &mut l.back, face, pname, &params.values, &cm)?;
+                self.material_given(face, pname);
             }
             Command::Lightfv { light, pname, params } => {
                 let index = light_index(light)?;
@@ -79,10 +148,18 @@ impl Context {
                 self.state.lighting.lighting.model.set_iv(pname, &params.values)?;
             }
             Command::ColorMaterial { face, mode } => {
-                self.state.lighting.lighting.color_material.set(face, mode)?;
-                // §2.14.3 (and Mesa): while enabled, the newly selected parameters take the current colour at once.
-                if self.state.lighting.lighting.color_material.enabled {
-                    self.apply_color_material();
+                let mut cm = self.state.lighting.lighting.color_material;
+                cm.set(face, mode)?;
+                if cm == self.state.lighting.lighting.color_material {
+                    return Ok(()); // Mesa: no change, no flush
+                }
+                self.mesa_flush(MesaFlush::Vertices);
+                self.state.lighting.lighting.color_material = cm;
+                // §2.14.3 (and Mesa): while enabled, the newly selected parameters take the current
+                // colour at once — unless a glMaterial of theirs is still pending in Mesa.
+                if cm.enabled {
+                    self.mesa_flush(MesaFlush::Current);
+                    self.latch_color_material();
                 }
             }
             Command::ShadeModel(mode) => {
@@ -163,16 +240,39 @@ impl Context {
                 }
                 self.state.sizes.line_width = width;
             }
-            Command::PushAttrib(mask) => self.attrib_stack.push(mask, &self.state)?,
-            Command::PopAttrib => self.attrib_stack.pop(&mut self.state)?,
-            Command::CallList(name) => self.call_list(name),
+            Command::PushAttrib(mask) => {
+                self.mesa_flush(MesaFlush::Current);
+                // Mesa saves its own materials, without the pending glMaterial values.
+                let mut saved = self.state;
+                [saved.lighting.lighting.front, saved.lighting.lighting.back] = self.material_flush.mesa_materials();
+                self.attrib_stack.push(mask, &saved)?;
+            }
+            Command::PopAttrib => {
+                self.mesa_flush(MesaFlush::Vertices);
+                self.attrib_stack.pop(&mut self.state)?;
+                // Mesa: glMaterial values still pending are copied over the restored ones later.
+                let color = self.state.current.color;
+                self.material_flush.restored(&mut self.state.lighting.lighting, color);
+            }
+            Command::CallList(name) => {
+                // Mesa copies its pending attributes before running a list.
+                self.mesa_flush(MesaFlush::Current);
+                self.call_list(name);
+            }
             Command::ListBase(base) => self.lists.base = base,
             Command::DrawArrays { mode, data, indices } => {
                 let mode = PrimitiveMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
-                self.draw_array_data(mode, &data, indices.as_deref());
+                // Mesa's FLUSH_FOR_DRAW: a full flush if vertices are stored, else a copy.
+                let kind = if self.material_flush_stored() { MesaFlush::Vertices } else { MesaFlush::Current };
+                self.mesa_flush(kind);
+                let has_colors = data.colors.is_some();
+                self.light_like_mesa(has_colors, |ctx| ctx.draw_array_data(mode, &data, indices.as_deref()));
             }
             Command::Rect { x1, y1, x2, y2 } => {
                 // §2.10: Rect is Begin(POLYGON) with the four corners counter-clockwise from (x1,y1).
+                self.mesa_begin();
+                self.material_flush.vertex_given();
+                self.material_flush.primitive_ended();
                 self.begin_mode = Some(PrimitiveMode::Polygon);
                 self.batch.clear();
                 let c = &self.state.current;
@@ -181,7 +281,8 @@ impl Context {
                     self.batch.push(Vec4::new(x, y, 0.0, 1.0), n, col, e);
                 }
                 self.begin_mode = None;
-                self.draw_batch(PrimitiveMode::Polygon, None);
+                let has_colors = self.material_flush.draw_has_colors();
+                self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(PrimitiveMode::Polygon, None));
             }
         }
         Ok(())
@@ -190,7 +291,16 @@ impl Context {
     /// glMaterial between vertices applies to the vertices after it only: light the earlier ones now.
     fn before_material_change(&mut self) {
         if self.begin_mode.is_some() {
-            self.light_pending();
+            let has_colors = self.material_flush.draw_has_colors();
+            self.light_like_mesa(has_colors, |ctx| ctx.light_pending());
+        }
+    }
+
+    /// Record a successful glMaterial in Mesa's pending values.
+    fn material_given(&mut self, face: u32, pname: u32) {
+        if let Some(face) = Face::from_gl(face) {
+            let l = &self.state.lighting.lighting;
+            self.material_flush.material_given(face, TrackableParam::of_pname(pname), l);
         }
     }
 

@@ -195,6 +195,10 @@ impl Context {
     /// glGet*v: the value of `pname`, recording INVALID_ENUM / INVALID_OPERATION like GL.
     pub fn get(&mut self, pname: u32) -> Option<StateValue> {
         self.outside_begin_end().ok()?;
+        // Mesa copies its pending attributes before answering a current-attribute query.
+        if matches!(pname, gl::CURRENT_COLOR | gl::CURRENT_NORMAL | gl::CURRENT_INDEX | gl::EDGE_FLAG | gl::CURRENT_SECONDARY_COLOR) {
+            self.mesa_flush(crate::material_flush::MesaFlush::Current);
+        }
         match self.get_state(pname) {
             Ok(v) => Some(v),
             Err(e) => {

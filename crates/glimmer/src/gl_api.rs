@@ -204,16 +204,19 @@ impl Context {
             gl::COMPILE_AND_EXECUTE => self.lists.begin(name, true),
             _ => Err(GlError::InvalidEnum),
         };
-        if let Err(e) = result {
-            self.record_error(e);
+        match result {
+            // Mesa copies its pending attributes here (glNewList) and flushes them at glEndList.
+            Ok(()) => self.mesa_flush(crate::material_flush::MesaFlush::Current),
+            Err(e) => self.record_error(e),
         }
     }
     pub fn gl_end_list(&mut self) {
         if self.outside_begin_end().is_err() {
             return;
         }
-        if let Err(e) = self.lists.end() {
-            self.record_error(e);
+        match self.lists.end() {
+            Ok(()) => self.mesa_flush(crate::material_flush::MesaFlush::Vertices),
+            Err(e) => self.record_error(e),
         }
     }
     pub fn gl_call_list(&mut self, name: u32) {
@@ -259,10 +262,14 @@ impl Context {
     }
     /// glGetMaterialfv: face FRONT or BACK.
     pub fn gl_get_materialfv(&mut self, face: u32, pname: u32, out: &mut [f32]) -> usize {
+        // Mesa flushes pending glMaterial values first.
+        self.mesa_flush(crate::material_flush::MesaFlush::Full);
         let result = self.outside_begin_end().and_then(|_| self.material_for_get(face)?.get_fv(pname, out));
         self.count_or_error(result)
     }
     pub fn gl_get_materialiv(&mut self, face: u32, pname: u32, out: &mut [i32]) -> usize {
+        // Mesa flushes pending glMaterial values first.
+        self.mesa_flush(crate::material_flush::MesaFlush::Full);
         let result = self.outside_begin_end().and_then(|_| self.material_for_get(face)?.get_iv(pname, out));
         self.count_or_error(result)
     }

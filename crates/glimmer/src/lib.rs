@@ -33,6 +33,7 @@ mod enables;
 mod execute;
 mod get;
 mod gl_api;
+mod material_flush;
 mod pipeline;
 mod server_state;
 mod typed_api;
