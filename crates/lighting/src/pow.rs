@@ -3,7 +3,7 @@
 //!
 //! Evaluated in double precision as 2^(y·log2 x): log2 from the atanh series of
 //! (m−1)/(m+1) with m ∈ [√½, √2), 2^r from its Taylor series on r ∈ [−½, ½]. Both series are
-//! truncated far below f32 resolution (relative error < 1e-11 before the final rounding to
+//! truncated far below f32 resolution (relative error < 1e-8 before the final rounding to
 //! f32), so the result is powf's to within an f32 rounding step (tested against `powf` in
 //! tests/pow.rs). Mesa llvmpipe also uses its own exp2/log2 approximation, not libm.
 
@@ -48,14 +48,14 @@ pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; 
         let m = f64::from_bits((shifted & MANTISSA).wrapping_add(SQRT_HALF_BITS));
         // Integer → f64 without a conversion instruction (vectorises on SSE2/AVX2).
         let e = f64::from_bits(TWO_52_BITS | (shifted >> 52)) - (TWO_52 + 1023.0);
-        // ln m = 2·atanh(f), f = (m−1)/(m+1) ∈ [−0.172, 0.172]: the series to f^13 (the next
-        // term, f^15/15, is < 4e-14 relative; |y·ln x| grows the error by at most 128·0.35).
+        // ln m = 2·atanh(f), f = (m−1)/(m+1) ∈ [−0.172, 0.172]: the series to f^11 (the rest is
+        // < f^12/13 < 5e-11 relative: after ·y ≤ 128 an error < 3e-9 in the result's log, far
+        // below the f32 rounding step of 6e-8).
         let f = (m - 1.0) / (m + 1.0);
         let f2 = f * f;
         let series = 1.0
             + f2 * (1.0 / 3.0
-                + f2 * (1.0 / 5.0
-                    + f2 * (1.0 / 7.0 + f2 * (1.0 / 9.0 + f2 * (1.0 / 11.0 + f2 * (1.0 / 13.0))))));
+                + f2 * (1.0 / 5.0 + f2 * (1.0 / 7.0 + f2 * (1.0 / 9.0 + f2 * (1.0 / 11.0)))));
         let log2_x = e + f * series * INV_LN2_X2;
         // 2^t, t clamped so that 2^k stays a normal f64 (beyond, the f32 result is 0 or ∞ anyway).
         let v = y * log2_x;
@@ -72,8 +72,8 @@ pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; 
                 .wrapping_add(1023)
                 .wrapping_shl(52),
         );
-        // e^u, u = r·ln2 ∈ [−0.347, 0.347]: Taylor to u^10 (the next term is < 3e-13
-        // relative, far below the f32 rounding step of 6e-8).
+        // e^u, u = r·ln2 ∈ [−0.347, 0.347]: Taylor to u^8 (the rest is < 0.347^9/9! < 2e-10
+        // relative).
         let u = r * std::f64::consts::LN_2;
         let p = 1.0
             + u * (1.0
@@ -81,10 +81,7 @@ pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; 
                     + u * (1.0 / 6.0
                         + u * (1.0 / 24.0
                             + u * (1.0 / 120.0
-                                + u * (1.0 / 720.0
-                                    + u * (1.0 / 5040.0
-                                        + u * (1.0 / 40320.0
-                                            + u * (1.0 / 362_880.0 + u * (1.0 / 3_628_800.0))))))))));
+                                + u * (1.0 / 720.0 + u * (1.0 / 5040.0 + u * (1.0 / 40320.0))))))));
         t[j] = p * scale;
     }
     for j in 0..N {
@@ -127,6 +124,25 @@ mod tests {
             let (ours, libm) = (pow_positive(x, y), x.powf(y));
             prop_assert!(close(ours, libm), "{}^{}: {} vs powf {}", x, y, ours, libm);
         }
+    }
+
+    /// On a dense grid of the lighting domain the result is powf's or one f32 step from it
+    /// (powf is itself not always correctly rounded).
+    #[test]
+    fn within_one_ulp_of_powf_on_a_grid() {
+        let mut worst = 0;
+        for i in 1..=2000 {
+            let x = i as f32 / 2000.0;
+            for k in 0..=256 {
+                let y = k as f32 * 0.5;
+                let (ours, libm) = (pow_positive(x, y), x.powf(y));
+                if libm >= f32::MIN_POSITIVE {
+                    let ulps = (ours.to_bits() as i64 - libm.to_bits() as i64).abs();
+                    worst = worst.max(ulps);
+                }
+            }
+        }
+        assert!(worst <= 1, "worst {worst} ulps");
     }
 
     #[test]
