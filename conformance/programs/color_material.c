@@ -6,7 +6,8 @@
  * and the right half CW (seen from the back) with normal (0,0,-1).
  * Tiles: 0 EMISSION; 1 AMBIENT; 2 DIFFUSE; 3 SPECULAR; 4 AMBIENT_AND_DIFFUSE (all on FRONT_AND_BACK);
  * 5 COLOR_MATERIAL off (colour ignored); 6 DIFFUSE tracking of an out-of-range colour (1.5,-0.3,0.6,1.2), no
- * per-vertex colour (see quirk_colormat_latch.c for the enable-latch rules); 7 DIFFUSE on FRONT only; 8 DIFFUSE on BACK only; 9 glColorMaterial(FRONT, EMISSION) called
+ * per-vertex colour (see quirk_colormat_latch.c for the enable-latch rules); 7 DIFFUSE on FRONT only; 8 DIFFUSE on BACK only with two-sided lighting OFF (back faces show
+ * the front colour, untouched by the tracking; the two-sided BACK-only case is quirk_colormat_back.c, a Mesa bug); 9 glColorMaterial(FRONT, EMISSION) called
  * while enabled after glColor (immediate copy), then geometry without glColor; 10 AMBIENT_AND_DIFFUSE FRONT_AND_BACK
  * with half CW; 11 glMaterial(DIFFUSE) while tracking DIFFUSE is on (the call is overridden by the next glColor).
  * color_material.txt: material values and COLOR_MATERIAL_FACE/PARAMETER after each tile. */
@@ -83,6 +84,7 @@ int main(int argc, char **argv)
         } else if (t == 7 || t == 8) {
             glColorMaterial(t == 7 ? GL_FRONT : GL_BACK, GL_DIFFUSE);
             glEnable(GL_COLOR_MATERIAL);
+            if (t == 8) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
             half = 1;
         } else if (t == 9) {
             glColorMaterial(GL_FRONT, GL_DIFFUSE);
@@ -110,6 +112,7 @@ int main(int argc, char **argv)
         } else {
             grid(colour, half);
         }
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
         char key[96];
         GLfloat v[4];
         GLint iv[2];
