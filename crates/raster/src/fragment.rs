@@ -8,11 +8,17 @@ use glimmer_state::BlendFactor;
 /// `x·(255/256) + 2^15` in f32, whose low 8 mantissa bits are round(x·255).
 #[inline]
 pub fn color_to_unorm8(x: f32) -> u8 {
+    color_to_unorm8_bits(x) as u8
+}
+
+/// [`color_to_unorm8`] as a u32 (no narrowing, so that span loops stay in 32-bit lanes).
+#[inline(always)]
+pub(crate) fn color_to_unorm8_bits(x: f32) -> u32 {
     // Not `clamp`: max first maps NaN to 0.
     #[allow(clippy::manual_clamp)]
     let x = x.max(0.0).min(1.0);
     let t = x * (255.0 / 256.0) + 32768.0;
-    (t.to_bits() & 0xff) as u8
+    t.to_bits() & 0xff
 }
 
 /// Window depth in \[0, 1\] → the depth buffer's unorm value, as llvmpipe converts the
@@ -30,7 +36,9 @@ pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
             let t = z * (65535.0 / 65536.0) + 128.0;
             t.to_bits() & 0xffff
         }
-        24 => (z * 16777215.0) as u32,
+        // Through i32: the value is below 2^24, and f32 → i32 has a vector instruction
+        // (f32 → u32 does not before AVX-512), so span loops stay vectorized.
+        24 => (z * 16777215.0) as i32 as u32,
         32 => {
             if z >= 1.0 {
                 return u32::MAX;

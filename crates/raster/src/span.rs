@@ -9,7 +9,7 @@
 
 use crate::FragmentState;
 use crate::fixed::{Rect, floor_div};
-use crate::fragment::{color_to_unorm8, depth_to_unorm};
+use crate::fragment::{color_to_unorm8, color_to_unorm8_bits, depth_to_unorm};
 use crate::interp::{COLOR, ColorInterp, HardFma, Interp, MulAdd, SoftFma, W, Z};
 use crate::prim::{ClearOp, Op, Prim};
 use glimmer_state::{BlendFactor, DepthFunc};
@@ -306,21 +306,12 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
             for i in 0..L {
                 oow[i] = 1.0 / w[i];
             }
-            for ch in 0..4 {
-                let c = plane::<A, L>(s.ip, COLOR + ch, &xs, fy);
-                let mut v = [0.0f32; L];
-                for i in 0..L {
-                    v[i] = c[i] * oow[i];
-                }
-                if sum && ch < 3 {
-                    let c2 = plane::<A, L>(s.ip, COLOR + 4 + ch, &xs, fy);
-                    for i in 0..L {
-                        v[i] += c2[i] * oow[i];
-                    }
-                }
-                for i in 0..L {
-                    src[i] |= (color_to_unorm8(v[i]) as u32) << (8 * ch);
-                }
+            let r = shade_channel::<A, L>(s.ip, 0, &xs, fy, &oow, sum);
+            let g = shade_channel::<A, L>(s.ip, 1, &xs, fy, &oow, sum);
+            let b = shade_channel::<A, L>(s.ip, 2, &xs, fy, &oow, sum);
+            let a = shade_channel::<A, L>(s.ip, 3, &xs, fy, &oow, false);
+            for i in 0..L {
+                src[i] = r[i] | g[i] << 8 | b[i] << 16 | a[i] << 24;
             }
         }
     }
@@ -336,6 +327,31 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
         out[i] = (src[i] & m) | (old[i] & !m);
     }
     store_pixels(dst, &out);
+}
+
+/// Colour channel `ch` (0..4) of the span as unorm8 in 32-bit lanes: the perspective-correct
+/// primary colour, plus the secondary one with `sum` (colour sum, §3.9).
+#[inline(always)]
+fn shade_channel<A: MulAdd, const L: usize>(
+    ip: &Interp,
+    ch: usize,
+    xs: &[f32; L],
+    fy: f32,
+    oow: &[f32; L],
+    sum: bool,
+) -> [u32; L] {
+    let c = plane::<A, L>(ip, COLOR + ch, xs, fy);
+    let mut v = [0.0f32; L];
+    for i in 0..L {
+        v[i] = c[i] * oow[i];
+    }
+    if sum {
+        let c2 = plane::<A, L>(ip, COLOR + 4 + ch, xs, fy);
+        for i in 0..L {
+            v[i] += c2[i] * oow[i];
+        }
+    }
+    v.map(color_to_unorm8_bits)
 }
 
 #[inline(always)]
