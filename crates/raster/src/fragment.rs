@@ -36,9 +36,7 @@ pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
             let t = z * (65535.0 / 65536.0) + 128.0;
             t.to_bits() & 0xffff
         }
-        // Through i32: the value is below 2^24, and f32 → i32 has a vector instruction
-        // (f32 → u32 does not before AVX-512), so span loops stay vectorized.
-        24 => (z * 16777215.0) as i32 as u32,
+        24 => trunc_below_2_24(z * 16777215.0),
         32 => {
             if z >= 1.0 {
                 return u32::MAX;
@@ -48,6 +46,18 @@ pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
         }
         _ => 0,
     }
+}
+
+/// `trunc(t)` for 0 ≤ t < 2^24, from the bits of t: the mantissa with its implicit 1,
+/// shifted right by 23 − exponent (t < 1 shifts everything out). Equal to `t as u32`, but in
+/// integer operations that vectorize (LLVM scalarizes the saturating f32 → int casts).
+#[inline(always)]
+fn trunc_below_2_24(t: f32) -> u32 {
+    let b = t.to_bits();
+    let mantissa = (b & 0x7f_ffff) | 0x80_0000;
+    // 150 − biased exponent = 23 − exponent; t < 1 gives ≥ 24, capped at 31 (→ 0).
+    let shift = 150u32.saturating_sub(b >> 23).min(31);
+    mantissa >> shift
 }
 
 /// Clear value → depth buffer value, as Mesa's util_pack_z (z clamped to \[0, 1\]):
@@ -115,4 +125,27 @@ pub(crate) fn blend(src: [u8; 4], dst: [u8; 4], sf: BlendFactor, df: BlendFactor
         out[ch] = (s + d).min(255) as u8;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bit-level truncation equals the float cast on every 61st f32 pattern of [0, 1]
+    /// times 2^24 − 1, and on the ends.
+    #[test]
+    fn z24_truncation_matches_cast() {
+        let one = 1.0f32.to_bits();
+        let mut b = 0u32;
+        while b <= one {
+            let t = f32::from_bits(b) * 16777215.0;
+            assert_eq!(trunc_below_2_24(t), t as u32, "z bits {b:#x}");
+            b += 61;
+        }
+        for z in [0.0f32, 1.0, 0.5, 1.0 - f32::EPSILON, f32::MIN_POSITIVE, 1.0 / 16777215.0] {
+            assert_eq!(depth_to_unorm(z, 24), (z * 16777215.0) as u32);
+        }
+        assert_eq!(depth_to_unorm(1.0, 24), 16777215);
+        assert_eq!(depth_to_unorm(0.0, 24), 0);
+    }
 }

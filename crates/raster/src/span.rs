@@ -155,24 +155,29 @@ impl<'p> PrimShader<'p> {
 fn draw_prim<A: MulAdd>(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &FragmentState) {
     let Some(r) = intersect(rect, prim.bbox) else { return };
     let Some(shader) = PrimShader::new(prim, state, t) else { return };
-    let planes = &prim.planes[..prim.n_planes as usize];
+    // Triangles have 3 edges, lines and points 4: a fixed count keeps the walks in registers.
+    if prim.n_planes == 3 {
+        draw_rows::<A, 3>(t, r, prim, &shader)
+    } else {
+        draw_rows::<A, 4>(t, r, prim, &shader)
+    }
+}
+
+/// The rows of `r` covered by the first `N` edges of `prim`.
+#[inline(always)]
+fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, prim: &Prim, shader: &PrimShader) {
+    let mut walks: [EdgeWalk; N] = std::array::from_fn(|i| EdgeWalk::new(&prim.planes[i], r.y0, r.y1 - r.y0 + 1));
     for y in r.y0..=r.y1 {
         // Span of x where every edge function is positive.
         let (mut xa, mut xb) = (r.x0 as i64, r.x1 as i64);
-        for p in planes {
-            let e = p.at_row(y);
-            if p.dcdx == 0 {
-                if e <= 0 {
-                    xb = -1;
-                    xa = 0;
-                }
-            } else if p.dcdx > 0 {
-                // e − dcdx·x > 0  ⇔  x ≤ floor((e − 1) / dcdx)
-                xb = xb.min(floor_div(e - 1, p.dcdx));
-            } else {
-                // e + k·x > 0 (k = −dcdx)  ⇔  x ≥ floor(−e / k) + 1
-                xa = xa.max(floor_div(-e, -p.dcdx) + 1);
+        for w in walks.iter_mut() {
+            match w.kind {
+                EdgeKind::Right => xb = xb.min(w.q),
+                EdgeKind::Left => xa = xa.max(w.q + 1),
+                EdgeKind::Horizontal if w.q < 0 => xb = xa - 1,
+                EdgeKind::Horizontal => {}
             }
+            w.next_row();
         }
         if xa > xb {
             continue;
@@ -187,11 +192,73 @@ fn draw_prim<A: MulAdd>(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &Fra
             // Short spans (small triangles, triangle tips) in fewer lanes: one vector register
             // of f32 (4 baseline, 8 with AVX2) or two.
             match len {
-                0..=4 => shade_span::<A, 4>(t, &shader, start, len, x0, fy),
-                5..=8 => shade_span::<A, 8>(t, &shader, start, len, x0, fy),
-                _ => shade_span::<A, LANES>(t, &shader, start, len, x0, fy),
+                0..=4 => shade_span::<A, 4>(t, shader, start, len, x0, fy),
+                5..=8 => shade_span::<A, 8>(t, shader, start, len, x0, fy),
+                _ => shade_span::<A, LANES>(t, shader, start, len, x0, fy),
             }
             done += len;
+        }
+    }
+}
+
+#[derive(Clone, Copy, Default)]
+enum EdgeKind {
+    /// dcdx > 0: covered x ≤ q.
+    Right,
+    /// dcdx < 0: covered x ≥ q + 1.
+    Left,
+    /// dcdx = 0: the whole row is outside when q < 0.
+    #[default]
+    Horizontal,
+}
+
+/// One edge's limit on the covered x of successive `rows`, walked exactly in integers: two
+/// floor divisions per primitive and tile (one for a single row), then additions per row (instead of a division
+/// per edge per row).
+///
+/// With `E(x, y) = e_y − dcdx·x`, `e_y = c + dcdy·y`, the pixel is inside when `E > 0`:
+/// - dcdx > 0: x ≤ floor((e_y − 1) / dcdx);
+/// - dcdx < 0 (k = −dcdx): x ≥ floor(−e_y / k) + 1;
+/// - dcdx = 0: e_y − 1 ≥ 0.
+///
+/// Each is `q = floor(num / d)` with `num` growing by `step` per row, kept as `q·d + rem`
+/// with 0 ≤ rem < d; one row on, `num + step = (q + sq)·d + (rem + sr)` where
+/// `step = sq·d + sr`, and `rem + sr < 2d` needs at most one carry.
+#[derive(Clone, Copy, Default)]
+struct EdgeWalk {
+    kind: EdgeKind,
+    q: i64,
+    rem: i64,
+    d: i64,
+    sq: i64,
+    sr: i64,
+}
+
+impl EdgeWalk {
+    #[inline(always)]
+    fn new(p: &crate::fixed::Plane, y0: i32, rows: i32) -> EdgeWalk {
+        let e = p.at_row(y0);
+        let (kind, num, d, step) = if p.dcdx > 0 {
+            (EdgeKind::Right, e - 1, p.dcdx, p.dcdy)
+        } else if p.dcdx < 0 {
+            (EdgeKind::Left, -e, -p.dcdx, -p.dcdy)
+        } else {
+            (EdgeKind::Horizontal, e - 1, 1, p.dcdy)
+        };
+        let q = floor_div(num, d);
+        // One-row spans (most rows of tiny triangles in a tile) never step.
+        let sq = if rows > 1 { floor_div(step, d) } else { 0 };
+        let sr = if rows > 1 { step - sq * d } else { 0 };
+        EdgeWalk { kind, q, rem: num - q * d, d, sq, sr }
+    }
+
+    #[inline(always)]
+    fn next_row(&mut self) {
+        self.q += self.sq;
+        self.rem += self.sr;
+        if self.rem >= self.d {
+            self.rem -= self.d;
+            self.q += 1;
         }
     }
 }
@@ -443,6 +510,21 @@ mod tests {
     use crate::setup_tri::setup_triangle;
     use glam::Vec4;
     use glimmer_framebuffer::Framebuffer;
+
+    proptest::proptest! {
+        /// Walking an edge row by row gives the floor divisions of every row exactly.
+        #[test]
+        fn edge_walk_matches_division_per_row(c in -(1i64 << 50)..(1i64 << 50), dx in -(1i64 << 30)..(1i64 << 30), dy in -(1i64 << 30)..(1i64 << 30), y0 in 0i32..4000) {
+            let p = crate::fixed::Plane { c, dcdx: dx, dcdy: dy };
+            let mut w = EdgeWalk::new(&p, y0, 70);
+            for y in y0..y0 + 70 {
+                let e = p.at_row(y);
+                let q = if dx > 0 { floor_div(e - 1, dx) } else if dx < 0 { floor_div(-e, -dx) } else { e - 1 };
+                proptest::prop_assert_eq!(w.q, q);
+                w.next_row();
+            }
+        }
+    }
 
     /// Draw `ops` into a fresh 64×64 framebuffer (one tile, one band) with kernel `A`.
     fn draw<A: MulAdd>(ops: &[Option<Op>], states: &[FragmentState]) -> Framebuffer {
