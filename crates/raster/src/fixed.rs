@@ -70,14 +70,19 @@ impl Plane {
 /// A 64-bit integer division costs tens of cycles and the span loop needs one per edge per
 /// row; an f64 division is a few. Its quotient is within one of the true one while it stays
 /// below 2^40 in magnitude (relative error ≤ 3·2^−53), and the remainder check corrects it.
-#[inline]
+#[inline(always)]
 pub(crate) fn floor_div(a: i64, b: i64) -> i64 {
     const FAST_LIMIT: f64 = (1u64 << 40) as f64;
-    let qf = (a as f64 / b as f64).floor();
+    let qf = a as f64 / b as f64;
     if qf.abs() >= FAST_LIMIT {
         return floor_div_exact(a, b);
     }
-    let q = qf as i64;
+    // floor(qf) without `f64::floor`, a libm call on baseline x86-64: truncate, then step
+    // down for negative fractions.
+    let mut q = qf as i64;
+    if q as f64 > qf {
+        q -= 1;
+    }
     let r = a - q * b;
     if r < 0 {
         q - 1
