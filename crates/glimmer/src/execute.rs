@@ -2,7 +2,7 @@
 
 use glimmer_state::{
     gl, set_material_fv_except_tracked, set_material_iv_except_tracked, BlendFactor, DepthFunc, Face, FrontFace, GlError, GlResult, Mat4,
-    MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec4, MAX_LIGHTS,
+    MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec3, Vec4, MAX_LIGHTS,
 };
 
 use crate::command::{ArrayData, Command};
@@ -61,6 +61,25 @@ impl Context {
         Ok(())
     }
 
+    /// glVertex: add a vertex with the current attributes. Outside Begin/End a vertex has no
+    /// effect (Mesa ignores it too). Never an error, so the immediate-mode and display-list
+    /// fast paths call this directly instead of going through [`Command`].
+    #[inline]
+    pub(crate) fn emit_vertex(&mut self, v: Vec4) {
+        if self.begin_mode.is_some() {
+            self.material_flush.vertex_given();
+            let c = &self.state.current;
+            self.batch.push(v, c.normal, c.color, c.edge_flag);
+        }
+    }
+
+    /// glNormal: never an error, allowed anywhere (fast path as for [`Context::emit_vertex`]).
+    #[inline]
+    pub(crate) fn set_current_normal(&mut self, n: Vec3) {
+        self.material_flush.attrib_given(false);
+        self.state.current.normal = n;
+    }
+
     fn execute_command(&mut self, cmd: Command) -> GlResult {
         match cmd {
             Command::Begin(mode) => {
@@ -80,18 +99,8 @@ impl Context {
                 let has_colors = self.material_flush.draw_has_colors();
                 self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(mode, None));
             }
-            Command::Vertex(v) => {
-                // Outside Begin/End a vertex has no effect (Mesa ignores it too).
-                if self.begin_mode.is_some() {
-                    self.material_flush.vertex_given();
-                    let c = &self.state.current;
-                    self.batch.push(v, c.normal, c.color, c.edge_flag);
-                }
-            }
-            Command::Normal(n) => {
-                self.material_flush.attrib_given(false);
-                self.state.current.normal = n;
-            }
+            Command::Vertex(v) => self.emit_vertex(v),
+            Command::Normal(n) => self.set_current_normal(n),
             Command::Color(c) => {
                 if self.begin_mode.is_some() && !self.material_flush.draw_has_colors() {
                     // Mesa draws the vertices before the primitive's first glColor on their own,
@@ -344,8 +353,15 @@ impl Context {
         let Some(commands) = self.lists.get(name) else { return };
         self.lists.nesting += 1;
         for cmd in commands.iter() {
-            // Errors inside a list are recorded; the rest of the list still runs.
-            let _ = self.execute_recording_error(cmd.clone());
+            match cmd {
+                // The bulk of a list, executed by reference (what execute does for them).
+                Command::Vertex(v) => self.emit_vertex(*v),
+                Command::Normal(n) => self.set_current_normal(*n),
+                // Errors inside a list are recorded; the rest of the list still runs.
+                _ => {
+                    let _ = self.execute_recording_error(cmd.clone());
+                }
+            }
         }
         self.lists.nesting -= 1;
     }

@@ -18,11 +18,22 @@ impl Context {
     }
     #[inline]
     pub fn gl_vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
-        let _ = self.submit(Command::Vertex(Vec4::new(x, y, z, w)));
+        let v = Vec4::new(x, y, z, w);
+        // Not compiling a list: straight to the vertex (glVertex never fails), no Command.
+        if self.lists.is_compiling() {
+            let _ = self.submit(Command::Vertex(v));
+        } else {
+            self.emit_vertex(v);
+        }
     }
     #[inline]
     pub fn gl_normal3f(&mut self, x: f32, y: f32, z: f32) {
-        let _ = self.submit(Command::Normal(Vec3::new(x, y, z)));
+        let n = Vec3::new(x, y, z);
+        if self.lists.is_compiling() {
+            let _ = self.submit(Command::Normal(n));
+        } else {
+            self.set_current_normal(n);
+        }
     }
     #[inline]
     pub fn gl_color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
