@@ -65,15 +65,16 @@ impl Plane {
     }
 }
 
-/// Floor division for i64 with a positive divisor, exactly.
+/// Floor division for i64 with a positive divisor `b`, exactly, given `inv_b = 1.0 / b as f64`
+/// (precomputed when several quotients share a divisor).
 ///
-/// A 64-bit integer division costs tens of cycles and the span loop needs one per edge per
-/// row; an f64 division is a few. Its quotient is within one of the true one while it stays
-/// below 2^40 in magnitude (relative error ≤ 3·2^−53), and the remainder check corrects it.
+/// A 64-bit integer division costs tens of cycles; an f64 multiply a few. The f64 quotient's
+/// relative error is at most 4·2^−53, so while it stays below 2^40 in magnitude it is within
+/// one of the true quotient, and the remainder check corrects it; beyond that, integers.
 #[inline(always)]
-pub(crate) fn floor_div(a: i64, b: i64) -> i64 {
+pub(crate) fn floor_div_by(a: i64, b: i64, inv_b: f64) -> i64 {
     const FAST_LIMIT: f64 = (1u64 << 40) as f64;
-    let qf = a as f64 / b as f64;
+    let qf = a as f64 * inv_b;
     if qf.abs() >= FAST_LIMIT {
         return floor_div_exact(a, b);
     }
@@ -93,7 +94,7 @@ pub(crate) fn floor_div(a: i64, b: i64) -> i64 {
     }
 }
 
-/// Floor division in integer arithmetic (the reference for [`floor_div`]).
+/// Floor division in integer arithmetic (the reference for [`floor_div_by`]).
 #[inline]
 fn floor_div_exact(a: i64, b: i64) -> i64 {
     let q = a / b;
@@ -115,6 +116,12 @@ impl Rect {
         let r = Rect { x0: self.x0.max(0), y0: self.y0.max(0), x1: self.x1.min(w - 1), y1: self.y1.min(h - 1) };
         (r.x0 <= r.x1 && r.y0 <= r.y1).then_some(r)
     }
+}
+
+/// [`floor_div_by`] with its own reciprocal.
+#[cfg(test)]
+pub(crate) fn floor_div(a: i64, b: i64) -> i64 {
+    floor_div_by(a, b, 1.0 / b as f64)
 }
 
 #[cfg(test)]

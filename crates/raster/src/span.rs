@@ -8,7 +8,7 @@
 //! masks) are taken once per primitive or per span, never per pixel.
 
 use crate::FragmentState;
-use crate::fixed::{Rect, floor_div};
+use crate::fixed::{Rect, floor_div_by};
 use crate::fragment::{color_to_unorm8, color_to_unorm8_bits, depth_to_unorm};
 use crate::interp::{COLOR, ColorInterp, HardFma, Interp, MulAdd, SoftFma, W, Z};
 use crate::prim::{ClearOp, Op, Prim};
@@ -166,7 +166,11 @@ fn draw_prim<A: MulAdd>(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &Fra
 /// The rows of `r` covered by the first `N` edges of `prim`.
 #[inline(always)]
 fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, prim: &Prim, shader: &PrimShader) {
-    let mut walks: [EdgeWalk; N] = std::array::from_fn(|i| EdgeWalk::new(&prim.planes[i], r.y0, r.y1 - r.y0 + 1));
+    // A plain loop, not `array::from_fn`: that closure is not inlined into the AVX2 clone.
+    let mut walks = [EdgeWalk::default(); N];
+    for i in 0..N {
+        walks[i] = EdgeWalk::new(&prim.planes[i], r.y0, r.y1 - r.y0 + 1);
+    }
     for y in r.y0..=r.y1 {
         // Span of x where every edge function is positive.
         let (mut xa, mut xb) = (r.x0 as i64, r.x1 as i64);
@@ -245,9 +249,10 @@ impl EdgeWalk {
         } else {
             (EdgeKind::Horizontal, e - 1, 1, p.dcdy)
         };
-        let q = floor_div(num, d);
+        let inv_d = 1.0 / d as f64;
+        let q = floor_div_by(num, d, inv_d);
         // One-row spans (most rows of tiny triangles in a tile) never step.
-        let sq = if rows > 1 { floor_div(step, d) } else { 0 };
+        let sq = if rows > 1 { floor_div_by(step, d, inv_d) } else { 0 };
         let sr = if rows > 1 { step - sq * d } else { 0 };
         EdgeWalk { kind, q, rem: num - q * d, d, sq, sr }
     }
@@ -507,6 +512,7 @@ fn intersect(a: Rect, b: Rect) -> Option<Rect> {
 mod tests {
     use super::*;
     use crate::RasterVertex;
+    use crate::fixed::floor_div;
     use crate::setup_tri::setup_triangle;
     use glam::Vec4;
     use glimmer_framebuffer::Framebuffer;
