@@ -15,12 +15,13 @@ pub(crate) struct Prim {
     pub state: u32,
 }
 
-/// glClear of the whole framebuffer, values already converted to the buffer formats.
+/// glClear of the whole framebuffer; the colour already unorm8, the depth as given (its
+/// conversion depends on the depth buffer, known when the scene is rendered).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct ClearOp {
     pub color: Option<[u8; 4]>,
     pub color_mask: [bool; 4],
-    pub depth: Option<u32>,
+    pub depth: Option<f64>,
 }
 
 /// One binned operation.

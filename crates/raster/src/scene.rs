@@ -2,7 +2,7 @@
 
 use crate::bins::{Bins, TILE_SIZE};
 use crate::fixed::Rect;
-use crate::fragment::{clear_color_to_unorm8, clear_depth_to_unorm};
+use crate::fragment::clear_color_to_unorm8;
 use crate::prim::{ClearOp, Op};
 use crate::span::{BandTarget, run_tile};
 use crate::{FragmentState, RasterVertex};
@@ -18,16 +18,29 @@ enum Command {
 }
 
 /// A list of clears and primitives, executed in submission order by [`Scene::render`].
+///
+/// Commands are set up in chunks of [`SETUP_CHUNK`] as they arrive (in parallel, while the
+/// chunk is still in cache), independently of the framebuffer: bounding boxes are clipped
+/// only at the left and top (coordinates ≥ 0) and clipped to the framebuffer when binned.
 #[derive(Default, Debug)]
 pub struct Scene {
+    /// Commands not set up yet (fewer than [`SETUP_CHUNK`]).
     commands: Vec<Command>,
     /// Distinct consecutive fragment states; commands refer to them by index.
     states: Vec<FragmentState>,
-    // Reused across renders: the set-up form of each command (None: draws nothing), and
-    // the tile bins that index it.
+    /// The set-up form of every earlier command, in submission order (None: draws nothing).
     ops: Vec<Option<Op>>,
+    /// Reused across renders: the tile bins that index `ops`.
     bins: Bins,
 }
+
+/// Commands set up together: large enough for the parallel setup to pay off, small enough
+/// (~600 kB) to still be in cache.
+const SETUP_CHUNK: usize = 4096;
+
+/// Setup's framebuffer size: beyond every coordinate setup accepts (`MAX_COORD`), so bounding
+/// boxes are not clipped on the right and bottom until binning.
+const UNCLIPPED: i32 = 1 << 22;
 
 impl Scene {
     pub fn new() -> Self {
@@ -37,43 +50,59 @@ impl Scene {
     /// glClear of the whole framebuffer: `color` (clamped to \[0, 1\]) through `color_mask`,
     /// and/or `depth` (clamped to \[0, 1\]).
     pub fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4]) {
-        self.commands.push(Command::Clear { color, depth, color_mask });
+        self.push(Command::Clear { color, depth, color_mask });
     }
 
     pub fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
         let state = self.state_index(state);
-        self.commands.push(Command::Triangle { state, v });
+        self.push(Command::Triangle { state, v });
     }
 
     pub fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
         let state = self.state_index(state);
-        self.commands.push(Command::Line { state, v, width });
+        self.push(Command::Line { state, v, width });
     }
 
     pub fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
         let state = self.state_index(state);
-        self.commands.push(Command::Point { state, v, size });
+        self.push(Command::Point { state, v, size });
+    }
+
+    #[inline]
+    fn push(&mut self, cmd: Command) {
+        self.commands.push(cmd);
+        if self.commands.len() >= SETUP_CHUNK {
+            self.setup_pending();
+        }
+    }
+
+    /// Set up the pending commands (in parallel: setup is independent per primitive), appending
+    /// to `ops` in submission order.
+    fn setup_pending(&mut self) {
+        let states = &self.states;
+        self.ops.par_extend(self.commands.par_iter().with_min_len(256).map(|cmd| setup_command(cmd, states)));
+        self.commands.clear();
     }
 
     pub fn is_empty(&self) -> bool {
-        self.commands.is_empty()
+        self.commands.is_empty() && self.ops.is_empty()
     }
 
     /// Number of stored commands (clears and primitives).
     pub fn len(&self) -> usize {
-        self.commands.len()
+        self.commands.len() + self.ops.len()
     }
 
     /// Whether the caller should [`Scene::render`] now, before storing more: true once
     /// [`Scene::RENDER_THRESHOLD`] commands are stored. Rendering in chunks gives the same
     /// image (every tile still runs its commands in submission order, and clears are
-    /// commands too) and bounds the scene's memory, about 0.4 kB per stored triangle
+    /// commands too) and bounds the scene's memory, about 0.25 kB per stored triangle
     /// (Mesa llvmpipe likewise flushes its binned scene when it fills up).
     pub fn wants_render(&self) -> bool {
-        self.commands.len() >= Self::RENDER_THRESHOLD
+        self.len() >= Self::RENDER_THRESHOLD
     }
 
-    /// Stored commands after which [`Scene::wants_render`] is true: ~6 MB of commands, set-up
+    /// Stored commands after which [`Scene::wants_render`] is true: ~4 MB of set-up
     /// primitives and bins, small enough to stay in the last-level cache in part.
     pub const RENDER_THRESHOLD: usize = 16 * 1024;
 
@@ -106,23 +135,19 @@ impl Scene {
         (self.states.len() - 1) as u32
     }
 
-    /// Set up every command (in parallel: setup is independent per primitive), then bin the
-    /// results in submission order.
+    /// Set up the remaining commands, then bin everything in submission order, clipped to `fb`.
     fn prepare(&mut self, fb: &Framebuffer) {
         let (w, h) = (fb.width() as i32, fb.height() as i32);
-        let depth_bits = fb.depth_bits();
-        self.ops.clear();
+        self.setup_pending();
         self.bins.reset(w, h);
-        let states = &self.states;
-        self.commands
-            .par_iter()
-            .with_min_len(256)
-            .map(|cmd| setup_command(cmd, states, w, h, depth_bits))
-            .collect_into_vec(&mut self.ops);
         for (index, op) in self.ops.iter().enumerate() {
             match op {
                 Some(Op::Clear(_)) => self.bins.add(index as u32, Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 }),
-                Some(Op::Prim(p)) => self.bins.add(index as u32, p.bbox),
+                Some(Op::Prim(p)) => {
+                    if let Some(bbox) = p.bbox.clip_to(w, h) {
+                        self.bins.add(index as u32, bbox);
+                    }
+                }
                 None => {}
             }
         }
@@ -190,14 +215,11 @@ impl Scene {
 }
 
 /// Set up one command: the operation to bin, or None when it draws nothing.
-fn setup_command(cmd: &Command, states: &[FragmentState], w: i32, h: i32, depth_bits: u32) -> Option<Op> {
+fn setup_command(cmd: &Command, states: &[FragmentState]) -> Option<Op> {
+    let (w, h) = (UNCLIPPED, UNCLIPPED);
     let prim = match *cmd {
         Command::Clear { color, depth, color_mask } => {
-            let op = ClearOp {
-                color: color.map(clear_color_to_unorm8),
-                color_mask,
-                depth: if depth_bits == 0 { None } else { depth.map(|d| clear_depth_to_unorm(d, depth_bits)) },
-            };
+            let op = ClearOp { color: color.map(clear_color_to_unorm8), color_mask, depth };
             if op.depth.is_none() && (op.color.is_none() || color_mask == [false; 4]) {
                 return None;
             }

@@ -9,7 +9,7 @@
 
 use crate::FragmentState;
 use crate::fixed::{Rect, floor_div_by};
-use crate::fragment::{color_to_unorm8, color_to_unorm8_bits, depth_to_unorm};
+use crate::fragment::{clear_depth_to_unorm, color_to_unorm8, color_to_unorm8_bits, depth_to_unorm};
 use crate::interp::{COLOR, ColorInterp, HardFma, Interp, MulAdd, SoftFma, W, Z};
 use crate::prim::{ClearOp, Op, Prim};
 use glimmer_state::{BlendFactor, DepthFunc};
@@ -81,7 +81,7 @@ fn clear_rect(t: &mut BandTarget, rect: Rect, op: &ClearOp) {
     let n = (rect.x1 - rect.x0 + 1) as usize;
     let bits = channel_bits(op.color_mask);
     let color = op.color.filter(|_| bits != 0).map(pack);
-    let depth = op.depth.filter(|_| !t.depth.is_empty());
+    let depth = op.depth.filter(|_| !t.depth.is_empty()).map(|d| clear_depth_to_unorm(d, t.depth_bits));
     for y in rect.y0..=rect.y1 {
         let start = t.index(rect.x0, y);
         if let Some(c) = color {
