@@ -114,6 +114,11 @@ impl Context {
             &mut self.scene,
         );
         self.batch.clear();
+        // Render in chunks (same image: tiles still run their commands in order): bounded
+        // scene memory, and the stored primitives are rasterized while still in cache.
+        if self.scene.wants_render() {
+            self.flush_scene();
+        }
     }
 
     /// The per-fragment state of §4.1 from the current GL state.
