@@ -13,6 +13,12 @@ use crate::material_flush::{MaterialFlush, MesaFlush};
 use crate::server_state::ServerState;
 use crate::vertex_batch::VertexBatch;
 
+// A child of this module only so that lib.rs (not mine to edit) need not change; it belongs
+// beside the others as `mod raster_thread;` in lib.rs.
+#[path = "raster_thread.rs"]
+mod raster_thread;
+use raster_thread::RasterThread;
+
 /// A GL 1.x rendering context with its own framebuffer. No global state: create as many as you like.
 ///
 /// Calls follow the GL functions one to one (see the `gl_*`-style methods in `gl_api` and the typed
@@ -32,6 +38,8 @@ pub struct Context {
     pub(crate) framebuffer: Framebuffer,
     pub(crate) scene: Scene,
     pub(crate) cache: PipelineCache,
+    /// The chunk of the scene being rasterized in the background (see `raster_thread`).
+    pub(crate) raster_thread: RasterThread,
     /// Mesa's pending glMaterial/glColor values (see `material_flush`).
     pub(crate) material_flush: MaterialFlush,
     /// Inert capabilities (bits as in `MiscEnables::inert`) already warned about.
@@ -60,6 +68,7 @@ impl Context {
             framebuffer,
             scene: Scene::new(),
             cache: PipelineCache::default(),
+            raster_thread: RasterThread::default(),
             material_flush: MaterialFlush::default(),
             warned_inert: 0,
         })
@@ -146,8 +155,10 @@ impl Context {
         }
     }
 
-    /// Rasterize everything drawn so far into the framebuffer.
+    /// Rasterize everything drawn so far into the framebuffer (after the chunk on the raster
+    /// thread, if one is in flight).
     pub(crate) fn flush_scene(&mut self) {
+        self.wait_for_raster_thread();
         if !self.scene.is_empty() {
             self.scene.render(&mut self.framebuffer);
         }

@@ -115,9 +115,10 @@ impl Context {
         );
         self.batch.clear();
         // Render in chunks (same image: tiles still run their commands in order): bounded
-        // scene memory, and the stored primitives are rasterized while still in cache.
+        // scene memory, and each full chunk is rasterized on the raster thread while this
+        // thread goes on with the next one.
         if self.scene.wants_render() {
-            self.flush_scene();
+            self.render_scene_in_background();
         }
     }
 

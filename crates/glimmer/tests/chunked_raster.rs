@@ -1,0 +1,45 @@
+//! A frame larger than a scene chunk is rasterized chunk by chunk on the raster thread while
+//! drawing goes on: the image must equal the one rendered with a glFinish every few hundred
+//! triangles (synchronous, other chunk boundaries), since blending and depth are order-dependent.
+
+use glimmer::{gl, Context, StateValue};
+
+const TRIANGLES: usize = 40_000;
+
+fn draw(c: &mut Context, finish_every: Option<usize>) -> Vec<u8> {
+    c.gl_enable(gl::BLEND);
+    c.gl_blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
+    c.gl_enable(gl::DEPTH_TEST);
+    c.gl_clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    let mut seed = 12345u32;
+    let mut rnd = move || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+    };
+    for t in 0..TRIANGLES {
+        c.gl_begin(gl::TRIANGLES);
+        c.gl_color4f(rnd() * 0.5 + 0.5, rnd() * 0.5 + 0.5, rnd() * 0.5 + 0.5, 0.5);
+        let (x, y, z) = (rnd(), rnd(), rnd());
+        c.gl_vertex4f(x, y, z, 1.0);
+        c.gl_vertex4f(x + 0.2, y + rnd() * 0.1, z, 1.0);
+        c.gl_vertex4f(x + rnd() * 0.1, y + 0.2, -z, 1.0);
+        c.gl_end();
+        if finish_every.is_some_and(|n| t % n == n - 1) {
+            c.finish();
+        }
+        if t == TRIANGLES / 2 {
+            // Queries of the framebuffer's format work while a chunk is in flight.
+            assert!(matches!(c.get_state(gl::DEPTH_BITS), Ok(StateValue::Integers(v)) if v == [24]));
+        }
+    }
+    c.finish();
+    c.framebuffer().read_rgba8(0, 0, 96, 96)
+}
+
+#[test]
+fn background_chunks_give_the_synchronous_image() {
+    let background = draw(&mut Context::new(96, 96).unwrap(), None);
+    let synchronous = draw(&mut Context::new(96, 96).unwrap(), Some(700));
+    assert!(background.chunks(4).any(|p| p[..3] != [0, 0, 0]), "something is drawn");
+    assert_eq!(background, synchronous);
+}
