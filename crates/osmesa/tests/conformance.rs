@@ -22,6 +22,10 @@ fn conformance_suite_matches_mesa() {
     let dropin = std::env::temp_dir().join(format!("glimmer-conformance-dropin-{}", std::process::id()));
     std::fs::create_dir_all(&dropin).unwrap();
     std::fs::copy(cdylib(), dropin.join("libOSMesa.so.8")).unwrap();
+    // As tools/build-dropin.sh does: libGLU's libOpenGL.so.0 resolves to glimmer too, so a GL function
+    // glimmer lacks fails loudly instead of binding to a GLVND stub.
+    let _ = std::fs::remove_file(dropin.join("libOpenGL.so.0"));
+    std::os::unix::fs::symlink("libOSMesa.so.8", dropin.join("libOpenGL.so.0")).unwrap();
     let output = Command::new("bash")
         .arg(repo.join("conformance/run.sh"))
         .env("GLIMMER_DROPIN_DIR", &dropin)
