@@ -8,16 +8,11 @@ use glimmer_state::{GlError, GlResult, MatrixMode, MatrixStack, PrimitiveMode};
 use crate::attrib_stack::AttribStack;
 use crate::command::Command;
 use crate::display_lists::DisplayLists;
-use crate::pipeline::PipelineCache;
 use crate::material_flush::{MaterialFlush, MesaFlush};
+use crate::pipeline::PipelineCache;
+use crate::raster_thread::RasterThread;
 use crate::server_state::ServerState;
 use crate::vertex_batch::VertexBatch;
-
-// A child of this module only so that lib.rs (not mine to edit) need not change; it belongs
-// beside the others as `mod raster_thread;` in lib.rs.
-#[path = "raster_thread.rs"]
-mod raster_thread;
-use raster_thread::RasterThread;
 
 /// A GL 1.x rendering context with its own framebuffer. No global state: create as many as you like.
 ///

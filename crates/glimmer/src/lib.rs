@@ -35,6 +35,7 @@ mod get;
 mod gl_api;
 mod material_flush;
 mod pipeline;
+mod raster_thread;
 mod server_state;
 mod typed_api;
 mod vertex_batch;
