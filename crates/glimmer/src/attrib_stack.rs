@@ -61,6 +61,9 @@ fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
     if mask & gl::COLOR_BUFFER_BIT != 0 {
         state.color_buffer = saved.color_buffer;
     }
+    if mask & gl::SCISSOR_BIT != 0 {
+        state.scissor = saved.scissor;
+    }
     if mask & gl::HINT_BIT != 0 {
         state.hints = saved.hints;
     }

@@ -11,7 +11,7 @@ use glimmer_state::{gl, MAX_LIGHTS};
 ///
 /// The [`INERT`] capabilities are valid GL enables whose feature glimmer does not implement.
 /// They are stored and queried like the others. With the entry points glimmer exports they
-/// keep their initial parameters (scissor box = window, alpha func ALWAYS, no stencil buffer,
+/// keep their initial parameters (alpha func ALWAYS, no stencil buffer,
 /// offset 0, stipple all ones, clip plane 0 = (0,0,0,0), no texture images, no evaluators),
 /// under which enabling them changes nothing in Mesa either — except fog and the smooth
 /// (antialiasing) modes, for which the context prints a warning once. Any other value is
@@ -30,14 +30,15 @@ pub enum Capability {
     Dither,
     AutoNormal,
     Texture2D,
+    /// GL_SCISSOR_TEST (§4.1.2).
+    ScissorTest,
     /// One of [`INERT`], by its index there.
     Inert(u8),
 }
 
 /// Valid capabilities that are stored but have no implementation (see [`Capability`]).
-pub const INERT: [u32; 32] = [
+pub const INERT: [u32; 31] = [
     gl::ALPHA_TEST,
-    gl::SCISSOR_TEST,
     gl::STENCIL_TEST,
     gl::FOG,
     gl::POLYGON_OFFSET_FILL,
@@ -75,8 +76,21 @@ pub fn has_visible_effect(cap: u32) -> bool {
     matches!(cap, gl::FOG | gl::LINE_SMOOTH | gl::POINT_SMOOTH | gl::POLYGON_SMOOTH)
 }
 
-/// GL_MULTISAMPLE is the one inert capability that starts enabled (§3.2.1).
-pub const INITIALLY_ENABLED_INERT: u32 = 1 << 25;
+/// GL_MULTISAMPLE is the one inert capability that starts enabled (§3.2.1): its bit in
+/// `MiscEnables::inert`, found from its index in [`INERT`].
+pub const INITIALLY_ENABLED_INERT: u32 = 1 << inert_index(gl::MULTISAMPLE);
+
+/// The index of `cap` in [`INERT`] (a compile-time error if it is not there).
+const fn inert_index(cap: u32) -> u32 {
+    let mut i = 0;
+    while i < INERT.len() {
+        if INERT[i] == cap {
+            return i as u32;
+        }
+        i += 1;
+    }
+    panic!("not an inert capability")
+}
 
 impl Capability {
     pub fn from_gl(cap: u32) -> Option<Self> {
@@ -95,6 +109,7 @@ impl Capability {
             gl::DITHER => Capability::Dither,
             gl::AUTO_NORMAL => Capability::AutoNormal,
             gl::TEXTURE_2D => Capability::Texture2D,
+            gl::SCISSOR_TEST => Capability::ScissorTest,
             _ => Capability::Inert(INERT.iter().position(|&c| c == cap)? as u8),
         })
     }
@@ -113,6 +128,7 @@ impl Capability {
             Capability::Dither => gl::DITHER,
             Capability::AutoNormal => gl::AUTO_NORMAL,
             Capability::Texture2D => gl::TEXTURE_2D,
+            Capability::ScissorTest => gl::SCISSOR_TEST,
             Capability::Inert(i) => INERT[i as usize],
         }
     }

@@ -68,6 +68,7 @@ pub enum Command {
     PushMatrix,
     PopMatrix,
     Viewport { x: i32, y: i32, width: i32, height: i32 },
+    Scissor { x: i32, y: i32, width: i32, height: i32 },
     DepthRange { near: f64, far: f64 },
     Clear(u32),
     ClearColor(Vec4),

@@ -19,6 +19,7 @@ pub struct Enables {
     depth_test: bool,
     blend: bool,
     dither: bool,
+    scissor_test: bool,
     misc: crate::server_state::MiscEnables,
 }
 
@@ -35,6 +36,7 @@ impl Enables {
             depth_test: s.depth.test_enabled,
             blend: s.color_buffer.blend_enabled,
             dither: s.color_buffer.dither,
+            scissor_test: s.scissor.enabled,
             misc: s.misc_enables,
         }
     }
@@ -52,6 +54,7 @@ impl Enables {
         s.depth.test_enabled = self.depth_test;
         s.color_buffer.blend_enabled = self.blend;
         s.color_buffer.dither = self.dither;
+        s.scissor.enabled = self.scissor_test;
         s.misc_enables = self.misc;
     }
 }
@@ -86,6 +89,7 @@ impl Context {
             Capability::Dither => s.color_buffer.dither = on,
             Capability::AutoNormal => s.misc_enables.auto_normal = on,
             Capability::Texture2D => s.misc_enables.texture_2d = on,
+            Capability::ScissorTest => s.scissor.enabled = on,
             Capability::Inert(i) => {
                 let bit = 1u32 << i;
                 if on {
@@ -122,6 +126,7 @@ impl Context {
             Capability::Dither => s.color_buffer.dither,
             Capability::AutoNormal => s.misc_enables.auto_normal,
             Capability::Texture2D => s.misc_enables.texture_2d,
+            Capability::ScissorTest => s.scissor.enabled,
             Capability::Inert(i) => s.misc_enables.inert & (1 << i) != 0,
         }
     }

@@ -216,6 +216,15 @@ impl Context {
                 v.width = width.min(MAX_VIEWPORT_DIM);
                 v.height = height.min(MAX_VIEWPORT_DIM);
             }
+            Command::Scissor { x, y, width, height } => {
+                // §4.1.2: negative sizes are INVALID_VALUE; any position and size otherwise
+                // (not clamped: Mesa llvmpipe returns glScissor(-5, -7, 1000, 3000) as given).
+                if width < 0 || height < 0 {
+                    return Err(GlError::InvalidValue);
+                }
+                let s = &mut self.state.scissor;
+                (s.x, s.y, s.width, s.height) = (x, y, width, height);
+            }
             Command::DepthRange { near, far } => {
                 let v = &mut self.state.viewport;
                 v.near = near.clamp(0.0, 1.0);
@@ -323,9 +332,17 @@ impl Context {
         let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.state.depth.write_mask && self.framebuffer.depth_bits() > 0)
             .then_some(self.state.depth.clear_depth);
         if color.is_some() || depth.is_some() {
-            self.scene.clear(color, depth, self.state.color_buffer.color_mask);
+            // §4.2.3: the scissor test applies to clears.
+            let scissor = self.scissor_box();
+            self.scene.clear(color, depth, self.state.color_buffer.color_mask, scissor);
         }
         Ok(())
+    }
+
+    /// The rasterizer's scissor box: glScissor's while GL_SCISSOR_TEST is enabled, else None.
+    pub(crate) fn scissor_box(&self) -> Option<glimmer_raster::ScissorBox> {
+        let s = &self.state.scissor;
+        s.enabled.then_some(glimmer_raster::ScissorBox { x: s.x, y: s.y, width: s.width, height: s.height })
     }
 
     fn hint(&mut self, target: u32, mode: u32) -> GlResult {

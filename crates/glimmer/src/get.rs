@@ -165,8 +165,10 @@ impl Context {
             gl::LIST_INDEX => Integers(vec![self.lists.compiling_name() as i64]),
             gl::LIST_MODE => Enums(vec![if self.lists.is_compiling() { self.lists.compiling_mode() } else { 0 }]),
             gl::MAX_LIST_NESTING => Integers(vec![MAX_LIST_NESTING as i64]),
-            // No glScissor is exported: the box stays the initial window rectangle (§4.1.2).
-            gl::SCISSOR_BOX => Integers(vec![0, 0, fb.width() as i64, fb.height() as i64]),
+            gl::SCISSOR_BOX => {
+                let b = &s.scissor;
+                Integers(vec![b.x as i64, b.y as i64, b.width as i64, b.height as i64])
+            }
             gl::MAX_CLIP_PLANES => Integers(vec![8]),
             // No glRasterPos is exported: the raster position keeps its initial values (§2.13).
             gl::CURRENT_RASTER_POSITION => Floats(vec![0.0, 0.0, 0.0, 1.0]),

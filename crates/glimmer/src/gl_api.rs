@@ -131,6 +131,10 @@ impl Context {
     pub fn gl_viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
         let _ = self.submit(Command::Viewport { x, y, width, height });
     }
+    /// glScissor (§4.1.2): INVALID_VALUE for a negative width or height.
+    pub fn gl_scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        let _ = self.submit(Command::Scissor { x, y, width, height });
+    }
     pub fn gl_depth_range(&mut self, near: f64, far: f64) {
         let _ = self.submit(Command::DepthRange { near, far });
     }

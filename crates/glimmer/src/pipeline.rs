@@ -136,6 +136,8 @@ impl Context {
             // §3.9: while lighting is enabled the colour sum is always applied.
             color_sum: s.lighting.lighting.enabled || s.misc_enables.color_sum,
             flat: s.lighting.shade_model == glimmer_state::ShadeModel::Flat,
+            // §4.1.2: fragments outside the scissor box are discarded.
+            scissor: self.scissor_box(),
         }
     }
 

@@ -124,6 +124,25 @@ impl Default for ColorBufferGroup {
     }
 }
 
+/// SCISSOR_BIT: GL_SCISSOR_TEST and glScissor's box (§4.1.2), in GL window coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScissorGroup {
+    pub enabled: bool,
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+}
+
+impl ScissorGroup {
+    /// Disabled, with the box covering a `width`×`height` window (§4.1.2; Mesa llvmpipe sets
+    /// it at the context's first OSMesaMakeCurrent and keeps it when later made current on
+    /// a buffer of another size, like the viewport).
+    pub fn new(width: u32, height: u32) -> Self {
+        ScissorGroup { enabled: false, x: 0, y: 0, width: width as i32, height: height as i32 }
+    }
+}
+
 /// Enables that belong to no other group here (ENABLE_BIT saves them with the rest).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MiscEnables {
@@ -185,6 +204,7 @@ pub struct ServerState {
     pub viewport: ViewportGroup,
     pub depth: DepthGroup,
     pub color_buffer: ColorBufferGroup,
+    pub scissor: ScissorGroup,
     pub misc_enables: MiscEnables,
     pub sizes: RasterSizes,
     pub hints: Hints,
@@ -200,6 +220,7 @@ impl ServerState {
             viewport: ViewportGroup { x: 0, y: 0, width: width as i32, height: height as i32, near: 0.0, far: 1.0 },
             depth: DepthGroup::default(),
             color_buffer: ColorBufferGroup::default(),
+            scissor: ScissorGroup::new(width, height),
             misc_enables: MiscEnables::default(),
             sizes: RasterSizes::default(),
             hints: Hints::default(),

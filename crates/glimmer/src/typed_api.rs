@@ -233,6 +233,10 @@ impl Context {
     pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
         self.gl_viewport(x, y, width, height);
     }
+    /// glScissor (§4.1.2); enable the test with `enable(Capability::ScissorTest)`.
+    pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) -> GlResult {
+        self.submit(Command::Scissor { x, y, width, height })
+    }
     pub fn depth_range(&mut self, near: f64, far: f64) {
         self.gl_depth_range(near, far);
     }

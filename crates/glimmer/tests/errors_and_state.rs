@@ -172,9 +172,9 @@ fn get_conversions() {
     assert_eq!(m.as_integers()[0], i32::MAX);
     assert_eq!(m.as_integers()[12..15], [1073741823, i32::MIN, 0]);
     // Valid capabilities without an implementation are stored (MULTISAMPLE starts enabled), not errors.
-    assert!(c.gl_is_enabled(gl::MULTISAMPLE) && !c.gl_is_enabled(gl::SCISSOR_TEST));
-    c.gl_enable(gl::SCISSOR_TEST);
-    assert!(c.gl_is_enabled(gl::SCISSOR_TEST));
+    assert!(c.gl_is_enabled(gl::MULTISAMPLE) && !c.gl_is_enabled(gl::ALPHA_TEST));
+    c.gl_enable(gl::ALPHA_TEST);
+    assert!(c.gl_is_enabled(gl::ALPHA_TEST));
     assert_eq!(c.get_error(), None);
     assert_eq!(c.get(gl::DEPTH_BITS).unwrap().as_integers(), vec![24]);
     assert!(c.get(0x9999).is_none());

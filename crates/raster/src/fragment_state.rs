@@ -2,6 +2,8 @@
 
 use glimmer_state::{BlendFactor, DepthFunc};
 
+use crate::fixed::Rect;
+
 /// Everything after coverage and interpolation: colour sum, depth test, blending, masks.
 /// A `Scene` keeps one of these per batch of primitives that share it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,6 +22,8 @@ pub struct FragmentState {
     /// Flat shading: the colours of the provoking vertex (already copied into every vertex
     /// by geometry) are used as they are, without interpolation.
     pub flat: bool,
+    /// GL_SCISSOR_TEST with glScissor's box (§4.1.2); None when the test is disabled.
+    pub scissor: Option<ScissorBox>,
 }
 
 impl Default for FragmentState {
@@ -32,6 +36,34 @@ impl Default for FragmentState {
             color_mask: [true; 4],
             color_sum: false,
             flat: false,
+            scissor: None,
         }
+    }
+}
+
+/// glScissor's box in GL window coordinates (§4.1.2): the pixels with
+/// x ≤ x_w < x + width and y ≤ y_w < y + height, y measured up from the bottom row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ScissorBox {
+    pub x: i32,
+    pub y: i32,
+    pub width: i32,
+    pub height: i32,
+}
+
+impl ScissorBox {
+    /// The box in rasterizer coordinates (inclusive, y down: GL row y is rasterizer row
+    /// H − 1 − y) clipped to a `width`×`height` framebuffer; None when no pixel is left.
+    pub(crate) fn raster_rect(&self, width: i32, height: i32) -> Option<Rect> {
+        // i64: x + width may exceed i32 (glScissor takes any non-negative size).
+        let x0 = (self.x as i64).max(0);
+        let x1 = (self.x as i64 + self.width.max(0) as i64).min(width as i64) - 1;
+        let gl_y0 = (self.y as i64).max(0);
+        let gl_y1 = (self.y as i64 + self.height.max(0) as i64).min(height as i64) - 1;
+        if x0 > x1 || gl_y0 > gl_y1 {
+            return None;
+        }
+        let h = height as i64;
+        Some(Rect { x0: x0 as i32, x1: x1 as i32, y0: (h - 1 - gl_y1) as i32, y1: (h - 1 - gl_y0) as i32 })
     }
 }

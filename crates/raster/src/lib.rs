@@ -46,7 +46,7 @@ mod span;
 pub mod vertex;
 
 pub use fragment::{color_to_unorm8, depth_to_unorm};
-pub use fragment_state::FragmentState;
+pub use fragment_state::{FragmentState, ScissorBox};
 pub use glimmer_framebuffer::Framebuffer;
 pub use scene::Scene;
 pub use vertex::RasterVertex;

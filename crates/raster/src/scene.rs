@@ -5,13 +5,13 @@ use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
 use crate::prim::{ClearOp, Op};
 use crate::span::{BandTarget, run_tile};
-use crate::{FragmentState, RasterVertex};
+use crate::{FragmentState, RasterVertex, ScissorBox};
 use glimmer_framebuffer::Framebuffer;
 use rayon::prelude::*;
 
 #[derive(Clone, Copy, Debug)]
 enum Command {
-    Clear { color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4] },
+    Clear { color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4], scissor: Option<ScissorBox> },
     Triangle { state: u32, v: [RasterVertex; 3] },
     Line { state: u32, v: [RasterVertex; 2], width: f32 },
     Point { state: u32, v: RasterVertex, size: f32 },
@@ -47,10 +47,11 @@ impl Scene {
         Self::default()
     }
 
-    /// glClear of the whole framebuffer: `color` (clamped to \[0, 1\]) through `color_mask`,
-    /// and/or `depth` (clamped to \[0, 1\]).
-    pub fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4]) {
-        self.push(Command::Clear { color, depth, color_mask });
+    /// glClear: `color` (clamped to \[0, 1\]) through `color_mask`, and/or `depth` (clamped
+    /// to \[0, 1\]), of the whole framebuffer or, with the scissor test enabled, of the part
+    /// inside `scissor` (§4.2.3).
+    pub fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4], scissor: Option<ScissorBox>) {
+        self.push(Command::Clear { color, depth, color_mask, scissor });
     }
 
     pub fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
@@ -135,16 +136,30 @@ impl Scene {
         (self.states.len() - 1) as u32
     }
 
-    /// Set up the remaining commands, then bin everything in submission order, clipped to `fb`.
+    /// Set up the remaining commands, then bin everything in submission order, clipped to `fb`
+    /// and to each operation's scissor box. The scissor test (§4.1.2) is this clipping of
+    /// the rectangles rasterized, never a per-pixel test.
     fn prepare(&mut self, fb: &Framebuffer) {
         let (w, h) = (fb.width() as i32, fb.height() as i32);
         self.setup_pending();
         self.bins.reset(w, h);
-        for (index, op) in self.ops.iter().enumerate() {
+        let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
+        let within = |scissor: Option<ScissorBox>, r: Rect| match scissor {
+            None => Some(r),
+            Some(s) => s.raster_rect(w, h).and_then(|s| intersect(s, r)),
+        };
+        for (index, op) in self.ops.iter_mut().enumerate() {
             match op {
-                Some(Op::Clear(_)) => self.bins.add(index as u32, Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 }),
+                Some(Op::Clear(c)) => {
+                    if let Some(rect) = within(c.scissor, full) {
+                        c.rect = rect;
+                        self.bins.add(index as u32, rect);
+                    }
+                }
                 Some(Op::Prim(p)) => {
-                    if let Some(bbox) = p.bbox.clip_to(w, h) {
+                    let scissor = self.states[p.state as usize].scissor;
+                    if let Some(bbox) = p.bbox.clip_to(w, h).and_then(|b| within(scissor, b)) {
+                        p.bbox = bbox;
                         self.bins.add(index as u32, bbox);
                     }
                 }
@@ -218,8 +233,9 @@ impl Scene {
 fn setup_command(cmd: &Command, states: &[FragmentState]) -> Option<Op> {
     let (w, h) = (UNCLIPPED, UNCLIPPED);
     let prim = match *cmd {
-        Command::Clear { color, depth, color_mask } => {
-            let op = ClearOp { color: color.map(clear_color_to_unorm8), color_mask, depth };
+        Command::Clear { color, depth, color_mask, scissor } => {
+            let rect = Rect { x0: 0, y0: 0, x1: -1, y1: -1 };
+            let op = ClearOp { color: color.map(clear_color_to_unorm8), color_mask, depth, scissor, rect };
             if op.depth.is_none() && (op.color.is_none() || color_mask == [false; 4]) {
                 return None;
             }
@@ -246,4 +262,10 @@ impl Geometry {
     fn of(fb: &Framebuffer) -> Geometry {
         Geometry { width: fb.width() as usize, height: fb.height() as i32, depth_bits: fb.depth_bits() }
     }
+}
+
+/// The pixels in both rectangles, if any.
+fn intersect(a: Rect, b: Rect) -> Option<Rect> {
+    let r = Rect { x0: a.x0.max(b.x0), y0: a.y0.max(b.y0), x1: a.x1.min(b.x1), y1: a.y1.min(b.y1) };
+    (r.x0 <= r.x1 && r.y0 <= r.y1).then_some(r)
 }

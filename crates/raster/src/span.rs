@@ -57,7 +57,11 @@ pub(crate) fn run_tile(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Opti
 fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Option<Op>], states: &[FragmentState]) {
     for &i in list {
         match &ops[i as usize] {
-            Some(Op::Clear(c)) => clear_rect(t, rect, c),
+            Some(Op::Clear(c)) => {
+                if let Some(r) = intersect(rect, c.rect) {
+                    clear_rect(t, r, c)
+                }
+            }
             Some(Op::Prim(p)) => draw_prim::<A>(t, rect, p, &states[p.state as usize]),
             None => {}
         }

@@ -1,7 +1,7 @@
 //! Hand-computed rasterization results (no Mesa needed).
 
 use glam::Vec4;
-use glimmer_raster::{FragmentState, Framebuffer, RasterVertex, Scene, color_to_unorm8, depth_to_unorm};
+use glimmer_raster::{FragmentState, Framebuffer, RasterVertex, Scene, ScissorBox, color_to_unorm8, depth_to_unorm};
 use glimmer_state::{BlendFactor, DepthFunc};
 
 /// A vertex at GL window position (x, y) (y up; [`GlScene`] converts it to rasterizer
@@ -37,8 +37,8 @@ impl GlScene {
         let v = self.gl(v);
         self.scene.point(st, v, size);
     }
-    fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, mask: [bool; 4]) {
-        self.scene.clear(color, depth, mask);
+    fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, mask: [bool; 4], scissor: Option<ScissorBox>) {
+        self.scene.clear(color, depth, mask, scissor);
     }
     fn is_empty(&self) -> bool {
         self.scene.is_empty()
@@ -180,7 +180,7 @@ fn depth_functions() {
         for write in [true, false] {
             let mut f = fb(4, 6);
             let mut s = GlScene::new(6);
-            s.clear(Some([0.0; 4]), Some(0.5), [true; 4]);
+            s.clear(Some([0.0; 4]), Some(0.5), [true; 4], None);
             let st = FragmentState { depth_test: true, depth_func: func, depth_write: write, ..Default::default() };
             for (band, z) in [0.25f32, 0.5, 0.75].into_iter().enumerate() {
                 let y0 = band as f32 * 2.0;
@@ -209,7 +209,7 @@ fn depth_functions() {
 fn depth_test_disabled_neither_tests_nor_writes() {
     let mut f = fb(4, 4);
     let mut s = GlScene::new(4);
-    s.clear(None, Some(0.0), [true; 4]);
+    s.clear(None, Some(0.0), [true; 4], None);
     // Depth test off: drawn although z = 0.9 > 0, and depth stays 0 (GL: no depth writes).
     let st = FragmentState { depth_test: false, ..Default::default() };
     quad(&mut s, &st, 4.0, 4.0, 0.9, [1.0; 4]);
@@ -242,7 +242,7 @@ fn blend_factors_in_8_bit() {
     for ((sf, df), want) in cases {
         let mut f = fb(4, 4);
         let mut s = GlScene::new(4);
-        s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4]);
+        s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4], None);
         let st = FragmentState { blend: Some((sf, df)), ..Default::default() };
         quad(&mut s, &st, 4.0, 4.0, 0.5, [0.8, 0.4, 0.2, 0.5]);
         s.render(&mut f);
@@ -254,9 +254,9 @@ fn blend_factors_in_8_bit() {
 fn colour_mask_on_clear_and_draw() {
     let mut f = fb(4, 4);
     let mut s = GlScene::new(4);
-    s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4]);
+    s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4], None);
     // Masked clear: only green and alpha change.
-    s.clear(Some([1.0, 0.0, 0.0, 0.0]), None, [false, true, false, true]);
+    s.clear(Some([1.0, 0.0, 0.0, 0.0]), None, [false, true, false, true], None);
     let st = FragmentState { color_mask: [true, false, false, false], ..Default::default() };
     quad(&mut s, &st, 4.0, 2.0, 0.5, [0.8, 0.4, 0.2, 0.5]);
     s.render(&mut f);
@@ -359,7 +359,7 @@ fn scene_reuse_and_is_empty() {
     let mut f = fb(4, 4);
     let mut s = GlScene::new(4);
     assert!(s.is_empty());
-    s.clear(Some([1.0, 0.0, 0.0, 1.0]), None, [true; 4]);
+    s.clear(Some([1.0, 0.0, 0.0, 1.0]), None, [true; 4], None);
     assert!(!s.is_empty());
     s.render(&mut f);
     assert!(s.is_empty());
@@ -390,7 +390,7 @@ fn thread_count_does_not_change_the_image() {
     let render = |threads: usize| {
         let mut f = Framebuffer::new(257, 190, 24).unwrap();
         let mut s = GlScene::new(190);
-        s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4]);
+        s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
         for (i, v) in scene_data.iter().enumerate() {
             let st = FragmentState {
                 depth_test: i % 3 == 0,
@@ -415,7 +415,7 @@ fn depth_test_without_depth_buffer_always_passes() {
     // GL: with no depth buffer the depth test passes unconditionally.
     let mut f = Framebuffer::new(4, 4, 0).unwrap();
     let mut s = GlScene::new(4);
-    s.clear(Some([0.0; 4]), Some(0.0), [true; 4]);
+    s.clear(Some([0.0; 4]), Some(0.0), [true; 4], None);
     let st = FragmentState { depth_test: true, depth_func: DepthFunc::Never, ..Default::default() };
     quad(&mut s, &st, 4.0, 4.0, 0.5, [1.0; 4]);
     s.render(&mut f);
@@ -427,7 +427,7 @@ fn sixteen_bit_depth() {
     let mut f = Framebuffer::new(4, 4, 16).unwrap();
     let mut s = GlScene::new(4);
     // Clear to 0.25: round(0.25·65535) = round(16383.75) = 16384.
-    s.clear(None, Some(0.25), [true; 4]);
+    s.clear(None, Some(0.25), [true; 4], None);
     let st = FragmentState { depth_test: true, depth_func: DepthFunc::Less, ..Default::default() };
     quad(&mut s, &st, 4.0, 2.0, 0.125, [1.0; 4]); // passes: 0.125 → round(8191.875) = 8192
     quad(&mut s, &st, 4.0, 4.0, 0.5, [0.0, 1.0, 0.0, 1.0]); // fails everywhere
@@ -468,8 +468,8 @@ fn chunked_rendering_matches_one_render() {
         let st = if i % 3 == 0 { &blend } else { &depth };
         if i == n / 2 {
             // A clear in the middle of a chunk.
-            s1.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(0.75), [true, false, true, true]);
-            s2.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(0.75), [true, false, true, true]);
+            s1.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(0.75), [true, false, true, true], None);
+            s2.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(0.75), [true, false, true, true], None);
         }
         s1.triangle(st, tri(i));
         s2.triangle(st, tri(i));
@@ -483,4 +483,83 @@ fn chunked_rendering_matches_one_render() {
     assert_eq!(renders, 2, "the scene was rendered in three chunks");
     assert!(one.color().iter().any(|&p| p != [0; 4]));
     assert!(one == chunked, "chunked rendering changed the image");
+}
+
+/// Every pixel of `f` is `inside` within the GL-window box [x0, x1) × [y0, y1) and `outside`
+/// elsewhere.
+fn assert_box(f: &Framebuffer, (x0, y0, x1, y1): (u32, u32, u32, u32), inside: [u8; 4], outside: [u8; 4]) {
+    for y in 0..f.height() {
+        for x in 0..f.width() {
+            let want = if (x0..x1).contains(&x) && (y0..y1).contains(&y) { inside } else { outside };
+            assert_eq!(f.pixel(x, y), want, "pixel ({x}, {y})");
+        }
+    }
+}
+
+#[test]
+fn scissored_clear_touches_exactly_the_box() {
+    // §4.2.3: glClear honours the scissor test. Box x 37..37+70 = 107, y 20..20+50 = 70 (GL,
+    // y up) in a 150×100 framebuffer: it straddles the 64-pixel tile edges at x = 64 and at
+    // rasterizer row 64 (GL y = 100 − 64 = 36). Colour 0.2 → 51, 0.6 → 153, 1.0 → 255.
+    let mut f = fb(150, 100);
+    let mut s = GlScene::new(100);
+    s.clear(Some([0.0, 0.0, 0.0, 1.0]), Some(1.0), [true; 4], None);
+    let scissor = ScissorBox { x: 37, y: 20, width: 70, height: 50 };
+    s.clear(Some([0.2, 0.6, 1.0, 1.0]), Some(0.25), [true; 4], Some(scissor));
+    s.render(&mut f);
+    assert_box(&f, (37, 20, 107, 70), [51, 153, 255, 255], [0, 0, 0, 255]);
+    // Depth cleared in the same box only: trunc(0.25·(2^24−1)) = 4194303 inside.
+    assert_eq!(f.depth()[20 * 150 + 37], 4194303);
+    assert_eq!(f.depth()[69 * 150 + 106], 4194303);
+    assert_eq!(f.depth()[20 * 150 + 36], 0xFF_FFFF);
+    assert_eq!(f.depth()[70 * 150 + 37], 0xFF_FFFF);
+}
+
+#[test]
+fn scissored_clear_partly_outside_and_empty() {
+    // A box from (−5, 90) of 20×1000 keeps x 0..15 and y 90..100 of a 40×100 framebuffer;
+    // a zero-width box clears nothing.
+    let mut f = fb(40, 100);
+    let mut s = GlScene::new(100);
+    s.clear(Some([0.0; 4]), None, [true; 4], None);
+    s.clear(Some([1.0; 4]), None, [true; 4], Some(ScissorBox { x: -5, y: 90, width: 20, height: 1000 }));
+    s.clear(Some([1.0, 0.0, 0.0, 1.0]), None, [true; 4], Some(ScissorBox { x: 3, y: 3, width: 0, height: 10 }));
+    s.clear(Some([1.0, 0.0, 0.0, 1.0]), None, [true; 4], Some(ScissorBox { x: 50, y: 3, width: 10, height: 10 }));
+    s.render(&mut f);
+    assert_box(&f, (0, 90, 15, 100), [255; 4], [0; 4]);
+}
+
+#[test]
+fn scissored_triangle_line_and_point_stay_in_the_box() {
+    // A full-window quad (covers every pixel) drawn with the scissor box 37, 20, 70×50 covers
+    // exactly the box.
+    let white = [1.0; 4];
+    let scissor = Some(ScissorBox { x: 37, y: 20, width: 70, height: 50 });
+    let st = FragmentState { scissor, ..Default::default() };
+    let mut f = fb(150, 100);
+    let mut s = GlScene::new(100);
+    s.clear(Some([0.0; 4]), None, [true; 4], None);
+    quad(&mut s, &st, 150.0, 100.0, 0.5, white);
+    s.render(&mut f);
+    assert_box(&f, (37, 20, 107, 70), [255; 4], [0; 4]);
+
+    // A horizontal line along GL row 30 (y = 30.5, pixel centres) from x = 0.5 to 149.5 covers
+    // pixels x 0..149 of row 30 unscissored (the last one is excluded by the diamond rule),
+    // so scissored exactly x 37..106. A line along row 10 (below the box) draws nothing.
+    let mut f = fb(150, 100);
+    let mut s = GlScene::new(100);
+    s.clear(Some([0.0; 4]), None, [true; 4], None);
+    s.line(&st, [vert(0.5, 30.5, 0.5, 1.0, white), vert(149.5, 30.5, 0.5, 1.0, white)], 1.0);
+    s.line(&st, [vert(0.5, 10.5, 0.5, 1.0, white), vert(149.5, 10.5, 0.5, 1.0, white)], 1.0);
+    s.render(&mut f);
+    assert_box(&f, (37, 30, 107, 31), [255; 4], [0; 4]);
+
+    // A point of size 9 centred on pixel (38, 21) covers x 34..42, y 17..25; the box keeps
+    // x 37..42, y 20..25.
+    let mut f = fb(150, 100);
+    let mut s = GlScene::new(100);
+    s.clear(Some([0.0; 4]), None, [true; 4], None);
+    s.point(&st, vert(38.5, 21.5, 0.5, 1.0, white), 9.0);
+    s.render(&mut f);
+    assert_box(&f, (37, 20, 43, 26), [255; 4], [0; 4]);
 }

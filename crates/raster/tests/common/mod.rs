@@ -137,11 +137,11 @@ pub fn run_ours(script: &str, threads: Option<usize>) -> Vec<Frame> {
                 for c in &mut clear_color {
                     *c = next().parse().unwrap();
                 }
-                scene.clear(Some(clear_color), None, st.color_mask);
+                scene.clear(Some(clear_color), None, st.color_mask, None);
             }
             "K" => {
                 let z: f64 = next().parse().unwrap();
-                scene.clear(None, Some(z), st.color_mask);
+                scene.clear(None, Some(z), st.color_mask, None);
             }
             "T" | "L" | "P" => {
                 let size: f32 = if cmd == "T" { 0.0 } else { next().parse().unwrap() };
