@@ -263,6 +263,10 @@ pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei
     with_gl(|gl| gl.gl_viewport(x, y, width, height));
 }
 #[unsafe(no_mangle)]
+pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    with_gl(|gl| gl.gl_scissor(x, y, width, height));
+}
+#[unsafe(no_mangle)]
 pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
     with_gl(|gl| gl.gl_depth_range(near_val, far_val));
 }

@@ -63,7 +63,7 @@ proc_table! {
     glMatrixMode, glLoadIdentity, glLoadMatrixf, glLoadMatrixd, glMultMatrixf, glMultMatrixd,
     glLoadTransposeMatrixf, glLoadTransposeMatrixd, glMultTransposeMatrixf, glMultTransposeMatrixd,
     glPushMatrix, glPopMatrix, glTranslatef, glTranslated, glRotatef, glRotated, glScalef, glScaled,
-    glFrustum, glOrtho, glViewport, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
+    glFrustum, glOrtho, glViewport, glScissor, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
     glDepthFunc, glDepthMask, glBlendFunc, glColorMask, glPushAttrib, glPopAttrib, glBegin, glEnd,
     glFinish, glFlush,
     // gl_unsupported.rs
