@@ -1,11 +1,17 @@
 //! Vertex batch → transform → lighting → geometry → raster scene.
 
+use std::ops::Range;
+
 use glimmer_geometry::{DrawScratch, NormalTransform, PrimitiveState, Viewport};
 use glimmer_lighting::LightingSetup;
 use glimmer_raster::FragmentState;
 use glimmer_state::{LightingState, Mat4, PrimitiveMode, Vec4, VertexColors};
 
+use crate::vertex_batch::VertexBatch;
 use crate::Context;
+
+/// How many independent primitives of one draw call go to the scene at a time.
+const PRIMITIVES_PER_PART: usize = 8192;
 
 /// Per-draw invariants, rebuilt only when the state they come from changes.
 #[derive(Default)]
@@ -84,36 +90,68 @@ impl Context {
     /// Draw the whole batch as `mode` (with `indices` into it, or in order), then empty it.
     pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, indices: Option<&[u32]>) {
         self.light_pending();
-        let fragment = self.fragment_state();
-        let primitive = self.primitive_state();
-        let viewport = self.viewport_state();
-        let batch = &self.batch;
+        let batch = std::mem::take(&mut self.batch);
+        let mut identity = std::mem::take(&mut self.cache.identity);
         // Mesa llvmpipe replays display lists as indexed draws, and its indexed path splits smooth
         // quads along the other diagonal than its in-order path: replay lists with identity indices.
-        let cache = &mut self.cache;
         let indices = match indices {
             None if self.lists.nesting > 0 => {
-                let n = batch.len() as u32;
-                if cache.identity.len() < n as usize {
-                    cache.identity = (0..n).collect();
+                let n = batch.len();
+                if identity.len() < n {
+                    identity = (0..n as u32).collect();
                 }
-                Some(&cache.identity[..n as usize])
+                Some(&identity[..n])
             }
             other => other,
         };
+        // A very large draw of independent primitives goes to the scene in parts, so that full
+        // chunks can be rasterized (in order, same image) while the rest is still being set up,
+        // and the scene's memory stays bounded. Modes whose primitives share vertices, and quads
+        // (whose split depends on Mesa's draw segments), are drawn whole.
+        let part = match mode {
+            PrimitiveMode::Points => 1,
+            PrimitiveMode::Lines => 2,
+            PrimitiveMode::Triangles => 3,
+            _ => 0,
+        } * PRIMITIVES_PER_PART;
+        let n = batch.len();
+        match indices {
+            Some(idx) if part > 0 && idx.len() > part => {
+                for chunk in idx.chunks(part) {
+                    self.draw_part(mode, &batch, 0..n, Some(chunk));
+                }
+            }
+            None if part > 0 && n > part => {
+                for start in (0..n).step_by(part) {
+                    self.draw_part(mode, &batch, start..(start + part).min(n), None);
+                }
+            }
+            _ => self.draw_part(mode, &batch, 0..n, indices),
+        }
+        self.cache.identity = identity;
+        let mut batch = batch;
+        batch.clear();
+        self.batch = batch;
+    }
+
+    /// Hand vertices `range` of `batch` (with `indices` relative to the range's start) to
+    /// geometry, then start rasterizing if the scene holds a full chunk.
+    fn draw_part(&mut self, mode: PrimitiveMode, batch: &VertexBatch, range: Range<usize>, indices: Option<&[u32]>) {
+        let fragment = self.fragment_state();
+        let primitive = self.primitive_state();
+        let viewport = self.viewport_state();
         glimmer_geometry::draw_with_scratch(
-            &mut cache.draw,
+            &mut self.cache.draw,
             mode,
-            &batch.clip,
-            &batch.lit,
-            Some(&batch.edge_flags),
+            &batch.clip[range.clone()],
+            &batch.lit[range.clone()],
+            Some(&batch.edge_flags[range]),
             indices,
             &primitive,
             &viewport,
             &fragment,
             &mut self.scene,
         );
-        self.batch.clear();
         // Render in chunks (same image: tiles still run their commands in order): bounded
         // scene memory, and each full chunk is rasterized on the raster thread while this
         // thread goes on with the next one.

@@ -43,3 +43,57 @@ fn background_chunks_give_the_synchronous_image() {
     assert!(background.chunks(4).any(|p| p[..3] != [0, 0, 0]), "something is drawn");
     assert_eq!(background, synchronous);
 }
+
+/// The same blended, depth-tested triangles as one huge draw call (which the context hands to the
+/// scene in parts of 8192 triangles, rasterizing full chunks meanwhile) and as one draw call per
+/// triangle: identical images, for indexed and in-order draws.
+#[test]
+fn one_huge_draw_in_parts_gives_the_image_of_separate_draws() {
+    use glimmer::{ArrayData, Vec4};
+    let mut seed = 777u32;
+    let mut rnd = move || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+    };
+    let n = 3 * 30_000;
+    let positions: Vec<Vec4> = (0..n).map(|_| Vec4::new(rnd(), rnd(), rnd(), 1.0)).collect();
+    let colors: Vec<Vec4> = (0..n).map(|_| Vec4::new(rnd() * 0.5 + 0.5, rnd() * 0.5 + 0.5, 0.5, 0.4)).collect();
+    let setup = |c: &mut Context| {
+        c.gl_enable(gl::BLEND);
+        c.gl_blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
+        c.gl_enable(gl::DEPTH_TEST);
+        c.gl_depth_func(gl::LEQUAL);
+        c.gl_clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    };
+    let data = |range: std::ops::Range<usize>| ArrayData {
+        positions: positions[range.clone()].to_vec(),
+        normals: None,
+        colors: Some(colors[range].to_vec()),
+        edge_flags: None,
+    };
+    // Indexed, reversed order, in one call.
+    let mut whole = Context::new(80, 80).unwrap();
+    setup(&mut whole);
+    let reversed: Vec<u32> = (0..n as u32).rev().collect();
+    whole.gl_draw_array_data(gl::TRIANGLES, data(0..n), Some(reversed));
+    // In order, in one call.
+    let mut in_order = Context::new(80, 80).unwrap();
+    setup(&mut in_order);
+    in_order.gl_draw_array_data(gl::TRIANGLES, data(0..n), None);
+    // One call per triangle, in the reversed order.
+    let mut separate = Context::new(80, 80).unwrap();
+    setup(&mut separate);
+    for t in (0..n / 3).rev() {
+        separate.gl_draw_array_data(gl::TRIANGLES, data(3 * t..3 * t + 3), Some(vec![2, 1, 0]));
+    }
+    let mut separate_in_order = Context::new(80, 80).unwrap();
+    setup(&mut separate_in_order);
+    for t in 0..n / 3 {
+        separate_in_order.gl_draw_array_data(gl::TRIANGLES, data(3 * t..3 * t + 3), None);
+    }
+    let image = |c: &mut Context| c.framebuffer().read_rgba8(0, 0, 80, 80);
+    let w = image(&mut whole);
+    assert!(w.chunks(4).any(|p| p[..3] != [0, 0, 0]), "something is drawn");
+    assert_eq!(w, image(&mut separate));
+    assert_eq!(image(&mut in_order), image(&mut separate_in_order));
+}
