@@ -2,8 +2,9 @@
 //! lanes auto-vectorises (no libm call, no table lookup, no branch).
 //!
 //! Evaluated in double precision as 2^(y·log2 x): log2 from the atanh series of
-//! (m−1)/(m+1) with m ∈ [√½, √2), 2^r from its Taylor series on r ∈ [−½, ½]. Both series are
-//! truncated far below f32 resolution (relative error < 1e-8 before the final rounding to
+//! (m−1)/(m+1) with m ∈ [√½, √2), 2^r on r ∈ [−½, ½], both as short polynomials fitted
+//! offline (Chebyshev interpolants: fewer terms than the Taylor series for the same error),
+//! accurate far below f32 resolution (relative error < 1e-8 before the final rounding to
 //! f32), so the result is powf's to within an f32 rounding step (tested against `powf` in
 //! tests/pow.rs). Mesa llvmpipe also uses its own exp2/log2 approximation, not libm.
 
@@ -21,7 +22,26 @@ const TWO_52_BITS: u64 = 0x4330_0000_0000_0000;
 const TWO_52: f64 = 4_503_599_627_370_496.0;
 /// 1.5·2^52: adding and subtracting it rounds to the nearest integer (|t| < 2^51).
 const ROUNDER: f64 = 6_755_399_441_055_744.0;
-const INV_LN2_X2: f64 = 2.0 / std::f64::consts::LN_2;
+/// log2 m = f·(Σ LOG2_SERIES[i]·z^i), z = f²: 2/ln 2 times (1, and the degree-3 Chebyshev
+/// interpolant of h(z) = Σ z^(k−1)/(2k+1) on [0, ((√2−1)/(√2+1))²]), computed offline
+/// (exact Vandermonde solve at the 4 Chebyshev nodes).
+const LOG2_SERIES: [f64; 5] = [
+    2.0 / std::f64::consts::LN_2,
+    0.961_796_692_307_710_4,
+    0.577_079_774_132_487_3,
+    0.411_901_276_041_898_13,
+    0.336_587_493_584_036_8,
+];
+/// 2^r ≈ 1 + r·Σ EXP2_Q[i]·r^i: the degree-5 Chebyshev interpolant of (2^r − 1)/r on
+/// [−½, ½], computed offline like LOG2_SERIES.
+const EXP2_Q: [f64; 6] = [
+    0.693_147_188_026_228_7,
+    0.240_226_507_605_678_46,
+    0.055_503_571_142_191_58,
+    0.009_618_082_557_301_932,
+    0.001_339_086_336_462_520_6,
+    0.000_154_531_629_397_074_92,
+];
 
 /// x^y for finite x > 0 and finite y (the callers guarantee both; x = 0, where the lighting
 /// equation wants 0 or 1, is handled by them).
@@ -48,15 +68,16 @@ pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; 
         let m = f64::from_bits((shifted & MANTISSA).wrapping_add(SQRT_HALF_BITS));
         // Integer → f64 without a conversion instruction (vectorises on SSE2/AVX2).
         let e = f64::from_bits(TWO_52_BITS | (shifted >> 52)) - (TWO_52 + 1023.0);
-        // ln m = 2·atanh(f), f = (m−1)/(m+1) ∈ [−0.172, 0.172]: the series to f^11 (the rest is
-        // < f^12/13 < 5e-11 relative: after ·y ≤ 128 an error < 3e-9 in the result's log, far
-        // below the f32 rounding step of 6e-8).
+        // log2 m = (2/ln 2)·atanh(f) = f·(2/ln 2)·(1 + z·h(z)), f = (m−1)/(m+1) ∈ [−0.172, 0.172],
+        // z = f²: h (the series 1/3 + z/5 + z²/7 + …) by a degree-3 Chebyshev fit on
+        // [0, 0.02944] (LOG_H; relative error < 1.7e-11 on 1 + z·h, so < 1e-9 in y·log2 x for
+        // y ≤ 128, far below the f32 rounding step of 6e-8), 2/ln 2 folded into the coefficients.
         let f = (m - 1.0) / (m + 1.0);
-        let f2 = f * f;
-        let series = 1.0
-            + f2 * (1.0 / 3.0
-                + f2 * (1.0 / 5.0 + f2 * (1.0 / 7.0 + f2 * (1.0 / 9.0 + f2 * (1.0 / 11.0)))));
-        let log2_x = e + f * series * INV_LN2_X2;
+        let z = f * f;
+        let series = LOG2_SERIES[0]
+            + z * (LOG2_SERIES[1]
+                + z * (LOG2_SERIES[2] + z * (LOG2_SERIES[3] + z * LOG2_SERIES[4])));
+        let log2_x = e + f * series;
         // 2^t, t clamped so that 2^k stays a normal f64 (beyond, the f32 result is 0 or ∞ anyway).
         let v = y * log2_x;
         let v = if v > -1020.0 { v } else { -1020.0 };
@@ -72,16 +93,13 @@ pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; 
                 .wrapping_add(1023)
                 .wrapping_shl(52),
         );
-        // e^u, u = r·ln2 ∈ [−0.347, 0.347]: Taylor to u^8 (the rest is < 0.347^9/9! < 2e-10
-        // relative).
-        let u = r * std::f64::consts::LN_2;
+        // 2^r, r ∈ [−½, ½]: 1 + r·q(r), q = (2^r − 1)/r by a degree-5 Chebyshev fit (EXP2_Q;
+        // relative error < 5.1e-9 on [−½, ½]). The constant term is exactly 1, so integer
+        // exponents (r = 0) give exact powers of two.
         let p = 1.0
-            + u * (1.0
-                + u * (1.0 / 2.0
-                    + u * (1.0 / 6.0
-                        + u * (1.0 / 24.0
-                            + u * (1.0 / 120.0
-                                + u * (1.0 / 720.0 + u * (1.0 / 5040.0 + u * (1.0 / 40320.0))))))));
+            + r * (EXP2_Q[0]
+                + r * (EXP2_Q[1]
+                    + r * (EXP2_Q[2] + r * (EXP2_Q[3] + r * (EXP2_Q[4] + r * EXP2_Q[5])))));
         t[j] = p * scale;
     }
     for j in 0..N {
@@ -138,6 +156,28 @@ mod tests {
                 let (ours, libm) = (pow_positive(x, y), x.powf(y));
                 if libm >= f32::MIN_POSITIVE {
                     let ulps = (ours.to_bits() as i64 - libm.to_bits() as i64).abs();
+                    worst = worst.max(ulps);
+                }
+            }
+        }
+        assert!(worst <= 1, "worst {worst} ulps");
+    }
+
+    /// Where highlights are (x close to 1) and where results are small (large exponents), on
+    /// finer grids than the one above: x = 1 − i·2^-16 and x = i/2^12, y in steps of 1/16.
+    #[test]
+    fn within_one_ulp_of_powf_near_one_and_for_large_exponents() {
+        let mut worst = 0;
+        let xs = (0..4096)
+            .map(|i| 1.0 - i as f32 / 65536.0)
+            .chain((1..=4096).map(|i| i as f32 / 4096.0));
+        for x in xs {
+            for k in 0..=2048 {
+                let y = k as f32 / 16.0;
+                let (ours, libm) = (pow_positive(x, y), x.powf(y));
+                if libm >= f32::MIN_POSITIVE {
+                    let ulps = (ours.to_bits() as i64 - libm.to_bits() as i64).abs();
+                    assert!(ulps <= 1, "{x}^{y}: {ours} vs powf {libm}");
                     worst = worst.max(ulps);
                 }
             }
