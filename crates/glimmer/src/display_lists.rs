@@ -62,21 +62,23 @@ impl DisplayLists {
         if range == 0 {
             return Ok(0);
         }
+        // The first run of `range` consecutive unused names, scanning up from 1.
         let range = range as u32;
-        let mut first = 1u32;
-        'search: loop {
-            let Some(last) = first.checked_add(range - 1) else { return Ok(0) };
-            for name in first..=last {
-                if self.is_list(name) {
-                    first = name + 1;
-                    continue 'search;
-                }
+        let (mut first, mut free) = (1u32, 0u32);
+        let mut name = 1u32;
+        while free < range {
+            if self.is_list(name) {
+                (first, free) = (name.wrapping_add(1), 0);
+            } else {
+                free += 1;
             }
-            for name in first..=last {
-                self.reserved.insert(name);
+            if free < range {
+                let Some(next) = name.checked_add(1) else { return Ok(0) };
+                name = next;
             }
-            return Ok(first);
         }
+        self.reserved.extend(first..=name);
+        Ok(first)
     }
 
     pub fn is_list(&self, name: u32) -> bool {

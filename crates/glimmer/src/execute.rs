@@ -247,13 +247,13 @@ impl Context {
             Command::ColorMask(mask) => self.state.color_buffer.color_mask = mask,
             Command::Hint { target, mode } => self.hint(target, mode)?,
             Command::PointSize(size) => {
-                if !(size > 0.0) {
+                if size.is_nan() || size <= 0.0 {
                     return Err(GlError::InvalidValue);
                 }
                 self.state.sizes.point_size = size;
             }
             Command::LineWidth(width) => {
-                if !(width > 0.0) {
+                if width.is_nan() || width <= 0.0 {
                     return Err(GlError::InvalidValue);
                 }
                 self.state.sizes.line_width = width;
@@ -385,32 +385,28 @@ impl Context {
 
     /// Draw vertex-array data; attributes without an array take the current value (§2.8).
     pub(crate) fn draw_array_data(&mut self, mode: PrimitiveMode, data: &ArrayData, indices: Option<&[u32]>) {
-        self.batch.clear();
-        let c = self.state.current;
         let n = data.positions.len();
-        self.batch.object.extend_from_slice(&data.positions);
-        match &data.normals {
-            Some(v) => self.batch.normals.extend_from_slice(&v[..n.min(v.len())]),
-            None => {}
-        }
-        self.batch.normals.resize(n, c.normal);
-        match &data.colors {
-            Some(v) => self.batch.colors.extend_from_slice(&v[..n.min(v.len())]),
-            None => {}
-        }
-        self.batch.colors.resize(n, c.color);
-        match &data.edge_flags {
-            Some(v) => self.batch.edge_flags.extend_from_slice(&v[..n.min(v.len())]),
-            None => {}
-        }
-        self.batch.edge_flags.resize(n, c.edge_flag);
         // An index beyond the data is undefined in GL; glimmer draws nothing rather than read out of bounds.
         if indices.is_some_and(|idx| idx.iter().any(|&i| i as usize >= n)) {
-            self.batch.clear();
             return;
         }
+        let c = self.state.current;
+        let b = &mut self.batch;
+        b.clear();
+        b.object.extend_from_slice(&data.positions);
+        fill_attribute(&mut b.normals, data.normals.as_deref(), n, c.normal);
+        fill_attribute(&mut b.colors, data.colors.as_deref(), n, c.color);
+        fill_attribute(&mut b.edge_flags, data.edge_flags.as_deref(), n, c.edge_flag);
         self.draw_batch(mode, indices);
     }
+}
+
+/// `n` values of one attribute: the array's (as far as it goes), then the current value.
+fn fill_attribute<T: Copy>(out: &mut Vec<T>, array: Option<&[T]>, n: usize, current: T) {
+    if let Some(v) = array {
+        out.extend_from_slice(&v[..n.min(v.len())]);
+    }
+    out.resize(n, current);
 }
 
 fn light_index(light: u32) -> GlResult<usize> {

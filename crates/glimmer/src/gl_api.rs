@@ -204,10 +204,10 @@ impl Context {
         self.outside_begin_end().is_ok() && self.lists.is_list(name)
     }
     pub fn gl_delete_lists(&mut self, first: u32, range: i32) {
-        if self.outside_begin_end().is_ok() {
-            if let Err(e) = self.lists.delete(first, range) {
-                self.record_error(e);
-            }
+        if self.outside_begin_end().is_ok()
+            && let Err(e) = self.lists.delete(first, range)
+        {
+            self.record_error(e);
         }
     }
     pub fn gl_new_list(&mut self, name: u32, mode: u32) {
