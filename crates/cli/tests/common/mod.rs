@@ -13,8 +13,12 @@ pub fn examples_dir() -> PathBuf {
 }
 
 /// A fresh empty directory under the target dir.
+/// A fresh directory for one call: unique per process and per call, since tests run in parallel
+/// and several of them render the same example.
 pub fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("glimmer-cli-test-{}-{name}", std::process::id()));
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("glimmer-cli-test-{}-{call}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
