@@ -14,6 +14,14 @@ use crate::raster_thread::RasterThread;
 use crate::server_state::ServerState;
 use crate::vertex_batch::VertexBatch;
 
+/// The framebuffer's size and depth bits (also known while the framebuffer is on the raster thread).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct FramebufferFormat {
+    pub width: u32,
+    pub height: u32,
+    pub depth_bits: u32,
+}
+
 /// A GL 1.x rendering context with its own framebuffer. No global state: create as many as you like.
 ///
 /// Calls follow the GL functions one to one (see the `gl_*`-style methods in `gl_api` and the typed
@@ -30,7 +38,11 @@ pub struct Context {
     pub(crate) begin_mode: Option<PrimitiveMode>,
     pub(crate) batch: VertexBatch,
     pub(crate) lists: DisplayLists,
+    /// The pixels; while a chunk is rasterized in the background, a 1×1 stand-in (see
+    /// `raster_thread`): read the size and depth bits from `format`, the pixels only after
+    /// [`Context::flush_scene`].
     pub(crate) framebuffer: Framebuffer,
+    pub(crate) format: FramebufferFormat,
     pub(crate) scene: Scene,
     pub(crate) cache: PipelineCache,
     /// The chunk of the scene being rasterized in the background (see `raster_thread`).
@@ -61,6 +73,7 @@ impl Context {
             batch: VertexBatch::default(),
             lists: DisplayLists::default(),
             framebuffer,
+            format: FramebufferFormat { width, height, depth_bits },
             scene: Scene::new(),
             cache: PipelineCache::default(),
             raster_thread: RasterThread::default(),
@@ -73,20 +86,21 @@ impl Context {
     /// OSMesaMakeCurrent with a new buffer). Pending drawing is finished first. The viewport is
     /// not changed, as in GL.
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), FramebufferError> {
-        if width == self.framebuffer.width() && height == self.framebuffer.height() {
+        if width == self.format.width && height == self.format.height {
             return Ok(());
         }
         self.flush_scene();
-        self.framebuffer = Framebuffer::new(width, height, self.framebuffer.depth_bits())?;
+        self.framebuffer = Framebuffer::new(width, height, self.format.depth_bits)?;
+        self.format = FramebufferFormat { width, height, depth_bits: self.format.depth_bits };
         Ok(())
     }
 
     pub fn width(&self) -> u32 {
-        self.framebuffer.width()
+        self.format.width
     }
 
     pub fn height(&self) -> u32 {
-        self.framebuffer.height()
+        self.format.height
     }
 
     /// glGetError: the first error since the last call, or None; clears it.

@@ -329,7 +329,7 @@ impl Context {
         }
         let color = (mask & gl::COLOR_BUFFER_BIT != 0).then(|| self.state.color_buffer.clear_color.to_array());
         // §4.2.3: clearing honours the depth write mask and the colour mask.
-        let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.state.depth.write_mask && self.framebuffer.depth_bits() > 0)
+        let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.state.depth.write_mask && self.format.depth_bits > 0)
             .then_some(self.state.depth.clear_depth);
         if color.is_some() || depth.is_some() {
             // §4.2.3: the scissor test applies to clears.

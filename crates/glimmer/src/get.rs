@@ -100,7 +100,7 @@ impl Context {
         }
         let s = &self.state;
         let l = &s.lighting.lighting;
-        let fb = &self.framebuffer;
+        let fb = &self.format;
         Ok(match pname {
             gl::CURRENT_COLOR => Normalized(v4(s.current.color)),
             gl::CURRENT_SECONDARY_COLOR => Normalized(v4(s.current.secondary_color)),
@@ -142,7 +142,7 @@ impl Context {
             gl::DEPTH_FUNC => Enums(vec![s.depth.func.to_gl()]),
             gl::DEPTH_WRITEMASK => Booleans(vec![s.depth.write_mask]),
             gl::DEPTH_CLEAR_VALUE => Normalized(vec![s.depth.clear_depth]),
-            gl::DEPTH_BITS => Integers(vec![fb.depth_bits() as i64]),
+            gl::DEPTH_BITS => Integers(vec![fb.depth_bits as i64]),
             gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => Integers(vec![8]),
             gl::STENCIL_BITS | gl::INDEX_BITS | gl::ACCUM_RED_BITS | gl::ACCUM_GREEN_BITS | gl::ACCUM_BLUE_BITS
             | gl::ACCUM_ALPHA_BITS | gl::AUX_BUFFERS => Integers(vec![0]),

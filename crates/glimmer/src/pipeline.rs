@@ -13,6 +13,12 @@ use crate::Context;
 /// How many independent primitives of one draw call go to the scene at a time.
 const PRIMITIVES_PER_PART: usize = 8192;
 
+/// Stored scene commands after which the scene is handed to the raster thread. Smaller chunks
+/// shorten the start of a frame when only this thread works and the end when only the raster
+/// works, and bound memory (16 Ki: 19.5 MB peak RSS on spheres_8lights, 4 Ki: 14.2 MB, speed
+/// within noise); each chunk costs a pass over every tile's bin list.
+const CHUNK_COMMANDS: usize = 4096;
+
 /// Per-draw invariants, rebuilt only when the state they come from changes.
 #[derive(Default)]
 pub struct PipelineCache {
@@ -155,7 +161,7 @@ impl Context {
         // Render in chunks (same image: tiles still run their commands in order): bounded
         // scene memory, and each full chunk is rasterized on the raster thread while this
         // thread goes on with the next one.
-        if self.scene.wants_render() {
+        if self.scene.len() >= CHUNK_COMMANDS {
             self.render_scene_in_background();
         }
     }
@@ -166,7 +172,7 @@ impl Context {
         let color = &s.color_buffer;
         FragmentState {
             // §4.1.5: with no depth buffer the depth test always passes and nothing is written.
-            depth_test: s.depth.test_enabled && self.framebuffer.depth_bits() > 0,
+            depth_test: s.depth.test_enabled && self.format.depth_bits > 0,
             depth_func: s.depth.func,
             depth_write: s.depth.write_mask,
             blend: color.blend_enabled.then_some((color.blend_src, color.blend_dst)),
@@ -200,7 +206,7 @@ impl Context {
             height: v.height,
             near: v.near,
             far: v.far,
-            framebuffer_height: self.framebuffer.height() as i32,
+            framebuffer_height: self.format.height as i32,
         }
     }
 }

@@ -4,9 +4,9 @@
 //! Chunks are rendered strictly one after the other, in submission order (a new chunk starts
 //! only after the previous one has finished), so the image is the same as rendering
 //! everything at glFinish, whatever the thread count. While a chunk is in flight the context
-//! holds a placeholder framebuffer of the same size and depth bits (so queries of the size and
-//! depth bits still work); every path that reads or replaces the pixels goes through
-//! [`Context::flush_scene`], which waits for the chunk first.
+//! holds a 1×1 stand-in framebuffer (size and depth bits are read from `Context::format`);
+//! every path that reads or replaces the pixels goes through [`Context::flush_scene`], which
+//! waits for the chunk first.
 
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
@@ -22,7 +22,7 @@ pub(crate) struct RasterThread {
     in_flight: Option<JoinHandle<(Scene, Framebuffer)>>,
     /// A rendered (empty) scene, kept for its allocations.
     spare_scene: Option<Scene>,
-    /// Stands in for the framebuffer while it is on the background thread.
+    /// Stands in (1×1) for the framebuffer while it is on the background thread.
     placeholder: Option<Framebuffer>,
 }
 
@@ -33,11 +33,9 @@ impl Context {
         if self.scene.is_empty() {
             return;
         }
-        let fb = &self.framebuffer;
-        let (w, h, bits) = (fb.width(), fb.height(), fb.depth_bits());
         let placeholder = match self.raster_thread.placeholder.take() {
-            Some(p) if p.width() == w && p.height() == h && p.depth_bits() == bits => p,
-            _ => match Framebuffer::new(w, h, bits) {
+            Some(p) => p,
+            _ => match Framebuffer::new(1, 1, 0) {
                 Ok(p) => p,
                 // No memory for the stand-in: render here instead.
                 Err(_) => return self.scene.render(&mut self.framebuffer),

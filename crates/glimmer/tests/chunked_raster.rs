@@ -28,8 +28,14 @@ fn draw(c: &mut Context, finish_every: Option<usize>) -> Vec<u8> {
             c.finish();
         }
         if t == TRIANGLES / 2 {
-            // Queries of the framebuffer's format work while a chunk is in flight.
+            // Queries of the framebuffer's format work while a chunk is in flight (the context
+            // then holds only a 1×1 stand-in for the pixels).
             assert!(matches!(c.get_state(gl::DEPTH_BITS), Ok(StateValue::Integers(v)) if v == [24]));
+            assert_eq!((c.width(), c.height()), (96, 96));
+        }
+        if t == TRIANGLES / 4 {
+            // A depth clear in mid-frame (it needs the depth bits while a chunk is in flight).
+            c.gl_clear(gl::DEPTH_BUFFER_BIT);
         }
     }
     c.finish();
