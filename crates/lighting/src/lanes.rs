@@ -21,6 +21,8 @@ use glimmer_state::{Vec3, Vec4, VertexColors};
 pub(crate) const LANES: usize = 8;
 type Lanes = [f32; LANES];
 type Lanes3 = [Lanes; 3];
+/// Per-lane masks: all ones or zero.
+type Mask = [u32; LANES];
 
 const ZERO: Lanes = [0.0; LANES];
 
@@ -42,16 +44,45 @@ fn dot(a: &Lanes3, b: &Lanes3, out: &mut Lanes) {
     }
 }
 
-/// glam's `normalize_or_zero` lane by lane.
+/// One lane of a mask: all ones where `b`, else zero.
+#[inline(always)]
+fn mask(b: bool) -> u32 {
+    (b as u32).wrapping_neg()
+}
+
+/// `x` where the mask lane is set, else +0 (a bit AND: stays vectorised where a select on a
+/// float would not).
+#[inline(always)]
+fn keep(x: f32, m: u32) -> f32 {
+    f32::from_bits(x.to_bits() & m)
+}
+
+/// Is any lane of the mask set?
+#[inline(always)]
+fn any(m: &Mask) -> bool {
+    m.iter().fold(0, |a, &b| a | b) != 0
+}
+
+/// Mask of 0 < x < ∞ (false for NaN), as two integer compares on the bits: written on floats,
+/// LLVM turns the pair of compares into a floating-point class test that it then evaluates
+/// lane by lane in scalar code.
+#[inline(always)]
+fn positive_finite(x: f32) -> u32 {
+    let b = x.to_bits() as i32;
+    mask((b > 0) & (b < 0x7f80_0000))
+}
+
+/// glam's `normalize_or_zero` lane by lane (`rcp.is_finite() && rcp > 0` as
+/// [`positive_finite`]).
 #[inline(always)]
 fn normalize_or_zero(v: &mut Lanes3) {
     for j in 0..LANES {
         let (x, y, z) = (v[0][j], v[1][j], v[2][j]);
         let rcp = 1.0 / ((x * x) + (y * y) + (z * z)).sqrt();
-        let ok = rcp.is_finite() && rcp > 0.0;
-        v[0][j] = if ok { x * rcp } else { 0.0 };
-        v[1][j] = if ok { y * rcp } else { 0.0 };
-        v[2][j] = if ok { z * rcp } else { 0.0 };
+        let ok = positive_finite(rcp);
+        v[0][j] = keep(x * rcp, ok);
+        v[1][j] = keep(y * rcp, ok);
+        v[2][j] = keep(z * rcp, ok);
     }
 }
 
@@ -59,8 +90,10 @@ fn normalize_or_zero(v: &mut Lanes3) {
 /// with x > 0 (a light behind the whole block, a block outside a spot cone) no pow is computed
 /// and every lane is 0.
 #[inline(always)]
-fn pow_lanes(x: &Lanes, y: f32, wanted: &[bool; LANES], out: &mut Lanes) {
-    if !(0..LANES).any(|j| wanted[j] && x[j] > 0.0) {
+fn pow_lanes(x: &Lanes, y: f32, wanted: &Mask, out: &mut Lanes) {
+    let positive: Mask = core::array::from_fn(|j| mask(x[j] > 0.0));
+    let needed: Mask = core::array::from_fn(|j| positive[j] & wanted[j]);
+    if !any(&needed) {
         *out = ZERO;
         return;
     }
@@ -70,8 +103,7 @@ fn pow_lanes(x: &Lanes, y: f32, wanted: &[bool; LANES], out: &mut Lanes) {
     // Zero the other lanes with a bit mask: a select here would make the compiler move the
     // pow under a per-lane branch and give up vectorising it.
     for j in 0..LANES {
-        let keep = if x[j] > 0.0 { u32::MAX } else { 0 };
-        out[j] = f32::from_bits(p[j].to_bits() & keep);
+        out[j] = keep(p[j], positive[j]);
     }
 }
 
@@ -151,7 +183,7 @@ fn accumulate<const TRACK: bool>(
             sf[j] = if n_dot_h[j] > 0.0 { 1.0 } else { 0.0 };
         }
     } else {
-        let lit: [bool; LANES] = core::array::from_fn(|j| n_dot_vp[j] > 0.0);
+        let lit: Mask = core::array::from_fn(|j| mask(n_dot_vp[j] > 0.0));
         pow_lanes(n_dot_h, face.shininess, &lit, &mut sf);
     }
     for j in 0..LANES {
@@ -307,7 +339,7 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
                         + ((-geo.vp[2][j]) * sd.z);
                 }
                 if light.spot_exponent != 0.0 {
-                    let inside: [bool; LANES] = core::array::from_fn(|j| x[j] > light.cos_cutoff);
+                    let inside: Mask = core::array::from_fn(|j| mask(x[j] > light.cos_cutoff));
                     pow_lanes(&x, light.spot_exponent, &inside, &mut spot);
                 }
                 for j in 0..LANES {
