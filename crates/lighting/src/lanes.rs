@@ -1,11 +1,12 @@
 //! The batch kernel: the lighting equation for [`LANES`] vertices at a time, structure of
 //! arrays, so that every step is a loop over lanes that the compiler vectorises (pow
-//! included, see [`pow_positive`]).
+//! included, see [`pow_lanes`]).
 //!
 //! Every lane does exactly the f32 operations of the one-vertex formulation, in the same order
-//! (glam's `dot` is (x·x' + y·y') + z·z', `normalize_or_zero` multiplies by 1/length, …), and
-//! no multiply-add is fused (Rust never contracts a·b + c), so the result does not depend on
-//! the lane count or the instruction set.
+//! (glam's `dot` is (x·x' + y·y') + z·z', `normalize_or_zero` multiplies by 1/length, …),
+//! except for x^y (the scalar path uses `powf`, this one [`pow_lanes`]), and no multiply-add is
+//! fused (Rust never contracts a·b + c), so the result does not depend on the lane count or
+//! the instruction set.
 
 // Index loops over fixed-size lane arrays are the form the vectoriser handles best, and
 // `!(x > 0.0)` is meant: it is true for NaN.
@@ -13,7 +14,7 @@
 
 use crate::color_material::replace_tracked;
 use crate::explain::vertex_point;
-use crate::pow::pow_positive_lanes;
+use crate::pow::{UNIT_MAX, pow_positive_lanes, pow_unit_lanes};
 use crate::setup::{FaceSetup, LightingSetup, PreparedLight};
 use glimmer_state::{Vec3, Vec4, VertexColors};
 
@@ -86,9 +87,12 @@ fn normalize_or_zero(v: &mut Lanes3) {
     }
 }
 
-/// x^y where x > 0 and 0 where x ≤ 0 or NaN, for the whole block; when no lane is `wanted`
-/// with x > 0 (a light behind the whole block, a block outside a spot cone) no pow is computed
-/// and every lane is 0.
+/// x^y in the lanes that are `wanted` and have x > 0, 0 in the others (x ≤ 0 or NaN
+/// included), for the whole block; when no lane is `wanted` with x > 0 (a light behind the
+/// whole block, a block outside a spot cone) no pow is computed.
+///
+/// The usual bases (unit n·ĥ, spot cosines) go to the f32 pow (within 9.1e-8 of the exact
+/// power); anything else to the f64 one (within an f32 rounding of powf).
 #[inline(always)]
 fn pow_lanes(x: &Lanes, y: f32, wanted: &Mask, out: &mut Lanes) {
     let positive: Mask = core::array::from_fn(|j| mask(x[j] > 0.0));
@@ -97,13 +101,23 @@ fn pow_lanes(x: &Lanes, y: f32, wanted: &Mask, out: &mut Lanes) {
         *out = ZERO;
         return;
     }
-    let safe: Lanes = core::array::from_fn(|j| if x[j] > 0.0 { x[j] } else { 1.0 });
+    // Lanes whose power is not needed get x = 1 (any value in the domain would do).
+    let safe: Lanes = core::array::from_fn(|j| if needed[j] != 0 { x[j] } else { 1.0 });
+    let outside: Mask = core::array::from_fn(|j| {
+        mask(!((safe[j] >= f32::MIN_POSITIVE) & (safe[j] <= UNIT_MAX)))
+    });
     let mut p = ZERO;
-    pow_positive_lanes(&safe, y, &mut p);
+    if any(&outside) {
+        // n·ĥ > 1 (normals not of unit length) or a subnormal base: the f64 pow, within an
+        // f32 rounding of powf everywhere.
+        pow_positive_lanes(&safe, y, &mut p);
+    } else {
+        pow_unit_lanes(&safe, y, &mut p);
+    }
     // Zero the other lanes with a bit mask: a select here would make the compiler move the
     // pow under a per-lane branch and give up vectorising it.
     for j in 0..LANES {
-        out[j] = keep(p[j], positive[j]);
+        out[j] = keep(p[j], needed[j]);
     }
 }
 
@@ -413,5 +427,52 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
         } else {
             VertexColors::both(fp, fs)
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{LANES, Mask, ZERO, mask, pow_lanes};
+
+    const ALL: Mask = [u32::MAX; LANES];
+
+    #[test]
+    fn pow_lanes_zero_where_not_wanted_or_not_positive() {
+        let x = [0.5, 0.0, -0.5, f32::NAN, 0.5, 0.25, 0.5, 1.0];
+        let wanted: Mask = core::array::from_fn(|j| mask(j != 4));
+        let mut out = [9.0; LANES];
+        pow_lanes(&x, 2.0, &wanted, &mut out);
+        // 0.5² = 0.25, 0.25² = 1/16, 1² = 1: exact in the f32 pow.
+        assert_eq!(out, [0.25, 0.0, 0.0, 0.0, 0.0, 0.0625, 0.25, 1.0]);
+        // No lane wanted with x > 0: no pow, all 0.
+        let mut out = [9.0; LANES];
+        pow_lanes(&[0.0, -1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0], 2.0, &[0, 0, 0, 0, 0, 0, 0, u32::MAX], &mut out);
+        assert_eq!(out, ZERO);
+    }
+
+    #[test]
+    fn pow_lanes_bases_above_one_take_the_f64_pow() {
+        // One base of 3 (an unnormalised n·ĥ): the whole block goes to the f64 pow, within an f32
+        // rounding of powf.
+        let x = [3.0, 0.9, 0.5, 0.99, 0.1, 0.7, 0.3, 0.999];
+        let mut out = ZERO;
+        pow_lanes(&x, 40.0, &ALL, &mut out);
+        for j in 0..LANES {
+            let libm = x[j].powf(40.0);
+            let ulps = (out[j].to_bits() as i64 - libm.to_bits() as i64).abs();
+            assert!(ulps <= 1, "{}^40: {} vs powf {}", x[j], out[j], libm);
+        }
+        // (The f32 pow alone is 11 f32 steps off powf for 3^40: its error is relative to t.)
+        let mut unit = ZERO;
+        crate::pow::pow_unit_lanes(&x, 40.0, &mut unit);
+        let libm = 3f32.powf(40.0);
+        assert!((unit[0].to_bits() as i64 - libm.to_bits() as i64).abs() > 1);
+        // Without it, the f32 pow: within 1e-7 of powf's value.
+        let mut x = x;
+        x[0] = 0.95;
+        pow_lanes(&x, 40.0, &ALL, &mut out);
+        for j in 0..LANES {
+            assert!((out[j] - x[j].powf(40.0)).abs() <= 1e-7);
+        }
     }
 }

@@ -1,12 +1,18 @@
 //! x^y for the specular and spot exponents of the batch path, written so that a loop over
-//! lanes auto-vectorises (no libm call, no table lookup, no branch).
+//! lanes auto-vectorises (no libm call, no table lookup, no branch), in two precisions:
 //!
-//! Evaluated in double precision as 2^(y·log2 x): log2 from the atanh series of
-//! (m−1)/(m+1) with m ∈ [√½, √2), 2^r on r ∈ [−½, ½], both as short polynomials fitted
-//! offline (Chebyshev interpolants: fewer terms than the Taylor series for the same error),
-//! accurate far below f32 resolution (relative error < 1e-8 before the final rounding to
-//! f32), so the result is powf's to within an f32 rounding step (tested against `powf` in
-//! tests/pow.rs). Mesa llvmpipe also uses its own exp2/log2 approximation, not libm.
+//! * [`pow_positive_lanes`], f64: 2^(y·log2 x) with log2 from the atanh series of
+//!   (m−1)/(m+1), m ∈ [√½, √2), and 2^r on r ∈ [−½, ½], both as short polynomials fitted
+//!   offline (Chebyshev interpolants: fewer terms than the Taylor series for the same error),
+//!   accurate far below f32 resolution (relative error < 1e-8 before the final rounding to
+//!   f32), so the result is powf's to within an f32 rounding step (tested against `powf`
+//!   below), for any positive base;
+//! * [`pow_unit_lanes`], f32 (twice the lanes per instruction, no conversions): the same
+//!   method with polynomials sized for f32, for bases in (0, 1] (unit n·ĥ, spot cosines),
+//!   where its absolute error is below 1e-7 (tested against the f64 power below); the colours
+//!   it feeds are sums clamped to [0, 1], so the absolute error is what counts.
+//!
+//! Mesa llvmpipe also uses its own exp2/log2 approximation for pow, in f32, not libm.
 
 // Index loops over fixed-size lane arrays are the form the vectoriser handles best, and
 // `!(x > 0.0)` is meant: it is true for NaN.
@@ -22,7 +28,7 @@ const TWO_52_BITS: u64 = 0x4330_0000_0000_0000;
 const TWO_52: f64 = 4_503_599_627_370_496.0;
 /// 1.5·2^52: adding and subtracting it rounds to the nearest integer (|t| < 2^51).
 const ROUNDER: f64 = 6_755_399_441_055_744.0;
-/// log2 m = f·(Σ LOG2_SERIES[i]·z^i), z = f²: 2/ln 2 times (1, and the degree-3 Chebyshev
+/// log2 m = f·(`Σ LOG2_SERIES[i]·z^i`), z = f²: 2/ln 2 times (1, and the degree-3 Chebyshev
 /// interpolant of h(z) = Σ z^(k−1)/(2k+1) on [0, ((√2−1)/(√2+1))²]), computed offline
 /// (exact Vandermonde solve at the 4 Chebyshev nodes).
 const LOG2_SERIES: [f64; 5] = [
@@ -32,7 +38,7 @@ const LOG2_SERIES: [f64; 5] = [
     0.411_901_276_041_898_13,
     0.336_587_493_584_036_8,
 ];
-/// 2^r ≈ 1 + r·Σ EXP2_Q[i]·r^i: the degree-5 Chebyshev interpolant of (2^r − 1)/r on
+/// 2^r ≈ 1 + r·`Σ EXP2_Q[i]·r^i`: the degree-5 Chebyshev interpolant of (2^r − 1)/r on
 /// [−½, ½], computed offline like LOG2_SERIES.
 const EXP2_Q: [f64; 6] = [
     0.693_147_188_026_228_7,
@@ -52,7 +58,7 @@ pub fn pow_positive(x: f32, y: f32) -> f32 {
     out[0]
 }
 
-/// `out[j] = x[j]^y` for every lane (x[j] > 0 finite), as separate simple loops over the
+/// `out[j] = x[j]^y` for every lane (`x[j]` > 0 finite), as separate simple loops over the
 /// lanes so that each one vectorises.
 #[inline(always)]
 pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; N]) {
@@ -107,9 +113,88 @@ pub fn pow_positive_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; 
     }
 }
 
+/// Bits of √½ rounded to f32 (just below √½): the lower end of the f32 mantissa range.
+const SQRT_HALF_BITS_32: u32 = 0x3f35_04f3;
+const SHIFT_32: u32 = 0x3f80_0000 - SQRT_HALF_BITS_32;
+const MANTISSA_32: u32 = 0x007f_ffff;
+/// 1.5·2^23: adding and subtracting it rounds an f32 to the nearest integer (|t| < 2^22), and
+/// the low bits of the sum hold that integer.
+const ROUNDER_32: f32 = 12_582_912.0;
+/// log2 m = f·(`Σ LOG2_SERIES_32[i]·z^i`), z = f²: 2/ln 2 times (1, and the degree-2 Chebyshev
+/// interpolant of h(z) = Σ z^(k−1)/(2k+1) on [0, ((√2−1)/(√2+1))²], relative error 2.7e-9 on
+/// 1 + z·h), computed offline like LOG2_SERIES and rounded to f32.
+const LOG2_SERIES_32: [f32; 4] = [
+    2.885_39,
+    0.961_796_94,
+    0.576_916_16,
+    0.426_748_45,
+];
+/// EXP2_Q rounded to f32 (relative error of 1 + r·q(r) still 5.1e-9 before f32 rounding).
+const EXP2_Q_32: [f32; 6] = [
+    // The fitted 0.693 147 188 rounds to the f32 of ln 2.
+    std::f32::consts::LN_2,
+    0.240_226_5,
+    0.055_503_57,
+    0.009_618_083,
+    0.001_339_086_3,
+    0.000_154_531_63,
+];
+
+/// Largest x for which [`pow_unit_lanes`] is used: a unit n·ĥ or spot cosine, plus room for
+/// the rounding of the dot product that made it.
+pub const UNIT_MAX: f32 = 1.0 + 1.0 / 1024.0;
+
+/// `out[j] = x[j]^y` in single precision, 8 lanes per AVX2 instruction, for
+/// `x[j]` ∈ [`f32::MIN_POSITIVE`, [`UNIT_MAX`]] and finite y ≥ 0: the same 2^(y·log2 x) as
+/// [`pow_positive_lanes`] with the same kind of polynomials, evaluated in f32.
+///
+/// Error: t = y·log2 x carries a few f32 roundings (relative ~3·2^-24), which cost
+/// ln 2·|t|·3·2^-24 relative in x^y; its largest absolute effect is near t = −1/ln 2, well
+/// below 2^-23. Results below 2^-126 (t < −126.5) are returned as 0. The tests below measure
+/// the absolute error against the f64 reference; the lighting equation needs absolute error
+/// (colours are summed and clamped to [0, 1]), not relative error on tiny powers.
+#[inline(always)]
+pub fn pow_unit_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; N]) {
+    let mut t = [0.0f32; N];
+    for j in 0..N {
+        let bits = x[j].to_bits();
+        // x = 2^e · m, m ∈ [√½, √2).
+        let shifted = bits.wrapping_add(SHIFT_32);
+        let m = f32::from_bits((shifted & MANTISSA_32).wrapping_add(SQRT_HALF_BITS_32));
+        let e = ((shifted >> 23) as i32 - 127) as f32;
+        // log2 m = (2/ln 2)·atanh(f), f = (m−1)/(m+1) ∈ [−0.172, 0.172] (m − 1 is exact).
+        let f = (m - 1.0) / (m + 1.0);
+        let z = f * f;
+        let series = LOG2_SERIES_32[0]
+            + z * (LOG2_SERIES_32[1] + z * (LOG2_SERIES_32[2] + z * LOG2_SERIES_32[3]));
+        let v = y * (e + f * series);
+        // Clamped so that 2^k is a normal f32 or, at k = −127, the bits of +0.
+        let v = if v > -127.0 { v } else { -127.0 };
+        t[j] = if v < 127.0 { v } else { 127.0 };
+    }
+    for j in 0..N {
+        let kr = t[j] + ROUNDER_32;
+        let k = kr - ROUNDER_32;
+        let r = t[j] - k;
+        // 2^k = (k + 127) << 23; k = −127 gives 0.
+        let scale = f32::from_bits(
+            (kr.to_bits().wrapping_sub(ROUNDER_32.to_bits()))
+                .wrapping_add(127)
+                .wrapping_shl(23),
+        );
+        // 2^r, r ∈ [−½, ½] (exact: t − k is exact), constant term exactly 1.
+        let p = 1.0
+            + r * (EXP2_Q_32[0]
+                + r * (EXP2_Q_32[1]
+                    + r * (EXP2_Q_32[2]
+                        + r * (EXP2_Q_32[3] + r * (EXP2_Q_32[4] + r * EXP2_Q_32[5])))));
+        out[j] = p * scale;
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::pow_positive;
+    use super::{UNIT_MAX, pow_positive, pow_unit_lanes};
     use proptest::prelude::*;
 
     /// |a − b| relative to powf's result; results below the smallest normal f32 are compared
@@ -205,5 +290,85 @@ mod tests {
         assert_eq!(1e-3f32.powf(128.0), 0.0);
         // 0.5^140 = 2^-140: an f32 subnormal, exactly representable.
         assert_eq!(pow_positive(0.5, 140.0), f32::from_bits(1 << 9)); // 2^9·2^-149
+    }
+
+    /// [`pow_unit_lanes`] over `xs` × `ys`, 8 x at a time: (largest absolute error against the
+    /// f64 reference (x as f64)^(y as f64), largest absolute error against `powf`, largest
+    /// error in f32 ulps where the reference is ≥ 2^-20).
+    fn unit_errors(xs: &[f32], ys: impl Iterator<Item = f32> + Clone) -> (f64, f64, u32) {
+        let (mut abs, mut abs_powf, mut ulps) = (0.0f64, 0.0f64, 0u32);
+        for chunk in xs.chunks(8) {
+            let mut x = [1.0f32; 8];
+            x[..chunk.len()].copy_from_slice(chunk);
+            for y in ys.clone() {
+                let mut p = [0.0f32; 8];
+                pow_unit_lanes(&x, y, &mut p);
+                for j in 0..chunk.len() {
+                    let exact = f64::from(x[j]).powf(f64::from(y));
+                    abs = abs.max((f64::from(p[j]) - exact).abs());
+                    abs_powf = abs_powf.max((p[j] - x[j].powf(y)).abs().into());
+                    if exact >= 1.0 / 1048576.0 {
+                        let r = exact as f32;
+                        ulps = ulps.max((p[j].to_bits() as i64 - r.to_bits() as i64).unsigned_abs() as u32);
+                    }
+                }
+            }
+        }
+        (abs, abs_powf, ulps)
+    }
+
+    /// Measured (03:55 UTC, this grid of 16.9 M points): largest error 9.06e-8 against the
+    /// f64 reference and 1.19e-7 against powf (one f32 step above 1); bound asserted 1e-7.
+    /// For comparison the f64 pow is within an f32 rounding of powf (≤ 6e-8 below 1).
+    #[test]
+    fn unit_pow_within_1e7_of_the_exact_power_on_grids() {
+        // x near 1 in steps of 2^-16, x = i/4096, x just above 1 up to UNIT_MAX; y in steps of 1/16.
+        let xs: Vec<f32> = (0..4096)
+            .map(|i| 1.0 - i as f32 / 65536.0)
+            .chain((1..=4096).map(|i| i as f32 / 4096.0))
+            .chain((1..=64).map(|i| 1.0 + i as f32 * (UNIT_MAX - 1.0) / 64.0))
+            .collect();
+        let ys = (0..=2048).map(|k| k as f32 / 16.0);
+        let (abs, abs_powf, _) = unit_errors(&xs, ys);
+        assert!(abs <= 1e-7, "largest error {abs:e} against the f64 power");
+        assert!(abs_powf <= 1.2e-7, "largest error {abs_powf:e} against powf");
+    }
+
+    /// Small bases and fractional exponents (x from 2^-126 up, y ≤ 1, results near 1 from
+    /// tiny bases): measured largest error 6.3e-8 against the f64 power.
+    #[test]
+    fn unit_pow_small_bases() {
+        let xs: Vec<f32> = (0..1024).map(|i| f32::MIN_POSITIVE * 2f32.powf(i as f32 * 0.123)).collect();
+        let ys = (0..=256).map(|k| k as f32 / 256.0);
+        let (abs, _, _) = unit_errors(&xs, ys);
+        assert!(abs <= 1e-7, "largest error {abs:e} against the f64 power");
+    }
+
+    #[test]
+    fn unit_pow_exact_cases() {
+        // 1^y = 1, x^0 = 1, powers of two with integer results: exact (t − k = 0, scale exact).
+        let x = [1.0, 0.5, 0.25, 0.3, 1.0, 0.5, 0.125, 1e-30];
+        let mut p = [0.0f32; 8];
+        pow_unit_lanes(&x, 0.0, &mut p);
+        assert_eq!(p, [1.0; 8]);
+        pow_unit_lanes(&[1.0, 0.5, 0.25, 0.125, 1.0, 0.5, 0.25, 0.125], 3.0, &mut p);
+        assert_eq!(p, [1.0, 0.125, 1.0 / 64.0, 1.0 / 512.0, 1.0, 0.125, 1.0 / 64.0, 1.0 / 512.0]);
+        // 0.5^126 = 2^-126, the smallest normal f32, is exact; 0.5^128 = 2^-128 (t clamped to
+        // −127) and 1e-3^128 = 1e-384 are returned as 0 (powf: a subnormal 2.9e-39, and 0).
+        pow_unit_lanes(&[0.5, 1e-3, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5], 128.0, &mut p);
+        assert_eq!((p[0], p[1]), (0.0, 0.0));
+        pow_unit_lanes(&[0.5; 8], 126.0, &mut p);
+        assert_eq!(p[0], f32::MIN_POSITIVE);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        /// The lighting domain, x ∈ [2^-126, 1], y ∈ [0, 128]: within 1e-7 of the f64 power.
+        #[test]
+        fn unit_pow_within_1e7_in_the_lighting_domain(x in f32::MIN_POSITIVE..=1.0f32, y in 0.0f32..=128.0) {
+            let (abs, _, _) = unit_errors(&[x], std::iter::once(y));
+            prop_assert!(abs <= 1e-7, "{}^{}: error {:e}", x, y, abs);
+        }
     }
 }
