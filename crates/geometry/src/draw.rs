@@ -187,14 +187,13 @@ struct Batch<'a> {
 }
 
 #[inline]
-fn raster(v: &ClipVertex, face: Face) -> RasterVertex {
-    let c = &v.colors;
+fn raster(window: Vec4, c: &VertexColors, face: Face) -> RasterVertex {
     let (primary, secondary) = match face {
         Face::Back => (c.back_primary, c.back_secondary),
         _ => (c.front_primary, c.front_secondary),
     };
     RasterVertex {
-        position: v.window,
+        position: window,
         primary,
         secondary,
     }
@@ -225,7 +224,7 @@ impl Batch<'_> {
         }
         // §2.14.1: points take the front colour.
         let v = self.vertex(i, self.colors[i]);
-        sink.point(self.state, raster(&v, Face::Front), self.prim.point_size);
+        sink.point(self.state, raster(v.window, &v.colors, Face::Front), self.prim.point_size);
     }
 
     fn line<S: PrimitiveSink>(&self, v: [usize; 2], sink: &mut S) {
@@ -255,7 +254,10 @@ impl Batch<'_> {
         // §2.14.1: lines take the front colour.
         sink.line(
             self.state,
-            [raster(&ends[0], Face::Front), raster(&ends[1], Face::Front)],
+            [
+                raster(ends[0].window, &ends[0].colors, Face::Front),
+                raster(ends[1].window, &ends[1].colors, Face::Front),
+            ],
             self.prim.line_width,
         );
     }
@@ -267,18 +269,7 @@ impl Batch<'_> {
         }
         // §2.14.7: flat shading copies the provoking (last) vertex's colours before clipping,
         // so vertices made by clipping carry them too.
-        let colors = |i: usize| {
-            if self.prim.flat {
-                self.colors[v[2]]
-            } else {
-                self.colors[i]
-            }
-        };
-        let verts = [
-            self.vertex(v[0], colors(v[0])),
-            self.vertex(v[1], colors(v[1])),
-            self.vertex(v[2], colors(v[2])),
-        ];
+        let color_of = |i: usize| if self.prim.flat { v[2] } else { i };
         // An edge is drawn in LINE/POINT mode when it is a boundary edge of the original
         // polygon and its starting vertex's edge flag is set (§2.6.2, Mesa draw_pipe_unfilled).
         let flags = [
@@ -288,9 +279,17 @@ impl Batch<'_> {
         ];
         let mask = codes[0] | codes[1] | codes[2];
         if mask == 0 {
-            self.emit_triangle([&verts[0], &verts[1], &verts[2]], flags, sink);
+            // Inside the view volume (most triangles): straight from the batch's arrays.
+            let window = [self.window[v[0]], self.window[v[1]], self.window[v[2]]];
+            let colors = [&self.colors[color_of(v[0])], &self.colors[color_of(v[1])], &self.colors[color_of(v[2])]];
+            self.emit_triangle(window, colors, flags, sink);
             return;
         }
+        let verts = [
+            self.vertex(v[0], self.colors[color_of(v[0])]),
+            self.vertex(v[1], self.colors[color_of(v[1])]),
+            self.vertex(v[2], self.colors[color_of(v[2])]),
+        ];
         let mut poly = ClippedPolygon::default();
         if !clip_triangle(verts, flags, mask, self.scale, self.translate, &mut poly) {
             return;
@@ -305,13 +304,20 @@ impl Batch<'_> {
                 i == n - 1 && poly.edges[i],
                 i == 2 && poly.edges[0],
             ];
-            self.emit_triangle([&p[i - 1], &p[i], &p[0]], f, sink);
+            let (a, b, c) = (&p[i - 1], &p[i], &p[0]);
+            self.emit_triangle([a.window, b.window, c.window], [&a.colors, &b.colors, &c.colors], f, sink);
         }
     }
 
     /// Facing, culling, face colours and polygon mode for one window-space triangle.
-    fn emit_triangle<S: PrimitiveSink>(&self, v: [&ClipVertex; 3], edges: [bool; 3], sink: &mut S) {
-        let area2 = signed_area2(v[0].window, v[1].window, v[2].window);
+    fn emit_triangle<S: PrimitiveSink>(
+        &self,
+        window: [Vec4; 3],
+        colors: [&VertexColors; 3],
+        edges: [bool; 3],
+        sink: &mut S,
+    ) {
+        let area2 = signed_area2(window[0], window[1], window[2]);
         if area2.is_nan() {
             return;
         }
@@ -329,9 +335,9 @@ impl Batch<'_> {
         // §2.14.1: a back-facing polygon takes the back colours (equal to the front ones
         // unless two-sided lighting computed them).
         let r = [
-            raster(v[0], color_face),
-            raster(v[1], color_face),
-            raster(v[2], color_face),
+            raster(window[0], colors[0], color_face),
+            raster(window[1], colors[1], color_face),
+            raster(window[2], colors[2], color_face),
         ];
         let mode = self.modes[if mode_face == Face::Front { 0 } else { 1 }];
         match mode {
