@@ -68,15 +68,40 @@ pub fn draw_with_scratch<S: PrimitiveSink>(
     fragment: &FragmentState,
     sink: &mut S,
 ) {
-    let n = clip.len().min(colors.len());
+    scratch.prepare(clip, viewport);
+    draw_prepared(scratch, mode, clip, colors, edge_flags, indices, prim, viewport, fragment, sink);
+}
+
+impl DrawScratch {
+    /// Compute the window positions and clip codes of `clip` under `viewport`, for one or
+    /// more [`draw_prepared`] calls on (parts of the indices of) the same vertices.
+    pub fn prepare(&mut self, clip: &[Vec4], viewport: &Viewport) {
+        let (scale, translate) = viewport.scale_translate();
+        self.window.clear();
+        self.window.extend(clip.iter().map(|&c| window_position(c, scale, translate)));
+        self.codes.clear();
+        self.codes.extend(clip.iter().map(|&c| clip_code(c)));
+    }
+}
+
+/// [`draw_with_scratch`] after [`DrawScratch::prepare`] of the same `clip` and `viewport`: a
+/// large indexed draw handed over in parts computes its vertices' window positions once.
+#[allow(clippy::too_many_arguments)]
+pub fn draw_prepared<S: PrimitiveSink>(
+    scratch: &DrawScratch,
+    mode: PrimitiveMode,
+    clip: &[Vec4],
+    colors: &[VertexColors],
+    edge_flags: Option<&[bool]>,
+    indices: Option<&[u32]>,
+    prim: &PrimitiveState,
+    viewport: &Viewport,
+    fragment: &FragmentState,
+    sink: &mut S,
+) {
+    let n = clip.len().min(colors.len()).min(scratch.window.len());
     let clip = &clip[..n];
     let (scale, translate) = viewport.scale_translate();
-    scratch.window.clear();
-    scratch
-        .window
-        .extend(clip.iter().map(|&c| window_position(c, scale, translate)));
-    scratch.codes.clear();
-    scratch.codes.extend(clip.iter().map(|&c| clip_code(c)));
 
     // §2.14.7: flat shading; the rasterizer must not interpolate the copied colours.
     let flat_state = FragmentState {
@@ -89,8 +114,8 @@ pub fn draw_with_scratch<S: PrimitiveSink>(
         clip,
         colors: &colors[..n],
         edge_flags,
-        window: &scratch.window,
-        codes: &scratch.codes,
+        window: &scratch.window[..n],
+        codes: &scratch.codes[..n],
         prim,
         scale,
         translate,

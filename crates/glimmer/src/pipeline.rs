@@ -240,16 +240,18 @@ impl Context {
         let n = batch.len();
         match indices {
             Some(idx) if part > 0 && idx.len() > part => {
+                // Every part indexes the whole batch: window positions computed once.
+                self.cache.draw.prepare(&batch.clip, &self.viewport_state());
                 for chunk in idx.chunks(part) {
-                    self.draw_part(mode, &batch, 0..n, Some(chunk));
+                    self.draw_part(mode, &batch, 0..n, Some(chunk), true);
                 }
             }
             None if part > 0 && n > part => {
                 for start in (0..n).step_by(part) {
-                    self.draw_part(mode, &batch, start..(start + part).min(n), None);
+                    self.draw_part(mode, &batch, start..(start + part).min(n), None, false);
                 }
             }
-            _ => self.draw_part(mode, &batch, 0..n, indices),
+            _ => self.draw_part(mode, &batch, 0..n, indices, false),
         }
         self.cache.identity = identity;
         let mut batch = batch;
@@ -258,17 +260,30 @@ impl Context {
     }
 
     /// Hand vertices `range` of `batch` (with `indices` relative to the range's start) to
-    /// geometry, then start rasterizing if the scene holds a full chunk.
-    fn draw_part(&mut self, mode: PrimitiveMode, batch: &VertexBatch, range: Range<usize>, indices: Option<&[u32]>) {
+    /// geometry, then start rasterizing if the scene holds a full chunk. `prepared`: the draw
+    /// scratch already holds the window positions of exactly these vertices.
+    fn draw_part(
+        &mut self,
+        mode: PrimitiveMode,
+        batch: &VertexBatch,
+        range: Range<usize>,
+        indices: Option<&[u32]>,
+        prepared: bool,
+    ) {
         let fragment = self.fragment_state();
         let primitive = self.primitive_state();
         let viewport = self.viewport_state();
-        glimmer_geometry::draw_with_scratch(
-            &mut self.cache.draw,
+        let (clip, lit, flags) = (&batch.clip[range.clone()], &batch.lit[range.clone()], &batch.edge_flags[range]);
+        let scratch = &mut self.cache.draw;
+        if !prepared {
+            scratch.prepare(clip, &viewport);
+        }
+        glimmer_geometry::draw_prepared(
+            scratch,
             mode,
-            &batch.clip[range.clone()],
-            &batch.lit[range.clone()],
-            Some(&batch.edge_flags[range]),
+            clip,
+            lit,
+            Some(flags),
             indices,
             &primitive,
             &viewport,
