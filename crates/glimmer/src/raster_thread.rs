@@ -7,8 +7,13 @@
 //! holds a 1×1 stand-in framebuffer (size and depth bits are read from `Context::format`);
 //! every path that reads or replaces the pixels goes through [`Context::flush_scene`], which
 //! waits for the chunk first.
+//!
+//! The thread is started by the first chunk and lives as long as the context (a frame hands
+//! over a chunk every 4096 primitives: starting a thread for each would cost more than its
+//! setup saves).
 
-use std::sync::{Arc, Mutex};
+use std::panic::AssertUnwindSafe;
+use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread::JoinHandle;
 
 use glimmer_framebuffer::Framebuffer;
@@ -16,14 +21,54 @@ use glimmer_raster::Scene;
 
 use crate::Context;
 
+/// A chunk to render, or a rendered one (with the panic, if rendering panicked).
+type Chunk = (Scene, Framebuffer);
+type Rendered = std::thread::Result<Chunk>;
+
 #[derive(Default)]
 pub(crate) struct RasterThread {
-    /// The chunk being rendered, with the real framebuffer.
-    in_flight: Option<JoinHandle<(Scene, Framebuffer)>>,
+    worker: Option<Worker>,
+    /// Whether the worker holds a chunk (and the real framebuffer).
+    in_flight: bool,
     /// A rendered (empty) scene, kept for its allocations.
     spare_scene: Option<Scene>,
     /// Stands in (1×1) for the framebuffer while it is on the background thread.
     placeholder: Option<Framebuffer>,
+}
+
+struct Worker {
+    chunks: Sender<Chunk>,
+    rendered: Receiver<Rendered>,
+    handle: JoinHandle<()>,
+}
+
+impl Worker {
+    fn start() -> std::io::Result<Worker> {
+        let (chunks, todo) = channel::<Chunk>();
+        let (done, rendered) = channel::<Rendered>();
+        let handle = std::thread::Builder::new().name("glimmer-raster".into()).spawn(move || {
+            while let Ok((mut scene, mut fb)) = todo.recv() {
+                let result = std::panic::catch_unwind(AssertUnwindSafe(move || {
+                    scene.render(&mut fb);
+                    (scene, fb)
+                }));
+                if done.send(result).is_err() {
+                    break;
+                }
+            }
+        })?;
+        Ok(Worker { chunks, rendered, handle })
+    }
+}
+
+impl Drop for RasterThread {
+    fn drop(&mut self) {
+        if let Some(worker) = self.worker.take() {
+            // Closing the channel ends the thread's loop once the chunk in flight is done.
+            drop(worker.chunks);
+            let _ = worker.handle.join();
+        }
+    }
 }
 
 impl Context {
@@ -33,56 +78,64 @@ impl Context {
         if self.scene.is_empty() {
             return;
         }
+        if self.raster_thread.worker.is_none() {
+            match Worker::start() {
+                Ok(w) => self.raster_thread.worker = Some(w),
+                // No thread: render here instead.
+                Err(_) => return self.scene.render(&mut self.framebuffer),
+            }
+        }
         let placeholder = match self.raster_thread.placeholder.take() {
             Some(p) => p,
-            _ => match Framebuffer::new(1, 1, 0) {
+            None => match Framebuffer::new(1, 1, 0) {
                 Ok(p) => p,
-                // No memory for the stand-in: render here instead.
                 Err(_) => return self.scene.render(&mut self.framebuffer),
             },
         };
         let spare = self.raster_thread.spare_scene.take().unwrap_or_default();
         let scene = std::mem::replace(&mut self.scene, spare);
         let fb = std::mem::replace(&mut self.framebuffer, placeholder);
-        // Handed over through a slot, so that if the thread cannot be started the work is
-        // taken back and done here.
-        let slot = Arc::new(Mutex::new(Some((scene, fb))));
-        let theirs = Arc::clone(&slot);
-        let spawned = std::thread::Builder::new().name("glimmer-raster".into()).spawn(move || {
-            let (mut scene, mut fb) = take(&theirs).expect("filled before the thread starts");
-            scene.render(&mut fb);
-            (scene, fb)
-        });
-        match spawned {
-            Ok(handle) => self.raster_thread.in_flight = Some(handle),
-            Err(_) => {
-                if let Some((mut scene, mut fb)) = take(&slot) {
-                    scene.render(&mut fb);
-                    self.raster_thread.placeholder = Some(std::mem::replace(&mut self.framebuffer, fb));
-                    self.raster_thread.spare_scene = Some(scene);
-                }
+        let worker = self.raster_thread.worker.as_ref().expect("started above");
+        match worker.chunks.send((scene, fb)) {
+            Ok(()) => self.raster_thread.in_flight = true,
+            // The thread is gone (it cannot be: it only stops when the channel closes); take
+            // the chunk back and render it here.
+            Err(std::sync::mpsc::SendError((mut scene, fb))) => {
+                self.raster_thread.placeholder = Some(std::mem::replace(&mut self.framebuffer, fb));
+                scene.render(&mut self.framebuffer);
+                self.raster_thread.spare_scene = Some(scene);
+                self.raster_thread.worker = None;
             }
         }
     }
 
     /// Wait for the background chunk, if any, and take the framebuffer back.
     pub(crate) fn wait_for_raster_thread(&mut self) {
-        if let Some(handle) = self.raster_thread.in_flight.take() {
-            match handle.join() {
-                Ok((scene, fb)) => {
-                    let placeholder = std::mem::replace(&mut self.framebuffer, fb);
-                    self.raster_thread.placeholder = Some(placeholder);
-                    self.raster_thread.spare_scene = Some(scene);
+        if !std::mem::take(&mut self.raster_thread.in_flight) {
+            return;
+        }
+        let worker = self.raster_thread.worker.as_ref().expect("a chunk in flight has a worker");
+        match worker.rendered.recv() {
+            Ok(Ok((scene, fb))) => {
+                let placeholder = std::mem::replace(&mut self.framebuffer, fb);
+                self.raster_thread.placeholder = Some(placeholder);
+                self.raster_thread.spare_scene = Some(scene);
+            }
+            // Rendering panicked (a bug): the framebuffer is lost with it; re-raise here, as
+            // rendering on this thread would have.
+            Ok(Err(panic)) => {
+                self.raster_thread.worker = None;
+                std::panic::resume_unwind(panic)
+            }
+            // The thread vanished without answering (it cannot, short of being killed): the
+            // drawing so far is lost; go on with a cleared framebuffer rather than crash.
+            Err(_) => {
+                self.raster_thread.worker = None;
+                let f = self.format;
+                if let Ok(fb) = Framebuffer::new(f.width, f.height, f.depth_bits) {
+                    self.framebuffer = fb;
                 }
-                Err(panic) => std::panic::resume_unwind(panic),
             }
         }
-    }
-}
-
-fn take(slot: &Mutex<Option<(Scene, Framebuffer)>>) -> Option<(Scene, Framebuffer)> {
-    match slot.lock() {
-        Ok(mut guard) => guard.take(),
-        Err(poisoned) => poisoned.into_inner().take(),
     }
 }

@@ -103,3 +103,23 @@ fn one_huge_draw_in_parts_gives_the_image_of_separate_draws() {
     assert_eq!(w, image(&mut separate));
     assert_eq!(image(&mut in_order), image(&mut separate_in_order));
 }
+
+/// A context (with its raster thread) can move to another thread, as an OSMesa context made
+/// current on another thread does, and keeps drawing there; dropping it stops the thread.
+#[test]
+fn a_context_moves_between_threads() {
+    fn assert_send<T: Send>() {}
+    assert_send::<Context>();
+    let mut c = Context::new(96, 96).unwrap();
+    let first = std::thread::spawn(move || {
+        let _ = draw(&mut c, None);
+        c
+    })
+    .join()
+    .unwrap();
+    let mut c = first;
+    let again = draw(&mut c, None);
+    let fresh = draw(&mut Context::new(96, 96).unwrap(), Some(700));
+    assert_eq!(again, fresh);
+    drop(c);
+}
