@@ -247,3 +247,14 @@ fn spheres_8lights(bencher: Bencher) {
             }
         });
 }
+
+#[divan::bench]
+fn mixed_8_black_specular_lights(bencher: Bencher) {
+    // Like mixed_8, but lights 1–7 keep GL's default black specular (a common setup: fill lights
+    // add diffuse only), so only light 0 has a specular term.
+    let mut s = eight_mixed();
+    for l in &mut s.lights[1..] {
+        l.specular = Vec4::new(0.0, 0.0, 0.0, 1.0);
+    }
+    bench_state(bencher, s);
+}

@@ -198,7 +198,15 @@ fn accumulate<const TRACK: bool>(
         }
     } else {
         let lit: Mask = core::array::from_fn(|j| mask(n_dot_vp[j] > 0.0));
-        pow_lanes(n_dot_h, face.shininess, &lit, &mut sf);
+        // With a zero specular product (GL's default specular is black for lights 1–7) the
+        // power only matters through 0·(att·spot·x^y), which is 0 like 0·(att·spot·0) as long
+        // as x^y is finite: so no pow, unless some base is above UNIT_MAX (x^y may overflow).
+        if TRACK || !face.specular_zero[light_index] || {
+            let beyond: Mask = core::array::from_fn(|j| lit[j] & mask(n_dot_h[j] > UNIT_MAX));
+            any(&beyond)
+        } {
+            pow_lanes(n_dot_h, face.shininess, &lit, &mut sf);
+        }
     }
     for j in 0..LANES {
         if !(n_dot_vp[j] > 0.0) {

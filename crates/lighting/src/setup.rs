@@ -97,14 +97,18 @@ pub(crate) struct FaceSetup {
     pub shininess: f32,
     /// Per enabled light (compact, same order as `LightingSetup::lights`).
     pub products: [Products; MAX_LIGHTS],
+    /// Per enabled light: is the specular product scm*scli zero (all three channels)?
+    pub specular_zero: [bool; MAX_LIGHTS],
 }
 
 impl FaceSetup {
     fn new(state: &LightingState, lights: &[PreparedLight], front: bool) -> Self {
         let material = *state.material(front);
         let mut products = [Products::default(); MAX_LIGHTS];
-        for (p, l) in products.iter_mut().zip(lights) {
+        let mut specular_zero = [false; MAX_LIGHTS];
+        for ((p, z), l) in products.iter_mut().zip(&mut specular_zero).zip(lights) {
             *p = Products::of(l, &material);
+            *z = p.specular == Vec3::ZERO;
         }
         FaceSetup {
             material,
@@ -113,6 +117,7 @@ impl FaceSetup {
             alpha: material.diffuse.w,
             shininess: material.shininess,
             products,
+            specular_zero,
         }
     }
 }
