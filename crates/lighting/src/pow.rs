@@ -183,11 +183,14 @@ pub fn pow_unit_lanes<const N: usize>(x: &[f32; N], y: f32, out: &mut [f32; N]) 
                 .wrapping_shl(23),
         );
         // 2^r, r ∈ [−½, ½] (exact: t − k is exact), constant term exactly 1.
-        let p = 1.0
-            + r * (EXP2_Q_32[0]
-                + r * (EXP2_Q_32[1]
-                    + r * (EXP2_Q_32[2]
-                        + r * (EXP2_Q_32[3] + r * (EXP2_Q_32[4] + r * EXP2_Q_32[5])))));
+        // The higher terms in pairs (Estrin: r² and r⁴ instead of one long Horner chain), so that
+        // the pows of consecutive lights overlap in the out-of-order window; the first term is
+        // added last, so the large terms are rounded once as with Horner.
+        let r2 = r * r;
+        let q23 = EXP2_Q_32[2] + r * EXP2_Q_32[3];
+        let q45 = EXP2_Q_32[4] + r * EXP2_Q_32[5];
+        let q = EXP2_Q_32[0] + (r * EXP2_Q_32[1] + r2 * (q23 + r2 * q45));
+        let p = 1.0 + r * q;
         out[j] = p * scale;
     }
 }
@@ -317,7 +320,7 @@ mod tests {
         (abs, abs_powf, ulps)
     }
 
-    /// Measured (03:55 UTC, this grid of 16.9 M points): largest error 9.06e-8 against the
+    /// Measured (04:15 UTC, this grid of 16.9 M points): largest error 9.05e-8 against the
     /// f64 reference and 1.19e-7 against powf (one f32 step above 1); bound asserted 1e-7.
     /// For comparison the f64 pow is within an f32 rounding of powf (≤ 6e-8 below 1).
     #[test]
@@ -335,7 +338,7 @@ mod tests {
     }
 
     /// Small bases and fractional exponents (x from 2^-126 up, y ≤ 1, results near 1 from
-    /// tiny bases): measured largest error 6.3e-8 against the f64 power.
+    /// tiny bases): measured largest error 6.0e-8 against the f64 power.
     #[test]
     fn unit_pow_small_bases() {
         let xs: Vec<f32> = (0..1024).map(|i| f32::MIN_POSITIVE * 2f32.powf(i as f32 * 0.123)).collect();
