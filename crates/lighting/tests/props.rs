@@ -343,3 +343,50 @@ proptest! {
         }
     }
 }
+
+/// How far the batch path is from the scalar reference, over many more random states than
+/// `batch_equals_scalar` (run: `cargo test --release -p glimmer-lighting --test props --
+/// --ignored --nocapture`; `BATCH_ERROR_CASES` sets the count, default 100,000). The only
+/// operation the two paths do differently is x^y (`powf` vs the batch pow), so this is the pow
+/// error scaled by att·spot·scm*scli and by the spot factor's use in all three terms.
+/// Measured 04:20 UTC, 3 × 100,000 states (≈ 1.8 M vertices, seeds 7, 8, 9): worst 2.4e-7,
+/// 2.4e-7, 4.8e-7; 15 % of the vertices differ at all. (With the f64 pow, before the f32 one:
+/// worst 1.2e-7 for seed 7, 0.25 % differing.)
+#[test]
+#[ignore]
+fn batch_vs_scalar_error_distribution() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let cases: usize = std::env::var("BATCH_ERROR_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(100_000);
+    let seed: u8 = std::env::var("BATCH_ERROR_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(7);
+    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
+    let mut runner = TestRunner::new_with_rng(Config::default(), rng);
+    let strategy = (
+        state((-0.5, 1.5), (-0.5, 1.5)),
+        proptest::collection::vec(vertex(), 1..12),
+    );
+    let (mut worst, mut differing, mut vertices) = (0.0f32, 0usize, 0usize);
+    for _ in 0..cases {
+        let (s, verts) = strategy.new_tree(&mut runner).unwrap().current();
+        let eye: Vec<Vec4> = verts.iter().map(|v| v.0).collect();
+        let normals: Vec<Vec3> = verts.iter().map(|v| v.1).collect();
+        let colors: Vec<Vec4> = verts.iter().map(|v| v.2).collect();
+        let setup = LightingSetup::new(&s);
+        let mut out = vec![VertexColors::default(); verts.len()];
+        light_vertices(&setup, &eye, &normals, &colors, &mut out);
+        for (i, v) in verts.iter().enumerate() {
+            let d = max_diff(light_vertex(&s, v.0, v.1, v.2), out[i]);
+            worst = worst.max(d);
+            differing += usize::from(d > 0.0);
+            vertices += 1;
+        }
+    }
+    println!("{vertices} vertices: worst difference {worst:e}, {differing} differ");
+    assert!(worst <= 1e-6, "worst difference {worst:e}");
+}
