@@ -320,7 +320,7 @@ mod tests {
         (abs, abs_powf, ulps)
     }
 
-    /// Measured (04:15 UTC, this grid of 16.9 M points): largest error 9.05e-8 against the
+    /// Measured (2026-12-14 04:05 UTC, this grid of 16.9 M points): largest error 9.05e-8 against the
     /// f64 reference and 1.19e-7 against powf (one f32 step above 1); bound asserted 1e-7.
     /// For comparison the f64 pow is within an f32 rounding of powf (≤ 6e-8 below 1).
     #[test]

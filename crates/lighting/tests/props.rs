@@ -349,7 +349,7 @@ proptest! {
 /// --ignored --nocapture`; `BATCH_ERROR_CASES` sets the count, default 100,000). The only
 /// operation the two paths do differently is x^y (`powf` vs the batch pow), so this is the pow
 /// error scaled by att·spot·scm*scli and by the spot factor's use in all three terms.
-/// Measured 04:20 UTC, 3 × 100,000 states (≈ 1.8 M vertices, seeds 7, 8, 9): worst 2.4e-7,
+/// Measured 2026-12-14 04:07 UTC, 3 × 100,000 states (≈ 1.8 M vertices, seeds 7, 8, 9): worst 2.4e-7,
 /// 2.4e-7, 4.8e-7; 15 % of the vertices differ at all. (With the f64 pow, before the f32 one:
 /// worst 1.2e-7 for seed 7, 0.25 % differing.)
 #[test]
