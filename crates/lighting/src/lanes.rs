@@ -454,7 +454,8 @@ mod tests {
         assert_eq!(out, [0.25, 0.0, 0.0, 0.0, 0.0, 0.0625, 0.25, 1.0]);
         // No lane wanted with x > 0: no pow, all 0.
         let mut out = [9.0; LANES];
-        pow_lanes(&[0.0, -1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0], 2.0, &[0, 0, 0, 0, 0, 0, 0, u32::MAX], &mut out);
+        let x = [0.0, -1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0];
+        pow_lanes(&x, 2.0, &[0, 0, 0, 0, 0, 0, 0, u32::MAX], &mut out);
         assert_eq!(out, ZERO);
     }
 

@@ -312,7 +312,8 @@ mod tests {
                     abs_powf = abs_powf.max((p[j] - x[j].powf(y)).abs().into());
                     if exact >= 1.0 / 1048576.0 {
                         let r = exact as f32;
-                        ulps = ulps.max((p[j].to_bits() as i64 - r.to_bits() as i64).unsigned_abs() as u32);
+                        let d = (p[j].to_bits() as i64 - r.to_bits() as i64).unsigned_abs();
+                        ulps = ulps.max(d as u32);
                     }
                 }
             }
@@ -320,8 +321,9 @@ mod tests {
         (abs, abs_powf, ulps)
     }
 
-    /// Measured (2026-12-14 04:05 UTC, this grid of 16.9 M points): largest error 9.05e-8 against the
-    /// f64 reference and 1.19e-7 against powf (one f32 step above 1); bound asserted 1e-7.
+    /// Measured (2026-12-14 04:05 UTC, this grid of 16.9 M points): largest error 9.05e-8
+    /// against the f64 reference and 1.19e-7 against powf (itself rounded to f32); bound asserted
+    /// 1e-7.
     /// For comparison the f64 pow is within an f32 rounding of powf (≤ 6e-8 below 1).
     #[test]
     fn unit_pow_within_1e7_of_the_exact_power_on_grids() {
@@ -341,7 +343,9 @@ mod tests {
     /// tiny bases): measured largest error 6.0e-8 against the f64 power.
     #[test]
     fn unit_pow_small_bases() {
-        let xs: Vec<f32> = (0..1024).map(|i| f32::MIN_POSITIVE * 2f32.powf(i as f32 * 0.123)).collect();
+        let xs: Vec<f32> = (0..1024)
+            .map(|i| f32::MIN_POSITIVE * 2f32.powf(i as f32 * 0.123))
+            .collect();
         let ys = (0..=256).map(|k| k as f32 / 256.0);
         let (abs, _, _) = unit_errors(&xs, ys);
         assert!(abs <= 1e-7, "largest error {abs:e} against the f64 power");
