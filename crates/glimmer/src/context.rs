@@ -8,7 +8,6 @@ use glimmer_state::{GlError, GlResult, MatrixMode, MatrixStack, PrimitiveMode};
 use crate::attrib_stack::AttribStack;
 use crate::command::Command;
 use crate::display_lists::DisplayLists;
-use crate::lit_vertex_cache::LitVertexCache;
 use crate::material_flush::{MaterialFlush, MesaFlush};
 use crate::pipeline::PipelineCache;
 use crate::raster_thread::RasterThread;
@@ -46,8 +45,6 @@ pub struct Context {
     pub(crate) format: FramebufferFormat,
     pub(crate) scene: Scene,
     pub(crate) cache: PipelineCache,
-    /// Vertices transformed and lit recently, reused when they come again (see `lit_vertex_cache`).
-    pub(crate) lit_cache: LitVertexCache,
     /// The chunk of the scene being rasterized in the background (see `raster_thread`).
     pub(crate) raster_thread: RasterThread,
     /// Mesa's pending glMaterial/glColor values (see `material_flush`).
@@ -79,7 +76,6 @@ impl Context {
             format: FramebufferFormat { width, height, depth_bits },
             scene: Scene::new(),
             cache: PipelineCache::default(),
-            lit_cache: LitVertexCache::default(),
             raster_thread: RasterThread::default(),
             material_flush: MaterialFlush::default(),
             warned_inert: 0,

@@ -35,7 +35,6 @@ mod get;
 mod gl_api;
 mod material_flush;
 mod pipeline;
-mod lit_vertex_cache;
 mod raster_thread;
 mod server_state;
 mod typed_api;

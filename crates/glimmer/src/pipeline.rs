@@ -5,10 +5,8 @@ use std::ops::Range;
 use glimmer_geometry::{DrawScratch, NormalTransform, PrimitiveState, Viewport};
 use glimmer_lighting::LightingSetup;
 use glimmer_raster::FragmentState;
-use glimmer_state::{LightingState, Mat4, MatrixStack, PrimitiveMode, Vec3, Vec4, VertexColors};
+use glimmer_state::{LightingState, Mat4, PrimitiveMode, Vec4, VertexColors};
 
-use crate::lit_vertex_cache::{CacheState, LitVertex};
-use crate::server_state::ServerState;
 use crate::vertex_batch::VertexBatch;
 use crate::Context;
 
@@ -29,61 +27,6 @@ pub struct PipelineCache {
     /// Geometry's reusable buffers, and identity indices for replaying display lists.
     draw: DrawScratch,
     identity: Vec<u32>,
-    /// Lit-vertex cache misses: their batch indices and slots, and their inputs and results gathered.
-    misses: Vec<(u32, u32)>,
-    gathered: VertexBatch,
-}
-
-/// What transforming and lighting a vertex depends on besides its own attributes.
-struct VertexInputs<'a> {
-    modelview: &'a Mat4,
-    projection: &'a Mat4,
-    normalize: bool,
-    rescale: bool,
-    lighting: &'a LightingState,
-    /// The current secondary colour (used without lighting).
-    secondary: Vec4,
-}
-
-impl VertexInputs<'_> {
-    fn of<'a>(modelview: &'a MatrixStack, projection: &'a MatrixStack, state: &'a ServerState) -> VertexInputs<'a> {
-        VertexInputs {
-            modelview: modelview.top(),
-            projection: projection.top(),
-            normalize: state.transform.normalize,
-            rescale: state.transform.rescale_normal,
-            lighting: &state.lighting.lighting,
-            secondary: state.current.secondary_color,
-        }
-    }
-
-    /// Eye and clip coordinates, eye normals (with lighting) and colours of the vertices.
-    #[allow(clippy::too_many_arguments)]
-    fn run(
-        &self,
-        cache: &mut PipelineCache,
-        object: &[Vec4],
-        normals: &[Vec3],
-        colors: &[Vec4],
-        eye: &mut [Vec4],
-        clip: &mut [Vec4],
-        eye_normals: &mut [Vec3],
-        lit: &mut [VertexColors],
-    ) {
-        glimmer_geometry::transform_positions(self.modelview, self.projection, object, eye, clip);
-        if self.lighting.enabled {
-            let transform = cache.normal_transform(self.modelview, self.normalize, self.rescale);
-            transform.apply_all(normals, eye_normals);
-            let setup = cache.lighting_setup(self.lighting);
-            glimmer_lighting::light_vertices(setup, eye, eye_normals, colors, lit);
-        } else {
-            // §2.14.6: without lighting the current colours are used, clamped.
-            let secondary = self.secondary.clamp(Vec4::ZERO, Vec4::ONE);
-            for (out, color) in lit.iter_mut().zip(colors) {
-                *out = VertexColors::both(color.clamp(Vec4::ZERO, Vec4::ONE), secondary);
-            }
-        }
-    }
 }
 
 impl PipelineCache {
@@ -116,98 +59,38 @@ impl Context {
         batch.eye.resize(end, Vec4::ZERO);
         batch.clip.resize(end, Vec4::ZERO);
         batch.lit.resize(end, VertexColors::default());
-        batch.eye_normals.resize(end, Vec3::Z);
+        let modelview = *self.modelview.top();
+        glimmer_geometry::transform_positions(
+            &modelview,
+            self.projection.top(),
+            &batch.object[start..end],
+            &mut batch.eye[start..end],
+            &mut batch.clip[start..end],
+        );
         let lighting = &self.state.lighting.lighting;
-        if lighting.enabled && self.lit_cache.worthwhile(self.cache.lighting_setup(lighting)) {
-            self.light_pending_cached(start..end);
-        } else {
-            let inputs = VertexInputs::of(&self.modelview, &self.projection, &self.state);
-            let b = &mut self.batch;
-            inputs.run(
-                &mut self.cache,
-                &b.object[start..end],
-                &b.normals[start..end],
-                &b.colors[start..end],
-                &mut b.eye[start..end],
-                &mut b.clip[start..end],
-                &mut b.eye_normals[start..end],
-                &mut b.lit[start..end],
+        if lighting.enabled {
+            batch.eye_normals.resize(end, glimmer_state::Vec3::Z);
+            let transform = self.cache.normal_transform(
+                &modelview,
+                self.state.transform.normalize,
+                self.state.transform.rescale_normal,
             );
-        }
-    }
-
-    /// As [`Context::light_pending`], taking the results of vertices seen before under the same
-    /// state from the lit-vertex cache and computing only the others.
-    fn light_pending_cached(&mut self, range: Range<usize>) {
-        let inputs = VertexInputs::of(&self.modelview, &self.projection, &self.state);
-        let cache_state = CacheState {
-            modelview: *inputs.modelview,
-            projection: *inputs.projection,
-            normalize: inputs.normalize,
-            rescale: inputs.rescale,
-            lighting: *inputs.lighting,
-        };
-        let lc = &mut self.lit_cache;
-        let b = &mut self.batch;
-        lc.use_state(&cache_state);
-        let misses = &mut self.cache.misses;
-        misses.clear();
-        for i in range.clone() {
-            match lc.get(b.object[i], b.normals[i], b.colors[i]) {
-                // (eye and eye_normals are left as they are: nothing after lighting reads them)
-                Ok(v) => {
-                    b.clip[i] = v.clip;
-                    b.lit[i] = v.lit;
-                }
-                Err(slot) => misses.push((i as u32, slot)),
-            }
-        }
-        if misses.is_empty() {
-            return;
-        }
-        let misses = std::mem::take(&mut self.cache.misses);
-        if misses.len() == range.len() {
-            // Nothing to reuse: compute in place.
-            let r = range.clone();
-            inputs.run(
-                &mut self.cache,
-                &b.object[r.clone()],
-                &b.normals[r.clone()],
-                &b.colors[r.clone()],
-                &mut b.eye[r.clone()],
-                &mut b.clip[r.clone()],
-                &mut b.eye_normals[r.clone()],
-                &mut b.lit[r],
+            transform.apply_all(&batch.normals[start..end], &mut batch.eye_normals[start..end]);
+            let setup = self.cache.lighting_setup(lighting);
+            glimmer_lighting::light_vertices(
+                setup,
+                &batch.eye[start..end],
+                &batch.eye_normals[start..end],
+                &batch.colors[start..end],
+                &mut batch.lit[start..end],
             );
         } else {
-            // Gather the misses, compute them together (a batch for the SIMD lanes), scatter.
-            let g = &mut self.cache.gathered;
-            g.clear();
-            for &(i, _) in &misses {
-                let i = i as usize;
-                g.push(b.object[i], b.normals[i], b.colors[i], false);
+            // §2.14.6: without lighting the current colours are used, clamped.
+            let secondary = self.state.current.secondary_color.clamp(Vec4::ZERO, Vec4::ONE);
+            for (out, color) in batch.lit[start..end].iter_mut().zip(&batch.colors[start..end]) {
+                *out = VertexColors::both(color.clamp(Vec4::ZERO, Vec4::ONE), secondary);
             }
-            let n = misses.len();
-            g.eye.resize(n, Vec4::ZERO);
-            g.clip.resize(n, Vec4::ZERO);
-            g.eye_normals.resize(n, Vec3::Z);
-            g.lit.resize(n, VertexColors::default());
-            let mut g = std::mem::take(&mut self.cache.gathered);
-            inputs.run(&mut self.cache, &g.object, &g.normals, &g.colors, &mut g.eye, &mut g.clip, &mut g.eye_normals, &mut g.lit);
-            for (k, &(i, _)) in misses.iter().enumerate() {
-                let i = i as usize;
-                b.eye[i] = g.eye[k];
-                b.clip[i] = g.clip[k];
-                b.eye_normals[i] = g.eye_normals[k];
-                b.lit[i] = g.lit[k];
-            }
-            self.cache.gathered = g;
         }
-        for &(i, slot) in &misses {
-            let i = i as usize;
-            lc.put(slot, b.object[i], b.normals[i], b.colors[i], LitVertex { clip: b.clip[i], lit: b.lit[i] });
-        }
-        self.cache.misses = misses;
     }
 
     /// Draw the whole batch as `mode` (with `indices` into it, or in order), then empty it.
