@@ -6,13 +6,15 @@ use std::sync::Arc;
 use glimmer_state::{GlError, GlResult};
 
 use crate::command::Command;
+use crate::vertex_run::{ListItem, compile};
 
 /// GL_MAX_LIST_NESTING (the spec requires ≥ 64).
 pub const MAX_LIST_NESTING: u32 = 64;
 
 #[derive(Default)]
 pub struct DisplayLists {
-    lists: HashMap<u32, Arc<[Command]>>,
+    /// Compiled lists: commands, with Begin/Normal/Vertex/End runs as vertex arrays.
+    lists: HashMap<u32, Arc<[ListItem]>>,
     /// Names handed out by glGenLists but not (yet) defined.
     reserved: std::collections::HashSet<u32>,
     compiling: Option<Compiling>,
@@ -101,11 +103,11 @@ impl DisplayLists {
     pub fn end(&mut self) -> GlResult {
         let c = self.compiling.take().ok_or(GlError::InvalidOperation)?;
         self.reserved.remove(&c.name);
-        self.lists.insert(c.name, c.commands.into());
+        self.lists.insert(c.name, compile(c.commands).into());
         Ok(())
     }
 
-    pub fn get(&self, name: u32) -> Option<Arc<[Command]>> {
+    pub fn get(&self, name: u32) -> Option<Arc<[ListItem]>> {
         self.lists.get(&name).cloned()
     }
 

@@ -6,6 +6,7 @@ use glimmer_state::{
 };
 
 use crate::command::{ArrayData, Command};
+use crate::vertex_run::ListItem;
 use crate::display_lists::MAX_LIST_NESTING;
 use crate::material_flush::{MesaFlush, TrackableParam};
 use crate::Context;
@@ -367,15 +368,16 @@ impl Context {
         if self.lists.nesting >= MAX_LIST_NESTING {
             return;
         }
-        let Some(commands) = self.lists.get(name) else { return };
+        let Some(items) = self.lists.get(name) else { return };
         self.lists.nesting += 1;
-        for cmd in commands.iter() {
-            match cmd {
-                // The bulk of a list, executed by reference (what execute does for them).
-                Command::Vertex(v) => self.emit_vertex(*v),
-                Command::Normal(n) => self.set_current_normal(*n),
+        for item in items.iter() {
+            match item {
+                ListItem::Vertices(run) => self.replay_vertex_run(run),
+                // Executed by reference (what execute does for them).
+                ListItem::Call(Command::Vertex(v)) => self.emit_vertex(*v),
+                ListItem::Call(Command::Normal(n)) => self.set_current_normal(*n),
                 // Errors inside a list are recorded; the rest of the list still runs.
-                _ => {
+                ListItem::Call(cmd) => {
                     let _ = self.execute_recording_error(cmd.clone());
                 }
             }

@@ -36,6 +36,7 @@ mod gl_api;
 mod material_flush;
 mod pipeline;
 mod raster_thread;
+mod vertex_run;
 mod server_state;
 mod typed_api;
 mod vertex_batch;
