@@ -106,3 +106,44 @@ fn small_triangles_chunked(bencher: Bencher, leg: f32) {
         scene.render(black_box(&mut fb));
     });
 }
+
+/// The vertex-bound sphere scene's raster load: 36 patches of 2304 smooth, perspective,
+/// colour-summed (zero secondary, as lighting without separate specular gives) triangles of
+/// ~5 pixels in an 800×600 framebuffer, depth-tested; each patch draws a near layer, then a
+/// far one over the same pixels that fails the depth test (a sphere's back half, no culling).
+/// Rendered in chunks like the drop-in library does.
+#[divan::bench]
+fn sphere_like(bencher: Bencher) {
+    const SW: u32 = 800;
+    const SH: u32 = 600;
+    let st = FragmentState { depth_test: true, depth_func: DepthFunc::Less, color_sum: true, ..Default::default() };
+    let mut fb = Framebuffer::new(SW, SH, 24).unwrap();
+    let v = |x: f32, y: f32, z: f32, w: f32| {
+        let c = [x / SW as f32, y / SH as f32, 0.5 + 0.3 * w, 1.0];
+        RasterVertex::from_gl_window(Vec4::new(x, y, z, w), Vec4::from_array(c), Vec4::ZERO, SH)
+    };
+    let mut scene = Scene::new();
+    let leg = 3.2f32;
+    bencher.counter(ItemsCount::new(36 * 2304usize)).bench_local(|| {
+        for patch in 0..36 {
+            // 6×6 patches of 24×24 cells (a quarter of the triangles per layer and cell).
+            let (px, py) = (40.0 + (patch % 6) as f32 * 120.0, 20.0 + (patch / 6) as f32 * 95.0);
+            for layer in 0..2 {
+                let z = if layer == 0 { 0.3 } else { 0.6 };
+                for j in 0..24 {
+                    for i in 0..24 {
+                        let (x, y) = (px + i as f32 * leg + 0.37 * (j as f32 * 0.61).sin(), py + j as f32 * leg);
+                        let w = 0.5 + 0.01 * (i + j) as f32;
+                        let (a, b, c, d) = (v(x, y, z, w), v(x + leg, y, z, w), v(x + leg, y + leg, z, w), v(x, y + leg, z, w));
+                        scene.triangle(&st, [a, b, c]);
+                        scene.triangle(&st, [a, c, d]);
+                        if scene.wants_render() {
+                            scene.render(&mut fb);
+                        }
+                    }
+                }
+            }
+        }
+        scene.render(black_box(&mut fb));
+    });
+}

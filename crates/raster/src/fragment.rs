@@ -75,6 +75,12 @@ pub(crate) fn clear_depth_to_unorm(z: f64, bits: u32) -> u32 {
     }
 }
 
+/// An RGBA colour as the packed RGBA8 pixel (R in the low byte) fragments write.
+#[inline]
+pub(crate) fn pack_color(c: [f32; 4]) -> u32 {
+    u32::from_le_bytes(c.map(color_to_unorm8))
+}
+
 /// Clear colour → unorm8 (Mesa util_pack_color → float_to_ubyte: round(c·255)).
 pub(crate) fn clear_color_to_unorm8(c: [f32; 4]) -> [u8; 4] {
     c.map(color_to_unorm8)

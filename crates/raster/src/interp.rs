@@ -6,34 +6,42 @@
 //! their planes interpolate `colour·w` (w = 1/w_clip) and the fragment divides by the
 //! interpolated w. Depth is linear in window space.
 
-/// Attribute slots.
+/// Attribute slots of [`Interp`]: window z, w, primary RGBA.
 pub(crate) const Z: usize = 0;
 pub(crate) const W: usize = 1;
-/// Primary RGBA at 2..6, secondary RGB at 6..9.
 pub(crate) const COLOR: usize = 2;
-pub(crate) const N_ATTRS: usize = 9;
+pub(crate) const N_ATTRS: usize = 6;
 
-/// How the colour attributes vary across the primitive.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum ColorInterp {
-    /// Flat shading, points: the planes are constant.
-    Constant,
-    /// Smooth: planes of colour·w, divided by the interpolated w per fragment.
-    Perspective,
-}
-
+/// `N` attribute planes: attribute k at pixel (x, y) is `a0[k] + dadx[k]·x + dady[k]·y`
+/// (evaluated with [`Planes::at`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Interp {
-    pub a0: [f32; N_ATTRS],
-    pub dadx: [f32; N_ATTRS],
-    pub dady: [f32; N_ATTRS],
-    pub color: ColorInterp,
+pub(crate) struct Planes<const N: usize> {
+    pub a0: [f32; N],
+    pub dadx: [f32; N],
+    pub dady: [f32; N],
 }
 
-/// The attribute values of one vertex in slot order: z, w, primary rgba, secondary rgb.
-pub(crate) fn vertex_attrs(v: &crate::RasterVertex) -> [f32; N_ATTRS] {
-    let (p, c, s) = (v.position, v.primary, v.secondary);
-    [p.z, p.w, c.x, c.y, c.z, c.w, s.x, s.y, s.z]
+/// The planes every primitive carries: z, w and the primary colour (premultiplied by w).
+pub(crate) type Interp = Planes<N_ATTRS>;
+
+/// Planes of the secondary colour's RGB (premultiplied by w), kept only for primitives
+/// drawn with colour sum whose vertices have a non-zero secondary colour.
+pub(crate) type SecondaryPlanes = Planes<3>;
+
+/// The values of one vertex in [`Interp`] slot order, colours not yet multiplied by w.
+#[inline(always)]
+pub(crate) fn vertex_attrs(v: &crate::command::SetupVertex) -> [f32; N_ATTRS] {
+    let (p, c) = (v.position, v.primary);
+    [p.z, p.w, c.x, c.y, c.z, c.w]
+}
+
+/// Whether a primitive with these vertices needs its secondary-colour planes stored: with
+/// colour sum, smooth shading and a secondary colour that is not zero (or not a number) at
+/// some vertex. Exactly zero secondary colours give planes that are ±0 everywhere (or NaN
+/// everywhere when setup divides by a non-finite area), which the span shader reproduces
+/// without planes (see `SumTerm`).
+pub(crate) fn needs_secondary_planes(v: &[crate::RasterVertex]) -> bool {
+    v.iter().any(|q| q.secondary.x != 0.0 || q.secondary.y != 0.0 || q.secondary.z != 0.0)
 }
 
 /// `a·b + c` with a single rounding, as LLVM's `llvm.fmuladd` becomes an FMA instruction on
@@ -72,7 +80,7 @@ impl MulAdd for SoftFma {
     }
 }
 
-impl Interp {
+impl<const N: usize> Planes<N> {
     /// Attribute `k` at pixel (x, y): llvmpipe's fragment interpolation
     /// (lp_bld_interp.c): `fmuladd(dady, y, fmuladd(dadx, x, a0))`. With that fused
     /// arithmetic our colours match OSMesa bit for bit (tests/mesa_compare.rs, tolerance 0).
@@ -82,16 +90,22 @@ impl Interp {
     }
 
     /// Every attribute constant (points; llvmpipe's constant_coef).
-    pub(crate) fn constant(a: [f32; N_ATTRS]) -> Interp {
-        Interp { a0: a, dadx: [0.0; N_ATTRS], dady: [0.0; N_ATTRS], color: ColorInterp::Constant }
+    pub(crate) fn constant(a: [f32; N]) -> Self {
+        Planes { a0: a, dadx: [0.0; N], dady: [0.0; N] }
+    }
+
+    /// Whether some coefficient is NaN (then every value of some plane is NaN).
+    pub(crate) fn has_nan(&self) -> bool {
+        (0..N).any(|k| self.a0[k].is_nan() || self.dadx[k].is_nan() || self.dady[k].is_nan())
     }
 
     /// Triangle planes through the vertices `p[i]` = (x, y) in rasterizer coordinates with
-    /// attributes `a[i]`, in llvmpipe's arithmetic (lp_state_setup.c):
-    /// `ooa = 1/(dx01·dy20 − dy01·dx20)`, `dadx = da01·dy20·ooa − da20·dy01·ooa`,
-    /// `dady = da20·dx01·ooa − da01·dx20·ooa`, `a0 = a_0 − (dadx·(x0−½) + dady·(y0−½))`.
-    /// With `flat`, the colour planes are the constant colour of `flat_color`.
-    pub(crate) fn triangle(p: [[f32; 2]; 3], a: [[f32; N_ATTRS]; 3], flat_color: Option<[f32; N_ATTRS]>) -> Interp {
+    /// values `val[i]` (colours already multiplied by w), in llvmpipe's arithmetic
+    /// (lp_state_setup.c): `ooa = 1/(dx01·dy20 − dy01·dx20)`,
+    /// `dadx = da01·dy20·ooa − da20·dy01·ooa`, `dady = da20·dx01·ooa − da01·dx20·ooa`,
+    /// `a0 = a_0 − (dadx·(x0−½) + dady·(y0−½))`.
+    #[inline(always)]
+    pub(crate) fn triangle(p: [[f32; 2]; 3], val: [[f32; N]; 3]) -> Self {
         let x0c = p[0][0] - 0.5;
         let y0c = p[0][1] - 0.5;
         let dx01 = p[0][0] - p[1][0];
@@ -100,19 +114,8 @@ impl Interp {
         let dy20 = p[2][1] - p[0][1];
         let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
         let (dx01o, dy01o, dx20o, dy20o) = (dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa);
-
-        // Elementwise over the attribute slots, without branches (the compiler vectorizes
-        // it): colours are premultiplied by w (= 1/w_clip) for perspective correction, z and w
-        // are multiplied by 1 (exact).
-        let mut val = [[0.0f32; N_ATTRS]; 3];
-        for i in 0..3 {
-            for k in 0..N_ATTRS {
-                let m = if k >= COLOR { a[i][W] } else { 1.0 };
-                val[i][k] = a[i][k] * m;
-            }
-        }
-        let mut out = Interp::constant([0.0; N_ATTRS]);
-        for k in 0..N_ATTRS {
+        let mut out = Planes::constant([0.0; N]);
+        for k in 0..N {
             let da01 = val[0][k] - val[1][k];
             let da20 = val[2][k] - val[0][k];
             let dadx = da01 * dy20o - da20 * dy01o;
@@ -121,15 +124,23 @@ impl Interp {
             out.dady[k] = dady;
             out.a0[k] = val[0][k] - (dadx * x0c + dady * y0c);
         }
-        out.color = ColorInterp::Perspective;
-        if let Some(fc) = flat_color {
-            out.color = ColorInterp::Constant;
-            for k in COLOR..N_ATTRS {
-                out.a0[k] = fc[k];
-                out.dadx[k] = 0.0;
-                out.dady[k] = 0.0;
-            }
-        }
         out
     }
+}
+
+/// The values `a` of `v` in [`Interp`] slots with the colours multiplied by w (= 1/w_clip)
+/// for perspective correction (z and w by 1, exact).
+#[inline(always)]
+pub(crate) fn premultiplied(a: [f32; N_ATTRS]) -> [f32; N_ATTRS] {
+    let mut out = a;
+    for k in COLOR..N_ATTRS {
+        out[k] = a[k] * a[W];
+    }
+    out
+}
+
+/// Secondary RGB `s` of a vertex with w = `w`, multiplied by w.
+#[inline(always)]
+pub(crate) fn premultiplied_secondary(s: [f32; 3], w: f32) -> [f32; 3] {
+    s.map(|c| c * w)
 }

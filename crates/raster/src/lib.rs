@@ -33,6 +33,7 @@
 #![allow(clippy::large_enum_variant)]
 
 mod bins;
+mod command;
 mod fixed;
 mod fragment;
 pub mod fragment_state;

@@ -1,20 +1,129 @@
-//! A primitive after setup: edge planes, bounding box and attribute planes.
+//! A primitive after setup, in the compact form the tiles read: its fixed-point outline,
+//! bounding box, attribute planes and colour source.
 
 use crate::fixed::{Plane, Rect};
-use crate::interp::Interp;
+use crate::interp::{Interp, SecondaryPlanes};
 use crate::ScissorBox;
 
-/// A triangle (3 planes), line or point (4 planes each), ready to rasterize.
+/// Where a primitive's fragment colours come from, decided at setup.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum PrimColor {
+    /// Flat shading and points: one packed RGBA8 colour (colour sum already applied).
+    Constant(u32),
+    /// Perspective-correct primary colour planes, and the colour-sum term.
+    Smooth(SumTerm),
+}
+
+/// What colour sum (§3.9) adds to the interpolated primary colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum SumTerm {
+    /// Colour sum disabled.
+    None,
+    /// Colour sum with a secondary colour of exactly zero at every vertex: its planes would
+    /// be ±0 everywhere when `bias` is 0, or NaN everywhere when `bias` is NaN (setup divided
+    /// by a non-finite area). The shader adds `bias·(1/w)`, which gives the same unorm8
+    /// colours as adding the planes' `plane·(1/w)`: both are ±0 for finite 1/w and NaN
+    /// otherwise or when the planes are NaN.
+    Zero { bias: f32 },
+    /// The secondary colour's planes are the next operation (an [`Op::Secondary`]).
+    Planes,
+}
+
+/// The outline a primitive covers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Shape {
+    /// `xy`: the 3 vertices, positively wound.
+    Triangle,
+    /// A line's parallelogram, `xy` = [(xa, ya), (xb, yb), (half, 0)]: vertices
+    /// (xa, ya − half), (xb, yb − half), (xb, yb + half), (xa, ya + half).
+    LineXMajor,
+    /// As [`Shape::LineXMajor`] with x and y exchanged in the offsets: vertices
+    /// (xa − half, ya), (xb − half, yb), (xb + half, yb), (xa + half, ya).
+    LineYMajor,
+    /// Exactly the pixels of `bbox` (points); `xy` unused.
+    Box,
+}
+
+impl Shape {
+    /// The four vertices (x, y) of a line's parallelogram.
+    #[inline(always)]
+    pub(crate) fn line_outline(shape: Shape, xy: &[[i32; 2]; 3]) -> ([i32; 4], [i32; 4]) {
+        let ([xa, ya], [xb, yb], [half, _]) = (xy[0], xy[1], xy[2]);
+        if shape == Shape::LineYMajor {
+            ([xa - half, xb - half, xb + half, xa + half], [ya, yb, yb, ya])
+        } else {
+            ([xa, xb, xb, xa], [ya - half, yb - half, yb + half, ya + half])
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum ColorKind {
+    Constant,
+    SmoothZeroSum,
+    SmoothPlanesSum,
+    SmoothNoSum,
+}
+
+/// A triangle, line or point, ready to rasterize: 124 bytes, so that LLVM moves it with
+/// vector moves instead of memcpy calls, and a tile streams less memory per primitive.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Prim {
-    pub planes: [Plane; 4],
-    pub n_planes: u8,
-    /// Covered pixels lie inside this box (clipped to the framebuffer and the scissor box
-    /// when the scene is binned).
+    /// Outline in fixed point (1/256 pixel), per `shape`.
+    pub xy: [[i32; 2]; 3],
+    /// Covered pixels lie inside this box (clipped at the left and top; the tiles clip it to
+    /// the framebuffer and the scissor box).
     pub bbox: Rect,
     pub interp: Interp,
     /// Index into the scene's deduplicated fragment states.
     pub state: u32,
+    /// [`PrimColor`] as `color_kind` and the packed colour or the bias bits.
+    color_bits: u32,
+    pub shape: Shape,
+    color_kind: ColorKind,
+}
+
+impl Prim {
+    pub(crate) fn new(shape: Shape, xy: [[i32; 2]; 3], bbox: Rect, interp: Interp, state: u32, color: PrimColor) -> Prim {
+        let (color_kind, color_bits) = match color {
+            PrimColor::Constant(c) => (ColorKind::Constant, c),
+            PrimColor::Smooth(SumTerm::None) => (ColorKind::SmoothNoSum, 0),
+            PrimColor::Smooth(SumTerm::Zero { bias }) => (ColorKind::SmoothZeroSum, bias.to_bits()),
+            PrimColor::Smooth(SumTerm::Planes) => (ColorKind::SmoothPlanesSum, 0),
+        };
+        Prim { xy, bbox, interp, state, color_bits, shape, color_kind }
+    }
+
+    #[inline(always)]
+    pub(crate) fn color(&self) -> PrimColor {
+        match self.color_kind {
+            ColorKind::Constant => PrimColor::Constant(self.color_bits),
+            ColorKind::SmoothNoSum => PrimColor::Smooth(SumTerm::None),
+            ColorKind::SmoothZeroSum => PrimColor::Smooth(SumTerm::Zero { bias: f32::from_bits(self.color_bits) }),
+            ColorKind::SmoothPlanesSum => PrimColor::Smooth(SumTerm::Planes),
+        }
+    }
+
+    /// The edge half-planes of a triangle (N = 3) or a line (N = 4), with llvmpipe's
+    /// fill-convention bias: edge `i` runs from outline vertex `i` to vertex `i + 1`.
+    #[inline(always)]
+    pub(crate) fn edges<const N: usize>(&self) -> [Plane; N] {
+        let (mut x, mut y) = ([0i32; 4], [0i32; 4]);
+        if N == 3 {
+            for i in 0..3 {
+                (x[i], y[i]) = (self.xy[i][0], self.xy[i][1]);
+            }
+        } else {
+            (x, y) = Shape::line_outline(self.shape, &self.xy);
+        }
+        // A plain loop, not `array::from_fn`: that closure is not inlined into the AVX2 clone.
+        let mut planes = [Plane::default(); N];
+        for i in 0..N {
+            let j = (i + 1) % N;
+            planes[i] = Plane::edge(x[i], y[i], x[j], y[j]);
+        }
+        planes
+    }
 }
 
 /// glClear of the framebuffer, or of its scissor box (§4.2.3); the colour already unorm8,
@@ -31,9 +140,13 @@ pub(crate) struct ClearOp {
     pub rect: Rect,
 }
 
-/// One binned operation.
+/// One stored operation.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Op {
     Clear(ClearOp),
     Prim(Prim),
+    /// The secondary-colour planes of the preceding primitive ([`SumTerm::Planes`]); not binned.
+    Secondary(SecondaryPlanes),
+    /// A command that draws nothing.
+    Nothing,
 }

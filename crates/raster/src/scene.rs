@@ -3,19 +3,12 @@
 use crate::bins::{Bins, TILE_SIZE};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
+use crate::command::Command;
 use crate::prim::{ClearOp, Op};
-use crate::span::{BandTarget, run_tile};
+use crate::span::{BandTarget, StateShader, run_tile};
 use crate::{FragmentState, RasterVertex, ScissorBox};
 use glimmer_framebuffer::Framebuffer;
 use rayon::prelude::*;
-
-#[derive(Clone, Copy, Debug)]
-enum Command {
-    Clear { color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4], scissor: Option<ScissorBox> },
-    Triangle { state: u32, v: [RasterVertex; 3] },
-    Line { state: u32, v: [RasterVertex; 2], width: f32 },
-    Point { state: u32, v: RasterVertex, size: f32 },
-}
 
 /// A list of clears and primitives, executed in submission order by [`Scene::render`].
 ///
@@ -28,10 +21,12 @@ pub struct Scene {
     commands: Vec<Command>,
     /// Distinct consecutive fragment states; commands refer to them by index.
     states: Vec<FragmentState>,
-    /// The set-up form of every earlier command, in submission order (None: draws nothing).
-    ops: Vec<Option<Op>>,
+    /// The set-up form of every earlier command, in submission order.
+    ops: Vec<Op>,
     /// Reused across renders: the tile bins that index `ops`.
     bins: Bins,
+    /// Reused across renders: per fragment state, what the tiles need of it.
+    shaders: Vec<StateShader>,
 }
 
 /// Commands set up together: large enough for the parallel setup to pay off, small enough
@@ -51,27 +46,34 @@ impl Scene {
     /// to \[0, 1\]), of the whole framebuffer or, with the scissor test enabled, of the part
     /// inside `scissor` (§4.2.3).
     pub fn clear(&mut self, color: Option<[f32; 4]>, depth: Option<f64>, color_mask: [bool; 4], scissor: Option<ScissorBox>) {
-        self.push(Command::Clear { color, depth, color_mask, scissor });
+        self.push(Command::Clear { color, depth, color_mask, scissor }, None);
     }
 
     pub fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
-        let state = self.state_index(state);
-        self.push(Command::Triangle { state, v });
+        let index = self.state_index(state);
+        let (cmd, secondary) = Command::triangle(state, index, &v);
+        self.push(cmd, secondary);
     }
 
     pub fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
-        let state = self.state_index(state);
-        self.push(Command::Line { state, v, width });
+        let index = self.state_index(state);
+        let (cmd, secondary) = Command::line(state, index, &v, width);
+        self.push(cmd, secondary);
     }
 
     pub fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
-        let state = self.state_index(state);
-        self.push(Command::Point { state, v, size });
+        let index = self.state_index(state);
+        self.push(Command::point(state, index, &v, size), None);
     }
 
+    /// Store `cmd`, and after it its `secondary` colours (in the same setup chunk: their
+    /// setup reads the command before them).
     #[inline]
-    fn push(&mut self, cmd: Command) {
+    fn push(&mut self, cmd: Command, secondary: Option<Command>) {
         self.commands.push(cmd);
+        if let Some(s) = secondary {
+            self.commands.push(s);
+        }
         if self.commands.len() >= SETUP_CHUNK {
             self.setup_pending();
         }
@@ -80,8 +82,8 @@ impl Scene {
     /// Set up the pending commands (in parallel: setup is independent per primitive), appending
     /// to `ops` in submission order.
     fn setup_pending(&mut self) {
-        let states = &self.states;
-        self.ops.par_extend(self.commands.par_iter().with_min_len(256).map(|cmd| setup_command(cmd, states)));
+        let (states, commands) = (&self.states, &self.commands[..]);
+        self.ops.par_extend((0..commands.len()).into_par_iter().with_min_len(256).map(|i| setup_command(commands, i, states)));
         self.commands.clear();
     }
 
@@ -143,27 +145,31 @@ impl Scene {
         let (w, h) = (fb.width() as i32, fb.height() as i32);
         self.setup_pending();
         self.bins.reset(w, h);
+        self.shaders.clear();
+        self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, fb.depth_bits())));
         let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
-        let within = |scissor: Option<ScissorBox>, r: Rect| match scissor {
-            None => Some(r),
-            Some(s) => s.raster_rect(w, h).and_then(|s| intersect(s, r)),
-        };
         for (index, op) in self.ops.iter_mut().enumerate() {
             match op {
-                Some(Op::Clear(c)) => {
-                    if let Some(rect) = within(c.scissor, full) {
+                Op::Clear(c) => {
+                    let rect = match c.scissor {
+                        None => Some(full),
+                        Some(s) => s.raster_rect(w, h),
+                    };
+                    if let Some(rect) = rect {
                         c.rect = rect;
                         self.bins.add(index as u32, rect);
                     }
                 }
-                Some(Op::Prim(p)) => {
-                    let scissor = self.states[p.state as usize].scissor;
-                    if let Some(bbox) = p.bbox.clip_to(w, h).and_then(|b| within(scissor, b)) {
-                        p.bbox = bbox;
+                Op::Prim(p) => {
+                    // Only binned: the tiles clip the box again (the op stays unwritten).
+                    let sh = &self.shaders[p.state as usize];
+                    if sh.draws
+                        && let Some(bbox) = intersect(sh.clip, p.bbox)
+                    {
                         self.bins.add(index as u32, bbox);
                     }
                 }
-                None => {}
+                Op::Secondary(_) | Op::Nothing => {}
             }
         }
     }
@@ -224,32 +230,40 @@ impl Scene {
         for tx in 0..self.bins.tiles_x {
             let x0 = tx as i32 * TILE_SIZE;
             let rect = Rect { x0, y0, x1: (x0 + TILE_SIZE).min(geom.width as i32) - 1, y1: y0 + rows - 1 };
-            run_tile(&mut target, rect, &self.bins.lists[ty * self.bins.tiles_x + tx], &self.ops, &self.states);
+            run_tile(&mut target, rect, &self.bins.lists[ty * self.bins.tiles_x + tx], &self.ops, &self.shaders);
         }
     }
 }
 
-/// Set up one command: the operation to bin, or None when it draws nothing.
-fn setup_command(cmd: &Command, states: &[FragmentState]) -> Option<Op> {
+/// Set up command `i` of `commands`: the operation to store.
+pub(crate) fn setup_command(commands: &[Command], i: usize, states: &[FragmentState]) -> Op {
     let (w, h) = (UNCLIPPED, UNCLIPPED);
-    let prim = match *cmd {
+    let prim = match commands[i] {
         Command::Clear { color, depth, color_mask, scissor } => {
             let rect = Rect { x0: 0, y0: 0, x1: -1, y1: -1 };
             let op = ClearOp { color: color.map(clear_color_to_unorm8), color_mask, depth, scissor, rect };
             if op.depth.is_none() && (op.color.is_none() || color_mask == [false; 4]) {
-                return None;
+                return Op::Nothing;
             }
-            return Some(Op::Clear(op));
+            return Op::Clear(op);
         }
-        Command::Triangle { state, v } => {
-            crate::setup_tri::setup_triangle(&v, states[state as usize].flat, w, h, state)
+        Command::Triangle { state, v, color, secondary } => {
+            crate::setup_tri::setup_triangle(&v, &states[state as usize], w, h, state, color, secondary)
         }
-        Command::Line { state, v, width } => {
-            crate::setup_line::setup_line(&v, width, states[state as usize].flat, w, h, state)
+        Command::Line { state, v, width, color, secondary } => {
+            crate::setup_line::setup_line(&v, width, &states[state as usize], w, h, state, color, secondary)
         }
-        Command::Point { state, v, size } => crate::setup_point::setup_point(&v, size, w, h, state),
-    }?;
-    Some(Op::Prim(prim))
+        Command::Point { state, v, size, color } => crate::setup_point::setup_point(&v, size, color, w, h, state),
+        Command::Secondary { s } => {
+            let planes = match i.checked_sub(1).map(|j| &commands[j]) {
+                Some(Command::Triangle { v, .. }) => crate::setup_tri::setup_triangle_secondary(v, &s, w, h),
+                Some(Command::Line { v, width, .. }) => crate::setup_line::setup_line_secondary(v, &s, *width, w, h),
+                _ => None,
+            };
+            return planes.map_or(Op::Nothing, Op::Secondary);
+        }
+    };
+    prim.map_or(Op::Nothing, Op::Prim)
 }
 
 struct Geometry {

@@ -11,10 +11,11 @@
 //!
 //! All of this happens in rasterizer coordinates (y down), where Mesa applies it.
 
-use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Plane, Rect, snap};
-use crate::interp::{COLOR, ColorInterp, Interp, N_ATTRS, W, vertex_attrs};
-use crate::prim::Prim;
-use crate::RasterVertex;
+use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Rect, snap};
+use crate::command::SetupVertex;
+use crate::interp::{Planes, SecondaryPlanes, premultiplied, premultiplied_secondary, vertex_attrs};
+use crate::prim::{Prim, PrimColor, Shape, SumTerm};
+use crate::FragmentState;
 
 /// Mesa's `sign()` in lp_setup_line.c: true for x >= 0.
 #[inline]
@@ -27,14 +28,76 @@ fn fract(f: f32) -> f32 {
     f - f.floor()
 }
 
+/// A line's parallelogram and the terms of its attribute planes.
+struct LineFrame {
+    shape: Shape,
+    /// The parallelogram as [`Prim`] stores it (see [`Shape::LineXMajor`]).
+    xy: [[i32; 2]; 3],
+    bbox: Rect,
+    /// The first endpoint as given (the planes are relative to it).
+    p1: [f32; 2],
+    info_dx: f32,
+    info_dy: f32,
+    oneoverarea: f32,
+}
+
+impl LineFrame {
+    /// Planes of values `va` at the first endpoint and `vb` at the second (colours already
+    /// multiplied by w): llvmpipe interpolates along the major axis only.
+    #[inline(always)]
+    fn planes<const N: usize>(&self, va: [f32; N], vb: [f32; N]) -> Planes<N> {
+        let mut out = Planes::constant([0.0; N]);
+        for k in 0..N {
+            let da21 = va[k] - vb[k];
+            let dadx = da21 * self.info_dx * self.oneoverarea;
+            let dady = da21 * self.info_dy * self.oneoverarea;
+            out.dadx[k] = dadx;
+            out.dady[k] = dady;
+            out.a0[k] = va[k] - (dadx * (self.p1[0] - 0.5) + dady * (self.p1[1] - 0.5));
+        }
+        out
+    }
+}
+
+/// Set up a line drawn with fragment state `st` (index `state`); `flat_color`: its packed
+/// colour when flat-shaded. With `secondary_stored`, its secondary-colour planes are set up
+/// separately ([`setup_line_secondary`]).
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn setup_line(
-    v: &[RasterVertex; 2],
+    v: &[SetupVertex; 2],
     line_width: f32,
-    flat: bool,
+    st: &FragmentState,
     width: i32,
     height: i32,
     state: u32,
+    flat_color: u32,
+    secondary_stored: bool,
 ) -> Option<Prim> {
+    let f = line_frame(v, line_width, width, height)?;
+    let interp = f.planes(premultiplied(vertex_attrs(&v[0])), premultiplied(vertex_attrs(&v[1])));
+    let color = if st.flat {
+        PrimColor::Constant(flat_color)
+    } else if !st.color_sum {
+        PrimColor::Smooth(SumTerm::None)
+    } else if secondary_stored {
+        PrimColor::Smooth(SumTerm::Planes)
+    } else {
+        // The planes of the (±0) secondary colour are NaN exactly when those of zeros are.
+        let nan = f.planes([0.0], [0.0]).has_nan();
+        PrimColor::Smooth(SumTerm::Zero { bias: if nan { f32::NAN } else { 0.0 } })
+    };
+    Some(Prim::new(f.shape, f.xy, f.bbox, interp, state, color))
+}
+
+/// The secondary-colour planes (from RGB `s` at the endpoints) of the line [`setup_line`]
+/// sets up from `v`.
+pub(crate) fn setup_line_secondary(v: &[SetupVertex; 2], s: &[[f32; 3]; 3], line_width: f32, width: i32, height: i32) -> Option<SecondaryPlanes> {
+    let f = line_frame(v, line_width, width, height)?;
+    Some(f.planes(premultiplied_secondary(s[0], v[0].position.w), premultiplied_secondary(s[1], v[1].position.w)))
+}
+
+#[inline(always)]
+fn line_frame(v: &[SetupVertex; 2], line_width: f32, width: i32, height: i32) -> Option<LineFrame> {
     for q in v {
         let pos = q.position;
         if !(pos.x.abs() <= MAX_COORD && pos.y.abs() <= MAX_COORD && pos.z.is_finite() && pos.w.is_finite()) {
@@ -44,8 +107,6 @@ pub(crate) fn setup_line(
     let line_width = if line_width.is_nan() { 1.0 } else { line_width.clamp(1.0, 255.0) };
     let p1 = [v[0].position.x, v[0].position.y];
     let p2 = [v[1].position.x, v[1].position.y];
-    let a1 = vertex_attrs(&v[0]);
-    let a2 = vertex_attrs(&v[1]);
 
     let dx = p1[0] - p2[0];
     let dy = p1[1] - p2[1];
@@ -69,6 +130,8 @@ pub(crate) fn setup_line(
     // The endpoints in the order the parallelogram is built (Mesa may swap them).
     let (mut s1, mut s2) = (p1, p2);
     let x: [i32; 4];
+    let shape;
+    let ends;
     let y: [i32; 4];
 
     if dx.abs() >= dy.abs() {
@@ -133,6 +196,8 @@ pub(crate) fn setup_line(
         let yb = snap(s2[1] + y_off_end - 0.5);
         x = [xa, xb, xb, xa];
         y = [ya - half, yb - half, yb + half, ya + half];
+        shape = Shape::LineXMajor;
+        ends = [[xa, ya], [xb, yb], [half, 0]];
     } else {
         // y-major
         let dxdy = dx / dy;
@@ -193,6 +258,8 @@ pub(crate) fn setup_line(
         let yb = snap(s2[1] + y_off_end - 0.5);
         x = [xa - half, xb - half, xb + half, xa + half];
         y = [ya, yb, yb, ya];
+        shape = Shape::LineYMajor;
+        ends = [[xa, ya], [xb, yb], [half, 0]];
     }
 
     let adj = BOTTOM_EDGE_RULE as i32;
@@ -208,30 +275,6 @@ pub(crate) fn setup_line(
     }
     .clip_to(width, height)?;
 
-    let planes = [
-        Plane::edge(x[0], y[0], x[1], y[1]),
-        Plane::edge(x[1], y[1], x[2], y[2]),
-        Plane::edge(x[2], y[2], x[3], y[3]),
-        Plane::edge(x[3], y[3], x[0], y[0]),
-    ];
-
-    // Attribute planes relative to the first vertex as given (before any swap).
-    let mut interp = Interp::constant([0.0; N_ATTRS]);
-    interp.color = if flat { ColorInterp::Constant } else { ColorInterp::Perspective };
-    for k in 0..N_ATTRS {
-        let is_color = k >= COLOR;
-        if is_color && flat {
-            // Provoking vertex of a line: the second (GL's last-vertex convention).
-            interp.a0[k] = a2[k];
-            continue;
-        }
-        let (va, vb) = if is_color { (a1[k] * a1[W], a2[k] * a2[W]) } else { (a1[k], a2[k]) };
-        let da21 = va - vb;
-        let dadx = da21 * info_dx * oneoverarea;
-        let dady = da21 * info_dy * oneoverarea;
-        interp.dadx[k] = dadx;
-        interp.dady[k] = dady;
-        interp.a0[k] = va - (dadx * (p1[0] - 0.5) + dady * (p1[1] - 0.5));
-    }
-    Some(Prim { planes, n_planes: 4, bbox, interp, state })
+    debug_assert_eq!(Shape::line_outline(shape, &ends), (x, y));
+    Some(LineFrame { shape, xy: ends, bbox, p1, info_dx, info_dy, oneoverarea })
 }

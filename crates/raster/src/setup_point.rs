@@ -4,12 +4,14 @@
 //! a square of round(size) pixels (at least 1), see [`setup_point`]. Verified against OSMesa
 //! (tests/mesa_compare.rs, points_match_mesa). All attributes are constant: the vertex's.
 
-use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Plane, Rect, snap};
+use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Rect, snap};
+use crate::command::SetupVertex;
 use crate::interp::{Interp, vertex_attrs};
-use crate::prim::Prim;
-use crate::RasterVertex;
+use crate::prim::{Prim, PrimColor, Shape};
 
-pub(crate) fn setup_point(v: &RasterVertex, size: f32, width: i32, height: i32, state: u32) -> Option<Prim> {
+/// Set up a point of packed colour `color` (the vertex's primary colour, plus its secondary
+/// colour with colour sum).
+pub(crate) fn setup_point(v: &SetupVertex, size: f32, color: u32, width: i32, height: i32, state: u32) -> Option<Prim> {
     let pos = v.position;
     if !(pos.x.abs() <= MAX_COORD && pos.y.abs() <= MAX_COORD && pos.z.is_finite() && pos.w.is_finite()) {
         return None;
@@ -34,22 +36,6 @@ pub(crate) fn setup_point(v: &RasterVertex, size: f32, width: i32, height: i32, 
         (((x0 + FIXED_ONE / 2) >> 8) - int_width / 2, ((y0 + FIXED_ONE / 2) >> 8) - int_width / 2)
     };
     let bbox = Rect { x0: bx0, y0: by0, x1: bx0 + int_width - 1, y1: by0 + int_width - 1 }.clip_to(width, height)?;
-    // The covered pixels are exactly the box: four planes that accept it.
-    let one = FIXED_ONE as i64;
-    let planes = [
-        Plane { c: 1 - bbox.x0 as i64, dcdx: -one, dcdy: 0 } .scaled_c(),
-        Plane { c: bbox.x1 as i64 + 1, dcdx: one, dcdy: 0 }.scaled_c(),
-        Plane { c: 1 - bbox.y0 as i64, dcdx: 0, dcdy: one }.scaled_c(),
-        Plane { c: bbox.y1 as i64 + 1, dcdx: 0, dcdy: -one }.scaled_c(),
-    ];
-    Some(Prim { planes, n_planes: 4, bbox, interp: Interp::constant(vertex_attrs(v)), state })
-}
-
-impl Plane {
-    /// A plane written in whole pixels (c in pixel units): scale c to match dcdx, dcdy.
-    fn scaled_c(self) -> Plane {
-        // E = c·256 + dcdy·y − dcdx·x with |dcdx|, |dcdy| = 256 is a pixel-unit test; keep
-        // E > 0 for the boundary pixel by subtracting 255 from the scaled constant.
-        Plane { c: self.c * FIXED_ONE as i64 - (FIXED_ONE as i64 - 1), ..self }
-    }
+    // The covered pixels are exactly the box: no edges.
+    Some(Prim::new(Shape::Box, [[0; 2]; 3], bbox, Interp::constant(vertex_attrs(v)), state, PrimColor::Constant(color)))
 }

@@ -1,15 +1,29 @@
 //! Triangle setup, following Mesa llvmpipe's lp_setup_tri.c.
 
-use crate::fixed::{MAX_COORD, Plane, Rect, snap};
-use crate::interp::{Interp, N_ATTRS, vertex_attrs};
-use crate::prim::Prim;
-use crate::RasterVertex;
+use crate::command::SetupVertex;
+use crate::fixed::{MAX_COORD, Rect, snap};
+use crate::fragment::pack_color;
+use crate::interp::{Interp, Planes, SecondaryPlanes, premultiplied, premultiplied_secondary, vertex_attrs};
+use crate::prim::{Prim, PrimColor, Shape, SumTerm};
+use crate::{FragmentState, RasterVertex};
 
-/// Set up a triangle of either winding in a `width`×`height` framebuffer (positions in
-/// rasterizer orientation, y down).
-/// Returns None for triangles that cover no pixel (zero area after snapping, outside the
-/// framebuffer) or have non-finite / absurdly large coordinates.
-pub(crate) fn setup_triangle(v: &[RasterVertex; 3], flat: bool, width: i32, height: i32, state: u32) -> Option<Prim> {
+/// A triangle's fixed-point outline, made positively wound.
+struct TriFrame {
+    /// Positions in rasterizer coordinates, in `order`.
+    p: [[f32; 2]; 3],
+    /// The vertices in outline order: llvmpipe (flatshade_first = false) swaps vertices 0 and
+    /// 1 to make the winding positive.
+    order: [usize; 3],
+    xy: [[i32; 2]; 3],
+    bbox: Rect,
+}
+
+/// Snap, orient and bound a triangle of either winding in a `width`×`height` framebuffer
+/// (positions in rasterizer orientation, y down). None for triangles that cover no pixel
+/// (zero area after snapping, outside the framebuffer) or have non-finite / absurdly large
+/// coordinates.
+#[inline(always)]
+fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFrame> {
     let mut p = [[0.0f32; 2]; 3];
     for i in 0..3 {
         let pos = v[i].position;
@@ -18,22 +32,18 @@ pub(crate) fn setup_triangle(v: &[RasterVertex; 3], flat: bool, width: i32, heig
         }
         p[i] = [pos.x, pos.y];
     }
-    let mut attrs = [vertex_attrs(&v[0]), vertex_attrs(&v[1]), vertex_attrs(&v[2])];
-    // Provoking vertex: the last one (GL's default convention), as llvmpipe's flatshade_first = false.
-    let flat_color: Option<[f32; N_ATTRS]> = flat.then_some(attrs[2]);
-
     let mut x = p.map(|q| snap(q[0] - 0.5));
     let mut y = p.map(|q| snap(q[1] - 0.5));
     let area = (x[0] - x[1]) as i64 * (y[2] - y[0]) as i64 - (x[2] - x[0]) as i64 * (y[0] - y[1]) as i64;
     if area == 0 {
         return None;
     }
+    let mut order = [0, 1, 2];
     if area < 0 {
-        // llvmpipe (flatshade_first = false) swaps vertices 0 and 1 to make the winding positive.
         x.swap(0, 1);
         y.swap(0, 1);
         p.swap(0, 1);
-        attrs.swap(0, 1);
+        order.swap(0, 1);
     }
 
     // Bounding box, inclusive, with llvmpipe's rounding for the bottom-edge convention (adj = 1).
@@ -44,13 +54,56 @@ pub(crate) fn setup_triangle(v: &[RasterVertex; 3], flat: bool, width: i32, heig
     let max_y = y[0].max(y[1]).max(y[2]);
     let bbox = Rect { x0: min_x >> 8, x1: (max_x - 1) >> 8, y0: (min_y + adj) >> 8, y1: (max_y - 1 + adj) >> 8 }
         .clip_to(width, height)?;
+    let xy = [[x[0], y[0]], [x[1], y[1]], [x[2], y[2]]];
+    Some(TriFrame { p, order, xy, bbox })
+}
 
-    let planes = [
-        Plane::edge(x[0], y[0], x[1], y[1]),
-        Plane::edge(x[1], y[1], x[2], y[2]),
-        Plane::edge(x[2], y[2], x[0], y[0]),
-        Plane::default(),
-    ];
-    let interp = Interp::triangle(p, attrs, flat_color);
-    Some(Prim { planes, n_planes: 3, bbox, interp, state })
+/// Set up a triangle drawn with fragment state `st` (index `state`); `flat_color`: its
+/// packed colour when flat-shaded. With `secondary_stored`, its secondary-colour planes are
+/// set up separately ([`setup_triangle_secondary`]) and stored after it.
+pub(crate) fn setup_triangle(
+    v: &[SetupVertex; 3],
+    st: &FragmentState,
+    width: i32,
+    height: i32,
+    state: u32,
+    flat_color: u32,
+    secondary_stored: bool,
+) -> Option<Prim> {
+    let f = triangle_frame(v, width, height)?;
+    let val = f.order.map(|i| premultiplied(vertex_attrs(&v[i])));
+    let interp = Interp::triangle(f.p, val);
+    let color = if st.flat {
+        PrimColor::Constant(flat_color)
+    } else if !st.color_sum {
+        PrimColor::Smooth(SumTerm::None)
+    } else if secondary_stored {
+        PrimColor::Smooth(SumTerm::Planes)
+    } else {
+        // The planes of the (±0) secondary colour are NaN exactly when those of zeros are.
+        let nan = Planes::<1>::triangle(f.p, [[0.0]; 3]).has_nan();
+        PrimColor::Smooth(SumTerm::Zero { bias: if nan { f32::NAN } else { 0.0 } })
+    };
+    Some(Prim::new(Shape::Triangle, f.xy, f.bbox, interp, state, color))
+}
+
+/// The secondary-colour planes (from RGB `s` at the vertices) of the triangle
+/// [`setup_triangle`] sets up from `v`.
+pub(crate) fn setup_triangle_secondary(v: &[SetupVertex; 3], s: &[[f32; 3]; 3], width: i32, height: i32) -> Option<SecondaryPlanes> {
+    let f = triangle_frame(v, width, height)?;
+    let val = f.order.map(|i| premultiplied_secondary(s[i], v[i].position.w));
+    Some(SecondaryPlanes::triangle(f.p, val))
+}
+
+/// The packed colour of a constant-coloured primitive: the vertex's primary colour, plus its
+/// secondary colour with `color_sum` (§3.9), in f32 as the smooth path adds them.
+pub(crate) fn constant_color(v: &RasterVertex, color_sum: bool) -> u32 {
+    let mut c = v.primary.to_array();
+    if color_sum {
+        let s = v.secondary.to_array();
+        for ch in 0..3 {
+            c[ch] += s[ch];
+        }
+    }
+    pack_color(c)
 }

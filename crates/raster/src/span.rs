@@ -8,10 +8,10 @@
 //! masks) are taken once per primitive or per span, never per pixel.
 
 use crate::FragmentState;
-use crate::fixed::{Rect, floor_div_by};
-use crate::fragment::{clear_depth_to_unorm, color_to_unorm8, color_to_unorm8_bits, depth_to_unorm};
-use crate::interp::{COLOR, ColorInterp, HardFma, Interp, MulAdd, SoftFma, W, Z};
-use crate::prim::{ClearOp, Op, Prim};
+use crate::fixed::{Plane, Rect, floor_div_by};
+use crate::fragment::{clear_depth_to_unorm, color_to_unorm8_bits, depth_to_unorm};
+use crate::interp::{COLOR, HardFma, Interp, MulAdd, Planes, SecondaryPlanes, SoftFma, W, Z};
+use crate::prim::{ClearOp, Op, Prim, PrimColor, Shape, SumTerm};
 use glimmer_state::{BlendFactor, DepthFunc};
 use multiversion::multiversion;
 use multiversion::target::target_cfg_f;
@@ -39,31 +39,81 @@ impl BandTarget<'_> {
     }
 }
 
-/// Execute the operations `list` (indices into `ops`) on tile `rect`, in order.
+/// What the tiles need of one fragment state, decided once per render.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct StateShader {
+    /// Whether a primitive drawn with this state can change any pixel (primitives that
+    /// cannot are not binned).
+    pub draws: bool,
+    /// The pixels it may change: the framebuffer, or its part inside the scissor box
+    /// (§4.1.2: the scissor test is this clipping, never a per-pixel test).
+    pub clip: Rect,
+    /// Depth function and depth write, when the depth test runs.
+    depth: Option<(DepthFunc, bool)>,
+    blend: Option<(BlendFactor, BlendFactor)>,
+    /// Packed-pixel bits the colour mask lets through.
+    mask: u32,
+}
+
+impl StateShader {
+    /// For a `width`×`height` framebuffer with `depth_bits` of depth (0: none).
+    pub(crate) fn new(st: &FragmentState, width: i32, height: i32, depth_bits: u32) -> StateShader {
+        let depth = (st.depth_test && depth_bits != 0).then_some((st.depth_func, st.depth_write));
+        let mask = channel_bits(st.color_mask);
+        let full = Rect { x0: 0, y0: 0, x1: width - 1, y1: height - 1 };
+        let clip = match st.scissor {
+            None => Some(full),
+            Some(s) => s.raster_rect(width, height),
+        };
+        let never = depth.is_some_and(|(f, _)| f == DepthFunc::Never);
+        let writes = mask != 0 || depth.is_some_and(|(_, w)| w);
+        StateShader {
+            draws: clip.is_some() && !never && writes,
+            clip: clip.unwrap_or(Rect { x0: 0, y0: 0, x1: -1, y1: -1 }),
+            depth,
+            blend: st.blend,
+            mask,
+        }
+    }
+}
+
+/// Execute the operations `list` (indices into `ops`) on tile `rect`, in order; `shaders`
+/// has one entry per fragment state.
 ///
 /// Mesa llvmpipe evaluates attribute planes with fused multiply-adds; the FMA instruction
 /// gives them directly, and the baseline build computes them exactly in f64 (see
 /// [`SoftFma`]), so both versions draw the same image.
 #[multiversion(targets("x86_64+avx2+fma"))]
-pub(crate) fn run_tile(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Option<Op>], states: &[FragmentState]) {
+pub(crate) fn run_tile(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader]) {
     if target_cfg_f!(target_feature = "fma") {
-        run_tile_with::<HardFma>(t, rect, list, ops, states)
+        run_tile_with::<HardFma>(t, rect, list, ops, shaders, true)
     } else {
-        run_tile_with::<SoftFma>(t, rect, list, ops, states)
+        run_tile_with::<SoftFma>(t, rect, list, ops, shaders, true)
     }
 }
 
+/// `small`: draw small boxes with [`draw_small`] (always, but in tests comparing it with
+/// the span walk).
 #[inline(always)]
-fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Option<Op>], states: &[FragmentState]) {
+fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], small: bool) {
     for &i in list {
-        match &ops[i as usize] {
-            Some(Op::Clear(c)) => {
+        let i = i as usize;
+        match &ops[i] {
+            Op::Clear(c) => {
                 if let Some(r) = intersect(rect, c.rect) {
                     clear_rect(t, r, c)
                 }
             }
-            Some(Op::Prim(p)) => draw_prim::<A>(t, rect, p, &states[p.state as usize]),
-            None => {}
+            Op::Prim(p) => {
+                let sh = &shaders[p.state as usize];
+                let Some(r) = intersect(rect, p.bbox).and_then(|r| intersect(r, sh.clip)) else { continue };
+                let secondary = match (p.color(), ops.get(i + 1)) {
+                    (PrimColor::Smooth(SumTerm::Planes), Some(Op::Secondary(s))) => Some(s),
+                    _ => None,
+                };
+                draw_prim::<A>(t, r, p, sh, secondary, small)
+            }
+            Op::Secondary(_) | Op::Nothing => {}
         }
     }
 }
@@ -109,11 +159,21 @@ const LANES: usize = 16;
 
 /// Where a primitive's fragment colours come from.
 #[derive(Clone, Copy)]
-enum SpanColor {
+enum SpanColor<'p> {
     /// Flat shading and points: one packed colour for the whole primitive.
     Constant(u32),
-    /// Perspective-correct planes; `sum`: add the secondary colour.
-    Perspective { sum: bool },
+    /// Perspective-correct planes, plus the colour-sum term.
+    Perspective(Sum<'p>),
+}
+
+/// The colour-sum term (§3.9) of smooth colours, see [`SumTerm`].
+#[derive(Clone, Copy)]
+enum Sum<'p> {
+    None,
+    /// `bias·(1/w)` added to each RGB channel.
+    Bias(f32),
+    /// The secondary colour's planes.
+    Planes(&'p SecondaryPlanes),
 }
 
 /// Everything the span shader needs, decided once per primitive.
@@ -122,58 +182,137 @@ struct PrimShader<'p> {
     /// Depth function and depth write, when the depth test runs.
     depth: Option<(DepthFunc, bool)>,
     depth_bits: u32,
-    color: SpanColor,
+    color: SpanColor<'p>,
     blend: Option<(BlendFactor, BlendFactor)>,
     /// Packed-pixel bits the colour mask lets through.
     mask: u32,
 }
 
-impl<'p> PrimShader<'p> {
-    /// None when the primitive cannot change any pixel.
-    fn new(prim: &'p Prim, state: &FragmentState, t: &BandTarget) -> Option<PrimShader<'p>> {
-        let ip = &prim.interp;
-        let depth = (state.depth_test && !t.depth.is_empty()).then_some((state.depth_func, state.depth_write));
-        let mask = channel_bits(state.color_mask);
-        if depth.is_some_and(|(f, _)| f == DepthFunc::Never) || (mask == 0 && !depth.is_some_and(|(_, w)| w)) {
-            return None;
+/// Widest box (in pixels) drawn by [`draw_small`].
+const SMALL_WIDTH: i32 = 8;
+
+/// Rasterize `prim` within `r` (the tile ∩ its box ∩ the state's clip rectangle).
+#[inline(always)]
+fn draw_prim<A: MulAdd>(
+    t: &mut BandTarget,
+    r: Rect,
+    prim: &Prim,
+    sh: &StateShader,
+    secondary: Option<&SecondaryPlanes>,
+    small: bool,
+) {
+    let color = match prim.color() {
+        PrimColor::Constant(c) => SpanColor::Constant(c),
+        PrimColor::Smooth(SumTerm::None) => SpanColor::Perspective(Sum::None),
+        PrimColor::Smooth(SumTerm::Zero { bias }) => SpanColor::Perspective(Sum::Bias(bias)),
+        PrimColor::Smooth(SumTerm::Planes) => SpanColor::Perspective(secondary.map_or(Sum::None, Sum::Planes)),
+    };
+    let depth = sh.depth.filter(|_| !t.depth.is_empty());
+    let shader = PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, blend: sh.blend, mask: sh.mask };
+    // Triangles have 3 edges, lines 4, points none (their box is the coverage): a fixed
+    // count keeps the edges in registers.
+    match prim.shape {
+        Shape::Triangle => draw_edges::<A, 3>(t, r, &prim.edges::<3>(), &shader, small),
+        Shape::LineXMajor | Shape::LineYMajor => draw_edges::<A, 4>(t, r, &prim.edges::<4>(), &shader, small),
+        Shape::Box => draw_rows::<A, 0>(t, r, &[], &shader),
+    }
+}
+
+/// Boxes of up to [`SMALL_WIDTH`] pixels (most tiles of small triangles) are drawn by
+/// [`draw_small`], larger ones by [`draw_rows`]; both cover exactly the pixels where every
+/// edge function is positive.
+#[inline(always)]
+fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, small: bool) {
+    let width = r.x1 - r.x0 + 1;
+    // Columns from the aligned quad holding r.x0: at most 3 + 8.
+    let quads = ((r.x0 & 3) + width + 3) >> 2;
+    if small && width <= SMALL_WIDTH && small_fits_i32(planes, r, 4 * quads) {
+        match quads {
+            1 => draw_small::<A, N, 1, 4>(t, r, planes, shader),
+            2 => draw_small::<A, N, 2, 8>(t, r, planes, shader),
+            _ => draw_small::<A, N, 3, 12>(t, r, planes, shader),
         }
-        let color = match ip.color {
-            ColorInterp::Constant => {
-                let mut c = [0.0f32; 4];
-                c.copy_from_slice(&ip.a0[COLOR..COLOR + 4]);
-                if state.color_sum {
-                    for ch in 0..3 {
-                        c[ch] += ip.a0[COLOR + 4 + ch];
-                    }
-                }
-                SpanColor::Constant(pack(c.map(color_to_unorm8)))
-            }
-            ColorInterp::Perspective => SpanColor::Perspective { sum: state.color_sum },
-        };
-        Some(PrimShader { ip, depth, depth_bits: t.depth_bits, color, blend: state.blend, mask })
-    }
-}
-
-/// Rasterize `prim` within tile `rect` (rasterizer coordinates).
-#[inline(always)]
-fn draw_prim<A: MulAdd>(t: &mut BandTarget, rect: Rect, prim: &Prim, state: &FragmentState) {
-    let Some(r) = intersect(rect, prim.bbox) else { return };
-    let Some(shader) = PrimShader::new(prim, state, t) else { return };
-    // Triangles have 3 edges, lines and points 4: a fixed count keeps the walks in registers.
-    if prim.n_planes == 3 {
-        draw_rows::<A, 3>(t, r, prim, &shader)
     } else {
-        draw_rows::<A, 4>(t, r, prim, &shader)
+        draw_rows::<A, N>(t, r, planes, shader)
     }
 }
 
-/// The rows of `r` covered by the first `N` edges of `prim`.
+/// Whether every edge value [`draw_small`] forms over `r` (from the aligned quad holding
+/// r.x0, `lanes` columns, and one row past `r`) stays within ±2^31: |E| at the first of
+/// them, |dcdx|·lanes and |dcdy|·rows each below 2^29.
 #[inline(always)]
-fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, prim: &Prim, shader: &PrimShader) {
-    // A plain loop, not `array::from_fn`: that closure is not inlined into the AVX2 clone.
+fn small_fits_i32<const N: usize>(planes: &[Plane; N], r: Rect, lanes: i32) -> bool {
+    const LIMIT: i64 = 1 << 29;
+    let rows = (r.y1 - r.y0 + 1) as i64;
+    let x = (r.x0 & !3) as i64;
+    planes.iter().all(|p| {
+        let e0 = p.at_row(r.y0) - p.dcdx * x;
+        e0.abs() < LIMIT && p.dcdx.abs() * (lanes as i64) < LIMIT && p.dcdy.abs() * rows < LIMIT
+    })
+}
+
+/// Coverage of a box at most [`SMALL_WIDTH`] pixels wide, in Q aligned quads of columns
+/// (L = 4·Q lanes, from the multiple of 4 at or left of r.x0): per row, the L values of
+/// every edge (32-bit, exact by [`small_fits_i32`]) compared with 0 at once, no divisions;
+/// then every quad holding covered pixels is shaded in 4 lanes. Aligned quads keep the
+/// pixel loads of neighbouring small primitives from straddling each other's stores (a
+/// partly overlapping load waits for the store to complete).
+#[inline(always)]
+fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
+    t: &mut BandTarget,
+    r: Rect,
+    planes: &[Plane; N],
+    shader: &PrimShader,
+) {
+    let xq = r.x0 & !3;
+    let mut row = [0i32; N];
+    let mut step = [0i32; N];
+    let mut off = [[0i32; L]; N];
+    for e in 0..N {
+        let p = &planes[e];
+        row[e] = (p.at_row(r.y0) - p.dcdx * xq as i64) as i32;
+        step[e] = p.dcdy as i32;
+        let dcdx = p.dcdx as i32;
+        for i in 0..L {
+            off[e][i] = dcdx * i as i32;
+        }
+    }
+    let width = (r.x1 - r.x0 + 1) as u32;
+    let inside = ((1u32 << width) - 1) << (r.x0 & 3);
+    for y in r.y0..=r.y1 {
+        let mut bits = inside;
+        for e in 0..N {
+            let mut m = 0u32;
+            for i in 0..L {
+                m |= ((row[e] - off[e][i] > 0) as u32) << i;
+            }
+            bits &= m;
+            row[e] += step[e];
+        }
+        if bits == 0 {
+            continue;
+        }
+        let start = t.index(xq, y);
+        for q in 0..Q {
+            let quad = bits >> (4 * q) & 0xf;
+            if quad != 0 {
+                let mut live = [0u32; 4];
+                for i in 0..4 {
+                    live[i] = if quad >> i & 1 != 0 { u32::MAX } else { 0 };
+                }
+                let x = xq + 4 * q as i32;
+                shade_span::<A, 4>(t, shader, start + 4 * q, live, x as f32, y as f32);
+            }
+        }
+    }
+}
+
+/// The rows of `r` covered by the `N` edges `planes`, as spans.
+#[inline(always)]
+fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader) {
     let mut walks = [EdgeWalk::default(); N];
     for i in 0..N {
-        walks[i] = EdgeWalk::new(&prim.planes[i], r.y0, r.y1 - r.y0 + 1);
+        walks[i] = EdgeWalk::new(&planes[i], r.y0, r.y1 - r.y0 + 1);
     }
     for y in r.y0..=r.y1 {
         // Span of x where every edge function is positive.
@@ -200,13 +339,23 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, prim: &Prim
             // Short spans (small triangles, triangle tips) in fewer lanes: one vector register
             // of f32 (4 baseline, 8 with AVX2) or two.
             match len {
-                0..=4 => shade_span::<A, 4>(t, shader, start, len, x0, fy),
-                5..=8 => shade_span::<A, 8>(t, shader, start, len, x0, fy),
-                _ => shade_span::<A, LANES>(t, shader, start, len, x0, fy),
+                0..=4 => shade_span::<A, 4>(t, shader, start, first_lanes(len), x0, fy),
+                5..=8 => shade_span::<A, 8>(t, shader, start, first_lanes(len), x0, fy),
+                _ => shade_span::<A, LANES>(t, shader, start, first_lanes(len), x0, fy),
             }
             done += len;
         }
     }
+}
+
+/// The lane mask of the first `n` lanes.
+#[inline(always)]
+fn first_lanes<const L: usize>(n: usize) -> [u32; L] {
+    let mut live = [0u32; L];
+    for i in 0..L {
+        live[i] = if i < n { u32::MAX } else { 0 };
+    }
+    live
 }
 
 #[derive(Clone, Copy, Default)]
@@ -319,7 +468,7 @@ fn store_pixels<const L: usize>(s: &mut [[u8; 4]], a: &[u32; L]) {
 
 /// Attribute `k` at the L pixel centres `xs` of row `fy`.
 #[inline(always)]
-fn plane<A: MulAdd, const L: usize>(ip: &Interp, k: usize, xs: &[f32; L], fy: f32) -> [f32; L] {
+fn plane<A: MulAdd, const L: usize, const N: usize>(ip: &Planes<N>, k: usize, xs: &[f32; L], fy: f32) -> [f32; L] {
     let mut v = [0.0f32; L];
     for i in 0..L {
         v[i] = ip.at::<A>(k, xs[i], fy);
@@ -327,14 +476,12 @@ fn plane<A: MulAdd, const L: usize>(ip: &Interp, k: usize, xs: &[f32; L], fy: f3
     v
 }
 
-/// Shade the `n` (1..=L) pixels from `start` (rasterizer x = `x0`, row `fy`).
+/// Shade the `live` ones of the L pixels from `start` (rasterizer x = `x0`, row `fy`).
 #[inline(always)]
-fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, start: usize, n: usize, x0: f32, fy: f32) {
+fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, start: usize, mut live: [u32; L], x0: f32, fy: f32) {
     let mut xs = [0.0f32; L];
-    let mut live = [0u32; L];
     for i in 0..L {
         xs[i] = x0 + i as f32;
-        live[i] = if i < n { u32::MAX } else { 0 };
     }
     if let Some((func, write)) = s.depth {
         // All L lanes are read and written back when the band has them (lanes past the span
@@ -343,7 +490,7 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
         let end = (start + L).min(t.depth.len());
         let stored = &mut t.depth[start..end];
         let old = load_lanes(stored);
-        let zf = plane::<A, L>(s.ip, Z, &xs, fy);
+        let zf = plane::<A, L, 6>(s.ip, Z, &xs, fy);
         let mut z = [0u32; L];
         // One loop per depth format and per function: no dispatch inside the pixel loop.
         match s.depth_bits {
@@ -376,8 +523,8 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
     let mut src = [0u32; L];
     match s.color {
         SpanColor::Constant(c) => src = [c; L],
-        SpanColor::Perspective { sum } => {
-            let w = plane::<A, L>(s.ip, W, &xs, fy);
+        SpanColor::Perspective(sum) => {
+            let w = plane::<A, L, 6>(s.ip, W, &xs, fy);
             let mut oow = [0.0f32; L];
             for i in 0..L {
                 oow[i] = 1.0 / w[i];
@@ -385,7 +532,7 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
             let r = shade_channel::<A, L>(s.ip, 0, &xs, fy, &oow, sum);
             let g = shade_channel::<A, L>(s.ip, 1, &xs, fy, &oow, sum);
             let b = shade_channel::<A, L>(s.ip, 2, &xs, fy, &oow, sum);
-            let a = shade_channel::<A, L>(s.ip, 3, &xs, fy, &oow, false);
+            let a = shade_channel::<A, L>(s.ip, 3, &xs, fy, &oow, Sum::None);
             for i in 0..L {
                 src[i] = r[i] | g[i] << 8 | b[i] << 16 | a[i] << 24;
             }
@@ -406,7 +553,7 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
 }
 
 /// Colour channel `ch` (0..4) of the span as unorm8 in 32-bit lanes: the perspective-correct
-/// primary colour, plus the secondary one with `sum` (colour sum, §3.9).
+/// primary colour, plus the secondary one's term `sum` (colour sum, §3.9).
 #[inline(always)]
 fn shade_channel<A: MulAdd, const L: usize>(
     ip: &Interp,
@@ -414,17 +561,25 @@ fn shade_channel<A: MulAdd, const L: usize>(
     xs: &[f32; L],
     fy: f32,
     oow: &[f32; L],
-    sum: bool,
+    sum: Sum,
 ) -> [u32; L] {
-    let c = plane::<A, L>(ip, COLOR + ch, xs, fy);
+    let c = plane::<A, L, 6>(ip, COLOR + ch, xs, fy);
     let mut v = [0.0f32; L];
     for i in 0..L {
         v[i] = c[i] * oow[i];
     }
-    if sum {
-        let c2 = plane::<A, L>(ip, COLOR + 4 + ch, xs, fy);
-        for i in 0..L {
-            v[i] += c2[i] * oow[i];
+    match sum {
+        Sum::None => {}
+        Sum::Bias(bias) => {
+            for i in 0..L {
+                v[i] += bias * oow[i];
+            }
+        }
+        Sum::Planes(sp) => {
+            let c2 = plane::<A, L, 3>(sp, ch, xs, fy);
+            for i in 0..L {
+                v[i] += c2[i] * oow[i];
+            }
         }
     }
     v.map(color_to_unorm8_bits)
@@ -517,9 +672,16 @@ mod tests {
     use super::*;
     use crate::RasterVertex;
     use crate::fixed::floor_div;
-    use crate::setup_tri::setup_triangle;
+    use crate::command::Command;
     use glam::Vec4;
     use glimmer_framebuffer::Framebuffer;
+
+    /// Set-up primitives are small enough to be moved without memcpy calls.
+    #[test]
+    fn records_fit_128_bytes() {
+        assert!(std::mem::size_of::<Op>() <= 128, "Op is {} bytes", std::mem::size_of::<Op>());
+        assert!(std::mem::size_of::<Command>() <= 128, "Command is {} bytes", std::mem::size_of::<Command>());
+    }
 
     proptest::proptest! {
         /// Walking an edge row by row gives the floor divisions of every row exactly.
@@ -536,47 +698,125 @@ mod tests {
         }
     }
 
-    /// Draw `ops` into a fresh 64×64 framebuffer (one tile, one band) with kernel `A`.
-    fn draw<A: MulAdd>(ops: &[Option<Op>], states: &[FragmentState]) -> Framebuffer {
+    /// Draw `ops` into a fresh 64×64 framebuffer (one band) with kernel `A`, as four 32×32
+    /// tiles (so that primitives straddle tile edges); `small`: with [`draw_small`].
+    fn draw<A: MulAdd>(ops: &[Op], states: &[FragmentState], small: bool) -> Framebuffer {
         let mut fb = Framebuffer::new(64, 64, 24).unwrap();
+        let shaders: Vec<StateShader> = states.iter().map(|st| StateShader::new(st, 64, 64, 24)).collect();
         let (color, depth) = fb.color_and_depth_mut();
         let mut t = BandTarget { color, depth, width: 64, height: 64, depth_bits: 24, gl_row0: 0 };
-        let list: Vec<u32> = (0..ops.len() as u32).collect();
-        run_tile_with::<A>(&mut t, Rect { x0: 0, y0: 0, x1: 63, y1: 63 }, &list, ops, states);
+        let list: Vec<u32> = (0..ops.len() as u32).filter(|&i| matches!(ops[i as usize], Op::Prim(_))).collect();
+        for (x0, y0) in [(0, 0), (32, 0), (0, 32), (32, 32)] {
+            let tile = Rect { x0, y0, x1: x0 + 31, y1: y0 + 31 };
+            run_tile_with::<A>(&mut t, tile, &list, ops, &shaders, small);
+        }
         fb
     }
 
-    /// The portable kernel (fused multiply-adds computed in f64) draws exactly what the FMA
-    /// kernel draws, on smooth perspective triangles with depth test and blending.
-    #[test]
-    fn portable_kernel_matches_fma_kernel() {
-        let states = [
+    /// Set up `commands` as the scene does.
+    fn set_up(commands: &[Command], states: &[FragmentState]) -> Vec<Op> {
+        (0..commands.len()).map(|i| crate::scene::setup_command(commands, i, states)).collect()
+    }
+
+    /// A random vertex near (cx, cy) within `size` pixels, with a random secondary colour
+    /// (zero with `zero_secondary`).
+    fn random_vertex(rnd: &mut impl FnMut() -> f32, cx: f32, cy: f32, size: f32, zero_secondary: bool) -> RasterVertex {
+        let s = if zero_secondary { 0.0 } else { 0.3 };
+        RasterVertex {
+            position: Vec4::new(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.2 + rnd()),
+            primary: Vec4::new(rnd(), rnd(), rnd(), rnd()),
+            secondary: Vec4::new(rnd() * s, rnd() * s, rnd() * s, 0.0),
+        }
+    }
+
+    fn xorshift(mut seed: u32) -> impl FnMut() -> f32 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        }
+    }
+
+    /// Fragment states for the kernel tests: depth functions, colour sum, blending, flat.
+    fn test_states() -> Vec<FragmentState> {
+        vec![
             FragmentState { depth_test: true, depth_func: DepthFunc::Lequal, color_sum: true, ..Default::default() },
             FragmentState {
                 depth_test: true,
                 blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                 ..Default::default()
             },
-        ];
-        let mut seed = 0x2545_f491u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed >> 8) as f32 / (1u32 << 24) as f32
-        };
-        let mut ops = Vec::new();
-        for i in 0..400 {
-            let v: [RasterVertex; 3] = std::array::from_fn(|_| RasterVertex {
-                position: Vec4::new(rnd() * 80.0 - 8.0, rnd() * 80.0 - 8.0, rnd(), 0.2 + rnd()),
-                primary: Vec4::new(rnd(), rnd(), rnd(), rnd()),
-                secondary: Vec4::new(rnd() * 0.3, rnd() * 0.3, rnd() * 0.3, 0.0),
-            });
-            ops.push(setup_triangle(&v, false, 64, 64, (i % 2) as u32).map(Op::Prim));
+            FragmentState { depth_test: true, depth_func: DepthFunc::Greater, color_sum: true, flat: true, ..Default::default() },
+            FragmentState {
+                depth_test: true,
+                depth_func: DepthFunc::Less,
+                blend: Some((BlendFactor::One, BlendFactor::One)),
+                color_sum: true,
+                ..Default::default()
+            },
+        ]
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
+
+        /// The small-box path (lane masks over aligned quads) draws exactly what the span
+        /// walk draws: random small triangles and lines (0.3 to 14 pixels) anywhere in and
+        /// around four 32×32 tiles, with depth tests, blending, colour sum (zero and
+        /// non-zero secondary colours) and flat shading.
+        #[test]
+        fn small_path_matches_span_walk(seed in 1u32.., n in 20usize..300) {
+            let states = test_states();
+            let mut rnd = xorshift(seed);
+            let mut commands = Vec::new();
+            for i in 0..n {
+                let (state, st) = (i % states.len(), &states[i % states.len()]);
+                let size = 0.3 + rnd() * 14.0;
+                let (cx, cy) = (rnd() * 72.0 - 4.0, rnd() * 72.0 - 4.0);
+                let zero = rnd() < 0.5;
+                if rnd() < 0.85 {
+                    let v: [RasterVertex; 3] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+                    let (c, s) = Command::triangle(st, state as u32, &v);
+                    commands.push(c);
+                    commands.extend(s);
+                } else {
+                    let v: [RasterVertex; 2] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+                    let (c, s) = Command::line(st, state as u32, &v, 1.0 + (rnd() * 3.0).floor());
+                    commands.push(c);
+                    commands.extend(s);
+                }
+            }
+            let ops = set_up(&commands, &states);
+            let small = draw::<HardFma>(&ops, &states, true);
+            let walk = draw::<HardFma>(&ops, &states, false);
+            proptest::prop_assert!(small.color().iter().any(|&p| p != [0; 4]));
+            proptest::prop_assert!(small == walk, "the small-box path and the span walk differ");
         }
-        assert!(ops.iter().filter(|o| o.is_some()).count() > 300);
-        let soft = draw::<SoftFma>(&ops, &states);
-        let hard = draw::<HardFma>(&ops, &states);
+    }
+
+    /// The portable kernel (fused multiply-adds computed in f64) draws exactly what the FMA
+    /// kernel draws, on smooth perspective triangles, large and small, with depth test,
+    /// blending and colour sum.
+    #[test]
+    fn portable_kernel_matches_fma_kernel() {
+        let states = test_states();
+        let mut rnd = xorshift(0x2545_f491);
+        let mut commands = Vec::new();
+        for i in 0..600 {
+            let state = i % states.len();
+            let (cx, cy, size) = if i % 2 == 0 { (32.0, 32.0, 80.0) } else { (rnd() * 64.0, rnd() * 64.0, 8.0) };
+            let zero = i % 3 == 0;
+            let v: [RasterVertex; 3] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+            let (c, s) = Command::triangle(&states[state], state as u32, &v);
+            commands.push(c);
+            commands.extend(s);
+        }
+        let ops = set_up(&commands, &states);
+        assert!(ops.iter().filter(|o| matches!(o, Op::Prim(_))).count() > 500);
+        assert!(ops.iter().filter(|o| matches!(o, Op::Secondary(_))).count() > 120);
+        let soft = draw::<SoftFma>(&ops, &states, true);
+        let hard = draw::<HardFma>(&ops, &states, true);
         assert!(soft.color().iter().filter(|&&p| p != [0; 4]).count() > 3000);
         assert!(soft == hard, "the portable and FMA kernels differ");
     }
