@@ -37,11 +37,22 @@ pub const PLANES: [Vec4; 6] = [
 ];
 
 /// Which planes a clip-space position is outside of (bit i = plane i of [`PLANES`]).
+///
+/// The six "inside" tests x ≤ w, x + w ≥ 0, y ≤ w, y + w ≥ 0, z + w ≥ 0, z ≤ w as two vector
+/// compares; a failed (or NaN, unordered) test sets the plane's bit, like Mesa's unordered
+/// comparisons. Same bits as [`clip_code_scalar`] (tested).
 #[inline]
-#[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail the inside tests
 pub fn clip_code(p: Vec4) -> u8 {
-    // Written as negated "inside" tests so that NaN counts as outside, like Mesa's
-    // unordered comparisons.
+    let w = Vec4::splat(p.w);
+    let below = p.cmple(w).bitmask() as u8; // bit 0 x, 1 y, 2 z
+    let above = (p + w).cmpge(Vec4::ZERO).bitmask() as u8;
+    let (nle, nge) = (!below & 7, !above & 7);
+    (nle & 1) | (nge & 1) << 1 | (nle & 2) << 1 | (nge & 2) << 2 | (nge & 4) << 2 | (nle & 4) << 3
+}
+
+/// [`clip_code`] written test by test (the reference for its test).
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN must fail the inside tests
+pub fn clip_code_scalar(p: Vec4) -> u8 {
     (!(p.x <= p.w) as u8)
         | ((!(p.x + p.w >= 0.0) as u8) << 1)
         | ((!(p.y <= p.w) as u8) << 2)

@@ -11,7 +11,7 @@ use crate::clip::{ClipVertex, ClippedPolygon, clip_code, clip_line, clip_triangl
 use crate::facing::{ZeroArea, facing, is_culled, signed_area2};
 use crate::primitive_state::PrimitiveState;
 use crate::sink::PrimitiveSink;
-use crate::viewport::{Viewport, window_position};
+use crate::viewport::Viewport;
 
 /// Per-batch buffers (window positions and clip codes of every vertex), kept between draws
 /// to avoid reallocating.
@@ -76,9 +76,16 @@ impl DrawScratch {
     /// Compute the window positions and clip codes of `clip` under `viewport`, for one or
     /// more [`draw_prepared`] calls on (parts of the indices of) the same vertices.
     pub fn prepare(&mut self, clip: &[Vec4], viewport: &Viewport) {
-        let (scale, translate) = viewport.scale_translate();
+        let (s, t) = viewport.scale_translate();
+        // `window_position` in vector form: the same roundings in the same order per lane
+        // (x·oow, then ·scale, then +translate; no fused operations), w replaced by oow.
+        let (scale, translate) = (Vec4::new(s[0], s[1], s[2], 0.0), Vec4::new(t[0], t[1], t[2], 0.0));
         self.window.clear();
-        self.window.extend(clip.iter().map(|&c| window_position(c, scale, translate)));
+        self.window.extend(clip.iter().map(|&c| {
+            let oow = 1.0 / c.w;
+            let p = c * oow * scale + translate;
+            Vec4::new(p.x, p.y, p.z, oow)
+        }));
         self.codes.clear();
         self.codes.extend(clip.iter().map(|&c| clip_code(c)));
     }
@@ -388,6 +395,33 @@ impl Batch<'_> {
                     }
                 }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod prepare_tests {
+    use super::*;
+    use crate::viewport::window_position;
+
+    /// The vector form in `DrawScratch::prepare` gives `window_position`'s bits exactly.
+    #[test]
+    fn prepare_matches_window_position() {
+        let viewport = Viewport { x: 3, y: -7, width: 801, height: 599, near: 0.1, far: 0.9, framebuffer_height: 600 };
+        let (scale, translate) = viewport.scale_translate();
+        let mut seed = 0x1234_5678u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed >> 8) as f32 / (1u32 << 24) as f32 * 4.0 - 2.0
+        };
+        let clip: Vec<Vec4> = (0..10_000).map(|_| Vec4::new(rnd() * 3.0, rnd() * 3.0, rnd(), rnd() + 2.5)).collect();
+        let mut scratch = DrawScratch::default();
+        scratch.prepare(&clip, &viewport);
+        for (c, w) in clip.iter().zip(&scratch.window) {
+            let expected = window_position(*c, scale, translate);
+            assert_eq!(w.to_array().map(f32::to_bits), expected.to_array().map(f32::to_bits), "clip {c}");
         }
     }
 }

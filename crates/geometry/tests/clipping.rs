@@ -398,3 +398,23 @@ fn clipped_triangle_in_line_mode_has_no_edge_along_the_clip_plane() {
         );
     }
 }
+
+/// The vector clip code equals the test-by-test one, NaN, infinities and signed zeros included.
+#[test]
+fn vector_clip_code_matches_the_scalar_tests() {
+    use glimmer_geometry::clip::clip_code_scalar;
+    let specials = [0.0, -0.0, 1.0, -1.0, 0.5, -2.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, 1e-30, -1e30];
+    let mut n = 0;
+    for &x in &specials {
+        for &y in &specials {
+            for &z in &specials {
+                for &w in &specials {
+                    let p = Vec4::new(x, y, z, w);
+                    assert_eq!(clip_code(p), clip_code_scalar(p), "{p}");
+                    n += (clip_code(p) != 0) as u32;
+                }
+            }
+        }
+    }
+    assert!(n > 10_000, "most of these are outside some plane");
+}
