@@ -25,9 +25,17 @@ impl Bins {
     }
 
     /// Add operation `op` to every tile that `bbox` (rasterizer coordinates, clipped) touches.
+    #[inline]
     pub(crate) fn add(&mut self, op: u32, bbox: Rect) {
-        let (tx0, tx1) = ((bbox.x0 / TILE_SIZE) as usize, (bbox.x1 / TILE_SIZE) as usize);
-        let (ty0, ty1) = ((bbox.y0 / TILE_SIZE) as usize, (bbox.y1 / TILE_SIZE) as usize);
+        // Coordinates are ≥ 0: shifts, not divisions.
+        let shift = TILE_SIZE.trailing_zeros();
+        let (tx0, tx1) = ((bbox.x0 >> shift) as usize, (bbox.x1 >> shift) as usize);
+        let (ty0, ty1) = ((bbox.y0 >> shift) as usize, (bbox.y1 >> shift) as usize);
+        if tx0 == tx1 && ty0 == ty1 {
+            // Most small primitives: one tile.
+            self.lists[ty0 * self.tiles_x + tx0].push(op);
+            return;
+        }
         for ty in ty0..=ty1 {
             for tx in tx0..=tx1 {
                 self.lists[ty * self.tiles_x + tx].push(op);

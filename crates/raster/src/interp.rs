@@ -95,36 +95,69 @@ impl<const N: usize> Planes<N> {
     }
 
     /// Whether some coefficient is NaN (then every value of some plane is NaN).
+    #[inline(always)]
     pub(crate) fn has_nan(&self) -> bool {
         (0..N).any(|k| self.a0[k].is_nan() || self.dadx[k].is_nan() || self.dady[k].is_nan())
     }
 
-    /// Triangle planes through the vertices `p[i]` = (x, y) in rasterizer coordinates with
-    /// values `val[i]` (colours already multiplied by w), in llvmpipe's arithmetic
-    /// (lp_state_setup.c): `ooa = 1/(dx01·dy20 − dy01·dx20)`,
+    /// Triangle planes with values `val[i]` (colours already multiplied by w) at the
+    /// vertices of `basis`, in llvmpipe's arithmetic (lp_state_setup.c):
     /// `dadx = da01·dy20·ooa − da20·dy01·ooa`, `dady = da20·dx01·ooa − da01·dx20·ooa`,
     /// `a0 = a_0 − (dadx·(x0−½) + dady·(y0−½))`.
     #[inline(always)]
-    pub(crate) fn triangle(p: [[f32; 2]; 3], val: [[f32; N]; 3]) -> Self {
-        let x0c = p[0][0] - 0.5;
-        let y0c = p[0][1] - 0.5;
+    pub(crate) fn triangle(basis: &TriangleBasis, val: [[f32; N]; 3]) -> Self {
+        let b = basis;
+        let mut out = Planes::constant([0.0; N]);
+        for k in 0..N {
+            let da01 = val[0][k] - val[1][k];
+            let da20 = val[2][k] - val[0][k];
+            let dadx = da01 * b.dy20o - da20 * b.dy01o;
+            let dady = da20 * b.dx01o - da01 * b.dx20o;
+            out.dadx[k] = dadx;
+            out.dady[k] = dady;
+            out.a0[k] = val[0][k] - (dadx * b.x0c + dady * b.y0c);
+        }
+        out
+    }
+}
+
+/// What every attribute plane of a triangle shares: for vertices `p[i]` = (x, y) in
+/// rasterizer coordinates, `ooa = 1/(dx01·dy20 − dy01·dx20)` and the vertex differences
+/// scaled by it (lp_state_setup.c), and vertex 0's position relative to the pixel centre.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TriangleBasis {
+    x0c: f32,
+    y0c: f32,
+    dx01o: f32,
+    dy01o: f32,
+    dx20o: f32,
+    dy20o: f32,
+}
+
+impl TriangleBasis {
+    #[inline(always)]
+    pub(crate) fn new(p: &[[f32; 2]; 3]) -> TriangleBasis {
         let dx01 = p[0][0] - p[1][0];
         let dy01 = p[0][1] - p[1][1];
         let dx20 = p[2][0] - p[0][0];
         let dy20 = p[2][1] - p[0][1];
         let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
-        let (dx01o, dy01o, dx20o, dy20o) = (dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa);
-        let mut out = Planes::constant([0.0; N]);
-        for k in 0..N {
-            let da01 = val[0][k] - val[1][k];
-            let da20 = val[2][k] - val[0][k];
-            let dadx = da01 * dy20o - da20 * dy01o;
-            let dady = da20 * dx01o - da01 * dx20o;
-            out.dadx[k] = dadx;
-            out.dady[k] = dady;
-            out.a0[k] = val[0][k] - (dadx * x0c + dady * y0c);
+        TriangleBasis {
+            x0c: p[0][0] - 0.5,
+            y0c: p[0][1] - 0.5,
+            dx01o: dx01 * ooa,
+            dy01o: dy01 * ooa,
+            dx20o: dx20 * ooa,
+            dy20o: dy20 * ooa,
         }
-        out
+    }
+
+    /// Whether the planes of values that are ±0 at every vertex are ±0 (true) or NaN:
+    /// their coefficients are products of ±0 with the scaled differences, NaN exactly when
+    /// one of those is not finite (vertex 0's position is finite).
+    #[inline(always)]
+    pub(crate) fn zero_planes_are_zero(&self) -> bool {
+        self.dx01o.is_finite() && self.dy01o.is_finite() && self.dx20o.is_finite() && self.dy20o.is_finite()
     }
 }
 
@@ -143,4 +176,38 @@ pub(crate) fn premultiplied(a: [f32; N_ATTRS]) -> [f32; N_ATTRS] {
 #[inline(always)]
 pub(crate) fn premultiplied_secondary(s: [f32; 3], w: f32) -> [f32; 3] {
     s.map(|c| c * w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shortcut for zero secondary colours agrees with building their planes: ±0
+    /// planes for ordinary triangles, NaN ones when the area in f32 is 0 or tiny enough
+    /// to overflow the scaled differences.
+    #[test]
+    fn zero_planes_shortcut_matches_planes() {
+        let tris: [[[f32; 2]; 3]; 5] = [
+            [[0.5, 0.5], [10.25, 1.0], [3.0, 7.75]],
+            // collinear in f32: ooa = inf
+            [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]],
+            // area ~1e-30: scaled differences overflow
+            [[0.0, 0.0], [1e-15, 0.0], [0.0, 1e-15]],
+            [[1000.0, 2.0], [1000.5, 2.0], [1000.0, 2.5]],
+            [[-3.0, 4.0], [5.0, -6.0], [7.0, 8.0]],
+        ];
+        let mut seen = [false; 2];
+        for p in tris {
+            let basis = TriangleBasis::new(&p);
+            for signs in [[0.0f32, 0.0, 0.0], [-0.0, 0.0, -0.0]] {
+                let planes = Planes::<1>::triangle(&basis, signs.map(|s| [s]));
+                assert_eq!(basis.zero_planes_are_zero(), !planes.has_nan(), "{p:?}");
+                if !planes.has_nan() {
+                    assert!(planes.a0[0] == 0.0 && planes.dadx[0] == 0.0 && planes.dady[0] == 0.0);
+                }
+                seen[planes.has_nan() as usize] = true;
+            }
+        }
+        assert_eq!(seen, [true, true]);
+    }
 }

@@ -3,7 +3,7 @@
 use crate::command::SetupVertex;
 use crate::fixed::{MAX_COORD, Rect, snap};
 use crate::fragment::pack_color;
-use crate::interp::{Interp, Planes, SecondaryPlanes, premultiplied, premultiplied_secondary, vertex_attrs};
+use crate::interp::{Interp, SecondaryPlanes, TriangleBasis, premultiplied, premultiplied_secondary, vertex_attrs};
 use crate::prim::{Prim, PrimColor, Shape, SumTerm};
 use crate::{FragmentState, RasterVertex};
 
@@ -32,8 +32,12 @@ fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFr
         }
         p[i] = [pos.x, pos.y];
     }
-    let mut x = p.map(|q| snap(q[0] - 0.5));
-    let mut y = p.map(|q| snap(q[1] - 0.5));
+    // Plain loops, not `array::map` (not always inlined).
+    let (mut x, mut y) = ([0i32; 3], [0i32; 3]);
+    for i in 0..3 {
+        x[i] = snap(p[i][0] - 0.5);
+        y[i] = snap(p[i][1] - 0.5);
+    }
     let area = (x[0] - x[1]) as i64 * (y[2] - y[0]) as i64 - (x[2] - x[0]) as i64 * (y[0] - y[1]) as i64;
     if area == 0 {
         return None;
@@ -71,8 +75,12 @@ pub(crate) fn setup_triangle(
     secondary_stored: bool,
 ) -> Option<Prim> {
     let f = triangle_frame(v, width, height)?;
-    let val = f.order.map(|i| premultiplied(vertex_attrs(&v[i])));
-    let interp = Interp::triangle(f.p, val);
+    let basis = TriangleBasis::new(&f.p);
+    let mut val = [[0.0; 6]; 3];
+    for i in 0..3 {
+        val[i] = premultiplied(vertex_attrs(&v[f.order[i]]));
+    }
+    let interp = Interp::triangle(&basis, val);
     let color = if st.flat {
         PrimColor::Constant(flat_color)
     } else if !st.color_sum {
@@ -80,9 +88,8 @@ pub(crate) fn setup_triangle(
     } else if secondary_stored {
         PrimColor::Smooth(SumTerm::Planes)
     } else {
-        // The planes of the (±0) secondary colour are NaN exactly when those of zeros are.
-        let nan = Planes::<1>::triangle(f.p, [[0.0]; 3]).has_nan();
-        PrimColor::Smooth(SumTerm::Zero { bias: if nan { f32::NAN } else { 0.0 } })
+        let bias = if basis.zero_planes_are_zero() { 0.0 } else { f32::NAN };
+        PrimColor::Smooth(SumTerm::Zero { bias })
     };
     Some(Prim::new(Shape::Triangle, f.xy, f.bbox, interp, state, color))
 }
@@ -91,8 +98,12 @@ pub(crate) fn setup_triangle(
 /// [`setup_triangle`] sets up from `v`.
 pub(crate) fn setup_triangle_secondary(v: &[SetupVertex; 3], s: &[[f32; 3]; 3], width: i32, height: i32) -> Option<SecondaryPlanes> {
     let f = triangle_frame(v, width, height)?;
-    let val = f.order.map(|i| premultiplied_secondary(s[i], v[i].position.w));
-    Some(SecondaryPlanes::triangle(f.p, val))
+    let mut val = [[0.0; 3]; 3];
+    for i in 0..3 {
+        let j = f.order[i];
+        val[i] = premultiplied_secondary(s[j], v[j].position.w);
+    }
+    Some(SecondaryPlanes::triangle(&TriangleBasis::new(&f.p), val))
 }
 
 /// The packed colour of a constant-coloured primitive: the vertex's primary colour, plus its
