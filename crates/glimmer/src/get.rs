@@ -170,6 +170,8 @@ impl Context {
                 Integers(vec![b.x as i64, b.y as i64, b.width as i64, b.height as i64])
             }
             gl::MAX_CLIP_PLANES => Integers(vec![8]),
+            // glDrawRangeElements' recommended maxima: Mesa llvmpipe reports 3000 for both.
+            gl::MAX_ELEMENTS_VERTICES | gl::MAX_ELEMENTS_INDICES => Integers(vec![3000]),
             // No glRasterPos is exported: the raster position keeps its initial values (§2.13).
             gl::CURRENT_RASTER_POSITION => Floats(vec![0.0, 0.0, 0.0, 1.0]),
             gl::CURRENT_RASTER_POSITION_VALID => Booleans(vec![true]),

@@ -14,7 +14,7 @@ use crate::os_context::OsContext;
 use crate::types::*;
 
 /// Run a client-state change with GL's error handling (recorded in the Context).
-fn client_call(f: impl FnOnce(&mut OsContext) -> GlResult) {
+pub(crate) fn client_call(f: impl FnOnce(&mut OsContext) -> GlResult) {
     with_current(|os| {
         if os.gl.is_none() {
             return;
@@ -118,36 +118,53 @@ pub extern "C" fn glPopClientAttrib() {
     client_call(|os| os.client.pop());
 }
 
-/// §2.8 validation shared by the draw calls (Begin/End first, as in Mesa).
-fn check_draw(os: &OsContext, mode: GLenum, count: GLsizei) -> GlResult {
-    if os.gl.as_ref().is_some_and(|gl| gl.gl_inside_begin_end()) {
-        return Err(GlError::InvalidOperation);
-    }
-    if mode > gl::POLYGON {
-        return Err(GlError::InvalidEnum);
-    }
+/// §2.8 validation shared by the draw calls, in Mesa 22.3.6's order: Begin/End
+/// (INVALID_OPERATION), then a negative count (INVALID_VALUE, before a bad mode: Mesa reports
+/// glDrawArrays(0x20, 0, -1) as INVALID_VALUE), then the mode (INVALID_ENUM).
+pub(crate) fn check_draw(os: &OsContext, mode: GLenum, count: GLsizei) -> GlResult {
+    check_outside_begin_end(os)?;
     if count < 0 {
         return Err(GlError::InvalidValue);
     }
+    check_mode(mode)
+}
+
+pub(crate) fn check_outside_begin_end(os: &OsContext) -> GlResult {
+    if os.gl.as_ref().is_some_and(|gl| gl.gl_inside_begin_end()) {
+        return Err(GlError::InvalidOperation);
+    }
     Ok(())
+}
+
+pub(crate) fn check_mode(mode: GLenum) -> GlResult {
+    if mode > gl::POLYGON { Err(GlError::InvalidEnum) } else { Ok(()) }
+}
+
+pub(crate) fn check_index_type(type_: GLenum) -> GlResult {
+    if matches!(type_, gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT) { Ok(()) } else { Err(GlError::InvalidEnum) }
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     client_call(|os| {
         check_draw(os, mode, count)?;
-        // Mesa 22.3.6 raises no error for a negative `first` (GL 1.x has none); nothing is drawn.
-        if count == 0 || first < 0 {
-            return Ok(());
-        }
-        // SAFETY: the application promises its enabled arrays hold `first + count` elements.
-        if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, first as usize, count as usize) }
-            && let Some(gl) = os.gl.as_mut()
-        {
-            gl.gl_draw_array_data(mode, data, None);
-        }
+        draw_arrays_checked(os, mode, first, count);
         Ok(())
     })
+}
+
+/// glDrawArrays after validation.
+pub(crate) fn draw_arrays_checked(os: &mut OsContext, mode: GLenum, first: GLint, count: GLsizei) {
+    // Mesa 22.3.6 raises no error for a negative `first` (GL 1.x has none); nothing is drawn.
+    if count <= 0 || first < 0 {
+        return;
+    }
+    // SAFETY: the application promises its enabled arrays hold `first + count` elements.
+    if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, first as usize, count as usize) }
+        && let Some(gl) = os.gl.as_mut()
+    {
+        gl.gl_draw_array_data(mode, data, None);
+    }
 }
 
 /// Only the index range the call uses is fetched; the indices are rebased onto it.
@@ -155,29 +172,36 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
 pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
     client_call(|os| {
         check_draw(os, mode, count)?;
-        if !matches!(type_, gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT) {
-            return Err(GlError::InvalidEnum);
-        }
-        if count == 0 || indices.is_null() {
-            return Ok(());
-        }
+        check_index_type(type_)?;
         // SAFETY: the application promises `indices` holds `count` values of `type_`.
-        let Some(mut idx) = (unsafe { array_fetch::read_indices(type_, indices, count as usize) }) else {
-            return Ok(());
-        };
-        let (lo, hi) = idx.iter().fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
-        let span = (hi - lo) as usize + 1;
-        // SAFETY: the arrays hold every element the indices name.
-        if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, lo as usize, span) } {
-            for i in &mut idx {
-                *i -= lo;
-            }
-            if let Some(gl) = os.gl.as_mut() {
-                gl.gl_draw_array_data(mode, data, Some(idx));
-            }
-        }
+        unsafe { draw_elements_checked(os, mode, count, type_, indices) };
         Ok(())
     })
+}
+
+/// glDrawElements after validation. A NULL `indices` draws nothing (no element buffer exists).
+///
+/// # Safety
+/// `indices` must hold `count` values of `type_`, and the arrays every element they name.
+pub(crate) unsafe fn draw_elements_checked(os: &mut OsContext, mode: GLenum, count: GLsizei, type_: GLenum, indices: *const c_void) {
+    if count <= 0 || indices.is_null() {
+        return;
+    }
+    // SAFETY: the caller's promise.
+    let Some(mut idx) = (unsafe { array_fetch::read_indices(type_, indices, count as usize) }) else {
+        return;
+    };
+    let (lo, hi) = idx.iter().fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
+    let span = (hi - lo) as usize + 1;
+    // SAFETY: the arrays hold every element the indices name.
+    if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, lo as usize, span) } {
+        for i in &mut idx {
+            *i -= lo;
+        }
+        if let Some(gl) = os.gl.as_mut() {
+            gl.gl_draw_array_data(mode, data, Some(idx));
+        }
+    }
 }
 
 /// glArrayElement: the current-attribute calls of element `i` of each enabled array, then

@@ -4,6 +4,7 @@
 //! library exports, so a new entry point must be added here.
 
 use crate::gl_arrays::*;
+use crate::gl_draw_multi::*;
 use crate::gl_immediate::*;
 use crate::gl_lists::*;
 use crate::gl_pixels::*;
@@ -36,6 +37,8 @@ proc_table! {
     glVertexPointer, glNormalPointer, glColorPointer, glIndexPointer, glEdgeFlagPointer,
     glEnableClientState, glDisableClientState, glPushClientAttrib, glPopClientAttrib, glDrawArrays,
     glDrawElements, glArrayElement, glInterleavedArrays, glGetPointerv,
+    // gl_draw_multi.rs
+    glDrawRangeElements, glMultiDrawArrays, glMultiDrawElements,
     // gl_immediate.rs
     glVertex2s, glVertex2sv, glVertex2i, glVertex2iv, glVertex2f, glVertex2fv, glVertex2d,
     glVertex2dv, glVertex3s, glVertex3sv, glVertex3i, glVertex3iv, glVertex3f, glVertex3fv,

@@ -90,7 +90,8 @@ fn exports_in_source() -> Vec<Export> {
 fn c_type(rust: &str) -> String {
     let t = rust.trim();
     if let Some(inner) = t.strip_prefix("*const ") {
-        return format!("const {} *", c_type(inner));
+        // Postfix `const` so nested pointers read right: `*const *const c_void` is `void const * const *`.
+        return format!("{} const *", c_type(inner));
     }
     if let Some(inner) = t.strip_prefix("*mut ") {
         return format!("{} *", c_type(inner));
@@ -104,7 +105,7 @@ fn c_type(rust: &str) -> String {
 }
 
 fn check_program(exports: &[Export]) -> String {
-    let mut c = String::from("#include <GL/gl.h>\n#include <GL/osmesa.h>\n#include <stdio.h>\n#include <string.h>\n\n");
+    let mut c = String::from("#define GL_GLEXT_PROTOTYPES\n#include <GL/gl.h>\n#include <GL/osmesa.h>\n#include <stdio.h>\n#include <string.h>\n\n");
     for e in exports {
         let ret = e.ret.as_deref().map_or("void".to_string(), c_type);
         let params = if e.params.is_empty() { "void".to_string() } else { e.params.iter().map(|p| c_type(p)).collect::<Vec<_>>().join(", ") };
