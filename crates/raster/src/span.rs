@@ -277,18 +277,24 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
             off[e][i] = dcdx * i as i32;
         }
     }
-    let width = (r.x1 - r.x0 + 1) as u32;
-    let inside = ((1u32 << width) - 1) << (r.x0 & 3);
+    // Lane i holds bit i where column xq + i is inside the box: the coverage lanes are
+    // and-ed with the edge tests, then or-ed into a bit mask (vector compares and one
+    // reduction; building the mask bit by bit stays scalar).
+    let (lo, hi) = (r.x0 - xq, r.x1 - xq);
+    let mut inside = [0u32; L];
+    for i in 0..L {
+        inside[i] = if lo <= i as i32 && i as i32 <= hi { 1 << i } else { 0 };
+    }
     for y in r.y0..=r.y1 {
-        let mut bits = inside;
+        let mut cov = inside;
         for e in 0..N {
-            let mut m = 0u32;
             for i in 0..L {
-                m |= ((row[e] - off[e][i] > 0) as u32) << i;
+                // All ones where E = row − off > 0 (no overflow, by small_fits_i32).
+                cov[i] &= ((off[e][i] - row[e]) >> 31) as u32;
             }
-            bits &= m;
             row[e] += step[e];
         }
+        let bits = cov.iter().fold(0, |a, &c| a | c);
         if bits == 0 {
             continue;
         }
