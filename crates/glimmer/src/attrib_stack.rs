@@ -64,6 +64,9 @@ fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
     if mask & gl::SCISSOR_BIT != 0 {
         state.scissor = saved.scissor;
     }
+    if mask & gl::PIXEL_MODE_BIT != 0 {
+        state.pixel_mode = saved.pixel_mode;
+    }
     if mask & gl::HINT_BIT != 0 {
         state.hints = saved.hints;
     }

@@ -78,6 +78,8 @@ pub enum Command {
     DepthMask(bool),
     BlendFunc { src: u32, dst: u32 },
     ColorMask([bool; 4]),
+    DrawBuffer(u32),
+    ReadBuffer(u32),
     Hint { target: u32, mode: u32 },
     PointSize(f32),
     LineWidth(f32),

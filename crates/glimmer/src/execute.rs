@@ -5,6 +5,7 @@ use glimmer_state::{
     MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec3, Vec4, MAX_LIGHTS,
 };
 
+use crate::color_buffers::check_color_buffer_name;
 use crate::command::{ArrayData, Command};
 use crate::vertex_run::ListItem;
 use crate::display_lists::MAX_LIST_NESTING;
@@ -245,7 +246,15 @@ impl Context {
                 self.state.color_buffer.blend_src = src;
                 self.state.color_buffer.blend_dst = dst;
             }
-            Command::ColorMask(mask) => self.state.color_buffer.color_mask = mask,
+            Command::ColorMask(mask) => self.state.color_buffer.set_write_mask(mask),
+            Command::DrawBuffer(mode) => {
+                check_color_buffer_name(mode)?;
+                self.state.color_buffer.set_draw_buffer(mode);
+            }
+            Command::ReadBuffer(mode) => {
+                check_color_buffer_name(mode)?;
+                self.state.pixel_mode.read_buffer = mode;
+            }
             Command::Hint { target, mode } => self.hint(target, mode)?,
             Command::PointSize(size) => {
                 if size.is_nan() || size <= 0.0 {

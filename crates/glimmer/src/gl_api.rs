@@ -162,6 +162,18 @@ impl Context {
     pub fn gl_color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
         let _ = self.submit(Command::ColorMask([r, g, b, a]));
     }
+    /// glDrawBuffer (see `color_buffers` for the names an OSMesa context accepts).
+    pub fn gl_draw_buffer(&mut self, mode: u32) {
+        let _ = self.submit(Command::DrawBuffer(mode));
+    }
+    /// glReadBuffer.
+    pub fn gl_read_buffer(&mut self, mode: u32) {
+        let _ = self.submit(Command::ReadBuffer(mode));
+    }
+    /// GL_READ_BUFFER: the C ABI's glReadPixels refuses colour reads while it is GL_NONE.
+    pub fn gl_read_buffer_name(&self) -> u32 {
+        self.state.pixel_mode.read_buffer
+    }
     pub fn gl_hint(&mut self, target: u32, mode: u32) {
         let _ = self.submit(Command::Hint { target, mode });
     }

@@ -26,6 +26,7 @@
 
 mod attrib_stack;
 mod capability;
+mod color_buffers;
 mod command;
 mod context;
 mod display_lists;

@@ -104,7 +104,14 @@ pub struct ColorBufferGroup {
     pub blend_enabled: bool,
     pub blend_src: BlendFactor,
     pub blend_dst: BlendFactor,
+    /// The colour write mask drawing and clearing apply: glColorMask's [`Self::write_mask`], or
+    /// all false while the draw buffer is GL_NONE (§4.2.1: no colour buffer is written). Set
+    /// both through [`Self::set_write_mask`] / [`Self::set_draw_buffer`].
     pub color_mask: [bool; 4],
+    /// glColorMask's value (GL_COLOR_WRITEMASK).
+    pub write_mask: [bool; 4],
+    /// glDrawBuffer's name (GL_DRAW_BUFFER), see `color_buffers`.
+    pub draw_buffer: u32,
     pub clear_color: Vec4,
     pub clear_index: f32,
     pub dither: bool,
@@ -117,10 +124,40 @@ impl Default for ColorBufferGroup {
             blend_src: BlendFactor::One,
             blend_dst: BlendFactor::Zero,
             color_mask: [true; 4],
+            write_mask: [true; 4],
+            draw_buffer: glimmer_state::gl::FRONT,
             clear_color: Vec4::ZERO,
             clear_index: 0.0,
             dither: true,
         }
+    }
+}
+
+impl ColorBufferGroup {
+    pub fn set_write_mask(&mut self, mask: [bool; 4]) {
+        self.write_mask = mask;
+        self.update_color_mask();
+    }
+
+    pub fn set_draw_buffer(&mut self, mode: u32) {
+        self.draw_buffer = mode;
+        self.update_color_mask();
+    }
+
+    fn update_color_mask(&mut self) {
+        self.color_mask = if self.draw_buffer == glimmer_state::gl::NONE { [false; 4] } else { self.write_mask };
+    }
+}
+
+/// PIXEL_MODE_BIT: of its state glimmer has only glReadBuffer's name (GL_READ_BUFFER).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelModeGroup {
+    pub read_buffer: u32,
+}
+
+impl Default for PixelModeGroup {
+    fn default() -> Self {
+        PixelModeGroup { read_buffer: glimmer_state::gl::FRONT }
     }
 }
 
@@ -205,6 +242,7 @@ pub struct ServerState {
     pub depth: DepthGroup,
     pub color_buffer: ColorBufferGroup,
     pub scissor: ScissorGroup,
+    pub pixel_mode: PixelModeGroup,
     pub misc_enables: MiscEnables,
     pub sizes: RasterSizes,
     pub hints: Hints,
@@ -221,6 +259,7 @@ impl ServerState {
             depth: DepthGroup::default(),
             color_buffer: ColorBufferGroup::default(),
             scissor: ScissorGroup::new(width, height),
+            pixel_mode: PixelModeGroup::default(),
             misc_enables: MiscEnables::default(),
             sizes: RasterSizes::default(),
             hints: Hints::default(),

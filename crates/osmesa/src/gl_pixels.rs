@@ -133,7 +133,8 @@ fn encode_depth(ty: GLenum, d: u32, bits: u32, out: &mut [u8]) {
 /// not written (Mesa clips the rectangle the same way). Errors in Mesa 22.3.6's order: Begin/End,
 /// negative size (INVALID_VALUE), a format that is unknown or cannot be read here
 /// (INVALID_OPERATION — Mesa reports a bad format as a bad format/type combination, even with
-/// a bad type too), then a type that is no pixel type (INVALID_ENUM). Packed types, which Mesa reads, are INVALID_OPERATION here.
+/// a bad type too), then a type that is no pixel type (INVALID_ENUM), then a colour read while
+/// GL_READ_BUFFER is NONE (INVALID_OPERATION). Packed types, which Mesa reads, are INVALID_OPERATION here.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glReadPixels(
     x: GLint,
@@ -162,6 +163,11 @@ pub unsafe extern "C" fn glReadPixels(
             let e = if is_packed_type(type_) { GlError::InvalidOperation } else { GlError::InvalidEnum };
             return gl.gl_record_error(e);
         };
+        // Mesa: reading colour (not depth) with GL_READ_BUFFER NONE is INVALID_OPERATION, after the
+        // format and type checks, even for an empty rectangle.
+        if !depth && gl.gl_read_buffer_name() == gl::NONE {
+            return gl.gl_record_error(GlError::InvalidOperation);
+        }
         if pixels.is_null() || width == 0 || height == 0 {
             return;
         }

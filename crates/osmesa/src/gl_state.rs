@@ -305,6 +305,16 @@ pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
     with_gl(|gl| gl.gl_color_mask(red != 0, green != 0, blue != 0, alpha != 0));
 }
+/// glDrawBuffer / glReadBuffer: the names Mesa's single-buffered OSMesa framebuffer accepts
+/// (glimmer's `color_buffers`); compiled into display lists.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDrawBuffer(mode: GLenum) {
+    with_gl(|gl| gl.gl_draw_buffer(mode));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glReadBuffer(mode: GLenum) {
+    with_gl(|gl| gl.gl_read_buffer(mode));
+}
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushAttrib(mask: GLbitfield) {
     with_gl(|gl| gl.gl_push_attrib(mask));

@@ -67,7 +67,7 @@ proc_table! {
     glLoadTransposeMatrixf, glLoadTransposeMatrixd, glMultTransposeMatrixf, glMultTransposeMatrixd,
     glPushMatrix, glPopMatrix, glTranslatef, glTranslated, glRotatef, glRotated, glScalef, glScaled,
     glFrustum, glOrtho, glViewport, glScissor, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
-    glDepthFunc, glDepthMask, glBlendFunc, glColorMask, glPushAttrib, glPopAttrib, glBegin, glEnd,
+    glDepthFunc, glDepthMask, glBlendFunc, glColorMask, glDrawBuffer, glReadBuffer, glPushAttrib, glPopAttrib, glBegin, glEnd,
     glFinish, glFlush,
     // gl_unsupported.rs
     glTexCoord2f, glEvalCoord1f, glEvalCoord2f, glEvalMesh1, glEvalMesh2, glEvalPoint1,
