@@ -41,6 +41,8 @@ pub enum Command {
     Vertex(Vec4),
     Normal(Vec3),
     Color(Vec4),
+    /// glSecondaryColor (GL 1.4): alpha 1, except from glArrayElement of a 4-component array.
+    SecondaryColor(Vec4),
     Index(f32),
     EdgeFlag(bool),
     Materialfv { face: u32, pname: u32, params: Params<f32> },
@@ -88,7 +90,8 @@ pub enum Command {
     CallList(u32),
     ListBase(u32),
     /// glDrawArrays / glDrawElements with the array contents captured; `indices` None = in order.
-    DrawArrays { mode: u32, data: Arc<ArrayData>, indices: Option<Arc<[u32]>> },
+    /// `secondary_colors`: the secondary colour array's values, if it is enabled (GL 1.4).
+    DrawArrays { mode: u32, data: Arc<ArrayData>, secondary_colors: Option<Arc<[Vec4]>>, indices: Option<Arc<[u32]>> },
     Rect { x1: f32, y1: f32, x2: f32, y2: f32 },
 }
 
@@ -100,6 +103,7 @@ impl Command {
             Command::Vertex(_)
                 | Command::Normal(_)
                 | Command::Color(_)
+                | Command::SecondaryColor(_)
                 | Command::Index(_)
                 | Command::EdgeFlag(_)
                 | Command::Materialfv { .. }

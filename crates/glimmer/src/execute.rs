@@ -28,6 +28,7 @@ impl Context {
             | Command::Vertex(_)
             | Command::Normal(_)
             | Command::Color(_)
+            | Command::SecondaryColor(_)
             | Command::Index(_)
             | Command::EdgeFlag(_)
             | Command::Materialfv { .. }
@@ -115,6 +116,18 @@ impl Context {
                 if self.state.lighting.lighting.color_material.enabled {
                     self.settle_materials();
                 }
+            }
+            Command::SecondaryColor(c) => {
+                // The batch keeps no secondary colour per vertex: unlit vertices take the current
+                // one when they are lit, so light the earlier vertices of the primitive now (with
+                // lighting on, §2.14.1 computes the secondary colour and ignores this one).
+                if self.begin_mode.is_some() && !self.state.lighting.lighting.enabled {
+                    let has_colors = self.material_flush.draw_has_colors();
+                    self.light_like_mesa(has_colors, |ctx| ctx.light_pending());
+                }
+                // Mesa: a plain vertex attribute (not the colour COLOR_MATERIAL tracks).
+                self.material_flush.attrib_given(false);
+                self.state.current.secondary_color = c;
             }
             Command::Index(i) => {
                 self.material_flush.attrib_given(false);
@@ -288,13 +301,15 @@ impl Context {
                 self.call_list(name);
             }
             Command::ListBase(base) => self.lists.base = base,
-            Command::DrawArrays { mode, data, indices } => {
+            Command::DrawArrays { mode, data, secondary_colors, indices } => {
                 let mode = PrimitiveMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
                 // Mesa's FLUSH_FOR_DRAW: a full flush if vertices are stored, else a copy.
                 let kind = if self.material_flush_stored() { MesaFlush::Vertices } else { MesaFlush::Current };
                 self.mesa_flush(kind);
                 let has_colors = data.colors.is_some();
-                self.light_like_mesa(has_colors, |ctx| ctx.draw_array_data(mode, &data, indices.as_deref()));
+                self.light_like_mesa(has_colors, |ctx| {
+                    ctx.draw_array_data(mode, &data, secondary_colors.as_deref(), indices.as_deref())
+                });
             }
             Command::Rect { x1, y1, x2, y2 } => {
                 // §2.10: Rect is Begin(POLYGON) with the four corners counter-clockwise from (x1,y1).
@@ -395,7 +410,13 @@ impl Context {
     }
 
     /// Draw vertex-array data; attributes without an array take the current value (§2.8).
-    pub(crate) fn draw_array_data(&mut self, mode: PrimitiveMode, data: &ArrayData, indices: Option<&[u32]>) {
+    pub(crate) fn draw_array_data(
+        &mut self,
+        mode: PrimitiveMode,
+        data: &ArrayData,
+        secondary_colors: Option<&[Vec4]>,
+        indices: Option<&[u32]>,
+    ) {
         let n = data.positions.len();
         // An index beyond the data is undefined in GL; glimmer draws nothing rather than read out of bounds.
         if indices.is_some_and(|idx| idx.iter().any(|&i| i as usize >= n)) {
@@ -408,6 +429,17 @@ impl Context {
         fill_attribute(&mut b.normals, data.normals.as_deref(), n, c.normal);
         fill_attribute(&mut b.colors, data.colors.as_deref(), n, c.color);
         fill_attribute(&mut b.edge_flags, data.edge_flags.as_deref(), n, c.edge_flag);
+        if let Some(secondary) = secondary_colors
+            && !self.state.lighting.lighting.enabled
+        {
+            // Unlit vertices take the current secondary colour when lit: light them now, then give
+            // each its array value (clamped as §2.14.6 clamps it; alpha 1, unused by the sum).
+            self.light_pending();
+            for (lit, s) in self.batch.lit.iter_mut().zip(secondary) {
+                let s = s.clamp(Vec4::ZERO, Vec4::ONE).truncate().extend(1.0);
+                (lit.front_secondary, lit.back_secondary) = (s, s);
+            }
+        }
         self.draw_batch(mode, indices);
     }
 }

@@ -39,6 +39,15 @@ impl Context {
     pub fn gl_color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
         let _ = self.submit(Command::Color(Vec4::new(r, g, b, a)));
     }
+    /// glSecondaryColor3f (GL 1.4; alpha 1).
+    pub fn gl_secondary_color3f(&mut self, r: f32, g: f32, b: f32) {
+        self.gl_secondary_color4f(r, g, b, 1.0);
+    }
+    /// The secondary colour with an alpha: no GL call sets one, but Mesa's glArrayElement of a
+    /// 4-component secondary colour array stores the array's alpha (GL_CURRENT_SECONDARY_COLOR).
+    pub fn gl_secondary_color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        let _ = self.submit(Command::SecondaryColor(Vec4::new(r, g, b, a)));
+    }
     pub fn gl_indexf(&mut self, index: f32) {
         let _ = self.submit(Command::Index(index));
     }
@@ -196,7 +205,24 @@ impl Context {
     /// glDrawArrays / glDrawElements with the array contents already fetched (the C ABI reads
     /// the client pointers; Rust callers pass slices). `indices` None draws vertices in order.
     pub fn gl_draw_array_data(&mut self, mode: u32, data: ArrayData, indices: Option<Vec<u32>>) {
-        let _ = self.submit(Command::DrawArrays { mode, data: Arc::new(data), indices: indices.map(Into::into) });
+        self.gl_draw_array_data_with_secondary(mode, data, None, indices);
+    }
+
+    /// [`Context::gl_draw_array_data`] with the secondary colour array's values too (one per
+    /// position; used only while lighting is off, with COLOR_SUM).
+    pub fn gl_draw_array_data_with_secondary(
+        &mut self,
+        mode: u32,
+        data: ArrayData,
+        secondary_colors: Option<Vec<Vec4>>,
+        indices: Option<Vec<u32>>,
+    ) {
+        let _ = self.submit(Command::DrawArrays {
+            mode,
+            data: Arc::new(data),
+            secondary_colors: secondary_colors.map(Into::into),
+            indices: indices.map(Into::into),
+        });
     }
 
     // Display lists (§5.4). glGenLists, glIsList, glDeleteLists, glNewList and glEndList are not compiled.

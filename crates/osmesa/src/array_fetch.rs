@@ -110,6 +110,22 @@ pub unsafe fn fetch(arrays: &ClientArrays, first: usize, count: usize) -> Option
     Some(data)
 }
 
+/// The secondary colours of elements `first..first + count` (llvmpipe's vertex-fetch
+/// conversion, as for colours), if the secondary colour array is enabled.
+///
+/// # Safety
+/// The secondary colour array must be readable for the range.
+pub unsafe fn fetch_secondary(arrays: &ClientArrays, first: usize, count: usize) -> Option<Vec<Vec4>> {
+    let a = &arrays.secondary_color;
+    if !a.active() {
+        return None;
+    }
+    let mut out = Vec::with_capacity(count);
+    // SAFETY: the caller's promise.
+    unsafe { for_each_element(a, first, count, Rule::ArrayNormalized, |_, v| out.push(color(v))) };
+    Some(out)
+}
+
 /// Read `count` indices of type `ty` (UNSIGNED_BYTE / SHORT / INT) from `indices`.
 ///
 /// # Safety

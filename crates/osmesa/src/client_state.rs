@@ -45,13 +45,20 @@ pub fn type_size(ty: GLenum) -> usize {
     }
 }
 
-/// The six arrays of GL 1.3 (one texture unit). Texture coordinates are accepted and
-/// reported but not drawn: glimmer has no texturing.
+/// GL 1.4 secondary colour array names (not in glimmer's `gl` module).
+pub const SECONDARY_COLOR_ARRAY_SIZE: GLenum = 0x845A;
+pub const SECONDARY_COLOR_ARRAY_TYPE: GLenum = 0x845B;
+pub const SECONDARY_COLOR_ARRAY_STRIDE: GLenum = 0x845C;
+pub const SECONDARY_COLOR_ARRAY_POINTER: GLenum = 0x845D;
+
+/// The six arrays of GL 1.3 (one texture unit) and GL 1.4's secondary colour. Texture
+/// coordinates are accepted and reported but not drawn: glimmer has no texturing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClientArrays {
     pub vertex: ArrayPointer,
     pub normal: ArrayPointer,
     pub color: ArrayPointer,
+    pub secondary_color: ArrayPointer,
     pub index: ArrayPointer,
     pub tex_coord: ArrayPointer,
     pub edge_flag: ArrayPointer,
@@ -64,6 +71,7 @@ impl Default for ClientArrays {
             vertex: ArrayPointer::new(4, gl::FLOAT),
             normal: ArrayPointer::new(3, gl::FLOAT),
             color: ArrayPointer::new(4, gl::FLOAT),
+            secondary_color: ArrayPointer::new(3, gl::FLOAT),
             index: ArrayPointer::new(1, gl::FLOAT),
             tex_coord: ArrayPointer::new(4, gl::FLOAT),
             edge_flag: ArrayPointer::new(1, gl::UNSIGNED_BYTE),
@@ -78,6 +86,7 @@ impl ClientArrays {
             gl::VERTEX_ARRAY => &mut self.vertex,
             gl::NORMAL_ARRAY => &mut self.normal,
             gl::COLOR_ARRAY => &mut self.color,
+            gl::SECONDARY_COLOR_ARRAY => &mut self.secondary_color,
             gl::INDEX_ARRAY => &mut self.index,
             gl::TEXTURE_COORD_ARRAY => &mut self.tex_coord,
             gl::EDGE_FLAG_ARRAY => &mut self.edge_flag,
@@ -191,6 +200,10 @@ impl ClientState {
             gl::VERTEX_ARRAY => Booleans(vec![a.vertex.enabled]),
             gl::NORMAL_ARRAY => Booleans(vec![a.normal.enabled]),
             gl::COLOR_ARRAY => Booleans(vec![a.color.enabled]),
+            gl::SECONDARY_COLOR_ARRAY => Booleans(vec![a.secondary_color.enabled]),
+            SECONDARY_COLOR_ARRAY_SIZE => int(a.secondary_color.size),
+            SECONDARY_COLOR_ARRAY_TYPE => Enums(vec![a.secondary_color.ty]),
+            SECONDARY_COLOR_ARRAY_STRIDE => int(a.secondary_color.stride),
             gl::INDEX_ARRAY => Booleans(vec![a.index.enabled]),
             gl::TEXTURE_COORD_ARRAY => Booleans(vec![a.tex_coord.enabled]),
             gl::EDGE_FLAG_ARRAY => Booleans(vec![a.edge_flag.enabled]),

@@ -27,7 +27,7 @@ pub(crate) fn client_call(f: impl FnOnce(&mut OsContext) -> GlResult) {
     })
 }
 
-fn set_pointer(a: &mut ArrayPointer, size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
+pub(crate) fn set_pointer(a: &mut ArrayPointer, size: GLint, ty: GLenum, stride: GLsizei, ptr: *const c_void) {
     a.size = size;
     a.ty = ty;
     a.stride = stride;
@@ -35,7 +35,7 @@ fn set_pointer(a: &mut ArrayPointer, size: GLint, ty: GLenum, stride: GLsizei, p
 }
 
 /// §2.8 checks: size (INVALID_VALUE), type (INVALID_ENUM), stride (INVALID_VALUE).
-fn check(size_ok: bool, type_ok: bool, stride: GLsizei) -> GlResult {
+pub(crate) fn check(size_ok: bool, type_ok: bool, stride: GLsizei) -> GlResult {
     if !size_ok {
         return Err(GlError::InvalidValue);
     }
@@ -159,11 +159,13 @@ pub(crate) fn draw_arrays_checked(os: &mut OsContext, mode: GLenum, first: GLint
     if count <= 0 || first < 0 {
         return;
     }
+    let (first, count) = (first as usize, count as usize);
     // SAFETY: the application promises its enabled arrays hold `first + count` elements.
-    if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, first as usize, count as usize) }
+    if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, first, count) }
         && let Some(gl) = os.gl.as_mut()
     {
-        gl.gl_draw_array_data(mode, data, None);
+        let secondary = unsafe { array_fetch::fetch_secondary(&os.client.arrays, first, count) };
+        gl.gl_draw_array_data_with_secondary(mode, data, secondary, None);
     }
 }
 
@@ -198,8 +200,10 @@ pub(crate) unsafe fn draw_elements_checked(os: &mut OsContext, mode: GLenum, cou
         for i in &mut idx {
             *i -= lo;
         }
+        // SAFETY: as for the other arrays.
+        let secondary = unsafe { array_fetch::fetch_secondary(&os.client.arrays, lo as usize, span) };
         if let Some(gl) = os.gl.as_mut() {
-            gl.gl_draw_array_data(mode, data, Some(idx));
+            gl.gl_draw_array_data_with_secondary(mode, data, secondary, Some(idx));
         }
     }
 }
@@ -230,6 +234,13 @@ pub extern "C" fn glArrayElement(i: GLint) {
                 for_each_element(&arrays.color, i, 1, Rule::ImmediateNormalized, |_, v| {
                     let c = array_fetch::color(v);
                     gl.gl_color4f(c.x, c.y, c.z, c.w)
+                });
+            }
+            if arrays.secondary_color.active() {
+                // Mesa: a 4-component array sets the current secondary alpha too.
+                for_each_element(&arrays.secondary_color, i, 1, Rule::ImmediateNormalized, |_, v| {
+                    let c = array_fetch::color(v);
+                    gl.gl_secondary_color4f(c.x, c.y, c.z, c.w)
                 });
             }
             if arrays.index.active() {
@@ -328,6 +339,7 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             gl::VERTEX_ARRAY_POINTER => a.vertex.ptr,
             gl::NORMAL_ARRAY_POINTER => a.normal.ptr,
             gl::COLOR_ARRAY_POINTER => a.color.ptr,
+            crate::client_state::SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.ptr,
             gl::INDEX_ARRAY_POINTER => a.index.ptr,
             gl::TEXTURE_COORD_ARRAY_POINTER => a.tex_coord.ptr,
             gl::EDGE_FLAG_ARRAY_POINTER => a.edge_flag.ptr,

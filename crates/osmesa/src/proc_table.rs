@@ -9,6 +9,7 @@ use crate::gl_immediate::*;
 use crate::gl_lists::*;
 use crate::gl_pixels::*;
 use crate::gl_query::*;
+use crate::gl_secondary_color::*;
 use crate::gl_state::*;
 use crate::gl_unsupported::*;
 use crate::osmesa_api::*;
@@ -59,6 +60,9 @@ proc_table! {
     // gl_query.rs
     glGetBooleanv, glGetIntegerv, glGetFloatv, glGetDoublev, glIsEnabled, glGetError, glGetString,
     glGetLightfv, glGetLightiv, glGetMaterialfv, glGetMaterialiv,
+    // gl_secondary_color.rs
+    glSecondaryColor3b, glSecondaryColor3bv, glSecondaryColor3s, glSecondaryColor3sv, glSecondaryColor3i, glSecondaryColor3iv, glSecondaryColor3f, glSecondaryColor3fv,
+    glSecondaryColor3d, glSecondaryColor3dv, glSecondaryColor3ub, glSecondaryColor3ubv, glSecondaryColor3us, glSecondaryColor3usv, glSecondaryColor3ui, glSecondaryColor3uiv, glSecondaryColorPointer,
     // gl_state.rs
     glMaterialf, glMateriali, glMaterialfv, glMaterialiv, glLightf, glLighti, glLightfv, glLightiv,
     glLightModelf, glLightModeli, glLightModelfv, glLightModeliv, glColorMaterial, glShadeModel,
