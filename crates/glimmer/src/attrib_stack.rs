@@ -67,6 +67,9 @@ fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
     if mask & gl::PIXEL_MODE_BIT != 0 {
         state.pixel_mode = saved.pixel_mode;
     }
+    if mask & gl::TEXTURE_BIT != 0 {
+        state.texture = saved.texture;
+    }
     if mask & gl::HINT_BIT != 0 {
         state.hints = saved.hints;
     }

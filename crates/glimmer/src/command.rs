@@ -43,6 +43,9 @@ pub enum Command {
     Color(Vec4),
     /// glSecondaryColor (GL 1.4): alpha 1, except from glArrayElement of a 4-component array.
     SecondaryColor(Vec4),
+    /// glTexCoord (unit 0) / glMultiTexCoord: `unit` < MAX_TEXTURE_COORD_UNITS.
+    TexCoord { unit: u8, coords: Vec4 },
+    ActiveTexture(u32),
     Index(f32),
     EdgeFlag(bool),
     Materialfv { face: u32, pname: u32, params: Params<f32> },
@@ -104,6 +107,7 @@ impl Command {
                 | Command::Normal(_)
                 | Command::Color(_)
                 | Command::SecondaryColor(_)
+                | Command::TexCoord { .. }
                 | Command::Index(_)
                 | Command::EdgeFlag(_)
                 | Command::Materialfv { .. }

@@ -29,6 +29,7 @@ impl Context {
             | Command::Normal(_)
             | Command::Color(_)
             | Command::SecondaryColor(_)
+            | Command::TexCoord { .. }
             | Command::Index(_)
             | Command::EdgeFlag(_)
             | Command::Materialfv { .. }
@@ -128,6 +129,15 @@ impl Context {
                 // Mesa: a plain vertex attribute (not the colour COLOR_MATERIAL tracks).
                 self.material_flush.attrib_given(false);
                 self.state.current.secondary_color = c;
+            }
+            Command::TexCoord { unit, coords } => {
+                self.material_flush.attrib_given(false);
+                if let Some(slot) = self.state.current.tex_coords.get_mut(unit as usize) {
+                    *slot = coords;
+                }
+            }
+            Command::ActiveTexture(texture) => {
+                self.state.texture.active_unit = crate::texture_units::active_texture_unit(texture)?;
             }
             Command::Index(i) => {
                 self.material_flush.attrib_given(false);

@@ -7,6 +7,10 @@ use crate::attrib_stack::MAX_ATTRIB_STACK_DEPTH;
 use crate::capability::Capability;
 use crate::display_lists::MAX_LIST_NESTING;
 use crate::execute::MAX_VIEWPORT_DIM;
+use crate::texture_units::MAX_TEXTURE_COORD_UNITS;
+
+/// GL_MAX_TEXTURE_COORDS (GL 2.0; Mesa answers it in every context).
+const MAX_TEXTURE_COORDS: u32 = 0x8871;
 use crate::Context;
 
 /// A state value with the kind that decides how glGet converts it (§6.1.2).
@@ -106,6 +110,14 @@ impl Context {
             gl::CURRENT_SECONDARY_COLOR => Normalized(v4(s.current.secondary_color)),
             gl::CURRENT_NORMAL => Normalized(s.current.normal.to_array().iter().map(|&x| x as f64).collect()),
             gl::CURRENT_INDEX => Floats(vec![s.current.index as f64]),
+            // Mesa: INVALID_OPERATION while the active texture has no coordinate set.
+            gl::CURRENT_TEXTURE_COORDS => match s.current.tex_coords.get(s.texture.active_unit as usize) {
+                Some(&tc) => Floats(v4(tc)),
+                None => return Err(GlError::InvalidOperation),
+            },
+            gl::ACTIVE_TEXTURE => Enums(vec![gl::TEXTURE0 + s.texture.active_unit]),
+            gl::MAX_TEXTURE_UNITS | MAX_TEXTURE_COORDS => Integers(vec![MAX_TEXTURE_COORD_UNITS as i64]),
+            gl::CURRENT_RASTER_TEXTURE_COORDS => Floats(vec![0.0, 0.0, 0.0, 1.0]),
             gl::EDGE_FLAG => Booleans(vec![s.current.edge_flag]),
             gl::LIGHT_MODEL_AMBIENT => Normalized(v4(l.model.ambient)),
             gl::LIGHT_MODEL_LOCAL_VIEWER => Booleans(vec![l.model.local_viewer]),
@@ -202,7 +214,7 @@ impl Context {
     pub fn get(&mut self, pname: u32) -> Option<StateValue> {
         self.outside_begin_end().ok()?;
         // Mesa copies its pending attributes before answering a current-attribute query.
-        if matches!(pname, gl::CURRENT_COLOR | gl::CURRENT_NORMAL | gl::CURRENT_INDEX | gl::EDGE_FLAG | gl::CURRENT_SECONDARY_COLOR) {
+        if matches!(pname, gl::CURRENT_COLOR | gl::CURRENT_NORMAL | gl::CURRENT_INDEX | gl::EDGE_FLAG | gl::CURRENT_SECONDARY_COLOR | gl::CURRENT_TEXTURE_COORDS) {
             self.mesa_flush(crate::material_flush::MesaFlush::Current);
         }
         match self.get_state(pname) {

@@ -48,6 +48,19 @@ impl Context {
     pub fn gl_secondary_color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
         let _ = self.submit(Command::SecondaryColor(Vec4::new(r, g, b, a)));
     }
+    /// glTexCoord4f: unit 0 whatever the active texture (§2.7).
+    pub fn gl_tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        let _ = self.submit(Command::TexCoord { unit: 0, coords: Vec4::new(s, t, r, q) });
+    }
+    /// glMultiTexCoord4f: the unit of `target` as Mesa takes it (see `texture_units`).
+    pub fn gl_multi_tex_coord4f(&mut self, target: u32, s: f32, t: f32, r: f32, q: f32) {
+        let unit = crate::texture_units::multi_tex_coord_unit(target) as u8;
+        let _ = self.submit(Command::TexCoord { unit, coords: Vec4::new(s, t, r, q) });
+    }
+    /// glActiveTexture: INVALID_ENUM beyond Mesa's 192 units; compiled into display lists.
+    pub fn gl_active_texture(&mut self, texture: u32) {
+        let _ = self.submit(Command::ActiveTexture(texture));
+    }
     pub fn gl_indexf(&mut self, index: f32) {
         let _ = self.submit(Command::Index(index));
     }

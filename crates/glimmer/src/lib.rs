@@ -39,6 +39,7 @@ mod pipeline;
 mod raster_thread;
 mod vertex_run;
 mod server_state;
+mod texture_units;
 mod typed_api;
 mod vertex_batch;
 

@@ -14,10 +14,12 @@ pub struct CurrentAttribs {
     pub normal: Vec3,
     pub index: f32,
     pub edge_flag: bool,
+    /// The current texture coordinates of each unit (see `texture_units`).
+    pub tex_coords: [Vec4; crate::texture_units::MAX_TEXTURE_COORD_UNITS],
 }
 
 impl Default for CurrentAttribs {
-    /// §2.7: colour (1,1,1,1), normal (0,0,1), index 1, edge flag TRUE.
+    /// §2.7: colour (1,1,1,1), normal (0,0,1), index 1, edge flag TRUE, texture coordinates (0,0,0,1).
     fn default() -> Self {
         CurrentAttribs {
             color: Vec4::ONE,
@@ -25,6 +27,7 @@ impl Default for CurrentAttribs {
             normal: Vec3::Z,
             index: 1.0,
             edge_flag: true,
+            tex_coords: [Vec4::W; crate::texture_units::MAX_TEXTURE_COORD_UNITS],
         }
     }
 }
@@ -161,6 +164,13 @@ impl Default for PixelModeGroup {
     }
 }
 
+/// TEXTURE_BIT: of its state glimmer has only glActiveTexture's unit (GL_ACTIVE_TEXTURE is
+/// TEXTURE0 + this; Mesa restores it with TEXTURE_BIT, not ENABLE_BIT).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TextureGroup {
+    pub active_unit: u32,
+}
+
 /// SCISSOR_BIT: GL_SCISSOR_TEST and glScissor's box (§4.1.2), in GL window coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ScissorGroup {
@@ -243,6 +253,7 @@ pub struct ServerState {
     pub color_buffer: ColorBufferGroup,
     pub scissor: ScissorGroup,
     pub pixel_mode: PixelModeGroup,
+    pub texture: TextureGroup,
     pub misc_enables: MiscEnables,
     pub sizes: RasterSizes,
     pub hints: Hints,
@@ -260,6 +271,7 @@ impl ServerState {
             color_buffer: ColorBufferGroup::default(),
             scissor: ScissorGroup::new(width, height),
             pixel_mode: PixelModeGroup::default(),
+            texture: TextureGroup::default(),
             misc_enables: MiscEnables::default(),
             sizes: RasterSizes::default(),
             hints: Hints::default(),

@@ -60,7 +60,10 @@ pub struct ClientArrays {
     pub color: ArrayPointer,
     pub secondary_color: ArrayPointer,
     pub index: ArrayPointer,
-    pub tex_coord: ArrayPointer,
+    /// One texture-coordinate array per unit; the calls use the client-active one.
+    pub tex_coords: [ArrayPointer; MAX_TEXTURE_COORD_UNITS],
+    /// glClientActiveTexture's unit (saved by CLIENT_VERTEX_ARRAY_BIT, as in Mesa).
+    pub client_active_texture: usize,
     pub edge_flag: ArrayPointer,
 }
 
@@ -73,13 +76,27 @@ impl Default for ClientArrays {
             color: ArrayPointer::new(4, gl::FLOAT),
             secondary_color: ArrayPointer::new(3, gl::FLOAT),
             index: ArrayPointer::new(1, gl::FLOAT),
-            tex_coord: ArrayPointer::new(4, gl::FLOAT),
+            tex_coords: [ArrayPointer::new(4, gl::FLOAT); MAX_TEXTURE_COORD_UNITS],
+            client_active_texture: 0,
             edge_flag: ArrayPointer::new(1, gl::UNSIGNED_BYTE),
         }
     }
 }
 
+/// Texture-coordinate units (Mesa llvmpipe: GL_MAX_TEXTURE_COORDS 8); glClientActiveTexture
+/// beyond them is INVALID_ENUM.
+pub const MAX_TEXTURE_COORD_UNITS: usize = 8;
+
 impl ClientArrays {
+    /// The texture-coordinate array of the client-active unit.
+    pub fn tex_coord(&self) -> &ArrayPointer {
+        &self.tex_coords[self.client_active_texture]
+    }
+
+    pub fn tex_coord_mut(&mut self) -> &mut ArrayPointer {
+        &mut self.tex_coords[self.client_active_texture]
+    }
+
     /// The array a glEnableClientState capability names.
     pub fn by_cap(&mut self, cap: GLenum) -> Option<&mut ArrayPointer> {
         Some(match cap {
@@ -88,7 +105,7 @@ impl ClientArrays {
             gl::COLOR_ARRAY => &mut self.color,
             gl::SECONDARY_COLOR_ARRAY => &mut self.secondary_color,
             gl::INDEX_ARRAY => &mut self.index,
-            gl::TEXTURE_COORD_ARRAY => &mut self.tex_coord,
+            gl::TEXTURE_COORD_ARRAY => self.tex_coord_mut(),
             gl::EDGE_FLAG_ARRAY => &mut self.edge_flag,
             _ => return None,
         })
@@ -205,7 +222,7 @@ impl ClientState {
             SECONDARY_COLOR_ARRAY_TYPE => Enums(vec![a.secondary_color.ty]),
             SECONDARY_COLOR_ARRAY_STRIDE => int(a.secondary_color.stride),
             gl::INDEX_ARRAY => Booleans(vec![a.index.enabled]),
-            gl::TEXTURE_COORD_ARRAY => Booleans(vec![a.tex_coord.enabled]),
+            gl::TEXTURE_COORD_ARRAY => Booleans(vec![a.tex_coord().enabled]),
             gl::EDGE_FLAG_ARRAY => Booleans(vec![a.edge_flag.enabled]),
             gl::VERTEX_ARRAY_SIZE => int(a.vertex.size),
             gl::VERTEX_ARRAY_TYPE => Enums(vec![a.vertex.ty]),
@@ -217,9 +234,10 @@ impl ClientState {
             gl::COLOR_ARRAY_STRIDE => int(a.color.stride),
             gl::INDEX_ARRAY_TYPE => Enums(vec![a.index.ty]),
             gl::INDEX_ARRAY_STRIDE => int(a.index.stride),
-            gl::TEXTURE_COORD_ARRAY_SIZE => int(a.tex_coord.size),
-            gl::TEXTURE_COORD_ARRAY_TYPE => Enums(vec![a.tex_coord.ty]),
-            gl::TEXTURE_COORD_ARRAY_STRIDE => int(a.tex_coord.stride),
+            gl::TEXTURE_COORD_ARRAY_SIZE => int(a.tex_coord().size),
+            gl::TEXTURE_COORD_ARRAY_TYPE => Enums(vec![a.tex_coord().ty]),
+            gl::TEXTURE_COORD_ARRAY_STRIDE => int(a.tex_coord().stride),
+            gl::CLIENT_ACTIVE_TEXTURE => Enums(vec![gl::TEXTURE0 + a.client_active_texture as u32]),
             gl::EDGE_FLAG_ARRAY_STRIDE => int(a.edge_flag.stride),
             gl::PACK_SWAP_BYTES => Booleans(vec![p.swap_bytes]),
             gl::PACK_LSB_FIRST => Booleans(vec![p.lsb_first]),

@@ -243,6 +243,15 @@ pub extern "C" fn glArrayElement(i: GLint) {
                     gl.gl_secondary_color4f(c.x, c.y, c.z, c.w)
                 });
             }
+            for (unit, tc) in arrays.tex_coords.iter().enumerate() {
+                if tc.active() {
+                    let target = gl::TEXTURE0 + unit as u32;
+                    for_each_element(tc, i, 1, Rule::Unnormalized, |_, v| {
+                        let c = array_fetch::position(v);
+                        gl.gl_multi_tex_coord4f(target, c.x, c.y, c.z, c.w)
+                    });
+                }
+            }
             if arrays.index.active() {
                 for_each_element(&arrays.index, i, 1, Rule::Unnormalized, |_, v| gl.gl_indexf(v[0]));
             }
@@ -311,9 +320,10 @@ pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: 
         let a = &mut os.client.arrays;
         a.edge_flag.enabled = false;
         a.index.enabled = false;
-        a.tex_coord.enabled = t.tex.is_some();
+        // The client-active unit's array (Mesa).
+        a.tex_coord_mut().enabled = t.tex.is_some();
         if let Some(size) = t.tex {
-            set_pointer(&mut a.tex_coord, size, gl::FLOAT, s, at(0));
+            set_pointer(a.tex_coord_mut(), size, gl::FLOAT, s, at(0));
         }
         a.color.enabled = t.color.is_some();
         if let Some((size, ty)) = t.color {
@@ -341,7 +351,7 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             gl::COLOR_ARRAY_POINTER => a.color.ptr,
             crate::client_state::SECONDARY_COLOR_ARRAY_POINTER => a.secondary_color.ptr,
             gl::INDEX_ARRAY_POINTER => a.index.ptr,
-            gl::TEXTURE_COORD_ARRAY_POINTER => a.tex_coord.ptr,
+            gl::TEXTURE_COORD_ARRAY_POINTER => a.tex_coord().ptr,
             gl::EDGE_FLAG_ARRAY_POINTER => a.edge_flag.ptr,
             _ => {
                 gl.gl_record_error(GlError::InvalidEnum);

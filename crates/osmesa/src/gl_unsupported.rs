@@ -1,9 +1,8 @@
 //! GL functions Mesa's libGLU.so.1 links against that glimmer does not implement
 //! (evaluators, texture images). They are exported so that libGLU and the programs using its
 //! quadrics load; calling one records GL_INVALID_OPERATION (so the program can tell nothing
-//! happened) and prints one warning to stderr per function. glTexCoord2f is the exception: a
-//! texture coordinate has no visible effect without texturing, so it is silently accepted
-//! (gluQuadricTexture(GL_TRUE) then still draws correctly).
+//! happened) and prints one warning to stderr per function. (glTexCoord2f, which libGLU also
+//! needs, is a real entry point in gl_tex_coords.rs.)
 
 #![allow(non_snake_case)]
 
@@ -25,9 +24,6 @@ fn unsupported(name: &'static str) {
     }
     with_gl(|gl| gl.gl_record_error(GlError::InvalidOperation));
 }
-
-#[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2f(_s: GLfloat, _t: GLfloat) {}
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glEvalCoord1f(_u: GLfloat) {

@@ -30,6 +30,7 @@ pub mod gl_pixels;
 pub mod gl_query;
 pub mod gl_secondary_color;
 pub mod gl_state;
+pub mod gl_tex_coords;
 pub mod gl_unsupported;
 pub mod os_context;
 pub mod osmesa_api;

@@ -11,6 +11,7 @@ use crate::gl_pixels::*;
 use crate::gl_query::*;
 use crate::gl_secondary_color::*;
 use crate::gl_state::*;
+use crate::gl_tex_coords::*;
 use crate::gl_unsupported::*;
 use crate::osmesa_api::*;
 use crate::types::OSMESAproc;
@@ -73,8 +74,26 @@ proc_table! {
     glFrustum, glOrtho, glViewport, glScissor, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
     glDepthFunc, glDepthMask, glBlendFunc, glColorMask, glDrawBuffer, glReadBuffer, glPushAttrib, glPopAttrib, glBegin, glEnd,
     glFinish, glFlush,
+    // gl_tex_coords.rs
+    glTexCoord1s, glTexCoord1sv, glTexCoord1i, glTexCoord1iv, glTexCoord1f, glTexCoord1fv,
+    glTexCoord1d, glTexCoord1dv, glTexCoord2s, glTexCoord2sv, glTexCoord2i, glTexCoord2iv,
+    glTexCoord2f, glTexCoord2fv, glTexCoord2d, glTexCoord2dv, glTexCoord3s, glTexCoord3sv,
+    glTexCoord3i, glTexCoord3iv, glTexCoord3f, glTexCoord3fv, glTexCoord3d, glTexCoord3dv,
+    glTexCoord4s, glTexCoord4sv, glTexCoord4i, glTexCoord4iv, glTexCoord4f, glTexCoord4fv,
+    glTexCoord4d, glTexCoord4dv, glMultiTexCoord1s, glMultiTexCoord1sv, glMultiTexCoord1sARB, glMultiTexCoord1svARB,
+    glMultiTexCoord1i, glMultiTexCoord1iv, glMultiTexCoord1iARB, glMultiTexCoord1ivARB, glMultiTexCoord1f, glMultiTexCoord1fv,
+    glMultiTexCoord1fARB, glMultiTexCoord1fvARB, glMultiTexCoord1d, glMultiTexCoord1dv, glMultiTexCoord1dARB, glMultiTexCoord1dvARB,
+    glMultiTexCoord2s, glMultiTexCoord2sv, glMultiTexCoord2sARB, glMultiTexCoord2svARB, glMultiTexCoord2i, glMultiTexCoord2iv,
+    glMultiTexCoord2iARB, glMultiTexCoord2ivARB, glMultiTexCoord2f, glMultiTexCoord2fv, glMultiTexCoord2fARB, glMultiTexCoord2fvARB,
+    glMultiTexCoord2d, glMultiTexCoord2dv, glMultiTexCoord2dARB, glMultiTexCoord2dvARB, glMultiTexCoord3s, glMultiTexCoord3sv,
+    glMultiTexCoord3sARB, glMultiTexCoord3svARB, glMultiTexCoord3i, glMultiTexCoord3iv, glMultiTexCoord3iARB, glMultiTexCoord3ivARB,
+    glMultiTexCoord3f, glMultiTexCoord3fv, glMultiTexCoord3fARB, glMultiTexCoord3fvARB, glMultiTexCoord3d, glMultiTexCoord3dv,
+    glMultiTexCoord3dARB, glMultiTexCoord3dvARB, glMultiTexCoord4s, glMultiTexCoord4sv, glMultiTexCoord4sARB, glMultiTexCoord4svARB,
+    glMultiTexCoord4i, glMultiTexCoord4iv, glMultiTexCoord4iARB, glMultiTexCoord4ivARB, glMultiTexCoord4f, glMultiTexCoord4fv,
+    glMultiTexCoord4fARB, glMultiTexCoord4fvARB, glMultiTexCoord4d, glMultiTexCoord4dv, glMultiTexCoord4dARB, glMultiTexCoord4dvARB,
+    glTexCoordPointer, glClientActiveTexture, glClientActiveTextureARB, glActiveTexture, glActiveTextureARB,
     // gl_unsupported.rs
-    glTexCoord2f, glEvalCoord1f, glEvalCoord2f, glEvalMesh1, glEvalMesh2, glEvalPoint1,
+    glEvalCoord1f, glEvalCoord2f, glEvalMesh1, glEvalMesh2, glEvalPoint1,
     glEvalPoint2, glMap1f, glMap2f, glMapGrid1f, glMapGrid2f, glMapGrid2d, glGetTexLevelParameteriv,
     glTexImage1D, glTexImage2D, glTexImage3D,
     // osmesa_api.rs
