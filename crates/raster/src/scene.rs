@@ -30,7 +30,7 @@ pub struct Scene {
 }
 
 /// Commands set up together: large enough for the parallel setup to pay off, small enough
-/// (~600 kB) to still be in cache.
+/// (~460 kB of commands) to still be in cache.
 const SETUP_CHUNK: usize = 4096;
 
 /// Setup's framebuffer size: beyond every coordinate setup accepts (`MAX_COORD`), so bounding
@@ -99,13 +99,13 @@ impl Scene {
     /// Whether the caller should [`Scene::render`] now, before storing more: true once
     /// [`Scene::RENDER_THRESHOLD`] commands are stored. Rendering in chunks gives the same
     /// image (every tile still runs its commands in submission order, and clears are
-    /// commands too) and bounds the scene's memory, about 0.25 kB per stored triangle
+    /// commands too) and bounds the scene's memory, about 0.13 kB per stored triangle
     /// (Mesa llvmpipe likewise flushes its binned scene when it fills up).
     pub fn wants_render(&self) -> bool {
         self.len() >= Self::RENDER_THRESHOLD
     }
 
-    /// Stored commands after which [`Scene::wants_render`] is true: ~4 MB of set-up
+    /// Stored commands after which [`Scene::wants_render`] is true: ~2 MB of set-up
     /// primitives and bins, small enough to stay in the last-level cache in part.
     pub const RENDER_THRESHOLD: usize = 16 * 1024;
 
