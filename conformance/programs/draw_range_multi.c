@@ -8,7 +8,8 @@
  * lists; 5 glMultiDrawElements(QUAD_STRIP, USHORT) of 2 rows; 6 lit (LIGHT0 directional, colour material) with
  * normals, glDrawRangeElements(TRIANGLES, UINT); 7 a display list compiled with glDrawRangeElements +
  * glMultiDrawArrays, called after the colour array was changed (the list keeps the compile-time data).
- * draw_range_multi.txt: errors (one glGetError each) and MAX_ELEMENTS_VERTICES / INDICES. */
+ * draw_range_multi.txt: errors (one glGetError each) and MAX_ELEMENTS_VERTICES / INDICES; client-state calls
+ * between Begin and End. */
 #define GL_GLEXT_PROTOTYPES
 #include "../common.h"
 
@@ -201,6 +202,25 @@ int main(int argc, char **argv)
     glMultiDrawElements(GL_TRIANGLES, n + 1, GL_UNSIGNED_BYTE, ii, 1); report_error("multi elements count -1 first");
     glBegin(GL_POINTS); glMultiDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_BYTE, ii, 1); glEnd();
     report_error("multi elements inside Begin/End");
+    /* client-state calls between Begin and End (Mesa: INVALID_OPERATION, state unchanged) */
+    {
+        static const float d[8] = {0};
+        GLint size;
+        glBegin(GL_POINTS); glVertexPointer(2, GL_FLOAT, 0, d); glEnd(); report_error("glVertexPointer inside Begin/End");
+        glBegin(GL_POINTS); glVertexPointer(7, GL_FLOAT, 0, d); glEnd(); report_error("glVertexPointer size 7 inside Begin/End");
+        glGetIntegerv(GL_VERTEX_ARRAY_SIZE, &size); report("VERTEX_ARRAY_SIZE after Begin/End", "%d", size);
+        glBegin(GL_POINTS); glNormalPointer(GL_FLOAT, 0, d); glEnd(); report_error("glNormalPointer inside Begin/End");
+        glBegin(GL_POINTS); glColorPointer(3, GL_FLOAT, 0, d); glEnd(); report_error("glColorPointer inside Begin/End");
+        glBegin(GL_POINTS); glIndexPointer(GL_FLOAT, 0, d); glEnd(); report_error("glIndexPointer inside Begin/End");
+        glBegin(GL_POINTS); glEdgeFlagPointer(0, d); glEnd(); report_error("glEdgeFlagPointer inside Begin/End");
+        glBegin(GL_POINTS); glDisableClientState(GL_VERTEX_ARRAY); glEnd(); report_error("glDisableClientState inside Begin/End");
+        report("VERTEX_ARRAY after Begin/End", "%d", glIsEnabled(GL_VERTEX_ARRAY));
+        glBegin(GL_POINTS); glEnableClientState(GL_NORMAL_ARRAY); glEnd(); report_error("glEnableClientState inside Begin/End");
+        glBegin(GL_POINTS); glInterleavedArrays(GL_V2F, 0, d); glEnd(); report_error("glInterleavedArrays inside Begin/End");
+        glBegin(GL_POINTS); glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS); glEnd(); report_error("glPushClientAttrib inside Begin/End");
+        glBegin(GL_POINTS); glPopClientAttrib(); glEnd(); report_error("glPopClientAttrib inside Begin/End");
+        GLint depth; glGetIntegerv(GL_CLIENT_ATTRIB_STACK_DEPTH, &depth); report("CLIENT_ATTRIB_STACK_DEPTH", "%d", depth);
+    }
     report_errors_drain("end");
     report_close();
     return 0;

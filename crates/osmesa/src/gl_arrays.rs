@@ -34,7 +34,8 @@ pub(crate) fn set_pointer(a: &mut ArrayPointer, size: GLint, ty: GLenum, stride:
     a.ptr = ptr;
 }
 
-/// §2.8 checks: size (INVALID_VALUE), type (INVALID_ENUM), stride (INVALID_VALUE).
+/// §2.8 checks: size (INVALID_VALUE), type (INVALID_ENUM), stride (INVALID_VALUE). Every
+/// client-state call checks Begin/End before them (Mesa 22.3.6: INVALID_OPERATION, no change).
 pub(crate) fn check(size_ok: bool, type_ok: bool, stride: GLsizei) -> GlResult {
     if !size_ok {
         return Err(GlError::InvalidValue);
@@ -51,6 +52,7 @@ pub(crate) fn check(size_ok: bool, type_ok: bool, stride: GLsizei) -> GlResult {
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
     client_call(|os| {
+        check_outside_begin_end(os)?;
         check((2..=4).contains(&size), matches!(type_, gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE), stride)?;
         set_pointer(&mut os.client.arrays.vertex, size, type_, stride, ptr);
         Ok(())
@@ -59,6 +61,7 @@ pub extern "C" fn glVertexPointer(size: GLint, type_: GLenum, stride: GLsizei, p
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormalPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
     client_call(|os| {
+        check_outside_begin_end(os)?;
         check(true, matches!(type_, gl::BYTE | gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE), stride)?;
         set_pointer(&mut os.client.arrays.normal, 3, type_, stride, ptr);
         Ok(())
@@ -67,6 +70,7 @@ pub extern "C" fn glNormalPointer(type_: GLenum, stride: GLsizei, ptr: *const GL
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
     client_call(|os| {
+        check_outside_begin_end(os)?;
         let type_ok = matches!(
             type_,
             gl::BYTE | gl::UNSIGNED_BYTE | gl::SHORT | gl::UNSIGNED_SHORT | gl::INT | gl::UNSIGNED_INT | gl::FLOAT | gl::DOUBLE
@@ -79,6 +83,7 @@ pub extern "C" fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, pt
 #[unsafe(no_mangle)]
 pub extern "C" fn glIndexPointer(type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
     client_call(|os| {
+        check_outside_begin_end(os)?;
         check(true, matches!(type_, gl::UNSIGNED_BYTE | gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE), stride)?;
         set_pointer(&mut os.client.arrays.index, 1, type_, stride, ptr);
         Ok(())
@@ -87,6 +92,7 @@ pub extern "C" fn glIndexPointer(type_: GLenum, stride: GLsizei, ptr: *const GLv
 #[unsafe(no_mangle)]
 pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const GLvoid) {
     client_call(|os| {
+        check_outside_begin_end(os)?;
         check(true, true, stride)?;
         set_pointer(&mut os.client.arrays.edge_flag, 1, gl::UNSIGNED_BYTE, stride, ptr);
         Ok(())
@@ -95,6 +101,7 @@ pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, ptr: *const GLvoid) {
 
 fn set_client_state(cap: GLenum, on: bool) {
     client_call(|os| {
+        check_outside_begin_end(os)?;
         let a = os.client.arrays.by_cap(cap).ok_or(GlError::InvalidEnum)?;
         a.enabled = on;
         Ok(())
@@ -111,11 +118,17 @@ pub extern "C" fn glDisableClientState(cap: GLenum) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
-    client_call(|os| os.client.push(mask));
+    client_call(|os| {
+        check_outside_begin_end(os)?;
+        os.client.push(mask)
+    });
 }
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopClientAttrib() {
-    client_call(|os| os.client.pop());
+    client_call(|os| {
+        check_outside_begin_end(os)?;
+        os.client.pop()
+    });
 }
 
 /// §2.8 validation shared by the draw calls, in Mesa 22.3.6's order: Begin/End
@@ -310,6 +323,7 @@ fn interleaved(format: GLenum) -> Option<Interleaved> {
 #[unsafe(no_mangle)]
 pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const GLvoid) {
     client_call(|os| {
+        check_outside_begin_end(os)?;
         if stride < 0 {
             return Err(GlError::InvalidValue);
         }
