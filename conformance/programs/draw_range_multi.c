@@ -8,8 +8,9 @@
  * lists; 5 glMultiDrawElements(QUAD_STRIP, USHORT) of 2 rows; 6 lit (LIGHT0 directional, colour material) with
  * normals, glDrawRangeElements(TRIANGLES, UINT); 7 a display list compiled with glDrawRangeElements +
  * glMultiDrawArrays, called after the colour array was changed (the list keeps the compile-time data).
- * draw_range_multi.txt: errors (one glGetError each) and MAX_ELEMENTS_VERTICES / INDICES; client-state calls
- * between Begin and End. */
+ * draw_range_multi.txt: errors (one glGetError each) and MAX_ELEMENTS_VERTICES / INDICES; draw-call errors in
+ * display lists (Mesa stores them in the list, with its own order and codes); client-state calls between
+ * Begin and End. */
 #define GL_GLEXT_PROTOTYPES
 #include "../common.h"
 
@@ -202,6 +203,60 @@ int main(int argc, char **argv)
     glMultiDrawElements(GL_TRIANGLES, n + 1, GL_UNSIGNED_BYTE, ii, 1); report_error("multi elements count -1 first");
     glBegin(GL_POINTS); glMultiDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_BYTE, ii, 1); glEnd();
     report_error("multi elements inside Begin/End");
+    /* draw-call errors while compiling a list: stored in the list, raised by glCallList */
+    {
+        struct { const char *name; int what; } cases[] = {
+            {"list DrawArrays bad mode, count -1", 0}, {"list DrawArrays count -1", 1},
+            {"list DrawElements bad mode, count -1", 2}, {"list DrawElements type FLOAT", 3},
+            {"list DrawElements count -1, type FLOAT", 4},
+            {"list DrawRangeElements end < start, bad mode", 5}, {"list DrawRangeElements end < start, type FLOAT", 6},
+            {"list DrawRangeElements end < start", 7}, {"list DrawRangeElements type BYTE", 8},
+            {"list MultiDrawArrays bad mode, primcount -1", 9}, {"list MultiDrawArrays primcount -1", 10},
+            {"list MultiDrawArrays count -1", 11},
+            {"list MultiDrawElements primcount -1, type FLOAT", 12}, {"list MultiDrawElements count -1, bad mode", 13},
+            {"list MultiDrawElements bad mode", 14}, {"list MultiDrawElements type FLOAT", 15},
+        };
+        GLsizei neg_then_pos[2] = {-1, 3};
+        GLuint dl = glGenLists(1);
+        char key[96];
+        for (unsigned k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+            glNewList(dl, GL_COMPILE);
+            switch (cases[k].what) {
+            case 0: glDrawArrays(0x20, 0, -1); break;
+            case 1: glDrawArrays(GL_TRIANGLES, 0, -1); break;
+            case 2: glDrawElements(0x20, -1, GL_UNSIGNED_BYTE, idx); break;
+            case 3: glDrawElements(GL_TRIANGLES, 3, GL_FLOAT, idx); break;
+            case 4: glDrawElements(GL_TRIANGLES, -1, GL_FLOAT, idx); break;
+            case 5: glDrawRangeElements(0x20, 3, 0, 6, GL_UNSIGNED_BYTE, idx); break;
+            case 6: glDrawRangeElements(GL_TRIANGLES, 3, 0, 6, GL_FLOAT, idx); break;
+            case 7: glDrawRangeElements(GL_TRIANGLES, 3, 0, 6, GL_UNSIGNED_BYTE, idx); break;
+            case 8: glDrawRangeElements(GL_TRIANGLES, 0, 3, 6, GL_BYTE, idx); break;
+            case 9: glMultiDrawArrays(0x20, f, n, -1); break;
+            case 10: glMultiDrawArrays(GL_TRIANGLES, f, n, -1); break;
+            case 11: glMultiDrawArrays(GL_TRIANGLES, f, n, 2); break;
+            case 12: glMultiDrawElements(GL_TRIANGLES, n, GL_FLOAT, ii, -1); break;
+            case 13: glMultiDrawElements(0x20, n + 1, GL_UNSIGNED_BYTE, ii, 1); break;
+            case 14: glMultiDrawElements(0x20, neg_then_pos, GL_UNSIGNED_BYTE, ii, 2); break;
+            case 15: glMultiDrawElements(GL_TRIANGLES, neg_then_pos, GL_FLOAT, ii, 2); break;
+            }
+            snprintf(key, sizeof key, "%s: at compile", cases[k].name); report_error(key);
+            glEndList();
+            glCallList(dl);
+            snprintf(key, sizeof key, "%s: at glCallList", cases[k].name); report_error(key);
+        }
+        glNewList(dl, GL_COMPILE_AND_EXECUTE);
+        glDrawArrays(GL_TRIANGLES, 0, -1);
+        report_error("COMPILE_AND_EXECUTE DrawArrays count -1: at compile");
+        glEndList();
+        glCallList(dl); report_error("COMPILE_AND_EXECUTE DrawArrays count -1: at glCallList");
+        glNewList(dl, GL_COMPILE_AND_EXECUTE);
+        glBegin(GL_TRIANGLES);
+        glDrawRangeElements(GL_TRIANGLES, 0, 3, 6, GL_UNSIGNED_BYTE, idx);
+        glEnd();
+        report_error("COMPILE_AND_EXECUTE DrawRangeElements inside Begin/End: at compile");
+        glEndList();
+        glCallList(dl); report_error("COMPILE_AND_EXECUTE DrawRangeElements inside Begin/End: at glCallList");
+    }
     /* client-state calls between Begin and End (Mesa: INVALID_OPERATION, state unchanged) */
     {
         static const float d[8] = {0};

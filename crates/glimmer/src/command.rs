@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use glimmer_state::{Mat4, Vec3, Vec4};
+use glimmer_state::{GlError, Mat4, Vec3, Vec4};
 
 /// The parameters of a glLight/glMaterial/glLightModel call, padded with zeros to four
 /// values (as Mesa pads the scalar calls).
@@ -96,6 +96,9 @@ pub enum Command {
     /// `secondary_colors`: the secondary colour array's values, if it is enabled (GL 1.4).
     DrawArrays { mode: u32, data: Arc<ArrayData>, secondary_colors: Option<Arc<[Vec4]>>, indices: Option<Arc<[u32]>> },
     Rect { x1: f32, y1: f32, x2: f32, y2: f32 },
+    /// An error found while compiling a call into a display list, raised each time the list
+    /// is called (Mesa llvmpipe stores draw-call errors this way instead of raising them).
+    Error(GlError),
 }
 
 impl Command {
@@ -113,6 +116,7 @@ impl Command {
                 | Command::Materialfv { .. }
                 | Command::Materialiv { .. }
                 | Command::CallList(_)
+                | Command::Error(_)
                 | Command::End
         )
     }

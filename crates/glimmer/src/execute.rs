@@ -39,7 +39,8 @@ impl Context {
             | Command::PopAttrib
             | Command::CallList(_)
             | Command::DrawArrays { .. }
-            | Command::Rect { .. } => None,
+            | Command::Rect { .. }
+            | Command::Error(_) => None,
             // set_capability does its own flushes for COLOR_MATERIAL.
             Command::Enable(gl::COLOR_MATERIAL) | Command::Disable(gl::COLOR_MATERIAL) => None,
             Command::LoadIdentity
@@ -321,6 +322,7 @@ impl Context {
                     ctx.draw_array_data(mode, &data, secondary_colors.as_deref(), indices.as_deref())
                 });
             }
+            Command::Error(e) => return Err(e),
             Command::Rect { x1, y1, x2, y2 } => {
                 // §2.10: Rect is Begin(POLYGON) with the four corners counter-clockwise from (x1,y1).
                 self.mesa_begin();

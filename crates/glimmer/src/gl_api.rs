@@ -365,6 +365,17 @@ impl Context {
         self.record_error(e);
     }
 
+    /// For the C ABI: true while a display list is being compiled (glNewList … glEndList).
+    pub fn gl_is_compiling_list(&self) -> bool {
+        self.lists.is_compiling()
+    }
+
+    /// For the C ABI: store `e` in the display list being compiled, to be raised whenever the
+    /// list is called (and at once in COMPILE_AND_EXECUTE), as Mesa does for draw-call errors.
+    pub fn gl_compile_error(&mut self, e: GlError) {
+        let _ = self.submit(Command::Error(e));
+    }
+
     /// For the C ABI: true between glBegin and glEnd (client-side calls check it themselves).
     pub fn gl_inside_begin_end(&self) -> bool {
         self.begin_mode.is_some()

@@ -157,13 +157,49 @@ pub(crate) fn check_index_type(type_: GLenum) -> GlResult {
     if matches!(type_, gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT) { Ok(()) } else { Err(GlError::InvalidEnum) }
 }
 
+/// Run a draw call. Outside display-list compilation `now` validates it and its error is
+/// recorded at once (nothing drawn). While a list is compiled, Mesa 22.3.6 (vbo_save) checks
+/// `in_list` instead — in another order, with other codes — and stores the error in the list
+/// (raised whenever the list is called, and at once in COMPILE_AND_EXECUTE); the draw is then
+/// not compiled.
+pub(crate) fn draw_call(
+    now: impl FnOnce(&OsContext) -> GlResult,
+    in_list: impl FnOnce(&OsContext) -> GlResult,
+    draw: impl FnOnce(&mut OsContext),
+) {
+    with_current(|os| {
+        let Some(gl) = os.gl.as_ref() else { return };
+        let compiling = gl.gl_is_compiling_list();
+        let result = if compiling { in_list(os) } else { now(os) };
+        match result {
+            Ok(()) => draw(os),
+            Err(e) => {
+                if let Some(gl) = os.gl.as_mut() {
+                    if compiling { gl.gl_compile_error(e) } else { gl.gl_record_error(e) }
+                }
+            }
+        }
+    })
+}
+
+/// Mesa's list-compile checks of glDrawArrays / glDrawElements: Begin/End, then the mode
+/// before the count (the reverse of the immediate checks).
+pub(crate) fn check_draw_in_list(os: &OsContext, mode: GLenum, count: GLsizei) -> GlResult {
+    check_outside_begin_end(os)?;
+    check_mode(mode)?;
+    if count < 0 {
+        return Err(GlError::InvalidValue);
+    }
+    Ok(())
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-    client_call(|os| {
-        check_draw(os, mode, count)?;
-        draw_arrays_checked(os, mode, first, count);
-        Ok(())
-    })
+    draw_call(
+        |os| check_draw(os, mode, count),
+        |os| check_draw_in_list(os, mode, count),
+        |os| draw_arrays_checked(os, mode, first, count),
+    )
 }
 
 /// glDrawArrays after validation.
@@ -185,13 +221,22 @@ pub(crate) fn draw_arrays_checked(os: &mut OsContext, mode: GLenum, first: GLint
 /// Only the index range the call uses is fetched; the indices are rebased onto it.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glDrawElements(mode: GLenum, count: GLsizei, type_: GLenum, indices: *const GLvoid) {
-    client_call(|os| {
-        check_draw(os, mode, count)?;
-        check_index_type(type_)?;
+    draw_call(
+        |os| {
+            check_draw(os, mode, count)?;
+            check_index_type(type_)
+        },
+        |os| check_draw_elements_in_list(os, mode, count, type_),
         // SAFETY: the application promises `indices` holds `count` values of `type_`.
-        unsafe { draw_elements_checked(os, mode, count, type_, indices) };
-        Ok(())
-    })
+        |os| unsafe { draw_elements_checked(os, mode, count, type_, indices) },
+    )
+}
+
+/// Mesa's list-compile checks of glDrawElements: as for glDrawArrays, then a bad index type,
+/// which Mesa 22.3.6 stores as INVALID_VALUE (not INVALID_ENUM) in the list.
+pub(crate) fn check_draw_elements_in_list(os: &OsContext, mode: GLenum, count: GLsizei, type_: GLenum) -> GlResult {
+    check_draw_in_list(os, mode, count)?;
+    check_index_type(type_).map_err(|_| GlError::InvalidValue)
 }
 
 /// glDrawElements after validation. A NULL `indices` draws nothing (no element buffer exists).
