@@ -131,3 +131,30 @@ pub unsafe extern "C" fn glMultiDrawElements(
         },
     )
 }
+
+// EXT_draw_range_elements / EXT_multi_draw_arrays names (Mesa exports them too).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawRangeElementsEXT(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const GLvoid,
+) {
+    unsafe { glDrawRangeElements(mode, start, end, count, type_, indices) };
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiDrawArraysEXT(mode: GLenum, first: *const GLint, count: *const GLsizei, primcount: GLsizei) {
+    unsafe { glMultiDrawArrays(mode, first, count, primcount) };
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultiDrawElementsEXT(
+    mode: GLenum,
+    count: *const GLsizei,
+    type_: GLenum,
+    indices: *const *const GLvoid,
+    primcount: GLsizei,
+) {
+    unsafe { glMultiDrawElements(mode, count, type_, indices, primcount) };
+}

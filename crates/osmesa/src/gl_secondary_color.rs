@@ -111,3 +111,73 @@ pub extern "C" fn glSecondaryColorPointer(size: GLint, type_: GLenum, stride: GL
         Ok::<(), GlError>(())
     })
 }
+
+// EXT_secondary_color names (Mesa exports them too).
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3bEXT(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    glSecondaryColor3b(red, green, blue);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3bvEXT(v: *const GLbyte) {
+    unsafe { glSecondaryColor3bv(v) };
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3sEXT(red: GLshort, green: GLshort, blue: GLshort) {
+    glSecondaryColor3s(red, green, blue);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3svEXT(v: *const GLshort) {
+    unsafe { glSecondaryColor3sv(v) };
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3iEXT(red: GLint, green: GLint, blue: GLint) {
+    glSecondaryColor3i(red, green, blue);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3ivEXT(v: *const GLint) {
+    unsafe { glSecondaryColor3iv(v) };
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3fEXT(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    glSecondaryColor3f(red, green, blue);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3fvEXT(v: *const GLfloat) {
+    unsafe { glSecondaryColor3fv(v) };
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3dEXT(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    glSecondaryColor3d(red, green, blue);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3dvEXT(v: *const GLdouble) {
+    unsafe { glSecondaryColor3dv(v) };
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3ubEXT(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    glSecondaryColor3ub(red, green, blue);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3ubvEXT(v: *const GLubyte) {
+    unsafe { glSecondaryColor3ubv(v) };
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3usEXT(red: GLushort, green: GLushort, blue: GLushort) {
+    glSecondaryColor3us(red, green, blue);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3usvEXT(v: *const GLushort) {
+    unsafe { glSecondaryColor3usv(v) };
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColor3uiEXT(red: GLuint, green: GLuint, blue: GLuint) {
+    glSecondaryColor3ui(red, green, blue);
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glSecondaryColor3uivEXT(v: *const GLuint) {
+    unsafe { glSecondaryColor3uiv(v) };
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glSecondaryColorPointerEXT(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
+    glSecondaryColorPointer(size, type_, stride, ptr);
+}

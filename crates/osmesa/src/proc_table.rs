@@ -40,7 +40,8 @@ proc_table! {
     glEnableClientState, glDisableClientState, glPushClientAttrib, glPopClientAttrib, glDrawArrays,
     glDrawElements, glArrayElement, glInterleavedArrays, glGetPointerv,
     // gl_draw_multi.rs
-    glDrawRangeElements, glMultiDrawArrays, glMultiDrawElements,
+    glDrawRangeElements, glMultiDrawArrays, glMultiDrawElements, glDrawRangeElementsEXT, glMultiDrawArraysEXT,
+    glMultiDrawElementsEXT,
     // gl_immediate.rs
     glVertex2s, glVertex2sv, glVertex2i, glVertex2iv, glVertex2f, glVertex2fv, glVertex2d,
     glVertex2dv, glVertex3s, glVertex3sv, glVertex3i, glVertex3iv, glVertex3f, glVertex3fv,
@@ -64,6 +65,9 @@ proc_table! {
     // gl_secondary_color.rs
     glSecondaryColor3b, glSecondaryColor3bv, glSecondaryColor3s, glSecondaryColor3sv, glSecondaryColor3i, glSecondaryColor3iv, glSecondaryColor3f, glSecondaryColor3fv,
     glSecondaryColor3d, glSecondaryColor3dv, glSecondaryColor3ub, glSecondaryColor3ubv, glSecondaryColor3us, glSecondaryColor3usv, glSecondaryColor3ui, glSecondaryColor3uiv, glSecondaryColorPointer,
+    glSecondaryColor3bEXT, glSecondaryColor3bvEXT, glSecondaryColor3sEXT, glSecondaryColor3svEXT, glSecondaryColor3iEXT, glSecondaryColor3ivEXT,
+    glSecondaryColor3fEXT, glSecondaryColor3fvEXT, glSecondaryColor3dEXT, glSecondaryColor3dvEXT, glSecondaryColor3ubEXT, glSecondaryColor3ubvEXT,
+    glSecondaryColor3usEXT, glSecondaryColor3usvEXT, glSecondaryColor3uiEXT, glSecondaryColor3uivEXT, glSecondaryColorPointerEXT,
     // gl_state.rs
     glMaterialf, glMateriali, glMaterialfv, glMaterialiv, glLightf, glLighti, glLightfv, glLightiv,
     glLightModelf, glLightModeli, glLightModelfv, glLightModeliv, glColorMaterial, glShadeModel,
