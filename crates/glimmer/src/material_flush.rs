@@ -309,9 +309,7 @@ mod tests {
     use glimmer_state::gl;
 
     fn lighting_with(cm_face: Face, mode: ColorMaterialMode, enabled: bool) -> LightingState {
-        let mut l = LightingState::default();
-        l.color_material = ColorMaterial { enabled, face: cm_face, mode };
-        l
+        LightingState { color_material: ColorMaterial { enabled, face: cm_face, mode }, ..Default::default() }
     }
 
     #[test]
