@@ -18,11 +18,20 @@
 //!   t0 + t1 ≥ 1, and an endpoint is replaced only if it was out of some plane.
 //! - Points are dropped if their vertex is outside.
 //!
+//! - User clip planes (§2.12) are further clip-code bits 6.. (bit 6 + i for GL_CLIP_PLANEi),
+//!   clipped after the six view-volume planes, in plane order. Mesa's state tracker hands the
+//!   draw module each plane in clip coordinates (the eye-space plane times the inverse
+//!   projection) and the distance is dot(clip position, plane), as for the view volume. The
+//!   clip code bit is set when 0 > distance (a NaN distance sets no bit); in the clip stage
+//!   a distance ≥ 0 is inside, as for the other planes.
+//! - Unlike a view-volume plane, the edge a user plane cuts along *is* a polygon edge (drawn
+//!   in LINE mode): Mesa sets the edge flag of the vertex that leaves a user plane.
+//!
 //! llvmpipe's x/y guard band (enabled without a depth buffer) does not change triangles: its
 //! clip codes ignore it and the clip stage clips triangles against all planes.
 
 use glam::Vec4;
-use glimmer_state::VertexColors;
+use glimmer_state::{MAX_CLIP_PLANES, UserClipPlanes, VertexColors};
 
 use crate::viewport::window_position;
 
@@ -59,6 +68,31 @@ pub fn clip_code_scalar(p: Vec4) -> u8 {
         | ((!(p.y + p.w >= 0.0) as u8) << 3)
         | ((!(p.z + p.w >= 0.0) as u8) << 4)
         | ((!(p.z <= p.w) as u8) << 5)
+}
+
+/// The clip-code bit of user plane 0; plane i is bit `USER_PLANE_SHIFT + i`.
+pub const USER_PLANE_SHIFT: u32 = 6;
+
+/// The clip-code bits of the enabled user planes (in clip coordinates) that `p` is outside
+/// of: Mesa llvmpipe sets a plane's bit when 0 > dot(p, plane).
+#[inline]
+pub fn user_clip_code(p: Vec4, user: &UserClipPlanes) -> u16 {
+    let mut code = 0u16;
+    let mut remaining = user.enabled;
+    while remaining != 0 {
+        let i = remaining.trailing_zeros();
+        remaining &= remaining - 1;
+        if plane_distance(p, user.planes[i as usize]) < 0.0 {
+            code |= 1 << (USER_PLANE_SHIFT + i);
+        }
+    }
+    code
+}
+
+/// The plane of clip-code bit `idx`: a view-volume plane for bits 0..6, else a user plane.
+#[inline]
+fn plane_of(idx: usize, user: &[Vec4; MAX_CLIP_PLANES]) -> Vec4 {
+    if idx < PLANES.len() { PLANES[idx] } else { user[idx - PLANES.len()] }
 }
 
 /// dot(p, plane), summed left to right like Mesa's dot4.
@@ -105,8 +139,9 @@ pub fn interpolate(
     }
 }
 
-/// Enough room for a triangle clipped by 6 planes (each plane adds at most one vertex).
-pub const MAX_CLIPPED: usize = 16;
+/// Enough room for a triangle clipped by the 6 view-volume and 8 user planes (each plane
+/// adds at most one vertex), plus the copy of the first vertex that closes the loop.
+pub const MAX_CLIPPED: usize = 3 + 6 + MAX_CLIP_PLANES + 1;
 
 /// A convex polygon produced by clipping one triangle. `edges[i]` says whether the edge from
 /// vertex i to vertex i+1 (mod len) is a boundary edge of the original polygon.
@@ -139,12 +174,26 @@ fn different_signs(a: f32, b: f32) -> bool {
     a * b <= 0.0 && a - b != 0.0
 }
 
-/// Clips a triangle against the planes in `mask` into `out`. Returns false when the triangle
-/// produces nothing (fully clipped, or a NaN/infinite distance).
+/// Clips a triangle against the view-volume planes in `mask` into `out`. Returns false when
+/// the triangle produces nothing (fully clipped, or a NaN/infinite distance).
 pub fn clip_triangle(
     v: [ClipVertex; 3],
     edges: [bool; 3],
     mask: u8,
+    scale: [f32; 3],
+    translate: [f32; 3],
+    out: &mut ClippedPolygon,
+) -> bool {
+    clip_triangle_with_user_planes(v, edges, mask as u16, &[Vec4::ZERO; MAX_CLIP_PLANES], scale, translate, out)
+}
+
+/// [`clip_triangle`] against the planes in `mask`, whose bits from [`USER_PLANE_SHIFT`] on
+/// are the user planes `user` (in clip coordinates).
+pub fn clip_triangle_with_user_planes(
+    v: [ClipVertex; 3],
+    edges: [bool; 3],
+    mask: u16,
+    user: &[Vec4; MAX_CLIP_PLANES],
     scale: [f32; 3],
     translate: [f32; 3],
     out: &mut ClippedPolygon,
@@ -159,7 +208,8 @@ pub fn clip_triangle(
     while remaining != 0 && input.len >= 3 {
         let plane_idx = remaining.trailing_zeros() as usize;
         remaining &= remaining - 1;
-        let plane = PLANES[plane_idx];
+        let plane = plane_of(plane_idx, user);
+        let is_user_plane = plane_idx >= PLANES.len();
         let n = input.len;
         if n + 1 > MAX_CLIPPED {
             return false;
@@ -195,10 +245,11 @@ pub fn clip_triangle(
                 }
                 if d < 0.0 {
                     // Leaving: the new vertex starts an edge along the clip plane, which is
-                    // not a polygon edge.
+                    // not a polygon edge for a view-volume plane; Mesa llvmpipe draws it for
+                    // a user plane.
                     let t = d / (d - d_prev);
                     output.vertices[count] = interpolate(t, &vert, &prev, scale, translate);
-                    output.edges[count] = false;
+                    output.edges[count] = is_user_plane;
                 } else {
                     // Entering: the new vertex continues the clipped original edge.
                     let t = d_prev / (d_prev - d);
@@ -225,8 +276,8 @@ pub fn clip_triangle(
     true
 }
 
-/// Clips a line against the planes in `mask` (the OR of both endpoints' codes). Returns the
-/// new endpoints, or None when nothing is left.
+/// Clips a line against the view-volume planes in `mask` (the OR of both endpoints' codes).
+/// Returns the new endpoints, or None when nothing is left.
 pub fn clip_line(
     v: [ClipVertex; 2],
     codes: [u8; 2],
@@ -234,10 +285,23 @@ pub fn clip_line(
     scale: [f32; 3],
     translate: [f32; 3],
 ) -> Option<[ClipVertex; 2]> {
+    let codes = codes.map(u16::from);
+    clip_line_with_user_planes(v, codes, mask as u16, &[Vec4::ZERO; MAX_CLIP_PLANES], scale, translate)
+}
+
+/// [`clip_line`] with user planes: bits from [`USER_PLANE_SHIFT`] on are the planes `user`.
+pub fn clip_line_with_user_planes(
+    v: [ClipVertex; 2],
+    codes: [u16; 2],
+    mask: u16,
+    user: &[Vec4; MAX_CLIP_PLANES],
+    scale: [f32; 3],
+    translate: [f32; 3],
+) -> Option<[ClipVertex; 2]> {
     let (mut t0, mut t1) = (0.0f32, 0.0f32);
     let mut remaining = mask;
     while remaining != 0 {
-        let plane = PLANES[remaining.trailing_zeros() as usize];
+        let plane = plane_of(remaining.trailing_zeros() as usize, user);
         remaining &= remaining - 1;
         let d0 = plane_distance(v[0].clip, plane);
         let d1 = plane_distance(v[1].clip, plane);

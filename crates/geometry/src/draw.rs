@@ -2,23 +2,27 @@
 
 use glam::Vec4;
 use glimmer_raster::{FragmentState, RasterVertex};
-use glimmer_state::{Face, PolygonMode, PrimitiveMode, VertexColors};
+use glimmer_state::{Face, MAX_CLIP_PLANES, PolygonMode, PrimitiveMode, UserClipPlanes, VertexColors};
 
 use crate::assembly::{
     Assembled, assemble, assemble_quad_strip_unclipped, assemble_quads_split_02,
 };
-use crate::clip::{ClipVertex, ClippedPolygon, clip_code, clip_line, clip_triangle};
+use crate::clip::{
+    ClipVertex, ClippedPolygon, clip_code, clip_line_with_user_planes, clip_triangle_with_user_planes, user_clip_code,
+};
 use crate::facing::{ZeroArea, facing, is_culled, signed_area2};
 use crate::primitive_state::PrimitiveState;
 use crate::sink::PrimitiveSink;
 use crate::viewport::Viewport;
 
 /// Per-batch buffers (window positions and clip codes of every vertex), kept between draws
-/// to avoid reallocating.
+/// to avoid reallocating, and the user clip planes (clip coordinates) the codes were made with.
 #[derive(Clone, Debug, Default)]
 pub struct DrawScratch {
     window: Vec<Vec4>,
-    codes: Vec<u8>,
+    /// Bits 0..6: the view-volume planes; bits 6..14: the user planes (see `clip`).
+    codes: Vec<u16>,
+    user_planes: [Vec4; MAX_CLIP_PLANES],
 }
 
 /// Draws one batch: assembles `mode` from the vertices (in order, or through `indices`),
@@ -76,6 +80,13 @@ impl DrawScratch {
     /// Compute the window positions and clip codes of `clip` under `viewport`, for one or
     /// more [`draw_prepared`] calls on (parts of the indices of) the same vertices.
     pub fn prepare(&mut self, clip: &[Vec4], viewport: &Viewport) {
+        self.prepare_with_user_planes(clip, viewport, &UserClipPlanes::NONE);
+    }
+
+    /// [`DrawScratch::prepare`] that also clips against the enabled user planes of `user`,
+    /// given in clip coordinates (§2.12; see `UserClipPlanes::to_clip_space`). With none
+    /// enabled this is exactly `prepare`.
+    pub fn prepare_with_user_planes(&mut self, clip: &[Vec4], viewport: &Viewport, user: &UserClipPlanes) {
         let (s, t) = viewport.scale_translate();
         // `window_position` in vector form: the same roundings in the same order per lane
         // (x·oow, then ·scale, then +translate; no fused operations), w replaced by oow.
@@ -87,7 +98,12 @@ impl DrawScratch {
             Vec4::new(p.x, p.y, p.z, oow)
         }));
         self.codes.clear();
-        self.codes.extend(clip.iter().map(|&c| clip_code(c)));
+        if user.enabled == 0 {
+            self.codes.extend(clip.iter().map(|&c| clip_code(c) as u16));
+        } else {
+            self.codes.extend(clip.iter().map(|&c| clip_code(c) as u16 | user_clip_code(c, user)));
+        }
+        self.user_planes = user.planes;
     }
 }
 
@@ -123,6 +139,7 @@ pub fn draw_prepared<S: PrimitiveSink>(
         edge_flags,
         window: &scratch.window[..n],
         codes: &scratch.codes[..n],
+        user_planes: &scratch.user_planes,
         prim,
         scale,
         translate,
@@ -209,7 +226,8 @@ struct Batch<'a> {
     colors: &'a [VertexColors],
     edge_flags: Option<&'a [bool]>,
     window: &'a [Vec4],
-    codes: &'a [u8],
+    codes: &'a [u16],
+    user_planes: &'a [Vec4; MAX_CLIP_PLANES],
     prim: &'a PrimitiveState,
     scale: [f32; 3],
     translate: [f32; 3],
@@ -278,7 +296,7 @@ impl Batch<'_> {
         ];
         let mask = codes[0] | codes[1];
         if mask != 0 {
-            match clip_line(ends, codes, mask, self.scale, self.translate) {
+            match clip_line_with_user_planes(ends, codes, mask, self.user_planes, self.scale, self.translate) {
                 Some(e) => ends = e,
                 None => return,
             }
@@ -323,7 +341,7 @@ impl Batch<'_> {
             self.vertex(v[2], self.colors[color_of(v[2])]),
         ];
         let mut poly = ClippedPolygon::default();
-        if !clip_triangle(verts, flags, mask, self.scale, self.translate, &mut poly) {
+        if !clip_triangle_with_user_planes(verts, flags, mask, self.user_planes, self.scale, self.translate, &mut poly) {
             return;
         }
         // Mesa (emit_poly): a fan around the polygon's first vertex, which goes last so that

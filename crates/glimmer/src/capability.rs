@@ -1,6 +1,6 @@
 //! The capabilities of glEnable / glDisable / glIsEnabled that glimmer implements.
 
-use glimmer_state::{gl, MAX_LIGHTS};
+use glimmer_state::{gl, MAX_CLIP_PLANES, MAX_LIGHTS};
 
 /// A server-side capability (§2.x, Table 6.x "enable" rows).
 ///
@@ -12,7 +12,7 @@ use glimmer_state::{gl, MAX_LIGHTS};
 /// The [`INERT`] capabilities are valid GL enables whose feature glimmer does not implement.
 /// They are stored and queried like the others. With the entry points glimmer exports they
 /// keep their initial parameters (alpha func ALWAYS, no stencil buffer,
-/// offset 0, stipple all ones, clip plane 0 = (0,0,0,0), no texture images, no evaluators),
+/// offset 0, stipple all ones, no texture images, no evaluators),
 /// under which enabling them changes nothing in Mesa either — except fog and the smooth
 /// (antialiasing) modes, for which the context prints a warning once. Any other value is
 /// INVALID_ENUM.
@@ -32,12 +32,14 @@ pub enum Capability {
     Texture2D,
     /// GL_SCISSOR_TEST (§4.1.2).
     ScissorTest,
+    /// GL_CLIP_PLANE0 + i (§2.12), i < MAX_CLIP_PLANES.
+    ClipPlane(u8),
     /// One of [`INERT`], by its index there.
     Inert(u8),
 }
 
 /// Valid capabilities that are stored but have no implementation (see [`Capability`]).
-pub const INERT: [u32; 31] = [
+pub const INERT: [u32; 25] = [
     gl::ALPHA_TEST,
     gl::STENCIL_TEST,
     gl::FOG,
@@ -49,12 +51,6 @@ pub const INERT: [u32; 31] = [
     gl::POLYGON_SMOOTH,
     gl::LINE_STIPPLE,
     gl::POLYGON_STIPPLE,
-    gl::CLIP_PLANE0,
-    gl::CLIP_PLANE0 + 1,
-    gl::CLIP_PLANE0 + 2,
-    gl::CLIP_PLANE0 + 3,
-    gl::CLIP_PLANE0 + 4,
-    gl::CLIP_PLANE0 + 5,
     gl::TEXTURE_1D,
     gl::TEXTURE_GEN_S,
     gl::TEXTURE_GEN_T,
@@ -97,6 +93,9 @@ impl Capability {
         if (gl::LIGHT0..gl::LIGHT0 + MAX_LIGHTS as u32).contains(&cap) {
             return Some(Capability::Light((cap - gl::LIGHT0) as u8));
         }
+        if (gl::CLIP_PLANE0..gl::CLIP_PLANE0 + MAX_CLIP_PLANES as u32).contains(&cap) {
+            return Some(Capability::ClipPlane((cap - gl::CLIP_PLANE0) as u8));
+        }
         Some(match cap {
             gl::LIGHTING => Capability::Lighting,
             gl::NORMALIZE => Capability::Normalize,
@@ -129,6 +128,7 @@ impl Capability {
             Capability::AutoNormal => gl::AUTO_NORMAL,
             Capability::Texture2D => gl::TEXTURE_2D,
             Capability::ScissorTest => gl::SCISSOR_TEST,
+            Capability::ClipPlane(i) => gl::CLIP_PLANE0 + i as u32,
             Capability::Inert(i) => INERT[i as usize],
         }
     }

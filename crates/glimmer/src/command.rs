@@ -74,6 +74,9 @@ pub enum Command {
     PopMatrix,
     Viewport { x: i32, y: i32, width: i32, height: i32 },
     Scissor { x: i32, y: i32, width: i32, height: i32 },
+    /// glClipPlane: `plane` as given (validated when executed), the equation already converted
+    /// to float (as Mesa stores it, in the call and in display lists).
+    ClipPlane { plane: u32, equation: Vec4 },
     DepthRange { near: f64, far: f64 },
     Clear(u32),
     ClearColor(Vec4),

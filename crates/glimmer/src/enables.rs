@@ -20,6 +20,7 @@ pub struct Enables {
     blend: bool,
     dither: bool,
     scissor_test: bool,
+    clip_planes: u8,
     misc: crate::server_state::MiscEnables,
 }
 
@@ -37,6 +38,7 @@ impl Enables {
             blend: s.color_buffer.blend_enabled,
             dither: s.color_buffer.dither,
             scissor_test: s.scissor.enabled,
+            clip_planes: s.transform.clip_planes.enabled,
             misc: s.misc_enables,
         }
     }
@@ -55,6 +57,7 @@ impl Enables {
         s.color_buffer.blend_enabled = self.blend;
         s.color_buffer.dither = self.dither;
         s.scissor.enabled = self.scissor_test;
+        s.transform.clip_planes.enabled = self.clip_planes;
         s.misc_enables = self.misc;
     }
 }
@@ -90,6 +93,7 @@ impl Context {
             Capability::AutoNormal => s.misc_enables.auto_normal = on,
             Capability::Texture2D => s.misc_enables.texture_2d = on,
             Capability::ScissorTest => s.scissor.enabled = on,
+            Capability::ClipPlane(i) => s.transform.clip_planes.set_enabled(i as usize, on),
             Capability::Inert(i) => {
                 let bit = 1u32 << i;
                 if on {
@@ -127,6 +131,7 @@ impl Context {
             Capability::AutoNormal => s.misc_enables.auto_normal,
             Capability::Texture2D => s.misc_enables.texture_2d,
             Capability::ScissorTest => s.scissor.enabled,
+            Capability::ClipPlane(i) => s.transform.clip_planes.is_enabled(i as usize),
             Capability::Inert(i) => s.misc_enables.inert & (1 << i) != 0,
         }
     }

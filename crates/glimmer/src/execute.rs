@@ -251,6 +251,7 @@ impl Context {
                 let s = &mut self.state.scissor;
                 (s.x, s.y, s.width, s.height) = (x, y, width, height);
             }
+            Command::ClipPlane { plane, equation } => self.execute_clip_plane(plane, equation)?,
             Command::DepthRange { near, far } => {
                 let v = &mut self.state.viewport;
                 v.near = near.clamp(0.0, 1.0);

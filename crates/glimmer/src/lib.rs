@@ -26,6 +26,7 @@
 
 mod attrib_stack;
 mod capability;
+mod clip_planes;
 mod color_buffers;
 mod command;
 mod context;

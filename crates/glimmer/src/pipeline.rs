@@ -124,7 +124,8 @@ impl Context {
         match indices {
             Some(idx) if part > 0 && idx.len() > part => {
                 // Every part indexes the whole batch: window positions computed once.
-                self.cache.draw.prepare(&batch.clip, &self.viewport_state());
+                let user_planes = self.user_clip_planes();
+                self.cache.draw.prepare_with_user_planes(&batch.clip, &self.viewport_state(), &user_planes);
                 for chunk in idx.chunks(part) {
                     self.draw_part(mode, &batch, 0..n, Some(chunk), true);
                 }
@@ -157,9 +158,10 @@ impl Context {
         let primitive = self.primitive_state();
         let viewport = self.viewport_state();
         let (clip, lit, flags) = (&batch.clip[range.clone()], &batch.lit[range.clone()], &batch.edge_flags[range]);
+        let user_planes = if prepared { None } else { Some(self.user_clip_planes()) };
         let scratch = &mut self.cache.draw;
-        if !prepared {
-            scratch.prepare(clip, &viewport);
+        if let Some(user_planes) = user_planes {
+            scratch.prepare_with_user_planes(clip, &viewport, &user_planes);
         }
         glimmer_geometry::draw_prepared(
             scratch,

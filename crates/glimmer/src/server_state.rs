@@ -3,7 +3,8 @@
 //! Each group is a plain value, so glPushAttrib is a copy and glPopAttrib an assignment.
 
 use glimmer_state::{
-    BlendFactor, DepthFunc, Face, FrontFace, LightingState, MatrixMode, PolygonMode, ShadeModel, Vec3, Vec4,
+    BlendFactor, DepthFunc, Face, FrontFace, LightingState, MatrixMode, PolygonMode, ShadeModel, UserClipPlanes, Vec3,
+    Vec4,
 };
 
 /// CURRENT_BIT: the current vertex attributes (§2.7).
@@ -61,17 +62,25 @@ impl Default for PolygonGroup {
     }
 }
 
-/// TRANSFORM_BIT (matrix mode and the normal enables).
+/// TRANSFORM_BIT (matrix mode, the normal enables, and the user clip planes with their
+/// enables, §6.1.14 / Table 6.8).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TransformGroup {
     pub matrix_mode: MatrixMode,
     pub normalize: bool,
     pub rescale_normal: bool,
+    /// glClipPlane's equations in eye coordinates and the GL_CLIP_PLANEi enables.
+    pub clip_planes: UserClipPlanes,
 }
 
 impl Default for TransformGroup {
     fn default() -> Self {
-        TransformGroup { matrix_mode: MatrixMode::Modelview, normalize: false, rescale_normal: false }
+        TransformGroup {
+            matrix_mode: MatrixMode::Modelview,
+            normalize: false,
+            rescale_normal: false,
+            clip_planes: UserClipPlanes::NONE,
+        }
     }
 }
 

@@ -23,6 +23,7 @@ pub mod client_state;
 pub mod convert;
 pub mod current;
 pub mod gl_arrays;
+pub mod gl_clip_planes;
 pub mod gl_draw_multi;
 pub mod gl_immediate;
 pub mod gl_lists;

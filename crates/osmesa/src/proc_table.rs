@@ -4,6 +4,7 @@
 //! library exports, so a new entry point must be added here.
 
 use crate::gl_arrays::*;
+use crate::gl_clip_planes::*;
 use crate::gl_draw_multi::*;
 use crate::gl_immediate::*;
 use crate::gl_lists::*;
@@ -75,7 +76,7 @@ proc_table! {
     glMatrixMode, glLoadIdentity, glLoadMatrixf, glLoadMatrixd, glMultMatrixf, glMultMatrixd,
     glLoadTransposeMatrixf, glLoadTransposeMatrixd, glMultTransposeMatrixf, glMultTransposeMatrixd,
     glPushMatrix, glPopMatrix, glTranslatef, glTranslated, glRotatef, glRotated, glScalef, glScaled,
-    glFrustum, glOrtho, glViewport, glScissor, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
+    glFrustum, glOrtho, glViewport, glScissor, glClipPlane, glGetClipPlane, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
     glDepthFunc, glDepthMask, glBlendFunc, glColorMask, glDrawBuffer, glReadBuffer, glPushAttrib, glPopAttrib, glBegin, glEnd,
     glFinish, glFlush,
     // gl_tex_coords.rs

@@ -8,6 +8,7 @@
 //! place says so), and `matrix_builders` builds the glFrustum/glOrtho/glRotate/... and
 //! gluPerspective/gluLookAt matrices with Mesa's and GLU's arithmetic.
 
+pub mod clip_planes;
 pub mod color;
 pub mod color_material;
 pub mod color_material_params;
@@ -25,6 +26,7 @@ pub mod material_params;
 pub mod matrix_builders;
 pub mod matrix_stack;
 
+pub use clip_planes::{inverse_or_identity, plane_times_matrix, MAX_CLIP_PLANES, UserClipPlanes};
 pub use color::VertexColors;
 pub use color_material::ColorMaterial;
 pub use enums::*;
