@@ -97,6 +97,12 @@ pub fn copy_to_user(color: &[[u8; 4]], layout: &UserLayout, dst: &mut [u8]) {
     }
     let stride = layout.stride();
     let bpp = layout.format.bytes_per_pixel();
+    if layout.format == OsFormat::Rgba && layout.y_up && stride == w * 4 {
+        // The default layout is glimmer's own (RGBA bytes, rows bottom-up, no padding): one
+        // copy of the whole image, the same bytes as the row-by-row loop writes.
+        dst[..w * h * 4].copy_from_slice(color[..w * h].as_flattened());
+        return;
+    }
     for fb_row in (0..h).rev() {
         let dst_row = if layout.y_up { fb_row } else { h - 1 - fb_row };
         let src = &color[fb_row * w..(fb_row + 1) * w];
@@ -205,6 +211,18 @@ mod tests {
     fn rgb_stride_is_three_bytes_per_row_pixel_like_mesa() {
         let want = hex("ff 00 00 33 66 99 33 66 99 ee ee ee ee ee ee 33 66 99 33 66 99 33 66 99 ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee");
         assert_eq!(copy(OsFormat::Rgb, true, 5), want);
+    }
+
+    /// The default layout (RGBA, Y up, no padding, ROW_LENGTH 0 or the width) is one copy:
+    /// bottom row first, exactly the image's bytes, nothing past them.
+    #[test]
+    fn default_layout_is_the_image_bytes() {
+        let want = hex("ff 00 00 80 33 66 99 cc 33 66 99 cc 33 66 99 cc 33 66 99 cc 33 66 99 cc");
+        for row_length in [0, 3] {
+            let out = copy(OsFormat::Rgba, true, row_length);
+            assert_eq!(&out[..24], &want[..]);
+            assert!(out[24..].iter().all(|&b| b == 0xee));
+        }
     }
 
     #[test]
