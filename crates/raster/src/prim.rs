@@ -67,20 +67,24 @@ enum ColorKind {
 
 /// A triangle, line or point, ready to rasterize: 124 bytes, so that LLVM moves it with
 /// vector moves instead of memcpy calls, and a tile streams less memory per primitive.
+/// In C layout, what binning reads (box, state, and the shape that tells an [`Op::Prim`]
+/// from the other operations) comes first: in an [`Op`] (64-byte aligned) it is one cache
+/// line of the record's two.
 #[derive(Clone, Copy, Debug)]
+#[repr(C)]
 pub(crate) struct Prim {
-    /// Outline in fixed point (1/256 pixel), per `shape`.
-    pub xy: [[i32; 2]; 3],
     /// Covered pixels lie inside this box (clipped at the left and top; the tiles clip it to
     /// the framebuffer and the scissor box).
     pub bbox: Rect,
-    pub interp: Interp,
     /// Index into the scene's deduplicated fragment states.
     pub state: u32,
-    /// [`PrimColor`] as `color_kind` and the packed colour or the bias bits.
-    color_bits: u32,
     pub shape: Shape,
     color_kind: ColorKind,
+    /// [`PrimColor`] as `color_kind` and the packed colour or the bias bits.
+    color_bits: u32,
+    /// Outline in fixed point (1/256 pixel), per `shape`.
+    pub xy: [[i32; 2]; 3],
+    pub interp: Interp,
 }
 
 impl Prim {
@@ -140,8 +144,9 @@ pub(crate) struct ClearOp {
     pub rect: Rect,
 }
 
-/// One stored operation.
+/// One stored operation: 128 bytes, aligned to a cache line (see [`Prim`]).
 #[derive(Clone, Copy, Debug)]
+#[repr(align(64))]
 pub(crate) enum Op {
     Clear(ClearOp),
     Prim(Prim),

@@ -689,6 +689,21 @@ mod tests {
         assert!(std::mem::size_of::<Command>() <= 128, "Command is {} bytes", std::mem::size_of::<Command>());
     }
 
+    /// What binning reads of a primitive (box, state, shape) lies in the first cache line
+    /// of its 64-byte-aligned operation record.
+    #[test]
+    fn binning_fields_in_first_cache_line() {
+        assert_eq!((std::mem::size_of::<Op>(), std::mem::align_of::<Op>()), (128, 64));
+        let r = Rect { x0: 0, y0: 0, x1: 0, y1: 0 };
+        let op = Op::Prim(Prim::new(Shape::Box, [[0; 2]; 3], r, Interp::constant([0.0; 6]), 0, PrimColor::Constant(0)));
+        let Op::Prim(p) = &op else { panic!("not a primitive") };
+        let base = &op as *const Op as usize;
+        let field_end = |f: usize, size: usize| f - base + size;
+        assert!(field_end(&p.bbox as *const Rect as usize, 16) <= 64);
+        assert!(field_end(&p.state as *const u32 as usize, 4) <= 64);
+        assert!(field_end(&p.shape as *const Shape as usize, 1) <= 64);
+    }
+
     proptest::proptest! {
         /// Walking an edge row by row gives the floor divisions of every row exactly.
         #[test]
