@@ -277,24 +277,25 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
             off[e][i] = dcdx * i as i32;
         }
     }
-    // Lane i holds bit i where column xq + i is inside the box: the coverage lanes are
-    // and-ed with the edge tests, then or-ed into a bit mask (vector compares and one
-    // reduction; building the mask bit by bit stays scalar).
+    // Bit i set where column xq + i is inside the box.
     let (lo, hi) = (r.x0 - xq, r.x1 - xq);
-    let mut inside = [0u32; L];
-    for i in 0..L {
-        inside[i] = if lo <= i as i32 && i as i32 <= hi { 1 << i } else { 0 };
-    }
+    let inside = (((1u64 << (hi + 1)) - 1) as u32) & !((1u32 << lo) - 1);
     for y in r.y0..=r.y1 {
-        let mut cov = inside;
+        // Lane i negative where every E = row − off > 0 (the and of the negative values
+        // off − row; no overflow, by small_fits_i32): vector subtractions and ands, then
+        // one sign-bit mask.
+        let mut neg = [-1i32; L];
         for e in 0..N {
             for i in 0..L {
-                // All ones where E = row − off > 0 (no overflow, by small_fits_i32).
-                cov[i] &= ((off[e][i] - row[e]) >> 31) as u32;
+                neg[i] &= off[e][i] - row[e];
             }
             row[e] += step[e];
         }
-        let bits = cov.iter().fold(0, |a, &c| a | c);
+        let mut bits = 0u32;
+        for i in 0..L {
+            bits |= (neg[i] as u32 >> 31) << i;
+        }
+        let bits = bits & inside;
         if bits == 0 {
             continue;
         }
@@ -774,6 +775,13 @@ mod tests {
                 depth_func: DepthFunc::Less,
                 blend: Some((BlendFactor::One, BlendFactor::One)),
                 color_sum: true,
+                ..Default::default()
+            },
+            // No depth test (a pixel drawn twice shows) and a scissor box cutting
+            // primitives (pixels outside it must stay untouched).
+            FragmentState {
+                blend: Some((BlendFactor::One, BlendFactor::One)),
+                scissor: Some(crate::ScissorBox { x: 5, y: 7, width: 40, height: 50 }),
                 ..Default::default()
             },
         ]
