@@ -95,9 +95,10 @@ pub enum Command {
     PopAttrib,
     CallList(u32),
     ListBase(u32),
-    /// glDrawArrays / glDrawElements with the array contents captured; `indices` None = in order.
+    /// glDrawArrays / glDrawElements with the array contents captured; `indices` None = in order
+    /// (a Vec behind the Arc: moved in without a copy, and its buffer reused by the next draw).
     /// `secondary_colors`: the secondary colour array's values, if it is enabled (GL 1.4).
-    DrawArrays { mode: u32, data: Arc<ArrayData>, secondary_colors: Option<Arc<[Vec4]>>, indices: Option<Arc<[u32]>> },
+    DrawArrays { mode: u32, data: Arc<ArrayData>, secondary_colors: Option<Arc<[Vec4]>>, indices: Option<Arc<Vec<u32>>> },
     Rect { x1: f32, y1: f32, x2: f32, y2: f32 },
     /// An error found while compiling a call into a display list, raised each time the list
     /// is called (Mesa llvmpipe stores draw-call errors this way instead of raising them).

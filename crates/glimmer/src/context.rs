@@ -22,6 +22,14 @@ pub(crate) struct FramebufferFormat {
     pub depth_bits: u32,
 }
 
+/// Buffers of a finished array draw, kept for the next one (see
+/// [`Context::reusable_array_buffers`]).
+#[derive(Default)]
+pub(crate) struct ArrayBuffers {
+    pub data: Option<crate::command::ArrayData>,
+    pub indices: Option<Vec<u32>>,
+}
+
 /// A GL 1.x rendering context with its own framebuffer. No global state: create as many as you like.
 ///
 /// Calls follow the GL functions one to one (see the `gl_*`-style methods in `gl_api` and the typed
@@ -45,6 +53,8 @@ pub struct Context {
     pub(crate) format: FramebufferFormat,
     pub(crate) scene: Scene,
     pub(crate) cache: PipelineCache,
+    /// The array buffers of the last glDrawArrays / glDrawElements, for the next one.
+    pub(crate) array_buffers: ArrayBuffers,
     /// The chunk of the scene being rasterized in the background (see `raster_thread`).
     pub(crate) raster_thread: RasterThread,
     /// Mesa's pending glMaterial/glColor values (see `material_flush`).
@@ -76,6 +86,7 @@ impl Context {
             format: FramebufferFormat { width, height, depth_bits },
             scene: Scene::new(),
             cache: PipelineCache::default(),
+            array_buffers: ArrayBuffers::default(),
             raster_thread: RasterThread::default(),
             material_flush: MaterialFlush::default(),
             warned_inert: 0,

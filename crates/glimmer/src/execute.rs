@@ -320,8 +320,15 @@ impl Context {
                 self.mesa_flush(kind);
                 let has_colors = data.colors.is_some();
                 self.light_like_mesa(has_colors, |ctx| {
-                    ctx.draw_array_data(mode, &data, secondary_colors.as_deref(), indices.as_deref())
+                    ctx.draw_array_data(mode, &data, secondary_colors.as_deref(), indices.as_deref().map(Vec::as_slice))
                 });
+                // Unless a display list holds them too, keep the buffers for the next draw.
+                if let Ok(data) = std::sync::Arc::try_unwrap(data) {
+                    self.array_buffers.data = Some(data);
+                }
+                if let Some(Ok(indices)) = indices.map(std::sync::Arc::try_unwrap) {
+                    self.array_buffers.indices = Some(indices);
+                }
             }
             Command::Error(e) => return Err(e),
             Command::Rect { x1, y1, x2, y2 } => {

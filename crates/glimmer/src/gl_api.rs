@@ -234,8 +234,27 @@ impl Context {
             mode,
             data: Arc::new(data),
             secondary_colors: secondary_colors.map(Into::into),
-            indices: indices.map(Into::into),
+            indices: indices.map(Arc::new),
         });
+    }
+
+    /// Empty array buffers for the next [`Context::gl_draw_array_data`] call: those of the last
+    /// draw that no display list kept (so a program drawing large arrays every frame does not
+    /// allocate, and fault in, new memory each time), or new ones.
+    pub fn reusable_array_data(&mut self) -> ArrayData {
+        let mut data = self.array_buffers.data.take().unwrap_or_default();
+        data.positions.clear();
+        data.normals.iter_mut().for_each(Vec::clear);
+        data.colors.iter_mut().for_each(Vec::clear);
+        data.edge_flags.iter_mut().for_each(Vec::clear);
+        data
+    }
+
+    /// As [`Context::reusable_array_data`], for the indices.
+    pub fn reusable_indices(&mut self) -> Vec<u32> {
+        let mut indices = self.array_buffers.indices.take().unwrap_or_default();
+        indices.clear();
+        indices
     }
 
     // Display lists (§5.4). glGenLists, glIsList, glDeleteLists, glNewList and glEndList are not compiled.

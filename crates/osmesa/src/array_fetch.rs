@@ -78,36 +78,50 @@ pub fn color(v: &[f32]) -> Vec4 {
     Vec4::new(v[0], v.get(1).copied().unwrap_or(0.0), v.get(2).copied().unwrap_or(0.0), v.get(3).copied().unwrap_or(1.0))
 }
 
-/// The vertices `first..first + count` of the enabled arrays, as glDrawArrays draws them.
-/// None when the vertex array is disabled (nothing is drawn then).
+/// The vertices `first..first + count` of the enabled arrays, as glDrawArrays draws them,
+/// written into the (emptied) buffers of `reuse` (`Context::reusable_array_buffers`). None
+/// when the vertex array is disabled (nothing is drawn then).
 ///
 /// # Safety
 /// Every enabled array must be readable for the range.
-pub unsafe fn fetch(arrays: &ClientArrays, first: usize, count: usize) -> Option<ArrayData> {
+pub unsafe fn fetch(arrays: &ClientArrays, first: usize, count: usize, reuse: ArrayData) -> Option<ArrayData> {
     if !arrays.vertex.active() {
         return None;
     }
-    let mut data = ArrayData { positions: Vec::with_capacity(count), ..ArrayData::default() };
+    let ArrayData { mut positions, normals, colors, edge_flags } = reuse;
+    positions.clear();
+    positions.reserve(count);
+    let mut data = ArrayData { positions, ..ArrayData::default() };
     unsafe {
         for_each_element(&arrays.vertex, first, count, Rule::Unnormalized, |_, v| data.positions.push(position(v)));
         if arrays.normal.active() {
-            let mut normals = Vec::with_capacity(count);
+            let mut normals = emptied(normals, count);
             let n = ArrayPointer { size: 3, ..arrays.normal };
             for_each_element(&n, first, count, Rule::ArrayNormalized, |_, v| normals.push(Vec3::new(v[0], v[1], v[2])));
             data.normals = Some(normals);
         }
         if arrays.color.active() {
-            let mut colors = Vec::with_capacity(count);
+            let mut colors = emptied(colors, count);
             for_each_element(&arrays.color, first, count, Rule::ArrayNormalized, |_, v| colors.push(color(v)));
             data.colors = Some(colors);
         }
         if arrays.edge_flag.active() {
             let stride = arrays.edge_flag.byte_stride().max(1);
             let base = arrays.edge_flag.ptr as *const u8;
-            data.edge_flags = Some((0..count).map(|i| *base.add((first + i) * stride) != 0).collect());
+            let mut flags = emptied(edge_flags, count);
+            flags.extend((0..count).map(|i| *base.add((first + i) * stride) != 0));
+            data.edge_flags = Some(flags);
         }
     }
     Some(data)
+}
+
+/// `v` (or a new vector) emptied, with room for `n` values.
+fn emptied<T>(v: Option<Vec<T>>, n: usize) -> Vec<T> {
+    let mut v = v.unwrap_or_default();
+    v.clear();
+    v.reserve(n);
+    v
 }
 
 /// The secondary colours of elements `first..first + count` (llvmpipe's vertex-fetch
@@ -126,12 +140,13 @@ pub unsafe fn fetch_secondary(arrays: &ClientArrays, first: usize, count: usize)
     Some(out)
 }
 
-/// Read `count` indices of type `ty` (UNSIGNED_BYTE / SHORT / INT) from `indices`.
+/// Read `count` indices of type `ty` (UNSIGNED_BYTE / SHORT / INT) from `indices`, into the
+/// (emptied) buffer `reuse`.
 ///
 /// # Safety
 /// `indices` must hold `count` values of `ty`.
-pub unsafe fn read_indices(ty: u32, indices: *const std::ffi::c_void, count: usize) -> Option<Vec<u32>> {
-    let mut out = Vec::with_capacity(count);
+pub unsafe fn read_indices(ty: u32, indices: *const std::ffi::c_void, count: usize, reuse: Vec<u32>) -> Option<Vec<u32>> {
+    let mut out = emptied(Some(reuse), count);
     unsafe {
         match ty {
             gl::UNSIGNED_BYTE => {

@@ -209,8 +209,9 @@ pub(crate) fn draw_arrays_checked(os: &mut OsContext, mode: GLenum, first: GLint
         return;
     }
     let (first, count) = (first as usize, count as usize);
+    let Some(reuse) = os.gl.as_mut().map(|gl| gl.reusable_array_data()) else { return };
     // SAFETY: the application promises its enabled arrays hold `first + count` elements.
-    if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, first, count) }
+    if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, first, count, reuse) }
         && let Some(gl) = os.gl.as_mut()
     {
         let secondary = unsafe { array_fetch::fetch_secondary(&os.client.arrays, first, count) };
@@ -247,14 +248,16 @@ pub(crate) unsafe fn draw_elements_checked(os: &mut OsContext, mode: GLenum, cou
     if count <= 0 || indices.is_null() {
         return;
     }
+    let Some(gl) = os.gl.as_mut() else { return };
+    let (reuse, reuse_indices) = (gl.reusable_array_data(), gl.reusable_indices());
     // SAFETY: the caller's promise.
-    let Some(mut idx) = (unsafe { array_fetch::read_indices(type_, indices, count as usize) }) else {
+    let Some(mut idx) = (unsafe { array_fetch::read_indices(type_, indices, count as usize, reuse_indices) }) else {
         return;
     };
     let (lo, hi) = idx.iter().fold((u32::MAX, 0), |(lo, hi), &i| (lo.min(i), hi.max(i)));
     let span = (hi - lo) as usize + 1;
     // SAFETY: the arrays hold every element the indices name.
-    if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, lo as usize, span) } {
+    if let Some(data) = unsafe { array_fetch::fetch(&os.client.arrays, lo as usize, span, reuse) } {
         for i in &mut idx {
             *i -= lo;
         }
