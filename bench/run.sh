@@ -3,9 +3,11 @@
 # Mesa llvmpipe (default threads), llvmpipe with LP_NUM_THREADS=1, Mesa softpipe and glimmer's
 # drop-in libOSMesa.so.8; print a Markdown table (see BENCHMARKS.md for the method).
 #
-# Usage: bash bench/run.sh [--update] [--frames N] [--softpipe-frames N] [--no-softpipe] [--only NAME]...
+# Usage: bash bench/run.sh [--update] [--frames N] [--rounds R] [--softpipe-frames N] [--no-softpipe] [--only NAME]...
 #   --update             also rewrite the "Latest results" section of BENCHMARKS.md
 #   --frames N           timed frames per run on llvmpipe and glimmer (default 20, at least 5)
+#   --rounds R           llvmpipe and glimmer runs per scene, alternating (default 3): the table
+#                        shows the median of the runs' medians and the fastest frame of all runs
 #   --softpipe-frames N  timed frames per run on softpipe (default 5, at least 5)
 #   --no-softpipe        skip softpipe (column shows "skipped")
 #   --only NAME          only this scene (repeatable; names as in the table)
@@ -23,6 +25,7 @@ if [ -z "${GLIMMER_CLI:-}" ] && [ ! -x "$CLI" ] && [ -n "${CARGO_TARGET_DIR:-}" 
 fi
 CC=${CC:-gcc}
 FRAMES=20
+ROUNDS=3
 SP_FRAMES=5
 SOFTPIPE=1
 UPDATE=0
@@ -31,6 +34,7 @@ while [ $# -gt 0 ]; do
     case "$1" in
         --update) UPDATE=1 ;;
         --frames) shift; FRAMES=$1 ;;
+        --rounds) shift; ROUNDS=$1 ;;
         --softpipe-frames) shift; SP_FRAMES=$1 ;;
         --no-softpipe) SOFTPIPE=0 ;;
         --only) shift; ONLY+=("$1") ;;
@@ -40,6 +44,7 @@ while [ $# -gt 0 ]; do
     shift
 done
 [ "$FRAMES" -ge 5 ] 2>/dev/null || { echo "--frames must be >= 5" >&2; exit 2; }
+[ "$ROUNDS" -ge 1 ] 2>/dev/null || { echo "--rounds must be >= 1" >&2; exit 2; }
 [ "$SP_FRAMES" -ge 5 ] 2>/dev/null || { echo "--softpipe-frames must be >= 5" >&2; exit 2; }
 
 # name | program | mode argument ("-" = none)
@@ -113,6 +118,13 @@ mb() { # kB -> "12.3 MB"
 
 is_number() { [[ $1 =~ ^[0-9]+(\.[0-9]+)?$ ]]; }
 
+# median / minimum of the numbers given as arguments (a non-number, e.g. a failure reason, wins)
+median_of() {
+    for v in "$@"; do is_number "$v" || { echo "$v"; return; }; done
+    printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { printf "%.1f", (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
+}
+min_of() { printf '%s\n' "$@" | grep -E '^[0-9]+(\.[0-9]+)?$' | sort -g | head -1; }
+
 TABLE="| scene | size | llvmpipe ms | llvmpipe 1-thread ms | softpipe ms | glimmer ms | glimmer/llvmpipe speed | RSS llvmpipe | RSS glimmer | image match % |
 |---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
 MINTABLE="| scene | llvmpipe min ms | glimmer min ms | speed ratio of the minima |
@@ -127,10 +139,6 @@ for s in "${SCENES[@]}"; do
     fi
     echo "running $name ..." >&2
 
-    run llvmpipe "$name" "$prog" "$mode" "$FRAMES"
-    lp=$(ms_or_reason); size=$(field "$LINE" size); rss_lp=$(field "$LINE" rss_kb); lp_min=$(field "$LINE" min_ms)
-    case $RENDERER in *llvmpipe*) ;; *) NOTES+=("$name: llvmpipe run reported GL_RENDERER '$RENDERER'") ;; esac
-
     run llvmpipe1 "$name" "$prog" "$mode" "$FRAMES" LP_NUM_THREADS=1
     lp1=$(ms_or_reason)
 
@@ -142,15 +150,30 @@ for s in "${SCENES[@]}"; do
         sp=skipped
     fi
 
+    # llvmpipe and glimmer alternately, so that a burst of load from other users of the machine
+    # falls on both sides.
+    lp_meds=() lp_mins=() gl_meds=() gl_mins=()
     gl=- ratio=- rss_gl=- match=- gl_min=""
+    for ((round = 1; round <= ROUNDS; round++)); do
+        run llvmpipe "$name" "$prog" "$mode" "$FRAMES"
+        lp_meds+=("$(ms_or_reason)"); lp_mins+=("$(field "$LINE" min_ms)")
+        size=$(field "$LINE" size); rss_lp=$(field "$LINE" rss_kb)
+        case $RENDERER in *llvmpipe*) ;; *) NOTES+=("$name: llvmpipe run reported GL_RENDERER '$RENDERER'") ;; esac
+        if [ $GLIMMER_OK = 1 ]; then
+            run glimmer "$name" "$prog" "$mode" "$FRAMES" LD_LIBRARY_PATH="$DROPIN_DIR${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+            g=$(ms_or_reason)
+            is_number "$g" && case $RENDERER in
+                *llvmpipe*|*softpipe*|"")
+                    g="not glimmer"
+                    NOTES+=("$name: the glimmer run reported GL_RENDERER '$RENDERER' (drop-in not picked up)") ;;
+            esac
+            gl_meds+=("$g"); gl_mins+=("$(field "$LINE" min_ms)"); rss_gl=$(field "$LINE" rss_kb)
+        fi
+    done
+    lp=$(median_of "${lp_meds[@]}"); lp_min=$(min_of "${lp_mins[@]}")
     if [ $GLIMMER_OK = 1 ]; then
-        run glimmer "$name" "$prog" "$mode" "$FRAMES" LD_LIBRARY_PATH="$DROPIN_DIR${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-        gl=$(ms_or_reason); rss_gl=$(field "$LINE" rss_kb); gl_min=$(field "$LINE" min_ms)
-        is_number "$gl" && case $RENDERER in
-            *llvmpipe*|*softpipe*|"")
-                gl="not glimmer"; rss_gl=""
-                NOTES+=("$name: the glimmer run reported GL_RENDERER '$RENDERER' (drop-in not picked up)") ;;
-        esac
+        gl=$(median_of "${gl_meds[@]}"); gl_min=$(min_of "${gl_mins[@]}")
+        is_number "$gl" || rss_gl=""
         if is_number "$gl" && is_number "$lp"; then
             ratio=$(awk -v a="$lp" -v b="$gl" 'BEGIN { if (b > 0) printf "%.2f×", a / b; else print "-" }')
         fi
@@ -216,7 +239,7 @@ LOAD=$(cut -d' ' -f1-3 /proc/loadavg)
 INFO="- date: $(date -u '+%Y-%m-%d %H:%M UTC'); git commit: $COMMIT; drop-in built: $DROPIN_INFO
 - machine: $(nproc) CPUs ($CPU); load average before the table was printed: $LOAD
 - Mesa: $(dpkg-query -W -f '${Version}' libosmesa6 2>/dev/null || echo unknown), $(sed -n 's/^GL_RENDERER = //p' "$OUT"/llvmpipe/*/stderr.log 2>/dev/null | head -1)
-- frames: 1 warm-up + $FRAMES timed (llvmpipe, glimmer), 1 + $SP_FRAMES (softpipe); ms = median ms/frame"
+- frames: 1 warm-up + $FRAMES timed per run; $ROUNDS alternating runs each of llvmpipe and glimmer (ms = median of the runs' median ms/frame), one run of llvmpipe 1-thread and of softpipe (1 + $SP_FRAMES frames)"
 [ -n "$CLI_LINE" ] && INFO+="
 - $CLI_LINE"
 [ -n "$GLIMMER_NOTE" ] && INFO+="
@@ -228,7 +251,7 @@ REPORT="$TABLE
 
 $INFO
 
-Fastest frame of each run (less sensitive to the other users of this shared machine than the median):
+Fastest frame of all runs of each side (less sensitive to the other users of this shared machine than the median):
 
 $MINTABLE"
 printf '%s\n' "$REPORT"
