@@ -67,15 +67,19 @@ pub extern "C" fn glNormalPointer(type_: GLenum, stride: GLsizei, ptr: *const GL
         Ok(())
     })
 }
+/// The component types of colour arrays (glColorPointer, glSecondaryColorPointer).
+pub(crate) fn is_color_type(type_: GLenum) -> bool {
+    matches!(
+        type_,
+        gl::BYTE | gl::UNSIGNED_BYTE | gl::SHORT | gl::UNSIGNED_SHORT | gl::INT | gl::UNSIGNED_INT | gl::FLOAT | gl::DOUBLE
+    )
+}
+
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
     client_call(|os| {
         check_outside_begin_end(os)?;
-        let type_ok = matches!(
-            type_,
-            gl::BYTE | gl::UNSIGNED_BYTE | gl::SHORT | gl::UNSIGNED_SHORT | gl::INT | gl::UNSIGNED_INT | gl::FLOAT | gl::DOUBLE
-        );
-        check((3..=4).contains(&size), type_ok, stride)?;
+        check((3..=4).contains(&size), is_color_type(type_), stride)?;
         set_pointer(&mut os.client.arrays.color, size, type_, stride, ptr);
         Ok(())
     })

@@ -7,11 +7,11 @@
 
 #![allow(non_snake_case)]
 
-use glimmer::{gl, GlError};
+use glimmer::GlError;
 
 use crate::convert::*;
 use crate::current::with_gl;
-use crate::gl_arrays::{check, check_outside_begin_end, client_call, set_pointer};
+use crate::gl_arrays::{check, check_outside_begin_end, client_call, is_color_type, set_pointer};
 use crate::gl_immediate::read;
 use crate::types::*;
 
@@ -102,11 +102,7 @@ pub unsafe extern "C" fn glSecondaryColor3uiv(v: *const GLuint) {
 pub extern "C" fn glSecondaryColorPointer(size: GLint, type_: GLenum, stride: GLsizei, ptr: *const GLvoid) {
     client_call(|os| {
         check_outside_begin_end(os)?;
-        let type_ok = matches!(
-            type_,
-            gl::BYTE | gl::UNSIGNED_BYTE | gl::SHORT | gl::UNSIGNED_SHORT | gl::INT | gl::UNSIGNED_INT | gl::FLOAT | gl::DOUBLE
-        );
-        check((3..=4).contains(&size), type_ok, stride)?;
+        check((3..=4).contains(&size), is_color_type(type_), stride)?;
         set_pointer(&mut os.client.arrays.secondary_color, size, type_, stride, ptr);
         Ok::<(), GlError>(())
     })
