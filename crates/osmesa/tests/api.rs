@@ -496,7 +496,6 @@ fn depth_buffer_snapshot_matches_mesa_layout() {
 /// Mesa rounds the clear depth to nearest: 0.25 → 16384 / 4194304, 0.5 → 32768 / 8388608,
 /// 0.1 → 6554 / 1677722 (probe of Mesa 22.3.6 llvmpipe).
 #[test]
-#[ignore = "engine: glimmer's depth clear truncates (0.25 → 16383) where Mesa rounds; lead informed"]
 fn clear_depth_rounds_like_mesa() {
     for (bits, clear, want) in [(16, 0.25, 16384u32), (16, 0.5, 32768), (16, 0.1, 6554), (24, 0.25, 4194304), (24, 0.5, 8388608), (24, 0.1, 1677722)] {
         let (ctx, _buf, b, p) = depth_after_clear(bits, 0, clear);

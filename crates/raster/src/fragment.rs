@@ -24,7 +24,10 @@ pub(crate) fn color_to_unorm8_bits(x: f32) -> u32 {
 /// Window depth in \[0, 1\] → the depth buffer's unorm value, as llvmpipe converts the
 /// interpolated fragment z (lp_build_clamped_float_to_unsigned_norm, 23-bit f32 mantissa):
 /// - 16 bits: `z·(65535/65536) + 2^7` in f32, low 16 bits: round(z·65535);
-/// - 24 bits: `trunc(z · 16777215)` in f32 (the width is mantissa + 1, so no rounding trick);
+/// - 24 bits: `z · 16777215` in f32, rounded to the nearest integer, ties to even (the width is
+///   mantissa + 1: llvmpipe multiplies, then `lp_build_iround`s). Measured with OSMesa: z = 0.25
+///   gives 4194304 (4194303.75 rounded), z = f32(1/3) 5592404 (the f32 product 5592404.5, tie to
+///   even), z = 0.75 12582911;
 /// - 32 bits: `trunc(z · 2^31)`, shifted left once, its top bit copied into bit 0.
 #[inline]
 pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
@@ -36,7 +39,7 @@ pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
             let t = z * (65535.0 / 65536.0) + 128.0;
             t.to_bits() & 0xffff
         }
-        24 => trunc_below_2_24(z * 16777215.0),
+        24 => trunc_below_2_24(round_below_2_24(z * 16777215.0)),
         32 => {
             if z >= 1.0 {
                 return u32::MAX;
@@ -46,6 +49,16 @@ pub fn depth_to_unorm(z: f32, bits: u32) -> u32 {
         }
         _ => 0,
     }
+}
+
+/// `t` (in [0, 2^24)) rounded to the nearest integer, ties to even: below 2^23, adding and
+/// subtracting 2^23 rounds (the sum has no fraction bits); from 2^23 on every f32 is an integer.
+/// Branch-free, so the span loops stay vectorised (no libm `roundevenf` call on baseline x86-64).
+#[inline(always)]
+fn round_below_2_24(t: f32) -> f32 {
+    const TWO_23: f32 = 8_388_608.0;
+    let r = (t + TWO_23) - TWO_23;
+    if t < TWO_23 { r } else { t }
 }
 
 /// `trunc(t)` for 0 ≤ t < 2^24, from the bits of t: the mantissa with its implicit 1,
@@ -61,15 +74,13 @@ fn trunc_below_2_24(t: f32) -> u32 {
 }
 
 /// Clear value → depth buffer value, as Mesa's util_pack_z (z clamped to \[0, 1\]):
-/// Z16 rounds, round(z · 65535); Z24 truncates, trunc(z · 16777215) (computed in double);
-/// Z32 rounds. Checked against OSMesa: after glClearDepth(0.25), a fragment at exactly
-/// z = 0.25 passes GL_EQUAL both with 16 bits (fragment round(16383.75) = 16384) and with
-/// 24 bits (fragment trunc(4194303.75) = 4194303), which only these two rules give.
+/// each rounds, round(z · (2^bits − 1)) in double. Measured with OSMesa (the depth buffer after
+/// glClearDepth + glClear): 0.25 → 16384 / 4194304, 0.1 → 6554 / 1677722, 1e-7 → 0 / 2.
 pub(crate) fn clear_depth_to_unorm(z: f64, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
     match bits {
         16 => (z * 65535.0).round_ties_even() as u32,
-        24 => (z * 16777215.0) as u32,
+        24 => (z * 16777215.0).round_ties_even() as u32,
         32 => (z * 4294967295.0).round_ties_even() as u32,
         _ => 0,
     }
@@ -137,21 +148,40 @@ pub(crate) fn blend(src: [u8; 4], dst: [u8; 4], sf: BlendFactor, df: BlendFactor
 mod tests {
     use super::*;
 
-    /// The bit-level truncation equals the float cast on every 61st f32 pattern of [0, 1]
-    /// times 2^24 − 1, and on the ends.
+    /// The bit-level truncation equals the float cast, and the branch-free rounding
+    /// `round_ties_even`, on every 61st f32 pattern of [0, 1] times 2^24 − 1, and on the ends.
     #[test]
-    fn z24_truncation_matches_cast() {
+    fn z24_rounding_matches_round_ties_even() {
         let one = 1.0f32.to_bits();
         let mut b = 0u32;
         while b <= one {
             let t = f32::from_bits(b) * 16777215.0;
             assert_eq!(trunc_below_2_24(t), t as u32, "z bits {b:#x}");
+            assert_eq!(depth_to_unorm(f32::from_bits(b), 24), t.round_ties_even() as u32, "z bits {b:#x}");
             b += 61;
-        }
-        for z in [0.0f32, 1.0, 0.5, 1.0 - f32::EPSILON, f32::MIN_POSITIVE, 1.0 / 16777215.0] {
-            assert_eq!(depth_to_unorm(z, 24), (z * 16777215.0) as u32);
         }
         assert_eq!(depth_to_unorm(1.0, 24), 16777215);
         assert_eq!(depth_to_unorm(0.0, 24), 0);
+    }
+
+    /// The fragment depths Mesa 22.3.6 llvmpipe stores (OSMesa probe: a flat quad at window
+    /// z, depth func ALWAYS, read back with OSMesaGetDepthBuffer), Z24.
+    #[test]
+    fn z24_fragment_depths_match_mesa() {
+        // (window z as f32, Mesa's stored value); the f32 products are 1677721.375,
+        // 4194303.75, 5592404.5 (a tie: even), 12582911.25, 2071247.75.
+        // The probe's vertex z is (float)(z·2 − 1) from a double z, mapped by the default viewport.
+        for (z, want) in [(0.1f64, 1677721u32), (0.25, 4194304), (1.0 / 3.0, 5592404), (0.75, 12582911), (0.123456, 2071248)] {
+            let window = (z * 2.0 - 1.0) as f32 * 0.5 + 0.5;
+            assert_eq!(depth_to_unorm(window, 24), want, "z {window}");
+        }
+    }
+
+    /// Mesa's stored clear depths (OSMesa probe, glClearDepth then glClear).
+    #[test]
+    fn clear_depths_match_mesa() {
+        for (bits, z, want) in [(16, 0.25, 16384), (16, 0.1, 6554), (24, 0.25, 4194304), (24, 0.1, 1677722), (24, 1.0 / 3.0, 5592405), (24, 1e-7, 2)] {
+            assert_eq!(clear_depth_to_unorm(z, bits), want, "{bits} bits, z {z}");
+        }
     }
 }

@@ -95,8 +95,8 @@ fn unorm_conversions() {
     assert_eq!(color_to_unorm8(-3.0), 0);
     assert_eq!(color_to_unorm8(7.0), 255);
     assert_eq!(color_to_unorm8(f32::NAN), 0);
-    // 24-bit depth truncates z·(2^24 − 1): 0.5 → 8388607.5 → 8388607.
-    assert_eq!(depth_to_unorm(0.5, 24), 8_388_607);
+    // 24-bit depth rounds z·(2^24 − 1) in f32, ties to even (Mesa probe): 0.5 → 8388607.5 → 8388608.
+    assert_eq!(depth_to_unorm(0.5, 24), 8_388_608);
     assert_eq!(depth_to_unorm(1.0, 24), 0xff_ffff);
     // 16-bit rounds: 0.5·65535 = 32767.5 → tie to even 32768; 0.25·65535 = 16383.75 → 16384.
     assert_eq!(depth_to_unorm(0.5, 16), 32768);
@@ -195,9 +195,10 @@ fn depth_functions() {
                 let drawn = f.pixel(1, y) == [255; 4];
                 assert_eq!(drawn, pass[band], "{func:?} band {band}");
                 let stored = f.depth()[(y * 4 + 1) as usize];
-                // z = 0.25 → trunc(0.25·16777215) = 4194303; 0.5 → 8388607; 0.75 → 12582911.
-                let zs = [4_194_303u32, 8_388_607, 12_582_911][band];
-                let clear = 8_388_607; // trunc(0.5 · 16777215)
+                // z = 0.25 → round(4194303.75) = 4194304; 0.5 → round(8388607.5) = 8388608 (tie to
+                // even); 0.75 → round(12582911.25) = 12582911 (Mesa probe).
+                let zs = [4_194_304u32, 8_388_608, 12_582_911][band];
+                let clear = 8_388_608; // round(0.5 · 16777215), tie to even
                 let want = if pass[band] && write { zs } else { clear };
                 assert_eq!(stored, want, "{func:?} write {write} band {band}");
             }
@@ -508,9 +509,9 @@ fn scissored_clear_touches_exactly_the_box() {
     s.clear(Some([0.2, 0.6, 1.0, 1.0]), Some(0.25), [true; 4], Some(scissor));
     s.render(&mut f);
     assert_box(&f, (37, 20, 107, 70), [51, 153, 255, 255], [0, 0, 0, 255]);
-    // Depth cleared in the same box only: trunc(0.25·(2^24−1)) = 4194303 inside.
-    assert_eq!(f.depth()[20 * 150 + 37], 4194303);
-    assert_eq!(f.depth()[69 * 150 + 106], 4194303);
+    // Depth cleared in the same box only: round(0.25·(2^24−1)) = 4194304 inside (Mesa probe).
+    assert_eq!(f.depth()[20 * 150 + 37], 4194304);
+    assert_eq!(f.depth()[69 * 150 + 106], 4194304);
     assert_eq!(f.depth()[20 * 150 + 36], 0xFF_FFFF);
     assert_eq!(f.depth()[70 * 150 + 37], 0xFF_FFFF);
 }
