@@ -124,18 +124,22 @@ impl Context {
         match indices {
             Some(idx) if part > 0 && idx.len() > part => {
                 // Every part indexes the whole batch: window positions computed once.
-                let user_planes = self.user_clip_planes();
-                self.cache.draw.prepare_with_user_planes(&batch.clip, &self.viewport_state(), &user_planes);
+                self.prepare_window_positions(&batch.clip);
                 for chunk in idx.chunks(part) {
-                    self.draw_part(mode, &batch, 0..n, Some(chunk), true);
+                    self.draw_part(mode, &batch, 0..n, Some(chunk));
                 }
             }
             None if part > 0 && n > part => {
                 for start in (0..n).step_by(part) {
-                    self.draw_part(mode, &batch, start..(start + part).min(n), None, false);
+                    let range = start..(start + part).min(n);
+                    self.prepare_window_positions(&batch.clip[range.clone()]);
+                    self.draw_part(mode, &batch, range, None);
                 }
             }
-            _ => self.draw_part(mode, &batch, 0..n, indices, false),
+            _ => {
+                self.prepare_window_positions(&batch.clip);
+                self.draw_part(mode, &batch, 0..n, indices);
+            }
         }
         self.cache.identity = identity;
         let mut batch = batch;
@@ -143,28 +147,23 @@ impl Context {
         self.batch = batch;
     }
 
-    /// Hand vertices `range` of `batch` (with `indices` relative to the range's start) to
-    /// geometry, then start rasterizing if the scene holds a full chunk. `prepared`: the draw
-    /// scratch already holds the window positions of exactly these vertices.
-    fn draw_part(
-        &mut self,
-        mode: PrimitiveMode,
-        batch: &VertexBatch,
-        range: Range<usize>,
-        indices: Option<&[u32]>,
-        prepared: bool,
-    ) {
+    /// Window positions and clip codes (view volume and user planes) of `clip`, for the
+    /// [`Context::draw_part`] calls that follow.
+    fn prepare_window_positions(&mut self, clip: &[Vec4]) {
+        let (viewport, user_planes) = (self.viewport_state(), self.user_clip_planes());
+        self.cache.draw.prepare_with_user_planes(clip, &viewport, &user_planes);
+    }
+
+    /// Hand vertices `range` of `batch` (with `indices` relative to the range's start; their
+    /// window positions prepared by [`Context::prepare_window_positions`]) to geometry, then
+    /// start rasterizing if the scene holds a full chunk.
+    fn draw_part(&mut self, mode: PrimitiveMode, batch: &VertexBatch, range: Range<usize>, indices: Option<&[u32]>) {
         let fragment = self.fragment_state();
         let primitive = self.primitive_state();
         let viewport = self.viewport_state();
         let (clip, lit, flags) = (&batch.clip[range.clone()], &batch.lit[range.clone()], &batch.edge_flags[range]);
-        let user_planes = if prepared { None } else { Some(self.user_clip_planes()) };
-        let scratch = &mut self.cache.draw;
-        if let Some(user_planes) = user_planes {
-            scratch.prepare_with_user_planes(clip, &viewport, &user_planes);
-        }
         glimmer_geometry::draw_prepared(
-            scratch,
+            &self.cache.draw,
             mode,
             clip,
             lit,

@@ -3,7 +3,7 @@
 
 use crate::fixed::{Plane, Rect};
 use crate::interp::{Interp, SecondaryPlanes};
-use crate::ScissorBox;
+use crate::{FragmentState, ScissorBox};
 
 /// Where a primitive's fragment colours come from, decided at setup.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -12,6 +12,30 @@ pub(crate) enum PrimColor {
     Constant(u32),
     /// Perspective-correct primary colour planes, and the colour-sum term.
     Smooth(SumTerm),
+}
+
+impl PrimColor {
+    /// The colour source of a triangle or line drawn with `st`: the packed `flat_color` when
+    /// flat-shaded, else the smooth planes with the colour-sum term — none without colour sum,
+    /// the stored secondary planes with `secondary_stored`, else the zero-secondary shortcut,
+    /// whose bias is NaN when `zero_planes_nan()` says planes of zeros would be NaN.
+    #[inline(always)]
+    pub(crate) fn for_state(
+        st: &FragmentState,
+        flat_color: u32,
+        secondary_stored: bool,
+        zero_planes_nan: impl FnOnce() -> bool,
+    ) -> PrimColor {
+        if st.flat {
+            PrimColor::Constant(flat_color)
+        } else if !st.color_sum {
+            PrimColor::Smooth(SumTerm::None)
+        } else if secondary_stored {
+            PrimColor::Smooth(SumTerm::Planes)
+        } else {
+            PrimColor::Smooth(SumTerm::Zero { bias: if zero_planes_nan() { f32::NAN } else { 0.0 } })
+        }
+    }
 }
 
 /// What colour sum (§3.9) adds to the interpolated primary colour.

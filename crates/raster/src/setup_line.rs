@@ -14,7 +14,7 @@
 use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Rect, snap};
 use crate::command::SetupVertex;
 use crate::interp::{Planes, SecondaryPlanes, premultiplied, premultiplied_secondary, vertex_attrs};
-use crate::prim::{Prim, PrimColor, Shape, SumTerm};
+use crate::prim::{Prim, PrimColor, Shape};
 use crate::FragmentState;
 
 /// Mesa's `sign()` in lp_setup_line.c: true for x >= 0.
@@ -75,17 +75,8 @@ pub(crate) fn setup_line(
 ) -> Option<Prim> {
     let f = line_frame(v, line_width, width, height)?;
     let interp = f.planes(premultiplied(vertex_attrs(&v[0])), premultiplied(vertex_attrs(&v[1])));
-    let color = if st.flat {
-        PrimColor::Constant(flat_color)
-    } else if !st.color_sum {
-        PrimColor::Smooth(SumTerm::None)
-    } else if secondary_stored {
-        PrimColor::Smooth(SumTerm::Planes)
-    } else {
-        // The planes of the (±0) secondary colour are NaN exactly when those of zeros are.
-        let nan = f.planes([0.0], [0.0]).has_nan();
-        PrimColor::Smooth(SumTerm::Zero { bias: if nan { f32::NAN } else { 0.0 } })
-    };
+    // The planes of the (±0) secondary colour are NaN exactly when those of zeros are.
+    let color = PrimColor::for_state(st, flat_color, secondary_stored, || f.planes([0.0], [0.0]).has_nan());
     Some(Prim::new(f.shape, f.xy, f.bbox, interp, state, color))
 }
 

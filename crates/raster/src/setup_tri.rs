@@ -4,7 +4,7 @@ use crate::command::SetupVertex;
 use crate::fixed::{MAX_COORD, Rect, snap};
 use crate::fragment::pack_color;
 use crate::interp::{Interp, SecondaryPlanes, TriangleBasis, premultiplied, premultiplied_secondary, vertex_attrs};
-use crate::prim::{Prim, PrimColor, Shape, SumTerm};
+use crate::prim::{Prim, PrimColor, Shape};
 use crate::{FragmentState, RasterVertex};
 
 /// A triangle's fixed-point outline, made positively wound.
@@ -81,16 +81,7 @@ pub(crate) fn setup_triangle(
         val[i] = premultiplied(vertex_attrs(&v[f.order[i]]));
     }
     let interp = Interp::triangle(&basis, val);
-    let color = if st.flat {
-        PrimColor::Constant(flat_color)
-    } else if !st.color_sum {
-        PrimColor::Smooth(SumTerm::None)
-    } else if secondary_stored {
-        PrimColor::Smooth(SumTerm::Planes)
-    } else {
-        let bias = if basis.zero_planes_are_zero() { 0.0 } else { f32::NAN };
-        PrimColor::Smooth(SumTerm::Zero { bias })
-    };
+    let color = PrimColor::for_state(st, flat_color, secondary_stored, || !basis.zero_planes_are_zero());
     Some(Prim::new(Shape::Triangle, f.xy, f.bbox, interp, state, color))
 }
 
