@@ -43,6 +43,8 @@ mod scene;
 mod setup_line;
 mod setup_point;
 mod setup_tri;
+#[cfg(target_arch = "x86_64")]
+mod small_block;
 mod span;
 pub mod vertex;
 

@@ -33,7 +33,7 @@ pub(crate) struct BandTarget<'a> {
 impl BandTarget<'_> {
     /// Index of rasterizer pixel (x, y) in the band's slices.
     #[inline]
-    fn index(&self, x: i32, y: i32) -> usize {
+    pub(crate) fn index(&self, x: i32, y: i32) -> usize {
         let gl_row = self.height - 1 - y;
         (gl_row - self.gl_row0) as usize * self.width + x as usize
     }
@@ -86,16 +86,48 @@ impl StateShader {
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(crate) fn run_tile(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader]) {
     if target_cfg_f!(target_feature = "fma") {
-        run_tile_with::<HardFma>(t, rect, list, ops, shaders, true)
+        run_tile_with::<HardFma>(t, rect, list, ops, shaders, SmallBoxes::fastest())
     } else {
-        run_tile_with::<SoftFma>(t, rect, list, ops, shaders, true)
+        run_tile_with::<SoftFma>(t, rect, list, ops, shaders, SmallBoxes::Lanes)
     }
 }
 
-/// `small`: draw small boxes with [`draw_small`] (always, but in tests comparing it with
-/// the span walk).
+/// How boxes of up to [`SMALL_WIDTH`] pixels are drawn.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum SmallBoxes {
+    /// By the span walk, like larger ones (tests compare the other two with it).
+    #[cfg_attr(not(test), allow(dead_code))]
+    Walk,
+    /// By [`draw_small`]: lane masks over aligned quads.
+    Lanes,
+    /// By the AVX2 kernel in 4×2 blocks ([`crate::small_block`]), falling back to
+    /// [`draw_small`] for what it does not handle. Only made by [`SmallBoxes::fastest`],
+    /// when the CPU has AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    Blocks(BlocksToken),
+}
+
+/// Proof that the CPU has AVX2 and FMA (only [`SmallBoxes::fastest`] makes one).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) struct BlocksToken(());
+
+impl SmallBoxes {
+    /// The AVX2 block kernel where the CPU has AVX2 and FMA (a cached feature test), else
+    /// the lane masks.
+    #[inline]
+    pub(crate) fn fastest() -> SmallBoxes {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            return SmallBoxes::Blocks(BlocksToken(()));
+        }
+        SmallBoxes::Lanes
+    }
+}
+
+/// `small`: how small boxes are drawn.
 #[inline(always)]
-fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], small: bool) {
+fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], small: SmallBoxes) {
     for &i in list {
         let i = i as usize;
         match &ops[i] {
@@ -159,7 +191,7 @@ const LANES: usize = 16;
 
 /// Where a primitive's fragment colours come from.
 #[derive(Clone, Copy)]
-enum SpanColor<'p> {
+pub(crate) enum SpanColor<'p> {
     /// Flat shading and points: one packed colour for the whole primitive.
     Constant(u32),
     /// Perspective-correct planes, plus the colour-sum term.
@@ -168,7 +200,7 @@ enum SpanColor<'p> {
 
 /// The colour-sum term (§3.9) of smooth colours, see [`SumTerm`].
 #[derive(Clone, Copy)]
-enum Sum<'p> {
+pub(crate) enum Sum<'p> {
     None,
     /// `bias·(1/w)` added to each RGB channel.
     Bias(f32),
@@ -177,15 +209,15 @@ enum Sum<'p> {
 }
 
 /// Everything the span shader needs, decided once per primitive.
-struct PrimShader<'p> {
-    ip: &'p Interp,
+pub(crate) struct PrimShader<'p> {
+    pub ip: &'p Interp,
     /// Depth function and depth write, when the depth test runs.
-    depth: Option<(DepthFunc, bool)>,
-    depth_bits: u32,
-    color: SpanColor<'p>,
-    blend: Option<(BlendFactor, BlendFactor)>,
+    pub depth: Option<(DepthFunc, bool)>,
+    pub depth_bits: u32,
+    pub color: SpanColor<'p>,
+    pub blend: Option<(BlendFactor, BlendFactor)>,
     /// Packed-pixel bits the colour mask lets through.
-    mask: u32,
+    pub mask: u32,
 }
 
 /// Widest box (in pixels) drawn by [`draw_small`].
@@ -199,7 +231,7 @@ fn draw_prim<A: MulAdd>(
     prim: &Prim,
     sh: &StateShader,
     secondary: Option<&SecondaryPlanes>,
-    small: bool,
+    small: SmallBoxes,
 ) {
     let color = match prim.color() {
         PrimColor::Constant(c) => SpanColor::Constant(c),
@@ -222,11 +254,20 @@ fn draw_prim<A: MulAdd>(
 /// [`draw_small`], larger ones by [`draw_rows`]; both cover exactly the pixels where every
 /// edge function is positive.
 #[inline(always)]
-fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, small: bool) {
+fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, small: SmallBoxes) {
     let width = r.x1 - r.x0 + 1;
-    // Columns from the aligned quad holding r.x0: at most 3 + 8.
+    // Columns from the aligned quad holding r.x0.
     let quads = ((r.x0 & 3) + width + 3) >> 2;
-    if small && width <= SMALL_WIDTH && small_fits_i32(planes, r, 4 * quads) {
+    #[cfg(target_arch = "x86_64")]
+    if let SmallBoxes::Blocks(BlocksToken(())) = small
+        && width <= crate::small_block::BLOCK_WIDTH
+        && small_fits_i32(planes, r, 4 * quads)
+        // SAFETY: a BlocksToken exists only where the CPU has AVX2 and FMA.
+        && unsafe { crate::small_block::draw_small_blocks(t, r, planes, shader) }
+    {
+        return;
+    }
+    if small != SmallBoxes::Walk && width <= SMALL_WIDTH && small_fits_i32(planes, r, 4 * quads) {
         match quads {
             1 => draw_small::<A, N, 1, 4>(t, r, planes, shader),
             2 => draw_small::<A, N, 2, 8>(t, r, planes, shader),
@@ -722,14 +763,19 @@ mod tests {
 
     /// Draw `ops` into a fresh 64×64 framebuffer (one band) with kernel `A`, as four 32×32
     /// tiles (so that primitives straddle tile edges); `small`: with [`draw_small`].
-    fn draw<A: MulAdd>(ops: &[Op], states: &[FragmentState], small: bool) -> Framebuffer {
-        let mut fb = Framebuffer::new(64, 64, 24).unwrap();
-        let shaders: Vec<StateShader> = states.iter().map(|st| StateShader::new(st, 64, 64, 24)).collect();
+    fn draw<A: MulAdd>(ops: &[Op], states: &[FragmentState], small: SmallBoxes) -> Framebuffer {
+        draw_into::<A>(ops, states, small, 64, 24)
+    }
+
+    /// [`draw`] into a `width`×64 framebuffer with `depth_bits` of depth.
+    fn draw_into<A: MulAdd>(ops: &[Op], states: &[FragmentState], small: SmallBoxes, width: u32, depth_bits: u32) -> Framebuffer {
+        let mut fb = Framebuffer::new(width, 64, depth_bits).unwrap();
+        let shaders: Vec<StateShader> = states.iter().map(|st| StateShader::new(st, width as i32, 64, depth_bits)).collect();
         let (color, depth) = fb.color_and_depth_mut();
-        let mut t = BandTarget { color, depth, width: 64, height: 64, depth_bits: 24, gl_row0: 0 };
+        let mut t = BandTarget { color, depth, width: width as usize, height: 64, depth_bits, gl_row0: 0 };
         let list: Vec<u32> = (0..ops.len() as u32).filter(|&i| matches!(ops[i as usize], Op::Prim(_))).collect();
         for (x0, y0) in [(0, 0), (32, 0), (0, 32), (32, 32)] {
-            let tile = Rect { x0, y0, x1: x0 + 31, y1: y0 + 31 };
+            let tile = Rect { x0, y0, x1: (x0 + 31).min(width as i32 - 1), y1: y0 + 31 };
             run_tile_with::<A>(&mut t, tile, &list, ops, &shaders, small);
         }
         fb
@@ -817,10 +863,81 @@ mod tests {
                 }
             }
             let ops = set_up(&commands, &states);
-            let small = draw::<HardFma>(&ops, &states, true);
-            let walk = draw::<HardFma>(&ops, &states, false);
+            let small = draw::<HardFma>(&ops, &states, SmallBoxes::Lanes);
+            let walk = draw::<HardFma>(&ops, &states, SmallBoxes::Walk);
             proptest::prop_assert!(small.color().iter().any(|&p| p != [0; 4]));
             proptest::prop_assert!(small == walk, "the small-box path and the span walk differ");
+        }
+    }
+
+    /// Fragment states the AVX2 block kernel handles (no blending), and two it declines.
+    fn block_states() -> Vec<FragmentState> {
+        let depth = |depth_func, depth_write| FragmentState { depth_test: true, depth_func, depth_write, color_sum: true, ..Default::default() };
+        let mut states: Vec<FragmentState> = [
+            DepthFunc::Less,
+            DepthFunc::Lequal,
+            DepthFunc::Greater,
+            DepthFunc::Gequal,
+            DepthFunc::Equal,
+            DepthFunc::Notequal,
+            DepthFunc::Always,
+        ]
+        .into_iter()
+        .map(|f| depth(f, true))
+        .collect();
+        states.push(depth(DepthFunc::Less, false));
+        states.push(FragmentState { flat: true, ..depth(DepthFunc::Lequal, true) });
+        states.push(FragmentState { color_mask: [true, false, true, false], ..depth(DepthFunc::Less, true) });
+        states.push(FragmentState { color_mask: [false; 4], ..depth(DepthFunc::Less, true) });
+        // No depth test, no colour sum, a scissor box.
+        states.push(FragmentState { scissor: Some(crate::ScissorBox { x: 3, y: 9, width: 41, height: 44 }), ..Default::default() });
+        // Declined: blending.
+        states.push(FragmentState { blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)), ..depth(DepthFunc::Less, true) });
+        states
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
+
+        /// The AVX2 block kernel draws exactly what the span walk and the lane-mask path draw:
+        /// random small triangles and lines (0.3 to 24 pixels) with every depth function,
+        /// depth writes on and off, 16- and 24-bit depth, flat and smooth colours, colour sum
+        /// with zero and non-zero secondary colours (the latter declined), colour masks, a
+        /// scissor box, and a framebuffer 61 pixels wide (quads past its right edge declined).
+        #[test]
+        fn block_kernel_matches_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
+            let small = SmallBoxes::fastest();
+            if small == SmallBoxes::Lanes {
+                eprintln!("no AVX2 and FMA on this CPU: the block kernel is not used here");
+                return Ok(());
+            }
+            let states = block_states();
+            let mut rnd = xorshift(seed);
+            let mut commands = Vec::new();
+            for i in 0..n {
+                let (state, st) = (i % states.len(), &states[i % states.len()]);
+                let size = 0.3 + rnd() * 24.0;
+                let (cx, cy) = (rnd() * 72.0 - 4.0, rnd() * 72.0 - 4.0);
+                let zero = rnd() < 0.7;
+                if rnd() < 0.85 {
+                    let v: [RasterVertex; 3] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+                    let (c, s) = Command::triangle(st, state as u32, &v);
+                    commands.push(c);
+                    commands.extend(s);
+                } else {
+                    let v: [RasterVertex; 2] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+                    let (c, s) = Command::line(st, state as u32, &v, 1.0 + (rnd() * 3.0).floor());
+                    commands.push(c);
+                    commands.extend(s);
+                }
+            }
+            let ops = set_up(&commands, &states);
+            let blocks = draw_into::<HardFma>(&ops, &states, small, width, depth_bits);
+            let lanes = draw_into::<HardFma>(&ops, &states, SmallBoxes::Lanes, width, depth_bits);
+            let walk = draw_into::<HardFma>(&ops, &states, SmallBoxes::Walk, width, depth_bits);
+            proptest::prop_assert!(blocks.color().iter().filter(|&&p| p != [0; 4]).count() > 20);
+            proptest::prop_assert!(lanes == walk, "the lane-mask path and the span walk differ");
+            proptest::prop_assert!(blocks == walk, "the block kernel and the span walk differ");
         }
     }
 
@@ -844,8 +961,8 @@ mod tests {
         let ops = set_up(&commands, &states);
         assert!(ops.iter().filter(|o| matches!(o, Op::Prim(_))).count() > 500);
         assert!(ops.iter().filter(|o| matches!(o, Op::Secondary(_))).count() > 120);
-        let soft = draw::<SoftFma>(&ops, &states, true);
-        let hard = draw::<HardFma>(&ops, &states, true);
+        let soft = draw::<SoftFma>(&ops, &states, SmallBoxes::Lanes);
+        let hard = draw::<HardFma>(&ops, &states, SmallBoxes::fastest());
         assert!(soft.color().iter().filter(|&&p| p != [0; 4]).count() > 3000);
         assert!(soft == hard, "the portable and FMA kernels differ");
     }
