@@ -41,7 +41,8 @@ pub(crate) fn vertex_attrs(v: &crate::command::SetupVertex) -> [f32; N_ATTRS] {
 /// everywhere when setup divides by a non-finite area), which the span shader reproduces
 /// without planes (see `SumTerm`).
 pub(crate) fn needs_secondary_planes(v: &[crate::RasterVertex]) -> bool {
-    v.iter().any(|q| q.secondary.x != 0.0 || q.secondary.y != 0.0 || q.secondary.z != 0.0)
+    // `|`, not `||`: one branch for all the comparisons.
+    v.iter().fold(false, |any, q| any | (q.secondary.x != 0.0) | (q.secondary.y != 0.0) | (q.secondary.z != 0.0))
 }
 
 /// `a·b + c` with a single rounding, as LLVM's `llvm.fmuladd` becomes an FMA instruction on

@@ -25,12 +25,15 @@ struct TriFrame {
 #[inline(always)]
 fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFrame> {
     let mut p = [[0.0f32; 2]; 3];
+    // One test for all three vertices (`&`, not `&&`: no branch per comparison).
+    let mut ok = true;
     for i in 0..3 {
         let pos = v[i].position;
-        if !(pos.x.abs() <= MAX_COORD && pos.y.abs() <= MAX_COORD && pos.z.is_finite() && pos.w.is_finite()) {
-            return None;
-        }
+        ok &= (pos.x.abs() <= MAX_COORD) & (pos.y.abs() <= MAX_COORD) & pos.z.is_finite() & pos.w.is_finite();
         p[i] = [pos.x, pos.y];
+    }
+    if !ok {
+        return None;
     }
     // Plain loops, not `array::map` (not always inlined).
     let (mut x, mut y) = ([0i32; 3], [0i32; 3]);

@@ -190,35 +190,38 @@ fn depth_pass(func: DepthFunc, z: __m256i, old: __m256i) -> __m256i {
     }
 }
 
-/// Load 4 pixels (4-byte values: depths or packed colours) at `i` of row 0 and, with
-/// `two_rows`, at `i − width` of row 1 (the next rasterizer row is the previous stored one);
-/// row 1's lanes are zero otherwise.
+/// The 4 pixels (4-byte values: depths or packed colours) at `i` of row 0 and, with
+/// `two_rows`, at `i − width` of row 1 (the next rasterizer row is the previous stored one).
+#[inline(always)]
+fn block_rows<T>(s: &mut [T], i: usize, width: usize, two_rows: bool) -> (&mut [T; 4], Option<&mut [T; 4]>) {
+    let (before, from) = s.split_at_mut(i);
+    let row0 = from.first_chunk_mut::<4>().expect("4 pixels on row 0");
+    let row1 = two_rows.then(|| before[i - width..].first_chunk_mut::<4>().expect("4 pixels on row 1"));
+    (row0, row1)
+}
+
+/// Load a block's pixels (row 1's lanes zero when it has none).
 #[target_feature(enable = "avx2,fma")]
-fn load_block<T: Copy>(s: &[T], i: usize, width: usize, two_rows: bool) -> __m256i {
+fn load_block<T: Copy>(row0: &[T; 4], row1: Option<&mut [T; 4]>) -> __m256i {
     const { assert!(size_of::<T>() == 4) };
-    let lo: &[T; 4] = s[i..i + 4].try_into().expect("4 pixels");
-    // SAFETY: `lo` (and `hi`) are 16 readable bytes; the loads are unaligned ones.
-    let lo = unsafe { _mm_loadu_si128(lo.as_ptr().cast()) };
-    let hi = if two_rows {
-        let hi: &[T; 4] = s[i - width..i - width + 4].try_into().expect("4 pixels");
-        unsafe { _mm_loadu_si128(hi.as_ptr().cast()) }
-    } else {
-        _mm_setzero_si128()
+    // SAFETY: each row is 16 readable bytes; the loads are unaligned ones.
+    let lo = unsafe { _mm_loadu_si128(row0.as_ptr().cast()) };
+    let hi = match row1 {
+        Some(r) => unsafe { _mm_loadu_si128(r.as_ptr().cast()) },
+        None => _mm_setzero_si128(),
     };
     _mm256_set_m128i(hi, lo)
 }
 
-/// Store the lanes of `v` where [`load_block`] loaded them.
+/// Store the lanes of `v` into a block's rows.
 #[target_feature(enable = "avx2,fma")]
-fn store_block<T: Copy>(s: &mut [T], i: usize, width: usize, two_rows: bool, v: __m256i) {
+fn store_block<T: Copy>(row0: &mut [T; 4], row1: Option<&mut [T; 4]>, v: __m256i) {
     const { assert!(size_of::<T>() == 4) };
-    let lo: &mut [T; 4] = (&mut s[i..i + 4]).try_into().expect("4 pixels");
-    // SAFETY: `lo` (and `hi`) are 16 writable bytes of plain 4-byte values (u32 depths or
-    // [u8; 4] colours, for which every bit pattern is valid); the stores are unaligned ones.
-    unsafe { _mm_storeu_si128(lo.as_mut_ptr().cast(), _mm256_castsi256_si128(v)) };
-    if two_rows {
-        let hi: &mut [T; 4] = (&mut s[i - width..i - width + 4]).try_into().expect("4 pixels");
-        unsafe { _mm_storeu_si128(hi.as_mut_ptr().cast(), _mm256_extracti128_si256::<1>(v)) };
+    // SAFETY: each row is 16 writable bytes of plain 4-byte values (u32 depths or [u8; 4]
+    // colours, for which every bit pattern is valid); the stores are unaligned ones.
+    unsafe { _mm_storeu_si128(row0.as_mut_ptr().cast(), _mm256_castsi256_si128(v)) };
+    if let Some(r) = row1 {
+        unsafe { _mm_storeu_si128(r.as_mut_ptr().cast(), _mm256_extracti128_si256::<1>(v)) };
     }
 }
 
@@ -245,11 +248,12 @@ fn shade_block(t: &mut BandTarget, b: &BlockShader, x: i32, y: i32, bits: u32, t
     let ys = _mm256_add_ps(_mm256_set1_ps(y as f32), _mm256_setr_ps(0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0));
     let mut live = lanes_of(bits);
     if let Some((func, write, format)) = b.depth {
-        let old = load_block(t.depth, i, width, two_rows);
+        let (row0, mut row1) = block_rows(t.depth, i, width, two_rows);
+        let old = load_block(row0, row1.as_deref_mut());
         let z = depth_to_unorm(plane(s, Z, xs, ys), format);
         live = _mm256_and_si256(live, depth_pass(func, z, old));
         if write {
-            store_block(t.depth, i, width, two_rows, _mm256_blendv_epi8(old, z, live));
+            store_block(row0, row1, _mm256_blendv_epi8(old, z, live));
         }
         if _mm256_testz_si256(live, live) != 0 || s.mask == 0 {
             return;
@@ -265,7 +269,8 @@ fn shade_block(t: &mut BandTarget, b: &BlockShader, x: i32, y: i32, bits: u32, t
             _mm256_or_si256(rg, ba)
         }
     };
-    let old = load_block(t.color, i, width, two_rows);
+    let (row0, mut row1) = block_rows(t.color, i, width, two_rows);
+    let old = load_block(row0, row1.as_deref_mut());
     let m = _mm256_and_si256(live, _mm256_set1_epi32(s.mask as i32));
-    store_block(t.color, i, width, two_rows, _mm256_blendv_epi8(old, src, m));
+    store_block(row0, row1, _mm256_blendv_epi8(old, src, m));
 }

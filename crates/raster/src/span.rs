@@ -286,9 +286,10 @@ fn small_fits_i32<const N: usize>(planes: &[Plane; N], r: Rect, lanes: i32) -> b
     const LIMIT: i64 = 1 << 29;
     let rows = (r.y1 - r.y0 + 1) as i64;
     let x = (r.x0 & !3) as i64;
-    planes.iter().all(|p| {
+    // `&`, not `&&`: one branch for all the comparisons.
+    planes.iter().fold(true, |fits, p| {
         let e0 = p.at_row(r.y0) - p.dcdx * x;
-        e0.abs() < LIMIT && p.dcdx.abs() * (lanes as i64) < LIMIT && p.dcdy.abs() * rows < LIMIT
+        fits & (e0.abs() < LIMIT) & (p.dcdx.abs() * (lanes as i64) < LIMIT) & (p.dcdy.abs() * rows < LIMIT)
     })
 }
 
