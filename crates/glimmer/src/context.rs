@@ -45,6 +45,9 @@ pub struct Context {
     /// The primitive being specified between Begin and End.
     pub(crate) begin_mode: Option<PrimitiveMode>,
     pub(crate) batch: VertexBatch,
+    /// Indices into the batch for the next End, set by a display-list run whose vertices
+    /// were deduplicated (see `vertex_run`).
+    pub(crate) end_indices: Option<std::sync::Arc<[u32]>>,
     pub(crate) lists: DisplayLists,
     /// The pixels; while a chunk is rasterized in the background, a 1×1 stand-in (see
     /// `raster_thread`): read the size and depth bits from `format`, the pixels only after
@@ -81,6 +84,7 @@ impl Context {
             error: None,
             begin_mode: None,
             batch: VertexBatch::default(),
+            end_indices: None,
             lists: DisplayLists::default(),
             framebuffer,
             format: FramebufferFormat { width, height, depth_bits },

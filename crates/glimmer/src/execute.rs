@@ -97,12 +97,13 @@ impl Context {
                 self.begin_mode = Some(mode);
             }
             Command::End => {
+                let indices = self.end_indices.take();
                 let mode = self.begin_mode.take().ok_or(GlError::InvalidOperation)?;
                 if self.batch.len() > 0 {
                     self.material_flush.primitive_ended();
                 }
                 let has_colors = self.material_flush.draw_has_colors();
-                self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(mode, None));
+                self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(mode, indices.as_deref()));
             }
             Command::Vertex(v) => self.emit_vertex(v),
             Command::Normal(n) => self.set_current_normal(n),

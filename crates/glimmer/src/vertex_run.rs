@@ -2,12 +2,21 @@
 //! [`VertexRun`]: the positions and normals as arrays, appended to the vertex batch in bulk
 //! when the list is called, instead of one stored command (and one dispatch) per call.
 //!
+//! A run whose calls repeat a vertex (same position, same normal: a mesh sent as
+//! GL_TRIANGLES, as model viewers do) keeps each distinct vertex once and draws them through
+//! indices, so that each is transformed and lit once per call of the list instead of once
+//! per triangle using it. The vertices are equal in everything lighting reads (the colour
+//! and edge flag are the current ones for the whole run), so the image is the same.
+//!
 //! Replaying a run has exactly the effects of replaying its calls: Begin and End run as
 //! commands (with their errors, e.g. a Begin inside Begin/End); each vertex takes the normal of
 //! the last glNormal before it in the run, or the current normal at call time if none came
 //! before it; the current colour and edge flag (no call in a run changes them); the current
 //! normal ends as the run's last glNormal; and the pending-attribute flags of
 //! `material_flush` are set as the calls set them (they are plain flags, so once is the same).
+
+use std::collections::HashMap;
+use std::sync::Arc;
 
 use glimmer_state::{Vec3, Vec4};
 
@@ -25,6 +34,10 @@ pub struct VertexRun {
     first_with_normal: usize,
     /// The last glNormal of the run, if any.
     last_normal: Option<Vec3>,
+    /// When the calls repeat vertices: for each glVertex in call order, the index of its
+    /// vertex in `positions` (which then holds each distinct vertex once, in order of first
+    /// use; `normals` and `first_with_normal` likewise).
+    indices: Option<Arc<[u32]>>,
 }
 
 /// One entry of a compiled display list.
@@ -74,6 +87,7 @@ fn run_at(mode: u32, rest: &[Command]) -> Option<(VertexRun, usize)> {
         normals: Vec::with_capacity(vertices),
         first_with_normal: 0,
         last_normal: None,
+        indices: None,
     };
     for c in body {
         match *c {
@@ -89,13 +103,54 @@ fn run_at(mode: u32, rest: &[Command]) -> Option<(VertexRun, usize)> {
             _ => {}
         }
     }
+    run.deduplicate();
     Some((run, end + 1))
+}
+
+impl VertexRun {
+    /// Keep each distinct vertex once (equal position and normal bits, or equal position
+    /// among the vertices that take the current normal), with the indices of the calls'
+    /// vertices into them, if some vertex repeats.
+    fn deduplicate(&mut self) {
+        let n = self.positions.len();
+        let mut seen: HashMap<([u32; 4], Option<[u32; 3]>), u32> = HashMap::with_capacity(n);
+        let (mut positions, mut normals, mut first_with_normal) = (Vec::new(), Vec::new(), 0);
+        let mut indices = Vec::with_capacity(n);
+        for (i, p) in self.positions.iter().enumerate() {
+            let normal = i.checked_sub(self.first_with_normal).map(|j| self.normals[j]);
+            let key = (p.to_array().map(f32::to_bits), normal.map(|m| m.to_array().map(f32::to_bits)));
+            let index = *seen.entry(key).or_insert_with(|| {
+                positions.push(*p);
+                match normal {
+                    Some(m) => normals.push(m),
+                    // (vertices taking the current normal all come first)
+                    None => first_with_normal += 1,
+                }
+                (positions.len() - 1) as u32
+            });
+            indices.push(index);
+        }
+        if positions.len() < n {
+            (self.positions, self.normals, self.first_with_normal) = (positions, normals, first_with_normal);
+            self.indices = Some(indices.into());
+        }
+    }
+
+    /// Vertex `i` of the distinct ones: its position and normal (`current` for the first
+    /// `first_with_normal`).
+    fn vertex(&self, i: usize, current: Vec3) -> (Vec4, Vec3) {
+        let normal = i.checked_sub(self.first_with_normal).map_or(current, |j| self.normals[j]);
+        (self.positions[i], normal)
+    }
 }
 
 impl Context {
     /// glCallList's replay of one run: what its Begin, Normal, Vertex and End calls would do.
     pub(crate) fn replay_vertex_run(&mut self, run: &VertexRun) {
+        let outside = self.begin_mode.is_none();
         let _ = self.execute_recording_error(Command::Begin(run.mode));
+        // A Begin that succeeded started an empty batch: the run's indices index it.
+        let fresh = outside && self.begin_mode.is_some();
         if run.last_normal.is_some() {
             self.material_flush.attrib_given(false);
         }
@@ -104,10 +159,27 @@ impl Context {
             self.material_flush.vertex_given();
             let c = self.state.current;
             let b = &mut self.batch;
-            let n = run.positions.len();
-            b.object.extend_from_slice(&run.positions);
-            b.normals.extend(std::iter::repeat_n(c.normal, run.first_with_normal));
-            b.normals.extend_from_slice(&run.normals);
+            let n = match &run.indices {
+                // After a failed Begin (inside an outer Begin/End) the vertices join the outer
+                // primitive in call order.
+                Some(indices) if !fresh => {
+                    for &i in indices.iter() {
+                        let (p, normal) = run.vertex(i as usize, c.normal);
+                        b.object.push(p);
+                        b.normals.push(normal);
+                    }
+                    indices.len()
+                }
+                _ => {
+                    b.object.extend_from_slice(&run.positions);
+                    b.normals.extend(std::iter::repeat_n(c.normal, run.first_with_normal));
+                    b.normals.extend_from_slice(&run.normals);
+                    if fresh {
+                        self.end_indices = run.indices.clone();
+                    }
+                    run.positions.len()
+                }
+            };
             b.colors.extend(std::iter::repeat_n(c.color, n));
             b.edge_flags.extend(std::iter::repeat_n(c.edge_flag, n));
         }
@@ -115,6 +187,7 @@ impl Context {
             self.state.current.normal = n;
         }
         let _ = self.execute_recording_error(Command::End);
+        self.end_indices = None;
     }
 }
 
@@ -128,6 +201,38 @@ mod tests {
 
     fn n(z: f32) -> Command {
         Command::Normal(Vec3::new(0.0, 0.0, z))
+    }
+
+    /// Repeated vertices are kept once, with indices in call order; vertices taking the
+    /// current normal are only merged with each other.
+    #[test]
+    fn repeated_vertices_are_kept_once() {
+        let commands = vec![
+            Command::Begin(4),
+            v(0.0),
+            v(1.0),
+            v(0.0),
+            n(1.0),
+            v(0.0),
+            v(1.0),
+            v(0.0),
+            n(-1.0),
+            v(1.0),
+            Command::End,
+        ];
+        let items = compile(commands);
+        let ListItem::Vertices(run) = &items[0] else { panic!("a run") };
+        // Distinct: x=0 and x=1 without a normal; x=0 and x=1 with +z; x=1 with −z.
+        assert_eq!(run.positions.iter().map(|p| p.x).collect::<Vec<_>>(), vec![0.0, 1.0, 0.0, 1.0, 1.0]);
+        assert_eq!(run.first_with_normal, 2);
+        assert_eq!(run.normals, vec![Vec3::Z, Vec3::Z, -Vec3::Z]);
+        assert_eq!(run.indices.as_deref(), Some(&[0, 1, 0, 2, 3, 2, 4][..]));
+        // Every call's vertex is the distinct vertex its index names.
+        let current = Vec3::new(0.0, 1.0, 0.0);
+        let expected = [(0.0, current), (1.0, current), (0.0, current), (0.0, Vec3::Z), (1.0, Vec3::Z), (0.0, Vec3::Z), (1.0, -Vec3::Z)];
+        for (&i, (x, normal)) in run.indices.as_deref().unwrap().iter().zip(expected) {
+            assert_eq!(run.vertex(i as usize, current), (Vec4::new(x, 0.0, 0.0, 1.0), normal));
+        }
     }
 
     #[test]

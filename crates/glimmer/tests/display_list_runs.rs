@@ -40,6 +40,28 @@ fn calls(c: &mut Context, k: f32) {
         c.gl_vertex4f(-0.7, y + 0.12, 0.0, 1.0);
     }
     c.gl_end();
+    // A mesh as GL_TRIANGLES: every grid vertex repeats, with the same normal each time (the
+    // list keeps it once and draws through indices).
+    c.gl_begin(gl::TRIANGLES);
+    let grid = |c: &mut Context, i: usize, j: usize| {
+        let (x, y) = (0.1 + 0.2 * i as f32, -0.9 + 0.15 * j as f32);
+        c.gl_normal3f(0.4 * (x - 0.4) * k, 0.3 * y, 1.0);
+        c.gl_vertex4f(x, y, 0.05 * (i + j) as f32 * k, 1.0);
+    };
+    for j in 0..3 {
+        for i in 0..3 {
+            for (di, dj) in [(0, 0), (1, 0), (1, 1), (0, 0), (1, 1), (0, 1)] {
+                grid(c, i + di, j + dj);
+            }
+        }
+    }
+    c.gl_end();
+    // Repeated vertices that take the current normal (no glNormal in the run).
+    c.gl_begin(gl::TRIANGLES);
+    for (x, y) in [(0.6, 0.6), (0.9, 0.6), (0.9, 0.9), (0.6, 0.6), (0.9, 0.9), (0.6, 0.9)] {
+        c.gl_vertex4f(x, y - 0.05 * k, 0.0, 1.0);
+    }
+    c.gl_end();
 }
 
 fn lit_context() -> Context {
@@ -110,6 +132,11 @@ fn a_run_called_inside_begin_end_behaves_like_its_calls() {
         c.gl_vertex4f(0.0, 0.0, 0.0, 1.0);
         c.gl_vertex4f(0.8, 0.0, 0.0, 1.0);
         c.gl_vertex4f(0.8, 0.8, 0.0, 1.0);
+        c.gl_vertex4f(-0.8, -0.8, 0.0, 1.0);
+        // Repeated vertices (the run keeps them once): they join the outer primitive in order.
+        c.gl_vertex4f(0.8, 0.0, 0.0, 1.0);
+        c.gl_vertex4f(0.0, 0.0, 0.0, 1.0);
+        c.gl_normal3f(0.3, 0.0, 1.0);
         c.gl_vertex4f(-0.8, -0.8, 0.0, 1.0);
         c.gl_end();
     };
