@@ -122,6 +122,33 @@ impl<const N: usize> Planes<N> {
     }
 }
 
+impl Interp {
+    /// [`Planes::triangle`] of the z, w and primary colour (premultiplied by w) of the
+    /// vertices `v` (in the basis' order), computed in two 4-lane vectors, (z, w, r·w, g·w)
+    /// and (b·w, a·w, 0, 0): each lane does the scalar arithmetic, so the planes are the same.
+    #[inline(always)]
+    pub(crate) fn triangle_of(basis: &TriangleBasis, v: [&crate::command::SetupVertex; 3]) -> Interp {
+        use glam::Vec4;
+        let b = basis;
+        let split = |v: &crate::command::SetupVertex| {
+            let (p, c) = (v.position, v.primary);
+            (Vec4::new(p.z, p.w, c.x * p.w, c.y * p.w), Vec4::new(c.z * p.w, c.w * p.w, 0.0, 0.0))
+        };
+        let [(lo0, hi0), (lo1, hi1), (lo2, hi2)] = v.map(split);
+        let planes = |v0: Vec4, v1: Vec4, v2: Vec4| {
+            let da01 = v0 - v1;
+            let da20 = v2 - v0;
+            let dadx = da01 * b.dy20o - da20 * b.dy01o;
+            let dady = da20 * b.dx01o - da01 * b.dx20o;
+            (v0 - (dadx * b.x0c + dady * b.y0c), dadx, dady)
+        };
+        let (a_lo, dx_lo, dy_lo) = planes(lo0, lo1, lo2);
+        let (a_hi, dx_hi, dy_hi) = planes(hi0, hi1, hi2);
+        let join = |lo: Vec4, hi: Vec4| [lo.x, lo.y, lo.z, lo.w, hi.x, hi.y];
+        Planes { a0: join(a_lo, a_hi), dadx: join(dx_lo, dx_hi), dady: join(dy_lo, dy_hi) }
+    }
+}
+
 /// What every attribute plane of a triangle shares: for vertices `p[i]` = (x, y) in
 /// rasterizer coordinates, `ooa = 1/(dx01·dy20 − dy01·dx20)` and the vertex differences
 /// scaled by it (lp_state_setup.c), and vertex 0's position relative to the pixel centre.
@@ -182,6 +209,36 @@ pub(crate) fn premultiplied_secondary(s: [f32; 3], w: f32) -> [f32; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The vector form of the triangle planes gives the scalar form's values bit for bit,
+    /// on ordinary, tiny, huge and degenerate triangles.
+    #[test]
+    fn vector_triangle_planes_match_scalar_ones() {
+        use crate::command::SetupVertex;
+        use glam::Vec4;
+        let mut seed = 0x9e37_79b9u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        let mut checked = 0;
+        for case in 0..4000 {
+            let scale = [1.0, 1e-12, 1e6, 0.0][case % 4];
+            let v: [SetupVertex; 3] = std::array::from_fn(|_| SetupVertex {
+                position: Vec4::new(rnd() * 800.0 * scale + 3.0, rnd() * 600.0 * scale + 5.0, rnd(), 0.05 + rnd() * 3.0),
+                primary: Vec4::new(rnd(), rnd() * 2.0 - 0.5, rnd(), rnd()),
+            });
+            let basis = TriangleBasis::new(&v.map(|q| [q.position.x, q.position.y]));
+            let scalar = Interp::triangle(&basis, v.each_ref().map(|q| premultiplied(vertex_attrs(q))));
+            let vector = Interp::triangle_of(&basis, v.each_ref());
+            let bits = |p: &Interp| [p.a0, p.dadx, p.dady].map(|a| a.map(f32::to_bits));
+            assert_eq!(bits(&vector), bits(&scalar), "case {case}");
+            checked += 1;
+        }
+        assert_eq!(checked, 4000);
+    }
 
     /// The shortcut for zero secondary colours agrees with building their planes: ±0
     /// planes for ordinary triangles, NaN ones when the area in f32 is 0 or tiny enough

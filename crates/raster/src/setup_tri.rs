@@ -3,7 +3,7 @@
 use crate::command::SetupVertex;
 use crate::fixed::{MAX_COORD, Rect, snap};
 use crate::fragment::pack_color;
-use crate::interp::{Interp, SecondaryPlanes, TriangleBasis, premultiplied, premultiplied_secondary, vertex_attrs};
+use crate::interp::{Interp, SecondaryPlanes, TriangleBasis, premultiplied_secondary};
 use crate::prim::{Prim, PrimColor, Shape};
 use crate::{FragmentState, RasterVertex};
 
@@ -79,11 +79,7 @@ pub(crate) fn setup_triangle(
 ) -> Option<Prim> {
     let f = triangle_frame(v, width, height)?;
     let basis = TriangleBasis::new(&f.p);
-    let mut val = [[0.0; 6]; 3];
-    for i in 0..3 {
-        val[i] = premultiplied(vertex_attrs(&v[f.order[i]]));
-    }
-    let interp = Interp::triangle(&basis, val);
+    let interp = Interp::triangle_of(&basis, f.order.map(|i| &v[i]));
     let color = PrimColor::for_state(st, flat_color, secondary_stored, || !basis.zero_planes_are_zero());
     Some(Prim::new(Shape::Triangle, f.xy, f.bbox, interp, state, color))
 }
