@@ -26,15 +26,16 @@ pub(crate) const BOTTOM_EDGE_RULE: bool = true;
 /// view volume, and this keeps every edge function far inside i64.
 pub(crate) const MAX_COORD: f32 = (1 << 20) as f32;
 
-/// llvmpipe's `subpixel_snap`: round(256·a) to nearest, ties to even. (Adding and
-/// subtracting 1.5·2^52 in f64 rounds to an integer in the default ties-to-even mode, without
-/// the libm call `round_ties_even` becomes on baseline x86-64; `a` is finite and below
-/// 2^29 in magnitude here.)
+/// llvmpipe's `subpixel_snap`: round(256·a) to nearest, ties to even. (Adding 1.5·2^52 in
+/// f64 rounds to an integer in the default ties-to-even mode, without the libm call
+/// `round_ties_even` becomes on baseline x86-64, and leaves that integer in two's complement
+/// in the low bits of the sum's mantissa: its low 32 bits are the result, with no float to
+/// integer conversion. `a` is finite and below 2^29 in magnitude here.)
 #[inline]
 pub(crate) fn snap(a: f32) -> i32 {
     const ROUND: f64 = 6_755_399_441_055_744.0;
     let scaled = (a * FIXED_ONE as f32) as f64;
-    ((scaled + ROUND) - ROUND) as i32
+    (scaled + ROUND).to_bits() as i32
 }
 
 /// An edge half-plane in pixel units: covered where `c + dcdy·y − dcdx·x > 0`.
@@ -141,6 +142,14 @@ mod tests {
             let a = i as f32 * 0.37 + 0.001;
             assert_eq!(snap(a), (a * 256.0).round_ties_even() as i32);
         }
+        // Across the whole coordinate range, both signs, ties included.
+        for i in -200_000..200_000 {
+            for a in [i as f32 * 5.2428, i as f32 / 512.0, -(i as f32) * 5.2428 - 0.5 / 256.0] {
+                assert_eq!(snap(a), (a * 256.0).round_ties_even() as i32, "{a}");
+            }
+        }
+        assert_eq!(snap(MAX_COORD), 1 << 28);
+        assert_eq!(snap(-MAX_COORD), -(1 << 28));
     }
 
     #[test]
