@@ -14,10 +14,11 @@
 
 use std::panic::AssertUnwindSafe;
 use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
 use glimmer_framebuffer::Framebuffer;
-use glimmer_raster::Scene;
+use glimmer_raster::{RenderJob, Scene};
 
 use crate::Context;
 
@@ -39,6 +40,9 @@ pub(crate) struct RasterThread {
 struct Worker {
     chunks: Sender<Chunk>,
     rendered: Receiver<Rendered>,
+    /// The chunk being drawn, once set up: the application thread draws some of its bands
+    /// when it has to wait for it anyway.
+    current: Arc<Mutex<Option<Arc<RenderJob>>>>,
     handle: JoinHandle<()>,
 }
 
@@ -46,19 +50,38 @@ impl Worker {
     fn start() -> std::io::Result<Worker> {
         let (chunks, todo) = channel::<Chunk>();
         let (done, rendered) = channel::<Rendered>();
+        let current = Arc::new(Mutex::new(None));
+        let published = Arc::clone(&current);
         let handle = std::thread::Builder::new().name("glimmer-raster".into()).spawn(move || {
-            while let Ok((mut scene, mut fb)) = todo.recv() {
-                let result = std::panic::catch_unwind(AssertUnwindSafe(move || {
-                    scene.render(&mut fb);
-                    (scene, fb)
+            while let Ok((scene, fb)) = todo.recv() {
+                let result = std::panic::catch_unwind(AssertUnwindSafe(|| {
+                    let job = Arc::new(scene.into_job(fb));
+                    set_current(&published, Some(Arc::clone(&job)));
+                    job.help();
+                    set_current(&published, None);
+                    RenderJob::finish(job)
                 }));
                 if done.send(result).is_err() {
                     break;
                 }
             }
         })?;
-        Ok(Worker { chunks, rendered, handle })
+        Ok(Worker { chunks, rendered, current, handle })
     }
+
+    /// Draw bands of the chunk being drawn, if it is set up and has bands left.
+    fn help(&self) {
+        let job = self.current.lock().ok().and_then(|c| c.clone());
+        if let Some(job) = job {
+            job.help();
+        }
+    }
+}
+
+fn set_current(slot: &Mutex<Option<Arc<RenderJob>>>, job: Option<Arc<RenderJob>>) {
+    // A poisoned lock only means a panic elsewhere while holding it: the value is still usable.
+    let mut guard = slot.lock().unwrap_or_else(|p| p.into_inner());
+    *guard = job;
 }
 
 impl Drop for RasterThread {
@@ -115,6 +138,8 @@ impl Context {
             return;
         }
         let worker = self.raster_thread.worker.as_ref().expect("a chunk in flight has a worker");
+        // Rather than sleep until the chunk is drawn, draw some of its bands.
+        worker.help();
         match worker.rendered.recv() {
             Ok(Ok((scene, fb))) => {
                 let placeholder = std::mem::replace(&mut self.framebuffer, fb);

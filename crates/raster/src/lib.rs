@@ -43,6 +43,7 @@ mod scene;
 mod setup_line;
 mod setup_point;
 mod setup_tri;
+mod shared_render;
 #[cfg(target_arch = "x86_64")]
 mod small_block;
 mod span;
@@ -52,4 +53,5 @@ pub use fragment::{color_to_unorm8, depth_to_unorm};
 pub use fragment_state::{FragmentState, ScissorBox};
 pub use glimmer_framebuffer::Framebuffer;
 pub use scene::Scene;
+pub use shared_render::RenderJob;
 pub use vertex::RasterVertex;

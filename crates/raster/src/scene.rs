@@ -12,8 +12,8 @@ use rayon::prelude::*;
 
 /// A list of clears and primitives, executed in submission order by [`Scene::render`].
 ///
-/// Commands are set up in chunks of [`SETUP_CHUNK`] as they arrive (in parallel, while the
-/// chunk is still in cache), independently of the framebuffer: bounding boxes are clipped
+/// Commands are set up in chunks of [`SETUP_CHUNK`] as they arrive (while the chunk is still
+/// in cache), independently of the framebuffer: bounding boxes are clipped
 /// only at the left and top (coordinates ≥ 0) and clipped to the framebuffer when binned.
 #[derive(Default, Debug)]
 pub struct Scene {
@@ -29,9 +29,11 @@ pub struct Scene {
     shaders: Vec<StateShader>,
 }
 
-/// Commands set up together: large enough for the parallel setup to pay off, small enough
-/// (~460 kB of commands) to still be in cache.
+/// Commands set up together, while they are still in cache (~460 kB).
 const SETUP_CHUNK: usize = 4096;
+
+/// Pending commands from which [`Scene::prepare`] sets up in parallel.
+const PARALLEL_SETUP_MIN: usize = 1024;
 
 /// Setup's framebuffer size: beyond every coordinate setup accepts (`MAX_COORD`), so bounding
 /// boxes are not clipped on the right and bottom until binning.
@@ -75,15 +77,24 @@ impl Scene {
             self.commands.push(s);
         }
         if self.commands.len() >= SETUP_CHUNK {
-            self.setup_pending();
+            self.setup_pending(false);
         }
     }
 
-    /// Set up the pending commands (in parallel: setup is independent per primitive), appending
-    /// to `ops` in submission order.
-    fn setup_pending(&mut self) {
+    /// Set up the pending commands, appending to `ops` in submission order; with `parallel`
+    /// and enough of them, on rayon's pool (setup is independent per primitive).
+    ///
+    /// Setup as commands arrive runs on the caller's thread: that thread (the application's,
+    /// in the context) keeps one core busy while the other rasterizes, and a fork and join per
+    /// chunk costs more in thread wake-ups than it gains (Mesa llvmpipe likewise sets up on
+    /// the thread that draws).
+    fn setup_pending(&mut self, parallel: bool) {
         let (states, commands) = (&self.states, &self.commands[..]);
-        self.ops.par_extend((0..commands.len()).into_par_iter().with_min_len(256).map(|i| setup_command(commands, i, states)));
+        if parallel && commands.len() >= PARALLEL_SETUP_MIN {
+            self.ops.par_extend((0..commands.len()).into_par_iter().with_min_len(256).map(|i| setup_command(commands, i, states)));
+        } else {
+            self.ops.extend((0..commands.len()).map(|i| setup_command(commands, i, states)));
+        }
         self.commands.clear();
     }
 
@@ -141,9 +152,9 @@ impl Scene {
     /// Set up the remaining commands, then bin everything in submission order, clipped to `fb`
     /// and to each operation's scissor box. The scissor test (§4.1.2) is this clipping of
     /// the rectangles rasterized, never a per-pixel test.
-    fn prepare(&mut self, fb: &Framebuffer) {
+    pub(crate) fn prepare(&mut self, fb: &Framebuffer) {
         let (w, h) = (fb.width() as i32, fb.height() as i32);
-        self.setup_pending();
+        self.setup_pending(true);
         self.bins.reset(w, h);
         self.shaders.clear();
         self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, fb.depth_bits())));
@@ -174,7 +185,7 @@ impl Scene {
         }
     }
 
-    fn finish(&mut self) {
+    pub(crate) fn finish(&mut self) {
         self.commands.clear();
         self.states.clear();
         self.ops.clear();
@@ -216,7 +227,7 @@ impl Scene {
         }
     }
 
-    fn run_band(&self, geom: &Geometry, ty: usize, color: &mut [[u8; 4]], depth: &mut [u32]) {
+    pub(crate) fn run_band(&self, geom: &Geometry, ty: usize, color: &mut [[u8; 4]], depth: &mut [u32]) {
         let rows = (color.len() / geom.width) as i32;
         let y0 = ty as i32 * TILE_SIZE;
         let mut target = BandTarget {
@@ -266,14 +277,14 @@ pub(crate) fn setup_command(commands: &[Command], i: usize, states: &[FragmentSt
     prim.map_or(Op::Nothing, Op::Prim)
 }
 
-struct Geometry {
-    width: usize,
-    height: i32,
+pub(crate) struct Geometry {
+    pub width: usize,
+    pub height: i32,
     depth_bits: u32,
 }
 
 impl Geometry {
-    fn of(fb: &Framebuffer) -> Geometry {
+    pub(crate) fn of(fb: &Framebuffer) -> Geometry {
         Geometry { width: fb.width() as usize, height: fb.height() as i32, depth_bits: fb.depth_bits() }
     }
 }

@@ -411,6 +411,65 @@ fn thread_count_does_not_change_the_image() {
     }
 }
 
+/// A scene drawn as a shared [`RenderJob`] — bands claimed by 1 to 4 threads, the last one
+/// finishing it — gives the image of `Scene::render`, with and without a depth buffer, and
+/// gives back an empty scene.
+#[test]
+fn shared_render_job_draws_what_render_draws() {
+    use glimmer_raster::RenderJob;
+    use std::sync::Arc;
+    let mut rng = 0x1234_5678u32;
+    let mut rnd = move || {
+        rng ^= rng << 13;
+        rng ^= rng >> 17;
+        rng ^= rng << 5;
+        rng as f32 / u32::MAX as f32
+    };
+    let tris: Vec<[RasterVertex; 3]> = (0..600)
+        .map(|_| {
+            let (cx, cy, size) = (rnd() * 300.0 - 20.0, rnd() * 400.0 - 20.0, 2.0 + rnd() * 60.0);
+            std::array::from_fn(|_| {
+                vert(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.5 + rnd() * 3.0, [rnd(), rnd(), rnd(), rnd()])
+            })
+        })
+        .collect();
+    // 385 rows: six full bands and a partial one.
+    let fill = |depth_bits: u32| {
+        let mut s = GlScene::new(385);
+        s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
+        for (i, v) in tris.iter().enumerate() {
+            let st = FragmentState {
+                depth_test: i % 4 != 0,
+                blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                ..Default::default()
+            };
+            s.triangle(&st, *v);
+        }
+        (s.scene, Framebuffer::new(261, 385, depth_bits).unwrap())
+    };
+    for depth_bits in [24, 0] {
+        let (mut scene, mut expected) = fill(depth_bits);
+        scene.render(&mut expected);
+        assert!(expected.color().iter().filter(|p| **p != expected.color()[0]).count() > 20_000, "the scene draws something");
+        for helpers in 0..4 {
+            let (scene, fb) = fill(depth_bits);
+            let job = Arc::new(scene.into_job(fb));
+            let threads: Vec<_> = (0..helpers)
+                .map(|_| {
+                    let job = Arc::clone(&job);
+                    std::thread::spawn(move || job.help())
+                })
+                .collect();
+            let (scene, fb) = RenderJob::finish(job);
+            for t in threads {
+                t.join().unwrap();
+            }
+            assert!(scene.is_empty());
+            assert!(fb == expected, "{helpers} helpers, {depth_bits}-bit depth: the image differs");
+        }
+    }
+}
+
 #[test]
 fn depth_test_without_depth_buffer_always_passes() {
     // GL: with no depth buffer the depth test passes unconditionally.
