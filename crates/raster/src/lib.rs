@@ -32,6 +32,8 @@
 // Ops live in one Vec; boxing the large variant would allocate per primitive.
 #![allow(clippy::large_enum_variant)]
 
+#[cfg(target_arch = "x86_64")]
+mod avx2_fragment;
 mod bins;
 mod command;
 mod fixed;

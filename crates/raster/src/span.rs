@@ -246,7 +246,7 @@ fn draw_prim<A: MulAdd>(
     match prim.shape {
         Shape::Triangle => draw_edges::<A, 3>(t, r, &prim.edges::<3>(), &shader, small),
         Shape::LineXMajor | Shape::LineYMajor => draw_edges::<A, 4>(t, r, &prim.edges::<4>(), &shader, small),
-        Shape::Box => draw_rows::<A, 0>(t, r, &[], &shader),
+        Shape::Box => draw_rows::<A, 0>(t, r, &[], &shader, small),
     }
 }
 
@@ -274,7 +274,7 @@ fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[
             _ => draw_small::<A, N, 3, 12>(t, r, planes, shader),
         }
     } else {
-        draw_rows::<A, N>(t, r, planes, shader)
+        draw_rows::<A, N>(t, r, planes, shader, small)
     }
 }
 
@@ -356,9 +356,57 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
     }
 }
 
-/// The rows of `r` covered by the `N` edges `planes`, as spans.
+/// The rows of `r` covered by the `N` edges `planes`, as spans; with a [`BlocksToken`],
+/// shaded by the AVX2 fragment stage when it handles the primitive.
 #[inline(always)]
-fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader) {
+fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, small: SmallBoxes) {
+    #[cfg(target_arch = "x86_64")]
+    if let SmallBoxes::Blocks(BlocksToken(())) = small
+        && let Some(lanes) = crate::avx2_fragment::LaneShader::new(shader)
+    {
+        return walk_rows(t, r, planes, |t, start, xa, n, y| {
+            let mut done = 0;
+            while done < n {
+                let len = (n - done).min(8);
+                let (i, x) = (start + done, xa + done as i32);
+                if i + 8 <= t.color.len() {
+                    // SAFETY: a BlocksToken exists only where the CPU has AVX2 and FMA.
+                    unsafe { crate::avx2_fragment::shade_row8(t, &lanes, i, x, y, (1u32 << len) - 1) };
+                } else {
+                    // The last pixels of the band's slices: fewer lanes.
+                    shade_span::<A, 8>(t, shader, i, first_lanes(len), x as f32, y as f32);
+                }
+                done += len;
+            }
+        });
+    }
+    let _ = small;
+    walk_rows(t, r, planes, |t, start, xa, n, y| {
+        let mut done = 0;
+        while done < n {
+            let len = (n - done).min(LANES);
+            let (start, x0, fy) = (start + done, (xa + done as i32) as f32, y as f32);
+            // Short spans (small triangles, triangle tips) in fewer lanes: one vector register
+            // of f32 (4 baseline, 8 with AVX2) or two.
+            match len {
+                0..=4 => shade_span::<A, 4>(t, shader, start, first_lanes(len), x0, fy),
+                5..=8 => shade_span::<A, 8>(t, shader, start, first_lanes(len), x0, fy),
+                _ => shade_span::<A, LANES>(t, shader, start, first_lanes(len), x0, fy),
+            }
+            done += len;
+        }
+    });
+}
+
+/// The spans of `r` covered by the `N` edges `planes`: `span(t, start, xa, n, y)` for the `n`
+/// pixels from `xa` on row `y`, band index `start`.
+#[inline(always)]
+fn walk_rows<const N: usize>(
+    t: &mut BandTarget,
+    r: Rect,
+    planes: &[Plane; N],
+    mut span: impl FnMut(&mut BandTarget, usize, i32, usize, i32),
+) {
     let mut walks = [EdgeWalk::default(); N];
     for i in 0..N {
         walks[i] = EdgeWalk::new(&planes[i], r.y0, r.y1 - r.y0 + 1);
@@ -380,20 +428,7 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[P
         }
         let (xa, xb) = (xa as i32, xb as i32);
         let start = t.index(xa, y);
-        let n = (xb - xa + 1) as usize;
-        let mut done = 0;
-        while done < n {
-            let len = (n - done).min(LANES);
-            let (start, x0, fy) = (start + done, (xa + done as i32) as f32, y as f32);
-            // Short spans (small triangles, triangle tips) in fewer lanes: one vector register
-            // of f32 (4 baseline, 8 with AVX2) or two.
-            match len {
-                0..=4 => shade_span::<A, 4>(t, shader, start, first_lanes(len), x0, fy),
-                5..=8 => shade_span::<A, 8>(t, shader, start, first_lanes(len), x0, fy),
-                _ => shade_span::<A, LANES>(t, shader, start, first_lanes(len), x0, fy),
-            }
-            done += len;
-        }
+        span(t, start, xa, (xb - xa + 1) as usize, y);
     }
 }
 
@@ -900,8 +935,9 @@ mod tests {
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
 
-        /// The AVX2 block kernel draws exactly what the span walk and the lane-mask path draw:
-        /// random small triangles and lines (0.3 to 24 pixels) with every depth function,
+        /// The AVX2 kernels (4×2 blocks for small boxes, rows of 8 for the span walk) draw
+        /// exactly what the portable span walk and lane-mask path draw: random triangles and
+        /// lines (0.3 to 80 pixels) with every depth function,
         /// depth writes on and off, 16- and 24-bit depth, flat and smooth colours, colour sum
         /// with zero and non-zero secondary colours (the latter declined), colour masks, a
         /// scissor box, and a framebuffer 61 pixels wide (quads past its right edge declined).
@@ -917,7 +953,8 @@ mod tests {
             let mut commands = Vec::new();
             for i in 0..n {
                 let (state, st) = (i % states.len(), &states[i % states.len()]);
-                let size = 0.3 + rnd() * 24.0;
+                // Mostly small boxes (the block kernel), some long spans (the row kernel).
+                let size = if rnd() < 0.75 { 0.3 + rnd() * 24.0 } else { 20.0 + rnd() * 60.0 };
                 let (cx, cy) = (rnd() * 72.0 - 4.0, rnd() * 72.0 - 4.0);
                 let zero = rnd() < 0.7;
                 if rnd() < 0.85 {
@@ -938,7 +975,7 @@ mod tests {
             let walk = draw_into::<HardFma>(&ops, &states, SmallBoxes::Walk, width, depth_bits);
             proptest::prop_assert!(blocks.color().iter().filter(|&&p| p != [0; 4]).count() > 20);
             proptest::prop_assert!(lanes == walk, "the lane-mask path and the span walk differ");
-            proptest::prop_assert!(blocks == walk, "the block kernel and the span walk differ");
+            proptest::prop_assert!(blocks == walk, "the AVX2 kernels and the portable span walk differ");
         }
     }
 

@@ -1,0 +1,255 @@
+//! The fragment stage on x86-64 with AVX2 and FMA, 8 pixels per step, for the AVX2 coverage
+//! paths: small boxes in 4×2 blocks (`small_block`) and the span walk's rows (`span`).
+//!
+//! Every value is computed by the same operations in the same order as the portable span
+//! shader ([`crate::span`]'s `shade_span`), so both draw identical pixels (tested in span.rs
+//! against the portable paths). What it does not handle (blending, secondary-colour planes,
+//! 32-bit depth) [`LaneShader::new`] declines, and the caller takes the portable path.
+
+use core::arch::x86_64::*;
+
+use crate::interp::{COLOR, W, Z};
+use crate::span::{BandTarget, PrimShader, SpanColor, Sum};
+use glimmer_state::DepthFunc;
+
+/// How fragment depths become stored values.
+#[derive(Clone, Copy)]
+enum DepthFormat {
+    Z16,
+    Z24,
+}
+
+/// Where the fragments' colours come from.
+#[derive(Clone, Copy)]
+enum LaneColor {
+    Constant(u32),
+    /// Perspective-correct planes, with the colour-sum bias `bias·(1/w)` when `Some`.
+    Perspective(Option<f32>),
+}
+
+/// The per-primitive constants of the 8-lane fragment stage.
+pub(crate) struct LaneShader<'s> {
+    s: &'s PrimShader<'s>,
+    depth: Option<(DepthFunc, bool, DepthFormat)>,
+    color: LaneColor,
+}
+
+impl<'s> LaneShader<'s> {
+    /// The fragment stage of `s`, or None for what it does not handle.
+    #[inline]
+    pub(crate) fn new(s: &'s PrimShader<'s>) -> Option<LaneShader<'s>> {
+        if s.blend.is_some() {
+            return None;
+        }
+        let depth = match s.depth {
+            None => None,
+            Some((func, write)) => match s.depth_bits {
+                16 => Some((func, write, DepthFormat::Z16)),
+                24 => Some((func, write, DepthFormat::Z24)),
+                _ => return None,
+            },
+        };
+        let color = match s.color {
+            SpanColor::Constant(c) => LaneColor::Constant(c),
+            SpanColor::Perspective(Sum::None) => LaneColor::Perspective(None),
+            SpanColor::Perspective(Sum::Bias(b)) => LaneColor::Perspective(Some(b)),
+            SpanColor::Perspective(Sum::Planes(_)) => return None,
+        };
+        Some(LaneShader { s, depth, color })
+    }
+}
+
+/// The lane mask (all ones where the bit is set) of the 8 low bits of `bits`.
+#[target_feature(enable = "avx2,fma")]
+fn lanes_of(bits: u32) -> __m256i {
+    let b = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(bits as i32), b), b)
+}
+
+/// Attribute plane `k` of the primitive at the lanes' pixel centres: `fma(dady, y, fma(dadx, x, a0))`.
+#[target_feature(enable = "avx2,fma")]
+fn plane(s: &PrimShader, k: usize, xs: __m256, ys: __m256) -> __m256 {
+    let ip = s.ip;
+    let inner = _mm256_fmadd_ps(_mm256_set1_ps(ip.dadx[k]), xs, _mm256_set1_ps(ip.a0[k]));
+    _mm256_fmadd_ps(_mm256_set1_ps(ip.dady[k]), ys, inner)
+}
+
+/// [`crate::fragment::color_to_unorm8_bits`] in 8 lanes: clamp (NaN → 0), `x·(255/256) + 2^15`,
+/// the low 8 bits.
+#[target_feature(enable = "avx2,fma")]
+fn color_to_unorm8(x: __m256) -> __m256i {
+    // max(x, 0) returns the second operand, 0, when x is NaN.
+    let x = _mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
+    let t = _mm256_add_ps(_mm256_mul_ps(x, _mm256_set1_ps(255.0 / 256.0)), _mm256_set1_ps(32768.0));
+    _mm256_and_si256(_mm256_castps_si256(t), _mm256_set1_epi32(0xff))
+}
+
+/// [`crate::fragment::depth_to_unorm`] for 16 and 24 bits in 8 lanes.
+#[target_feature(enable = "avx2,fma")]
+fn depth_to_unorm(z: __m256, format: DepthFormat) -> __m256i {
+    let z = _mm256_min_ps(_mm256_max_ps(z, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
+    match format {
+        DepthFormat::Z16 => {
+            let t = _mm256_add_ps(_mm256_mul_ps(z, _mm256_set1_ps(65535.0 / 65536.0)), _mm256_set1_ps(128.0));
+            _mm256_and_si256(_mm256_castps_si256(t), _mm256_set1_epi32(0xffff))
+        }
+        DepthFormat::Z24 => {
+            // Round to nearest, ties to even (below 2^23 by adding and subtracting 2^23; from
+            // 2^23 on every f32 is an integer), then the exact conversion of an integer below 2^24.
+            let t = _mm256_mul_ps(z, _mm256_set1_ps(16_777_215.0));
+            let two23 = _mm256_set1_ps(8_388_608.0);
+            let rounded = _mm256_sub_ps(_mm256_add_ps(t, two23), two23);
+            let small = _mm256_cmp_ps::<_CMP_LT_OQ>(t, two23);
+            _mm256_cvttps_epi32(_mm256_blendv_ps(t, rounded, small))
+        }
+    }
+}
+
+/// The lanes where depth `z` passes `func` against `old` (both below 2^24: signed compares
+/// order them as unsigned ones would).
+#[target_feature(enable = "avx2,fma")]
+fn depth_pass(func: DepthFunc, z: __m256i, old: __m256i) -> __m256i {
+    let ones = _mm256_set1_epi32(-1);
+    match func {
+        DepthFunc::Never => _mm256_setzero_si256(),
+        DepthFunc::Less => _mm256_cmpgt_epi32(old, z),
+        DepthFunc::Equal => _mm256_cmpeq_epi32(z, old),
+        DepthFunc::Lequal => _mm256_xor_si256(_mm256_cmpgt_epi32(z, old), ones),
+        DepthFunc::Greater => _mm256_cmpgt_epi32(z, old),
+        DepthFunc::Notequal => _mm256_xor_si256(_mm256_cmpeq_epi32(z, old), ones),
+        DepthFunc::Gequal => _mm256_xor_si256(_mm256_cmpgt_epi32(old, z), ones),
+        DepthFunc::Always => ones,
+    }
+}
+
+/// The 4 pixels (4-byte values: depths or packed colours) at `i` of row 0 and, with
+/// `two_rows`, at `i − width` of row 1 (the next rasterizer row is the previous stored one).
+#[inline(always)]
+fn block_rows<T>(s: &mut [T], i: usize, width: usize, two_rows: bool) -> (&mut [T; 4], Option<&mut [T; 4]>) {
+    let (before, from) = s.split_at_mut(i);
+    let row0 = from.first_chunk_mut::<4>().expect("4 pixels on row 0");
+    let row1 = two_rows.then(|| before[i - width..].first_chunk_mut::<4>().expect("4 pixels on row 1"));
+    (row0, row1)
+}
+
+/// Load a block's pixels (row 1's lanes zero when it has none).
+#[target_feature(enable = "avx2,fma")]
+fn load_block<T: Copy>(row0: &[T; 4], row1: Option<&mut [T; 4]>) -> __m256i {
+    const { assert!(size_of::<T>() == 4) };
+    // SAFETY: each row is 16 readable bytes; the loads are unaligned ones.
+    let lo = unsafe { _mm_loadu_si128(row0.as_ptr().cast()) };
+    let hi = match row1 {
+        Some(r) => unsafe { _mm_loadu_si128(r.as_ptr().cast()) },
+        None => _mm_setzero_si128(),
+    };
+    _mm256_set_m128i(hi, lo)
+}
+
+/// Store the lanes of `v` into a block's rows.
+#[target_feature(enable = "avx2,fma")]
+fn store_block<T: Copy>(row0: &mut [T; 4], row1: Option<&mut [T; 4]>, v: __m256i) {
+    const { assert!(size_of::<T>() == 4) };
+    // SAFETY: each row is 16 writable bytes of plain 4-byte values (u32 depths or [u8; 4]
+    // colours, for which every bit pattern is valid); the stores are unaligned ones.
+    unsafe { _mm_storeu_si128(row0.as_mut_ptr().cast(), _mm256_castsi256_si128(v)) };
+    if let Some(r) = row1 {
+        unsafe { _mm_storeu_si128(r.as_mut_ptr().cast(), _mm256_extracti128_si256::<1>(v)) };
+    }
+}
+
+/// Colour channel `ch` as unorm8: the perspective-correct plane value times `oow`, plus
+/// `bias·oow` when given (the span shader's `shade_channel`).
+#[target_feature(enable = "avx2,fma")]
+fn channel(s: &PrimShader, ch: usize, xs: __m256, ys: __m256, oow: __m256, bias: Option<f32>) -> __m256i {
+    let mut v = _mm256_mul_ps(plane(s, COLOR + ch, xs, ys), oow);
+    if let Some(bias) = bias {
+        v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(bias), oow));
+    }
+    color_to_unorm8(v)
+}
+
+/// The packed colours (RGBA8) of the fragments at the lanes' pixel centres.
+#[target_feature(enable = "avx2,fma")]
+fn colors(b: &LaneShader, xs: __m256, ys: __m256) -> __m256i {
+    let s = b.s;
+    match b.color {
+        LaneColor::Constant(c) => _mm256_set1_epi32(c as i32),
+        LaneColor::Perspective(bias) => {
+            let oow = _mm256_div_ps(_mm256_set1_ps(1.0), plane(s, W, xs, ys));
+            let (r, g, bl, a) = (channel(s, 0, xs, ys, oow, bias), channel(s, 1, xs, ys, oow, bias), channel(s, 2, xs, ys, oow, bias), channel(s, 3, xs, ys, oow, None));
+            let rg = _mm256_or_si256(r, _mm256_slli_epi32::<8>(g));
+            let ba = _mm256_or_si256(_mm256_slli_epi32::<16>(bl), _mm256_slli_epi32::<24>(a));
+            _mm256_or_si256(rg, ba)
+        }
+    }
+}
+
+/// The depth test of the lanes `live` against the stored depths `old`: the lanes that pass,
+/// and the depths to store (the passing fragments' where `old` was).
+#[target_feature(enable = "avx2,fma")]
+fn depth_stage(b: &LaneShader, func: DepthFunc, format: DepthFormat, xs: __m256, ys: __m256, old: __m256i, live: __m256i) -> (__m256i, __m256i) {
+    let z = depth_to_unorm(plane(b.s, Z, xs, ys), format);
+    let live = _mm256_and_si256(live, depth_pass(func, z, old));
+    (live, _mm256_blendv_epi8(old, z, live))
+}
+
+/// Shade the lanes `bits` of the 4×2 block at column `x` (a multiple of 4), rows `y` and
+/// `y + 1` (only `y` without `two_rows`): the span shader's depth test, depth write, colour
+/// and colour mask.
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn shade_block(t: &mut BandTarget, b: &LaneShader, x: i32, y: i32, bits: u32, two_rows: bool) {
+    let s = b.s;
+    let i = t.index(x, y);
+    let width = t.width;
+    let xs = _mm256_add_ps(_mm256_set1_ps(x as f32), _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0));
+    let ys = _mm256_add_ps(_mm256_set1_ps(y as f32), _mm256_setr_ps(0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0));
+    let mut live = lanes_of(bits);
+    if let Some((func, write, format)) = b.depth {
+        let (row0, mut row1) = block_rows(t.depth, i, width, two_rows);
+        let old = load_block(row0, row1.as_deref_mut());
+        let (passed, new) = depth_stage(b, func, format, xs, ys, old, live);
+        live = passed;
+        if write {
+            store_block(row0, row1, new);
+        }
+        if _mm256_testz_si256(live, live) != 0 || s.mask == 0 {
+            return;
+        }
+    }
+    let src = colors(b, xs, ys);
+    let (row0, mut row1) = block_rows(t.color, i, width, two_rows);
+    let old = load_block(row0, row1.as_deref_mut());
+    let m = _mm256_and_si256(live, _mm256_set1_epi32(s.mask as i32));
+    store_block(row0, row1, _mm256_blendv_epi8(old, src, m));
+}
+
+/// Shade the lanes `bits` of the 8 pixels from band index `i` on (rasterizer x = `x` on,
+/// row `y`; all 8 inside the band's slices, lanes past the span keep their values): the
+/// span shader's depth test, depth write, colour and colour mask.
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn shade_row8(t: &mut BandTarget, b: &LaneShader, i: usize, x: i32, y: i32, bits: u32) {
+    let s = b.s;
+    let xs = _mm256_add_ps(_mm256_set1_ps(x as f32), _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0));
+    let ys = _mm256_set1_ps(y as f32);
+    let mut live = lanes_of(bits);
+    if let Some((func, write, format)) = b.depth {
+        let row: &mut [u32; 8] = (&mut t.depth[i..i + 8]).try_into().expect("8 pixels");
+        // SAFETY: `row` is 32 readable and writable bytes of u32; unaligned loads and stores.
+        let old = unsafe { _mm256_loadu_si256(row.as_ptr().cast()) };
+        let (passed, new) = depth_stage(b, func, format, xs, ys, old, live);
+        live = passed;
+        if write {
+            unsafe { _mm256_storeu_si256(row.as_mut_ptr().cast(), new) };
+        }
+        if _mm256_testz_si256(live, live) != 0 || s.mask == 0 {
+            return;
+        }
+    }
+    let src = colors(b, xs, ys);
+    let row: &mut [[u8; 4]; 8] = (&mut t.color[i..i + 8]).try_into().expect("8 pixels");
+    // SAFETY: `row` is 32 readable and writable bytes of plain [u8; 4] pixels (every bit
+    // pattern valid); unaligned loads and stores.
+    let old = unsafe { _mm256_loadu_si256(row.as_ptr().cast()) };
+    let m = _mm256_and_si256(live, _mm256_set1_epi32(s.mask as i32));
+    unsafe { _mm256_storeu_si256(row.as_mut_ptr().cast(), _mm256_blendv_epi8(old, src, m)) };
+}
