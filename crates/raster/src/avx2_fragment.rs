@@ -3,14 +3,14 @@
 //!
 //! Every value is computed by the same operations in the same order as the portable span
 //! shader ([`crate::span`]'s `shade_span`), so both draw identical pixels (tested in span.rs
-//! against the portable paths). What it does not handle (blending, secondary-colour planes,
-//! 32-bit depth) [`LaneShader::new`] declines, and the caller takes the portable path.
+//! against the portable paths). What it does not handle (32-bit depth) [`LaneShader::new`]
+//! declines, and the caller takes the portable path.
 
 use core::arch::x86_64::*;
 
-use crate::interp::{COLOR, W, Z};
+use crate::interp::{COLOR, Planes, SecondaryPlanes, W, Z};
 use crate::span::{BandTarget, PrimShader, SpanColor, Sum};
-use glimmer_state::DepthFunc;
+use glimmer_state::{BlendFactor, DepthFunc};
 
 /// How fragment depths become stored values.
 #[derive(Clone, Copy)]
@@ -21,26 +21,34 @@ enum DepthFormat {
 
 /// Where the fragments' colours come from.
 #[derive(Clone, Copy)]
-enum LaneColor {
+enum LaneColor<'s> {
     Constant(u32),
-    /// Perspective-correct planes, with the colour-sum bias `bias·(1/w)` when `Some`.
-    Perspective(Option<f32>),
+    /// Perspective-correct planes, plus the colour-sum term.
+    Perspective(LaneSum<'s>),
+}
+
+/// The colour-sum term (§3.9) of perspective-correct colours (`span`'s `Sum`).
+#[derive(Clone, Copy)]
+enum LaneSum<'s> {
+    None,
+    /// `bias·(1/w)` added to each RGB channel.
+    Bias(f32),
+    /// The secondary colour's planes.
+    Planes(&'s SecondaryPlanes),
 }
 
 /// The per-primitive constants of the 8-lane fragment stage.
 pub(crate) struct LaneShader<'s> {
     s: &'s PrimShader<'s>,
     depth: Option<(DepthFunc, bool, DepthFormat)>,
-    color: LaneColor,
+    color: LaneColor<'s>,
+    blend: Option<(BlendFactor, BlendFactor)>,
 }
 
 impl<'s> LaneShader<'s> {
     /// The fragment stage of `s`, or None for what it does not handle.
     #[inline]
     pub(crate) fn new(s: &'s PrimShader<'s>) -> Option<LaneShader<'s>> {
-        if s.blend.is_some() {
-            return None;
-        }
         let depth = match s.depth {
             None => None,
             Some((func, write)) => match s.depth_bits {
@@ -51,11 +59,19 @@ impl<'s> LaneShader<'s> {
         };
         let color = match s.color {
             SpanColor::Constant(c) => LaneColor::Constant(c),
-            SpanColor::Perspective(Sum::None) => LaneColor::Perspective(None),
-            SpanColor::Perspective(Sum::Bias(b)) => LaneColor::Perspective(Some(b)),
-            SpanColor::Perspective(Sum::Planes(_)) => return None,
+            SpanColor::Perspective(Sum::None) => LaneColor::Perspective(LaneSum::None),
+            SpanColor::Perspective(Sum::Bias(b)) => LaneColor::Perspective(LaneSum::Bias(b)),
+            SpanColor::Perspective(Sum::Planes(p)) => LaneColor::Perspective(LaneSum::Planes(p)),
         };
-        Some(LaneShader { s, depth, color })
+        Some(LaneShader { s, depth, color, blend: s.blend })
+    }
+
+    /// Whether the primitive blends, and whether its colour sum has secondary-colour planes:
+    /// the `BLEND` and `SECONDARY` parameters to draw it with (each combination is compiled
+    /// on its own, so that the common one carries no code for the others).
+    #[inline]
+    pub(crate) fn variant(&self) -> (bool, bool) {
+        (self.blend.is_some(), matches!(self.color, LaneColor::Perspective(LaneSum::Planes(_))))
     }
 }
 
@@ -69,7 +85,12 @@ fn lanes_of(bits: u32) -> __m256i {
 /// Attribute plane `k` of the primitive at the lanes' pixel centres: `fma(dady, y, fma(dadx, x, a0))`.
 #[target_feature(enable = "avx2,fma")]
 fn plane(s: &PrimShader, k: usize, xs: __m256, ys: __m256) -> __m256 {
-    let ip = s.ip;
+    plane_of(s.ip, k, xs, ys)
+}
+
+/// Plane `k` of `ip` at the lanes' pixel centres.
+#[target_feature(enable = "avx2,fma")]
+fn plane_of<const N: usize>(ip: &Planes<N>, k: usize, xs: __m256, ys: __m256) -> __m256 {
     let inner = _mm256_fmadd_ps(_mm256_set1_ps(ip.dadx[k]), xs, _mm256_set1_ps(ip.a0[k]));
     _mm256_fmadd_ps(_mm256_set1_ps(ip.dady[k]), ys, inner)
 }
@@ -157,26 +178,43 @@ fn store_block<T: Copy>(row0: &mut [T; 4], row1: Option<&mut [T; 4]>, v: __m256i
     }
 }
 
-/// Colour channel `ch` as unorm8: the perspective-correct plane value times `oow`, plus
-/// `bias·oow` when given (the span shader's `shade_channel`).
+/// The secondary colour's RGB times `oow` (the colour-sum terms of [`LaneSum::Planes`]).
 #[target_feature(enable = "avx2,fma")]
-fn channel(s: &PrimShader, ch: usize, xs: __m256, ys: __m256, oow: __m256, bias: Option<f32>) -> __m256i {
-    let mut v = _mm256_mul_ps(plane(s, COLOR + ch, xs, ys), oow);
-    if let Some(bias) = bias {
-        v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(bias), oow));
-    }
-    color_to_unorm8(v)
+fn secondary_terms(sp: &SecondaryPlanes, xs: __m256, ys: __m256, oow: __m256) -> [__m256; 3] {
+    [0, 1, 2].map(|ch| _mm256_mul_ps(plane_of(sp, ch, xs, ys), oow))
 }
 
-/// The packed colours (RGBA8) of the fragments at the lanes' pixel centres.
+/// The packed colours (RGBA8) of the fragments at the lanes' pixel centres: per channel the
+/// perspective-correct plane value times `oow`, plus the colour-sum term times `oow` (the
+/// span shader's `shade_channel`).
+///
+/// `SECONDARY`: as [`LaneShader::variant`] says (without, secondary planes are not read).
 #[target_feature(enable = "avx2,fma")]
-fn colors(b: &LaneShader, xs: __m256, ys: __m256) -> __m256i {
+fn colors<const SECONDARY: bool>(b: &LaneShader, xs: __m256, ys: __m256) -> __m256i {
     let s = b.s;
     match b.color {
         LaneColor::Constant(c) => _mm256_set1_epi32(c as i32),
-        LaneColor::Perspective(bias) => {
+        LaneColor::Perspective(sum) => {
             let oow = _mm256_div_ps(_mm256_set1_ps(1.0), plane(s, W, xs, ys));
-            let (r, g, bl, a) = (channel(s, 0, xs, ys, oow, bias), channel(s, 1, xs, ys, oow, bias), channel(s, 2, xs, ys, oow, bias), channel(s, 3, xs, ys, oow, None));
+            let mut c = [0, 1, 2, 3].map(|ch| _mm256_mul_ps(plane(s, COLOR + ch, xs, ys), oow));
+            match sum {
+                LaneSum::None => {}
+                LaneSum::Bias(bias) => {
+                    let term = _mm256_mul_ps(_mm256_set1_ps(bias), oow);
+                    for v in &mut c[..3] {
+                        *v = _mm256_add_ps(*v, term);
+                    }
+                }
+                LaneSum::Planes(sp) if SECONDARY => {
+                    let terms = secondary_terms(sp, xs, ys, oow);
+                    for (v, term) in c[..3].iter_mut().zip(terms) {
+                        *v = _mm256_add_ps(*v, term);
+                    }
+                }
+                // Not drawn with this variant (see `LaneShader::variant`).
+                LaneSum::Planes(_) => {}
+            }
+            let [r, g, bl, a] = c.map(|v| color_to_unorm8(v));
             let rg = _mm256_or_si256(r, _mm256_slli_epi32::<8>(g));
             let ba = _mm256_or_si256(_mm256_slli_epi32::<16>(bl), _mm256_slli_epi32::<24>(a));
             _mm256_or_si256(rg, ba)
@@ -193,11 +231,76 @@ fn depth_stage(b: &LaneShader, func: DepthFunc, format: DepthFormat, xs: __m256,
     (live, _mm256_blendv_epi8(old, z, live))
 }
 
-/// Shade the lanes `bits` of the 4×2 block at column `x` (a multiple of 4), rows `y` and
-/// `y + 1` (only `y` without `two_rows`): the span shader's depth test, depth write, colour
-/// and colour mask.
+/// Channel `ch` (0..4) of packed pixels, in 32-bit lanes.
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn shade_block(t: &mut BandTarget, b: &LaneShader, x: i32, y: i32, bits: u32, two_rows: bool) {
+fn channel_of(p: __m256i, ch: i32) -> __m256i {
+    _mm256_and_si256(_mm256_srlv_epi32(p, _mm256_set1_epi32(8 * ch)), _mm256_set1_epi32(0xff))
+}
+
+/// a·b/255 rounded to nearest for 8-bit a, b (`span`'s `mul_norm`): with t = a·b,
+/// (t + (t >> 8) + 0x80) >> 8.
+#[target_feature(enable = "avx2,fma")]
+fn mul_norm(a: __m256i, b: __m256i) -> __m256i {
+    let t = _mm256_mullo_epi32(a, b);
+    _mm256_srli_epi32::<8>(_mm256_add_epi32(_mm256_add_epi32(t, _mm256_srli_epi32::<8>(t)), _mm256_set1_epi32(0x80)))
+}
+
+/// The 8-bit blend factor `f` of channel `ch` (`span`'s `blend_factor`).
+#[target_feature(enable = "avx2,fma")]
+fn blend_factor(f: BlendFactor, s: __m256i, d: __m256i, sa: __m256i, da: __m256i, alpha: bool) -> __m256i {
+    let full = _mm256_set1_epi32(255);
+    let inv = |x: __m256i| _mm256_sub_epi32(full, x);
+    match f {
+        BlendFactor::Zero => _mm256_setzero_si256(),
+        BlendFactor::One => full,
+        BlendFactor::SrcColor => s,
+        BlendFactor::OneMinusSrcColor => inv(s),
+        BlendFactor::DstColor => d,
+        BlendFactor::OneMinusDstColor => inv(d),
+        BlendFactor::SrcAlpha => sa,
+        BlendFactor::OneMinusSrcAlpha => inv(sa),
+        BlendFactor::DstAlpha => da,
+        BlendFactor::OneMinusDstAlpha => inv(da),
+        // §4.1.8: min(As, 1 − Ad) for RGB, 1 for alpha.
+        BlendFactor::SrcAlphaSaturate if alpha => full,
+        BlendFactor::SrcAlphaSaturate => _mm256_min_epu32(sa, inv(da)),
+    }
+}
+
+/// Source colours `src` blended with the stored `dst` (`span`'s `blend_span`: per channel
+/// `min(255, mul_norm(s, fs) + mul_norm(d, fd))`).
+#[target_feature(enable = "avx2,fma")]
+fn blend(src: __m256i, dst: __m256i, sf: BlendFactor, df: BlendFactor) -> __m256i {
+    let (sa, da) = (channel_of(src, 3), channel_of(dst, 3));
+    let mut out = _mm256_setzero_si256();
+    for ch in 0..4 {
+        let (s, d) = (channel_of(src, ch), channel_of(dst, ch));
+        let fs = blend_factor(sf, s, d, sa, da, ch == 3);
+        let fd = blend_factor(df, s, d, sa, da, ch == 3);
+        let v = _mm256_min_epu32(_mm256_add_epi32(mul_norm(s, fs), mul_norm(d, fd)), _mm256_set1_epi32(255));
+        out = _mm256_or_si256(out, _mm256_sllv_epi32(v, _mm256_set1_epi32(8 * ch)));
+    }
+    out
+}
+
+/// The colours to store over `old` where `live`: the fragments' (blended when enabled)
+/// through the colour mask.
+macro_rules! color_stage {
+    ($b:expr, $xs:expr, $ys:expr, $old:expr, $live:expr) => {{
+        let (b, old) = ($b, $old);
+        let mut src = colors::<SECONDARY>(b, $xs, $ys);
+        if BLEND && let Some((sf, df)) = b.blend {
+            src = blend(src, old, sf, df);
+        }
+        _mm256_blendv_epi8(old, src, _mm256_and_si256($live, _mm256_set1_epi32(b.s.mask as i32)))
+    }};
+}
+
+/// Shade the lanes `bits` of the 4×2 block at column `x` (a multiple of 4), rows `y` and
+/// `y + 1` (only `y` without `two_rows`): the span shader's depth test, depth write, colour,
+/// blending and colour mask (`BLEND`, `SECONDARY`: as [`LaneShader::variant`] says).
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn shade_block<const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, b: &LaneShader, x: i32, y: i32, bits: u32, two_rows: bool) {
     let s = b.s;
     let i = t.index(x, y);
     let width = t.width;
@@ -216,18 +319,16 @@ pub(crate) fn shade_block(t: &mut BandTarget, b: &LaneShader, x: i32, y: i32, bi
             return;
         }
     }
-    let src = colors(b, xs, ys);
     let (row0, mut row1) = block_rows(t.color, i, width, two_rows);
     let old = load_block(row0, row1.as_deref_mut());
-    let m = _mm256_and_si256(live, _mm256_set1_epi32(s.mask as i32));
-    store_block(row0, row1, _mm256_blendv_epi8(old, src, m));
+    store_block(row0, row1, color_stage!(b, xs, ys, old, live));
 }
 
 /// Shade the lanes `bits` of the 8 pixels from band index `i` on (rasterizer x = `x` on,
 /// row `y`; all 8 inside the band's slices, lanes past the span keep their values): the
 /// span shader's depth test, depth write, colour and colour mask.
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn shade_row8(t: &mut BandTarget, b: &LaneShader, i: usize, x: i32, y: i32, bits: u32) {
+pub(crate) fn shade_row8<const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, b: &LaneShader, i: usize, x: i32, y: i32, bits: u32) {
     let s = b.s;
     let xs = _mm256_add_ps(_mm256_set1_ps(x as f32), _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0));
     let ys = _mm256_set1_ps(y as f32);
@@ -245,11 +346,10 @@ pub(crate) fn shade_row8(t: &mut BandTarget, b: &LaneShader, i: usize, x: i32, y
             return;
         }
     }
-    let src = colors(b, xs, ys);
     let row: &mut [[u8; 4]; 8] = (&mut t.color[i..i + 8]).try_into().expect("8 pixels");
     // SAFETY: `row` is 32 readable and writable bytes of plain [u8; 4] pixels (every bit
     // pattern valid); unaligned loads and stores.
     let old = unsafe { _mm256_loadu_si256(row.as_ptr().cast()) };
-    let m = _mm256_and_si256(live, _mm256_set1_epi32(s.mask as i32));
-    unsafe { _mm256_storeu_si256(row.as_mut_ptr().cast(), _mm256_blendv_epi8(old, src, m)) };
+    let new = color_stage!(b, xs, ys, old, live);
+    unsafe { _mm256_storeu_si256(row.as_mut_ptr().cast(), new) };
 }

@@ -38,6 +38,20 @@ pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Re
         return false;
     }
     let Some(shader) = LaneShader::new(s) else { return false };
+    match shader.variant() {
+        (false, false) => blocks::<N, false, false>(t, r, planes, &shader),
+        (true, false) => blocks::<N, true, false>(t, r, planes, &shader),
+        (false, true) => blocks::<N, false, true>(t, r, planes, &shader),
+        (true, true) => blocks::<N, true, true>(t, r, planes, &shader),
+    }
+    true
+}
+
+/// The block loop of [`draw_small_blocks`], compiled per fragment-stage variant.
+#[target_feature(enable = "avx2,fma")]
+fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &LaneShader) {
+    let xq = r.x0 & !3;
+    let quads = ((r.x1 - xq) >> 2) + 1;
 
     // Edge e of lane (i, j) of the block at column x, row y: E = row_e(y) + dcdy·j − dcdx·i
     // with row_e(y) = c + dcdy·y − dcdx·x; inside where E > 0, i.e. where
@@ -79,7 +93,7 @@ pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Re
             }
             let bits = _mm256_movemask_ps(_mm256_castsi256_ps(neg)) as u32 & cols(q) & rows_mask;
             if bits != 0 {
-                shade_block(t, &shader, xq + 4 * q, y, bits, two_rows);
+                shade_block::<BLEND, SECONDARY>(t, shader, xq + 4 * q, y, bits, two_rows);
             }
         }
         for e in 0..N {
@@ -87,6 +101,5 @@ pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Re
         }
         y += 2;
     }
-    true
 }
 

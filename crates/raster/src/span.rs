@@ -364,21 +364,12 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[P
     if let SmallBoxes::Blocks(BlocksToken(())) = small
         && let Some(lanes) = crate::avx2_fragment::LaneShader::new(shader)
     {
-        return walk_rows(t, r, planes, |t, start, xa, n, y| {
-            let mut done = 0;
-            while done < n {
-                let len = (n - done).min(8);
-                let (i, x) = (start + done, xa + done as i32);
-                if i + 8 <= t.color.len() {
-                    // SAFETY: a BlocksToken exists only where the CPU has AVX2 and FMA.
-                    unsafe { crate::avx2_fragment::shade_row8(t, &lanes, i, x, y, (1u32 << len) - 1) };
-                } else {
-                    // The last pixels of the band's slices: fewer lanes.
-                    shade_span::<A, 8>(t, shader, i, first_lanes(len), x as f32, y as f32);
-                }
-                done += len;
-            }
-        });
+        return match lanes.variant() {
+            (false, false) => rows_avx2::<A, N, false, false>(t, r, planes, shader, &lanes),
+            (true, false) => rows_avx2::<A, N, true, false>(t, r, planes, shader, &lanes),
+            (false, true) => rows_avx2::<A, N, false, true>(t, r, planes, shader, &lanes),
+            (true, true) => rows_avx2::<A, N, true, true>(t, r, planes, shader, &lanes),
+        };
     }
     let _ = small;
     walk_rows(t, r, planes, |t, start, xa, n, y| {
@@ -392,6 +383,34 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[P
                 0..=4 => shade_span::<A, 4>(t, shader, start, first_lanes(len), x0, fy),
                 5..=8 => shade_span::<A, 8>(t, shader, start, first_lanes(len), x0, fy),
                 _ => shade_span::<A, LANES>(t, shader, start, first_lanes(len), x0, fy),
+            }
+            done += len;
+        }
+    });
+}
+
+/// [`draw_rows`] with the AVX2 fragment stage in rows of 8 (the portable stage for the last
+/// pixels of a band), compiled per fragment-stage variant.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn rows_avx2<A: MulAdd, const N: usize, const BLEND: bool, const SECONDARY: bool>(
+    t: &mut BandTarget,
+    r: Rect,
+    planes: &[Plane; N],
+    shader: &PrimShader,
+    lanes: &crate::avx2_fragment::LaneShader,
+) {
+    walk_rows(t, r, planes, |t, start, xa, n, y| {
+        let mut done = 0;
+        while done < n {
+            let len = (n - done).min(8);
+            let (i, x) = (start + done, xa + done as i32);
+            if i + 8 <= t.color.len() {
+                // SAFETY: `lanes` comes with a BlocksToken (draw_rows), which exists only where
+                // the CPU has AVX2 and FMA.
+                unsafe { crate::avx2_fragment::shade_row8::<BLEND, SECONDARY>(t, lanes, i, x, y, (1u32 << len) - 1) };
+            } else {
+                shade_span::<A, 8>(t, shader, i, first_lanes(len), x as f32, y as f32);
             }
             done += len;
         }
@@ -906,7 +925,8 @@ mod tests {
         }
     }
 
-    /// Fragment states the AVX2 block kernel handles (no blending), and two it declines.
+    /// Fragment states for the AVX2 kernels: depth functions and writes, flat shading, colour
+    /// masks, scissor, blend factors.
     fn block_states() -> Vec<FragmentState> {
         let depth = |depth_func, depth_write| FragmentState { depth_test: true, depth_func, depth_write, color_sum: true, ..Default::default() };
         let mut states: Vec<FragmentState> = [
@@ -927,8 +947,18 @@ mod tests {
         states.push(FragmentState { color_mask: [false; 4], ..depth(DepthFunc::Less, true) });
         // No depth test, no colour sum, a scissor box.
         states.push(FragmentState { scissor: Some(crate::ScissorBox { x: 3, y: 9, width: 41, height: 44 }), ..Default::default() });
-        // Declined: blending.
-        states.push(FragmentState { blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)), ..depth(DepthFunc::Less, true) });
+        // Blending, every factor on one side or the other.
+        for (sf, df) in [
+            (BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha),
+            (BlendFactor::One, BlendFactor::One),
+            (BlendFactor::DstColor, BlendFactor::Zero),
+            (BlendFactor::SrcAlphaSaturate, BlendFactor::OneMinusSrcColor),
+            (BlendFactor::OneMinusDstAlpha, BlendFactor::DstAlpha),
+            (BlendFactor::SrcColor, BlendFactor::OneMinusDstColor),
+        ] {
+            states.push(FragmentState { blend: Some((sf, df)), ..depth(DepthFunc::Lequal, true) });
+        }
+        states.push(FragmentState { blend: Some((BlendFactor::One, BlendFactor::OneMinusSrcAlpha)), ..Default::default() });
         states
     }
 
