@@ -7,9 +7,12 @@
 //! already in this orientation (geometry's viewport transform produces them the way Mesa's
 //! does; [`RasterVertex::from_gl_window`] converts GL window coordinates).
 //!
-//! Commands are recorded into a [`Scene`], set up once each (in parallel), binned into
-//! 64×64 tiles and rasterized by bands of tiles in parallel; every tile runs its commands in
-//! submission order, so the image does not depend on the thread count.
+//! Commands are recorded into a [`Scene`], set up once each (in chunks, as they arrive),
+//! binned into 64×64 tiles and rasterized by bands of tiles in parallel — on rayon's pool
+//! ([`Scene::render`]), or by whichever threads claim the bands of a [`RenderJob`]; every tile
+//! runs its commands in submission order, so the image does not depend on the thread count.
+//! On x86-64 with AVX2 and FMA the fragment stage runs 8 pixels at a time (avx2_fragment.rs),
+//! with the same arithmetic as the portable one.
 //!
 //! Mesa llvmpipe (22.3) rules reproduced here, each checked bit for bit against OSMesa in
 //! tests/mesa_compare.rs:
