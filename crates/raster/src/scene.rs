@@ -12,7 +12,7 @@ use rayon::prelude::*;
 
 /// A list of clears and primitives, executed in submission order by [`Scene::render`].
 ///
-/// Commands are set up in chunks of [`SETUP_CHUNK`] as they arrive (while the chunk is still
+/// Commands are set up in chunks of 4096 as they arrive (while the chunk is still
 /// in cache), independently of the framebuffer: bounding boxes are clipped
 /// only at the left and top (coordinates ≥ 0) and clipped to the framebuffer when binned.
 #[derive(Default, Debug)]

@@ -17,9 +17,9 @@ use crate::bins::TILE_SIZE;
 use crate::scene::Geometry;
 use glimmer_framebuffer::Framebuffer;
 
-/// A prepared scene and the framebuffer it draws into, split in bands of [`TILE_SIZE`] rows
-/// that threads claim with [`RenderJob::help`]; [`RenderJob::finish`] waits for the last band
-/// and gives both back.
+/// A prepared scene and the framebuffer it draws into, split in bands of 64 rows (a row of
+/// tiles) that threads claim with [`RenderJob::help`]; [`RenderJob::finish`] waits for the
+/// last band and gives both back.
 pub struct RenderJob {
     scene: Scene,
     /// Not touched while bands are drawn (only through `color` and `depth`), until `finish`.
