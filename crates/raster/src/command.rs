@@ -1,5 +1,5 @@
-//! Commands as a scene stores them until setup: only what setup reads, so that a
-//! triangle's command is ~110 bytes (moved without memcpy calls).
+//! Commands as the scene hands them to setup: only what setup reads, so that a triangle's
+//! command is ~110 bytes (kept in registers and on the stack, moved without memcpy calls).
 
 use crate::interp::needs_secondary_planes;
 use crate::setup_tri::constant_color;

@@ -12,13 +12,11 @@ use rayon::prelude::*;
 
 /// A list of clears and primitives, executed in submission order by [`Scene::render`].
 ///
-/// Commands are set up in chunks of 4096 as they arrive (while the chunk is still
-/// in cache), independently of the framebuffer: bounding boxes are clipped
-/// only at the left and top (coordinates ≥ 0) and clipped to the framebuffer when binned.
+/// Commands are set up as they arrive, independently of the framebuffer: bounding boxes are
+/// clipped only at the left and top (coordinates ≥ 0) and clipped to the framebuffer when
+/// binned.
 #[derive(Default, Debug)]
 pub struct Scene {
-    /// Commands not set up yet (fewer than [`SETUP_CHUNK`]).
-    commands: Vec<Command>,
     /// Distinct consecutive fragment states; commands refer to them by index.
     states: Vec<FragmentState>,
     /// The set-up form of every earlier command, in submission order.
@@ -28,12 +26,6 @@ pub struct Scene {
     /// Reused across renders: per fragment state, what the tiles need of it.
     shaders: Vec<StateShader>,
 }
-
-/// Commands set up together, while they are still in cache (~460 kB).
-const SETUP_CHUNK: usize = 4096;
-
-/// Pending commands from which [`Scene::prepare`] sets up in parallel.
-const PARALLEL_SETUP_MIN: usize = 1024;
 
 /// Setup's framebuffer size: beyond every coordinate setup accepts (`MAX_COORD`), so bounding
 /// boxes are not clipped on the right and bottom until binning.
@@ -68,43 +60,29 @@ impl Scene {
         self.push(Command::point(state, index, &v, size), None);
     }
 
-    /// Store `cmd`, and after it its `secondary` colours (in the same setup chunk: their
-    /// setup reads the command before them).
+    /// Set up `cmd`, and after it its `secondary` colours (whose setup reads `cmd`), and
+    /// store them.
+    ///
+    /// Setup runs as commands arrive, on the caller's thread, while the vertices are in cache:
+    /// that thread (the application's, in the context) keeps one core busy while the other
+    /// rasterizes (Mesa llvmpipe likewise sets up on the thread that draws).
     #[inline]
     fn push(&mut self, cmd: Command, secondary: Option<Command>) {
-        self.commands.push(cmd);
+        let op = setup_one(&cmd, None, &self.states);
+        self.ops.push(op);
         if let Some(s) = secondary {
-            self.commands.push(s);
+            let op = setup_one(&s, Some(&cmd), &self.states);
+            self.ops.push(op);
         }
-        if self.commands.len() >= SETUP_CHUNK {
-            self.setup_pending(false);
-        }
-    }
-
-    /// Set up the pending commands, appending to `ops` in submission order; with `parallel`
-    /// and enough of them, on rayon's pool (setup is independent per primitive).
-    ///
-    /// Setup as commands arrive runs on the caller's thread: that thread (the application's,
-    /// in the context) keeps one core busy while the other rasterizes, and a fork and join per
-    /// chunk costs more in thread wake-ups than it gains (Mesa llvmpipe likewise sets up on
-    /// the thread that draws).
-    fn setup_pending(&mut self, parallel: bool) {
-        let (states, commands) = (&self.states, &self.commands[..]);
-        if parallel && commands.len() >= PARALLEL_SETUP_MIN {
-            self.ops.par_extend((0..commands.len()).into_par_iter().with_min_len(256).map(|i| setup_command(commands, i, states)));
-        } else {
-            self.ops.extend((0..commands.len()).map(|i| setup_command(commands, i, states)));
-        }
-        self.commands.clear();
     }
 
     pub fn is_empty(&self) -> bool {
-        self.commands.is_empty() && self.ops.is_empty()
+        self.ops.is_empty()
     }
 
     /// Number of stored commands (clears and primitives).
     pub fn len(&self) -> usize {
-        self.commands.len() + self.ops.len()
+        self.ops.len()
     }
 
     /// Whether the caller should [`Scene::render`] now, before storing more: true once
@@ -154,7 +132,6 @@ impl Scene {
     /// the rectangles rasterized, never a per-pixel test.
     pub(crate) fn prepare(&mut self, fb: &Framebuffer) {
         let (w, h) = (fb.width() as i32, fb.height() as i32);
-        self.setup_pending(true);
         self.bins.reset(w, h);
         self.shaders.clear();
         self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, fb.depth_bits())));
@@ -186,7 +163,6 @@ impl Scene {
     }
 
     pub(crate) fn finish(&mut self) {
-        self.commands.clear();
         self.states.clear();
         self.ops.clear();
     }
@@ -247,9 +223,17 @@ impl Scene {
 }
 
 /// Set up command `i` of `commands`: the operation to store.
+#[cfg(test)]
 pub(crate) fn setup_command(commands: &[Command], i: usize, states: &[FragmentState]) -> Op {
+    setup_one(&commands[i], i.checked_sub(1).map(|j| &commands[j]), states)
+}
+
+/// Set up `cmd` (`before`: the command stored before it, whose vertices a secondary-colour
+/// command reads): the operation to store.
+#[inline(always)]
+fn setup_one(cmd: &Command, before: Option<&Command>, states: &[FragmentState]) -> Op {
     let (w, h) = (UNCLIPPED, UNCLIPPED);
-    let prim = match commands[i] {
+    let prim = match *cmd {
         Command::Clear { color, depth, color_mask, scissor } => {
             let rect = Rect { x0: 0, y0: 0, x1: -1, y1: -1 };
             let op = ClearOp { color: color.map(clear_color_to_unorm8), color_mask, depth, scissor, rect };
@@ -266,7 +250,7 @@ pub(crate) fn setup_command(commands: &[Command], i: usize, states: &[FragmentSt
         }
         Command::Point { state, v, size, color } => crate::setup_point::setup_point(&v, size, color, w, h, state),
         Command::Secondary { s } => {
-            let planes = match i.checked_sub(1).map(|j| &commands[j]) {
+            let planes = match before {
                 Some(Command::Triangle { v, .. }) => crate::setup_tri::setup_triangle_secondary(v, &s, w, h),
                 Some(Command::Line { v, width, .. }) => crate::setup_line::setup_line_secondary(v, &s, *width, w, h),
                 _ => None,
