@@ -8,7 +8,7 @@
 
 use core::arch::x86_64::*;
 
-use crate::interp::{COLOR, Planes, SecondaryPlanes, W, Z};
+use crate::interp::{COLOR, N_ATTRS, Planes, SecondaryPlanes, W, Z};
 use crate::span::{BandTarget, PrimShader, SpanColor, Sum};
 use glimmer_state::{BlendFactor, DepthFunc};
 
@@ -40,6 +40,9 @@ enum LaneSum<'s> {
 /// The per-primitive constants of the 8-lane fragment stage.
 pub(crate) struct LaneShader<'s> {
     s: &'s PrimShader<'s>,
+    /// The primitive's attribute planes (`PrimShader::ip`) in 8 lanes each, a0, dadx, dady:
+    /// in memory, the plane evaluations take them as operands (no broadcast per step).
+    coef: [[__m256; 3]; N_ATTRS],
     depth: Option<(DepthFunc, bool, DepthFormat)>,
     color: LaneColor<'s>,
     blend: Option<(BlendFactor, BlendFactor)>,
@@ -47,7 +50,7 @@ pub(crate) struct LaneShader<'s> {
 
 impl<'s> LaneShader<'s> {
     /// The fragment stage of `s`, or None for what it does not handle.
-    #[inline]
+    #[target_feature(enable = "avx2,fma")]
     pub(crate) fn new(s: &'s PrimShader<'s>) -> Option<LaneShader<'s>> {
         let depth = match s.depth {
             None => None,
@@ -63,7 +66,9 @@ impl<'s> LaneShader<'s> {
             SpanColor::Perspective(Sum::Bias(b)) => LaneColor::Perspective(LaneSum::Bias(b)),
             SpanColor::Perspective(Sum::Planes(p)) => LaneColor::Perspective(LaneSum::Planes(p)),
         };
-        Some(LaneShader { s, depth, color, blend: s.blend })
+        let ip = s.ip;
+        let coef = core::array::from_fn(|k| [_mm256_set1_ps(ip.a0[k]), _mm256_set1_ps(ip.dadx[k]), _mm256_set1_ps(ip.dady[k])]);
+        Some(LaneShader { s, coef, depth, color, blend: s.blend })
     }
 
     /// Whether the primitive blends, and whether its colour sum has secondary-colour planes:
@@ -84,8 +89,9 @@ fn lanes_of(bits: u32) -> __m256i {
 
 /// Attribute plane `k` of the primitive at the lanes' pixel centres: `fma(dady, y, fma(dadx, x, a0))`.
 #[target_feature(enable = "avx2,fma")]
-fn plane(s: &PrimShader, k: usize, xs: __m256, ys: __m256) -> __m256 {
-    plane_of(s.ip, k, xs, ys)
+fn plane(b: &LaneShader, k: usize, xs: __m256, ys: __m256) -> __m256 {
+    let [a0, dadx, dady] = &b.coef[k];
+    _mm256_fmadd_ps(*dady, ys, _mm256_fmadd_ps(*dadx, xs, *a0))
 }
 
 /// Plane `k` of `ip` at the lanes' pixel centres.
@@ -191,12 +197,11 @@ fn secondary_terms(sp: &SecondaryPlanes, xs: __m256, ys: __m256, oow: __m256) ->
 /// `SECONDARY`: as [`LaneShader::variant`] says (without, secondary planes are not read).
 #[target_feature(enable = "avx2,fma")]
 fn colors<const SECONDARY: bool>(b: &LaneShader, xs: __m256, ys: __m256) -> __m256i {
-    let s = b.s;
     match b.color {
         LaneColor::Constant(c) => _mm256_set1_epi32(c as i32),
         LaneColor::Perspective(sum) => {
-            let oow = _mm256_div_ps(_mm256_set1_ps(1.0), plane(s, W, xs, ys));
-            let mut c = [0, 1, 2, 3].map(|ch| _mm256_mul_ps(plane(s, COLOR + ch, xs, ys), oow));
+            let oow = _mm256_div_ps(_mm256_set1_ps(1.0), plane(b, W, xs, ys));
+            let mut c = [0, 1, 2, 3].map(|ch| _mm256_mul_ps(plane(b, COLOR + ch, xs, ys), oow));
             match sum {
                 LaneSum::None => {}
                 LaneSum::Bias(bias) => {
@@ -226,7 +231,7 @@ fn colors<const SECONDARY: bool>(b: &LaneShader, xs: __m256, ys: __m256) -> __m2
 /// and the depths to store (the passing fragments' where `old` was).
 #[target_feature(enable = "avx2,fma")]
 fn depth_stage(b: &LaneShader, func: DepthFunc, format: DepthFormat, xs: __m256, ys: __m256, old: __m256i, live: __m256i) -> (__m256i, __m256i) {
-    let z = depth_to_unorm(plane(b.s, Z, xs, ys), format);
+    let z = depth_to_unorm(plane(b, Z, xs, ys), format);
     let live = _mm256_and_si256(live, depth_pass(func, z, old));
     (live, _mm256_blendv_epi8(old, z, live))
 }

@@ -362,7 +362,8 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
 fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, small: SmallBoxes) {
     #[cfg(target_arch = "x86_64")]
     if let SmallBoxes::Blocks(BlocksToken(())) = small
-        && let Some(lanes) = crate::avx2_fragment::LaneShader::new(shader)
+        // SAFETY: a BlocksToken exists only where the CPU has AVX2 and FMA.
+        && let Some(lanes) = unsafe { crate::avx2_fragment::LaneShader::new(shader) }
     {
         return match lanes.variant() {
             (false, false) => rows_avx2::<A, N, false, false>(t, r, planes, shader, &lanes),
