@@ -24,9 +24,9 @@ pub(crate) const BLOCK_WIDTH: i32 = 16;
 const LANE_COL: [i32; 8] = [0, 1, 2, 3, 0, 1, 2, 3];
 const LANE_ROW: [i32; 8] = [0, 0, 0, 0, 1, 1, 1, 1];
 
-/// Draw the pixels of `r` (at most [`BLOCK_WIDTH`] wide; every edge value within i32 as `small_fits_i32`
-/// checks) covered by `planes`, or return false, drawing nothing, for what this kernel does
-/// not handle.
+/// Draw the pixels of `r` (at most [`BLOCK_WIDTH`] wide; every edge value within i32, as
+/// `small_fits_i32` checks) covered by `planes`, or return false, drawing nothing, for what
+/// this kernel does not handle.
 ///
 /// # Safety
 /// The CPU must have AVX2 and FMA.
@@ -52,7 +52,6 @@ pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Re
 fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &LaneShader) {
     let xq = r.x0 & !3;
     let quads = ((r.x1 - xq) >> 2) + 1;
-
     // Edge e of lane (i, j) of the block at column x, row y: E = row_e(y) + dcdy·j − dcdx·i
     // with row_e(y) = c + dcdy·y − dcdx·x; inside where E > 0, i.e. where
     // off − row < 0 with off = dcdx·i − dcdy·j (the sign test of draw_small).
