@@ -86,48 +86,51 @@ impl StateShader {
 #[multiversion(targets("x86_64+avx2+fma"))]
 pub(crate) fn run_tile(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader]) {
     if target_cfg_f!(target_feature = "fma") {
-        run_tile_with::<HardFma>(t, rect, list, ops, shaders, SmallBoxes::fastest())
+        run_tile_with::<HardFma>(t, rect, list, ops, shaders, Kernels::fastest())
     } else {
-        run_tile_with::<SoftFma>(t, rect, list, ops, shaders, SmallBoxes::Lanes)
+        run_tile_with::<SoftFma>(t, rect, list, ops, shaders, Kernels::Portable)
     }
 }
 
-/// How boxes of up to [`SMALL_WIDTH`] pixels are drawn.
+/// Which kernels draw: the portable ones (with or without the small-box path), or the AVX2
+/// ones where they apply.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub(crate) enum SmallBoxes {
-    /// By the span walk, like larger ones (tests compare the other two with it).
+pub(crate) enum Kernels {
+    /// Every box by the span walk, small ones too (tests compare the others with it).
     #[cfg_attr(not(test), allow(dead_code))]
-    Walk,
-    /// By [`draw_small`]: lane masks over aligned quads.
-    Lanes,
-    /// By the AVX2 kernel in 4×2 blocks ([`crate::small_block`]), falling back to
-    /// [`draw_small`] for what it does not handle. Only made by [`SmallBoxes::fastest`],
-    /// when the CPU has AVX2 and FMA.
+    SpanWalkOnly,
+    /// The portable kernels: boxes of up to [`SMALL_WIDTH`] pixels by [`draw_small`] (lane
+    /// masks over aligned quads), larger ones by the span walk.
+    Portable,
+    /// The AVX2 fragment stage ([`crate::avx2_fragment`]): boxes of up to 16 pixels in 4×2
+    /// blocks ([`crate::small_block`]), larger ones by the span walk in rows of 8; the
+    /// portable kernels for what it does not handle. Only made by [`Kernels::fastest`], when
+    /// the CPU has AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
-    Blocks(BlocksToken),
+    Avx2(Avx2Token),
 }
 
-/// Proof that the CPU has AVX2 and FMA (only [`SmallBoxes::fastest`] makes one).
+/// Proof that the CPU has AVX2 and FMA (only [`Kernels::fastest`] makes one).
 #[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
-pub(crate) struct BlocksToken(());
+pub(crate) struct Avx2Token(());
 
-impl SmallBoxes {
-    /// The AVX2 block kernel where the CPU has AVX2 and FMA (a cached feature test), else
-    /// the lane masks.
+impl Kernels {
+    /// The AVX2 kernels where the CPU has AVX2 and FMA (a cached feature test), else the
+    /// portable ones.
     #[inline]
-    pub(crate) fn fastest() -> SmallBoxes {
+    pub(crate) fn fastest() -> Kernels {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-            return SmallBoxes::Blocks(BlocksToken(()));
+            return Kernels::Avx2(Avx2Token(()));
         }
-        SmallBoxes::Lanes
+        Kernels::Portable
     }
 }
 
-/// `small`: how small boxes are drawn.
+/// `kernels`: which kernels draw.
 #[inline(always)]
-fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], small: SmallBoxes) {
+fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], kernels: Kernels) {
     for &i in list {
         let i = i as usize;
         match &ops[i] {
@@ -143,7 +146,7 @@ fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &
                     (PrimColor::Smooth(SumTerm::Planes), Some(Op::Secondary(s))) => Some(s),
                     _ => None,
                 };
-                draw_prim::<A>(t, r, p, sh, secondary, small)
+                draw_prim::<A>(t, r, p, sh, secondary, kernels)
             }
             Op::Secondary(_) | Op::Nothing => {}
         }
@@ -231,7 +234,7 @@ fn draw_prim<A: MulAdd>(
     prim: &Prim,
     sh: &StateShader,
     secondary: Option<&SecondaryPlanes>,
-    small: SmallBoxes,
+    kernels: Kernels,
 ) {
     let color = match prim.color() {
         PrimColor::Constant(c) => SpanColor::Constant(c),
@@ -244,9 +247,9 @@ fn draw_prim<A: MulAdd>(
     // Triangles have 3 edges, lines 4, points none (their box is the coverage): a fixed
     // count keeps the edges in registers.
     match prim.shape {
-        Shape::Triangle => draw_edges::<A, 3>(t, r, &prim.edges::<3>(), &shader, small),
-        Shape::LineXMajor | Shape::LineYMajor => draw_edges::<A, 4>(t, r, &prim.edges::<4>(), &shader, small),
-        Shape::Box => draw_rows::<A, 0>(t, r, &[], &shader, small),
+        Shape::Triangle => draw_edges::<A, 3>(t, r, &prim.edges::<3>(), &shader, kernels),
+        Shape::LineXMajor | Shape::LineYMajor => draw_edges::<A, 4>(t, r, &prim.edges::<4>(), &shader, kernels),
+        Shape::Box => draw_rows::<A, 0>(t, r, &[], &shader, kernels),
     }
 }
 
@@ -254,27 +257,27 @@ fn draw_prim<A: MulAdd>(
 /// [`draw_small`], larger ones by [`draw_rows`]; both cover exactly the pixels where every
 /// edge function is positive.
 #[inline(always)]
-fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, small: SmallBoxes) {
+fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, kernels: Kernels) {
     let width = r.x1 - r.x0 + 1;
     // Columns from the aligned quad holding r.x0.
     let quads = ((r.x0 & 3) + width + 3) >> 2;
     #[cfg(target_arch = "x86_64")]
-    if let SmallBoxes::Blocks(BlocksToken(())) = small
+    if let Kernels::Avx2(Avx2Token(())) = kernels
         && width <= crate::small_block::BLOCK_WIDTH
         && small_fits_i32(planes, r, 4 * quads)
-        // SAFETY: a BlocksToken exists only where the CPU has AVX2 and FMA.
+        // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
         && unsafe { crate::small_block::draw_small_blocks(t, r, planes, shader) }
     {
         return;
     }
-    if small != SmallBoxes::Walk && width <= SMALL_WIDTH && small_fits_i32(planes, r, 4 * quads) {
+    if kernels != Kernels::SpanWalkOnly && width <= SMALL_WIDTH && small_fits_i32(planes, r, 4 * quads) {
         match quads {
             1 => draw_small::<A, N, 1, 4>(t, r, planes, shader),
             2 => draw_small::<A, N, 2, 8>(t, r, planes, shader),
             _ => draw_small::<A, N, 3, 12>(t, r, planes, shader),
         }
     } else {
-        draw_rows::<A, N>(t, r, planes, shader, small)
+        draw_rows::<A, N>(t, r, planes, shader, kernels)
     }
 }
 
@@ -356,13 +359,13 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
     }
 }
 
-/// The rows of `r` covered by the `N` edges `planes`, as spans; with a [`BlocksToken`],
+/// The rows of `r` covered by the `N` edges `planes`, as spans; with an [`Avx2Token`],
 /// shaded by the AVX2 fragment stage when it handles the primitive.
 #[inline(always)]
-fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, small: SmallBoxes) {
+fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, kernels: Kernels) {
     #[cfg(target_arch = "x86_64")]
-    if let SmallBoxes::Blocks(BlocksToken(())) = small
-        // SAFETY: a BlocksToken exists only where the CPU has AVX2 and FMA.
+    if let Kernels::Avx2(Avx2Token(())) = kernels
+        // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
         && let Some(lanes) = unsafe { crate::avx2_fragment::LaneShader::new(shader) }
     {
         return match lanes.variant() {
@@ -372,7 +375,7 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[P
             (true, true) => rows_avx2::<A, N, true, true>(t, r, planes, shader, &lanes),
         };
     }
-    let _ = small;
+    let _ = kernels;
     walk_rows(t, r, planes, |t, start, xa, n, y| {
         let mut done = 0;
         while done < n {
@@ -407,7 +410,7 @@ fn rows_avx2<A: MulAdd, const N: usize, const BLEND: bool, const SECONDARY: bool
             let len = (n - done).min(8);
             let (i, x) = (start + done, xa + done as i32);
             if i + 8 <= t.color.len() {
-                // SAFETY: `lanes` comes with a BlocksToken (draw_rows), which exists only where
+                // SAFETY: `lanes` comes with an Avx2Token (draw_rows), which exists only where
                 // the CPU has AVX2 and FMA.
                 unsafe { crate::avx2_fragment::shade_row8::<BLEND, SECONDARY>(t, lanes, i, x, y, (1u32 << len) - 1) };
             } else {
@@ -819,12 +822,12 @@ mod tests {
 
     /// Draw `ops` into a fresh 64×64 framebuffer (one band) with kernel `A`, as four 32×32
     /// tiles (so that primitives straddle tile edges); `small`: with [`draw_small`].
-    fn draw<A: MulAdd>(ops: &[Op], states: &[FragmentState], small: SmallBoxes) -> Framebuffer {
-        draw_into::<A>(ops, states, small, 64, 24)
+    fn draw<A: MulAdd>(ops: &[Op], states: &[FragmentState], kernels: Kernels) -> Framebuffer {
+        draw_into::<A>(ops, states, kernels, 64, 24)
     }
 
     /// [`draw`] into a `width`×64 framebuffer with `depth_bits` of depth.
-    fn draw_into<A: MulAdd>(ops: &[Op], states: &[FragmentState], small: SmallBoxes, width: u32, depth_bits: u32) -> Framebuffer {
+    fn draw_into<A: MulAdd>(ops: &[Op], states: &[FragmentState], kernels: Kernels, width: u32, depth_bits: u32) -> Framebuffer {
         let mut fb = Framebuffer::new(width, 64, depth_bits).unwrap();
         let shaders: Vec<StateShader> = states.iter().map(|st| StateShader::new(st, width as i32, 64, depth_bits)).collect();
         let (color, depth) = fb.color_and_depth_mut();
@@ -832,7 +835,7 @@ mod tests {
         let list: Vec<u32> = (0..ops.len() as u32).filter(|&i| matches!(ops[i as usize], Op::Prim(_))).collect();
         for (x0, y0) in [(0, 0), (32, 0), (0, 32), (32, 32)] {
             let tile = Rect { x0, y0, x1: (x0 + 31).min(width as i32 - 1), y1: y0 + 31 };
-            run_tile_with::<A>(&mut t, tile, &list, ops, &shaders, small);
+            run_tile_with::<A>(&mut t, tile, &list, ops, &shaders, kernels);
         }
         fb
     }
@@ -919,8 +922,8 @@ mod tests {
                 }
             }
             let ops = set_up(&commands, &states);
-            let small = draw::<HardFma>(&ops, &states, SmallBoxes::Lanes);
-            let walk = draw::<HardFma>(&ops, &states, SmallBoxes::Walk);
+            let small = draw::<HardFma>(&ops, &states, Kernels::Portable);
+            let walk = draw::<HardFma>(&ops, &states, Kernels::SpanWalkOnly);
             proptest::prop_assert!(small.color().iter().any(|&p| p != [0; 4]));
             proptest::prop_assert!(small == walk, "the small-box path and the span walk differ");
         }
@@ -968,14 +971,14 @@ mod tests {
 
         /// The AVX2 kernels (4×2 blocks for small boxes, rows of 8 for the span walk) draw
         /// exactly what the portable span walk and lane-mask path draw: random triangles and
-        /// lines (0.3 to 80 pixels) with every depth function,
-        /// depth writes on and off, 16- and 24-bit depth, flat and smooth colours, colour sum
-        /// with zero and non-zero secondary colours (the latter declined), colour masks, a
-        /// scissor box, and a framebuffer 61 pixels wide (quads past its right edge declined).
+        /// lines (0.3 to 80 pixels) with every depth function, depth writes on and off, 16-
+        /// and 24-bit depth, flat and smooth colours, colour sum with zero and non-zero
+        /// secondary colours, colour masks, every blend factor, a scissor box, and a
+        /// framebuffer 61 pixels wide (quads past its right edge declined).
         #[test]
-        fn block_kernel_matches_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
-            let small = SmallBoxes::fastest();
-            if small == SmallBoxes::Lanes {
+        fn avx2_kernels_match_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
+            let avx2 = Kernels::fastest();
+            if avx2 == Kernels::Portable {
                 eprintln!("no AVX2 and FMA on this CPU: the block kernel is not used here");
                 return Ok(());
             }
@@ -1001,9 +1004,9 @@ mod tests {
                 }
             }
             let ops = set_up(&commands, &states);
-            let blocks = draw_into::<HardFma>(&ops, &states, small, width, depth_bits);
-            let lanes = draw_into::<HardFma>(&ops, &states, SmallBoxes::Lanes, width, depth_bits);
-            let walk = draw_into::<HardFma>(&ops, &states, SmallBoxes::Walk, width, depth_bits);
+            let blocks = draw_into::<HardFma>(&ops, &states, avx2, width, depth_bits);
+            let lanes = draw_into::<HardFma>(&ops, &states, Kernels::Portable, width, depth_bits);
+            let walk = draw_into::<HardFma>(&ops, &states, Kernels::SpanWalkOnly, width, depth_bits);
             proptest::prop_assert!(blocks.color().iter().filter(|&&p| p != [0; 4]).count() > 20);
             proptest::prop_assert!(lanes == walk, "the lane-mask path and the span walk differ");
             proptest::prop_assert!(blocks == walk, "the AVX2 kernels and the portable span walk differ");
@@ -1030,8 +1033,8 @@ mod tests {
         let ops = set_up(&commands, &states);
         assert!(ops.iter().filter(|o| matches!(o, Op::Prim(_))).count() > 500);
         assert!(ops.iter().filter(|o| matches!(o, Op::Secondary(_))).count() > 120);
-        let soft = draw::<SoftFma>(&ops, &states, SmallBoxes::Lanes);
-        let hard = draw::<HardFma>(&ops, &states, SmallBoxes::fastest());
+        let soft = draw::<SoftFma>(&ops, &states, Kernels::Portable);
+        let hard = draw::<HardFma>(&ops, &states, Kernels::fastest());
         assert!(soft.color().iter().filter(|&&p| p != [0; 4]).count() > 3000);
         assert!(soft == hard, "the portable and FMA kernels differ");
     }
