@@ -15,8 +15,8 @@
 //! A chunk is drawn as a [`RenderJob`]: the raster thread claims its bands one at a time, and
 //! so does the application thread when it has to wait for the chunk (to hand over the next one,
 //! or to read pixels) — instead of sleeping. Two threads for two cores, and no thread pool to
-//! wake per chunk; the frame's last chunk, drawn at glFinish while nothing else runs, goes
-//! through rayon's pool (`Scene::render`), which also sets up and bins it in parallel.
+//! wake per chunk. The frame's last chunk, drawn at glFinish while nothing else runs, is
+//! binned on the application thread and drawn on rayon's pool (`Scene::render`).
 
 use std::panic::AssertUnwindSafe;
 use std::sync::mpsc::{Receiver, Sender, channel};

@@ -216,13 +216,7 @@ mod tests {
     fn vector_triangle_planes_match_scalar_ones() {
         use crate::command::SetupVertex;
         use glam::Vec4;
-        let mut seed = 0x9e37_79b9u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed >> 8) as f32 / (1u32 << 24) as f32
-        };
+        let mut rnd = crate::test_rng::xorshift(0x9e37_79b9);
         let mut checked = 0;
         for case in 0..4000 {
             let scale = [1.0, 1e-12, 1e6, 0.0][case % 4];

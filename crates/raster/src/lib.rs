@@ -52,6 +52,8 @@ mod shared_render;
 #[cfg(target_arch = "x86_64")]
 mod small_block;
 mod span;
+#[cfg(test)]
+mod test_rng;
 pub mod vertex;
 
 pub use fragment::{color_to_unorm8, depth_to_unorm};

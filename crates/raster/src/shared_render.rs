@@ -9,7 +9,7 @@
 
 use std::any::Any;
 use std::panic::{AssertUnwindSafe, catch_unwind, resume_unwind};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 use crate::Scene;
@@ -33,8 +33,7 @@ pub struct RenderJob {
     /// The next band to claim, and how many are drawn.
     next: AtomicUsize,
     done: AtomicUsize,
-    /// Set when drawing a band panicked (a bug): `finish` re-raises the panic.
-    panicked: AtomicBool,
+    /// The first panic while drawing a band (a bug): `finish` raises it again.
     panic: Mutex<Option<Box<dyn Any + Send>>>,
 }
 
@@ -65,7 +64,6 @@ impl Scene {
             bands,
             next: AtomicUsize::new(0),
             done: AtomicUsize::new(0),
-            panicked: AtomicBool::new(false),
             panic: Mutex::new(None),
         }
     }
@@ -98,10 +96,7 @@ impl RenderJob {
             };
             let drawn = catch_unwind(AssertUnwindSafe(|| self.scene.run_band(&self.geom, ty, color, depth)));
             if let Err(payload) = drawn {
-                self.panicked.store(true, Ordering::Relaxed);
-                if let Ok(mut slot) = self.panic.lock() {
-                    slot.get_or_insert(payload);
-                }
+                self.panic.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(payload);
             }
             self.done.fetch_add(1, Ordering::Release);
         }
@@ -110,9 +105,8 @@ impl RenderJob {
     /// Draw what is left, wait until every band is drawn and every other handle to the job
     /// is dropped, and give back the (emptied) scene and the framebuffer. A panic while
     /// drawing a band is raised again here.
-    pub fn finish(job: Arc<RenderJob>) -> (Scene, Framebuffer) {
+    pub fn finish(mut job: Arc<RenderJob>) -> (Scene, Framebuffer) {
         job.help();
-        let mut job = job;
         let mut spins = 0u32;
         let mut job = loop {
             if job.done.load(Ordering::Acquire) == job.bands {
@@ -129,9 +123,8 @@ impl RenderJob {
                 std::thread::yield_now();
             }
         };
-        if job.panicked.load(Ordering::Relaxed) {
-            let payload = job.panic.lock().ok().and_then(|mut p| p.take());
-            resume_unwind(payload.unwrap_or_else(|| Box::new("a band panicked")));
+        if let Some(payload) = job.panic.get_mut().unwrap_or_else(|p| p.into_inner()).take() {
+            resume_unwind(payload);
         }
         job.scene.finish();
         (job.scene, job.fb)

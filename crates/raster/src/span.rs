@@ -778,6 +778,7 @@ fn intersect(a: Rect, b: Rect) -> Option<Rect> {
 mod tests {
     use super::*;
     use crate::RasterVertex;
+    use crate::test_rng::xorshift;
     use crate::fixed::floor_div;
     use crate::command::Command;
     use glam::Vec4;
@@ -856,13 +857,30 @@ mod tests {
         }
     }
 
-    fn xorshift(mut seed: u32) -> impl FnMut() -> f32 {
-        move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed >> 8) as f32 / (1u32 << 24) as f32
+    /// `n` random triangles (85 %) and lines anywhere in and around four 32×32 tiles, cycling
+    /// through `states`, `size(rnd)` pixels across, with zero secondary colours at a share of
+    /// `zero_share`; each followed by its secondary-colour command when it needs one.
+    fn random_commands(states: &[FragmentState], seed: u32, n: usize, size: impl Fn(&mut dyn FnMut() -> f32) -> f32, zero_share: f32) -> Vec<Command> {
+        let mut rnd = xorshift(seed);
+        let mut commands = Vec::new();
+        for i in 0..n {
+            let (state, st) = (i % states.len(), &states[i % states.len()]);
+            let size = size(&mut rnd);
+            let (cx, cy) = (rnd() * 72.0 - 4.0, rnd() * 72.0 - 4.0);
+            let zero = rnd() < zero_share;
+            if rnd() < 0.85 {
+                let v: [RasterVertex; 3] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+                let (c, s) = Command::triangle(st, state as u32, &v);
+                commands.push(c);
+                commands.extend(s);
+            } else {
+                let v: [RasterVertex; 2] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+                let (c, s) = Command::line(st, state as u32, &v, 1.0 + (rnd() * 3.0).floor());
+                commands.push(c);
+                commands.extend(s);
+            }
         }
+        commands
     }
 
     /// Fragment states for the kernel tests: depth functions, colour sum, blending, flat.
@@ -902,25 +920,7 @@ mod tests {
         #[test]
         fn small_path_matches_span_walk(seed in 1u32.., n in 20usize..300) {
             let states = test_states();
-            let mut rnd = xorshift(seed);
-            let mut commands = Vec::new();
-            for i in 0..n {
-                let (state, st) = (i % states.len(), &states[i % states.len()]);
-                let size = 0.3 + rnd() * 14.0;
-                let (cx, cy) = (rnd() * 72.0 - 4.0, rnd() * 72.0 - 4.0);
-                let zero = rnd() < 0.5;
-                if rnd() < 0.85 {
-                    let v: [RasterVertex; 3] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
-                    let (c, s) = Command::triangle(st, state as u32, &v);
-                    commands.push(c);
-                    commands.extend(s);
-                } else {
-                    let v: [RasterVertex; 2] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
-                    let (c, s) = Command::line(st, state as u32, &v, 1.0 + (rnd() * 3.0).floor());
-                    commands.push(c);
-                    commands.extend(s);
-                }
-            }
+            let commands = random_commands(&states, seed, n, |rnd| 0.3 + rnd() * 14.0, 0.5);
             let ops = set_up(&commands, &states);
             let small = draw::<HardFma>(&ops, &states, Kernels::Portable);
             let walk = draw::<HardFma>(&ops, &states, Kernels::SpanWalkOnly);
@@ -979,30 +979,13 @@ mod tests {
         fn avx2_kernels_match_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
             let avx2 = Kernels::fastest();
             if avx2 == Kernels::Portable {
-                eprintln!("no AVX2 and FMA on this CPU: the block kernel is not used here");
+                eprintln!("no AVX2 and FMA on this CPU: the AVX2 kernels are not used here");
                 return Ok(());
             }
             let states = block_states();
-            let mut rnd = xorshift(seed);
-            let mut commands = Vec::new();
-            for i in 0..n {
-                let (state, st) = (i % states.len(), &states[i % states.len()]);
-                // Mostly small boxes (the block kernel), some long spans (the row kernel).
-                let size = if rnd() < 0.75 { 0.3 + rnd() * 24.0 } else { 20.0 + rnd() * 60.0 };
-                let (cx, cy) = (rnd() * 72.0 - 4.0, rnd() * 72.0 - 4.0);
-                let zero = rnd() < 0.7;
-                if rnd() < 0.85 {
-                    let v: [RasterVertex; 3] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
-                    let (c, s) = Command::triangle(st, state as u32, &v);
-                    commands.push(c);
-                    commands.extend(s);
-                } else {
-                    let v: [RasterVertex; 2] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
-                    let (c, s) = Command::line(st, state as u32, &v, 1.0 + (rnd() * 3.0).floor());
-                    commands.push(c);
-                    commands.extend(s);
-                }
-            }
+            // Mostly small boxes (the block kernel), some long spans (the row kernel).
+            let size = |rnd: &mut dyn FnMut() -> f32| if rnd() < 0.75 { 0.3 + rnd() * 24.0 } else { 20.0 + rnd() * 60.0 };
+            let commands = random_commands(&states, seed, n, size, 0.7);
             let ops = set_up(&commands, &states);
             let blocks = draw_into::<HardFma>(&ops, &states, avx2, width, depth_bits);
             let lanes = draw_into::<HardFma>(&ops, &states, Kernels::Portable, width, depth_bits);

@@ -370,17 +370,21 @@ fn scene_reuse_and_is_empty() {
     assert_eq!(f.pixel(3, 3), [255, 0, 0, 255]);
 }
 
-/// Pseudo-random overlapping blended triangles over several tiles: the image must not depend
-/// on the number of threads.
-#[test]
-fn thread_count_does_not_change_the_image() {
-    let mut rng = 7u32;
-    let mut rnd = move || {
+/// Xorshift32 from `seed` (non-zero): values in [0, 1].
+fn xorshift(mut rng: u32) -> impl FnMut() -> f32 {
+    move || {
         rng ^= rng << 13;
         rng ^= rng >> 17;
         rng ^= rng << 5;
         rng as f32 / u32::MAX as f32
-    };
+    }
+}
+
+/// Pseudo-random overlapping blended triangles over several tiles: the image must not depend
+/// on the number of threads.
+#[test]
+fn thread_count_does_not_change_the_image() {
+    let mut rnd = xorshift(7);
     let mut scene_data = Vec::new();
     for _ in 0..400 {
         let v: [RasterVertex; 3] = std::array::from_fn(|_| {
@@ -418,13 +422,7 @@ fn thread_count_does_not_change_the_image() {
 fn shared_render_job_draws_what_render_draws() {
     use glimmer_raster::RenderJob;
     use std::sync::Arc;
-    let mut rng = 0x1234_5678u32;
-    let mut rnd = move || {
-        rng ^= rng << 13;
-        rng ^= rng >> 17;
-        rng ^= rng << 5;
-        rng as f32 / u32::MAX as f32
-    };
+    let mut rnd = xorshift(0x1234_5678);
     let tris: Vec<[RasterVertex; 3]> = (0..600)
         .map(|_| {
             let (cx, cy, size) = (rnd() * 300.0 - 20.0, rnd() * 400.0 - 20.0, 2.0 + rnd() * 60.0);
