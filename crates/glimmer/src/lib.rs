@@ -43,6 +43,7 @@ mod server_state;
 mod texture_units;
 mod typed_api;
 mod vertex_batch;
+mod vertex_cache;
 
 pub use capability::Capability;
 pub use command::ArrayData;

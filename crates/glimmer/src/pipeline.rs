@@ -8,6 +8,7 @@ use glimmer_raster::FragmentState;
 use glimmer_state::{LightingState, Mat4, PrimitiveMode, Vec4, VertexColors};
 
 use crate::vertex_batch::VertexBatch;
+use crate::vertex_cache::VertexCache;
 use crate::Context;
 
 /// How many independent primitives of one draw call go to the scene at a time.
@@ -27,6 +28,8 @@ pub struct PipelineCache {
     /// Geometry's reusable buffers, and identity indices for replaying display lists.
     draw: DrawScratch,
     identity: Vec<u32>,
+    /// Immediate-mode GL_TRIANGLES: each distinct vertex kept once.
+    vertices: VertexCache,
 }
 
 impl PipelineCache {
@@ -95,6 +98,15 @@ impl Context {
 
     /// Draw the whole batch as `mode` (with `indices` into it, or in order), then empty it.
     pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, indices: Option<&[u32]>) {
+        // Independent triangles sent in order, none lit yet: light each distinct vertex once.
+        // (Not quads: Mesa splits indexed quads along the other diagonal.)
+        let kept_once = indices.is_none()
+            && mode == PrimitiveMode::Triangles
+            && self.lists.nesting == 0
+            && self.batch.lit.is_empty()
+            && self.cache.vertices.deduplicate(&mut self.batch).is_some();
+        let cached = kept_once.then(|| self.cache.vertices.take_indices());
+        let indices = indices.or(cached.as_deref());
         self.light_pending();
         let batch = std::mem::take(&mut self.batch);
         let mut identity = std::mem::take(&mut self.cache.identity);
@@ -142,6 +154,9 @@ impl Context {
             }
         }
         self.cache.identity = identity;
+        if let Some(cached) = cached {
+            self.cache.vertices.restore_indices(cached);
+        }
         let mut batch = batch;
         batch.clear();
         self.batch = batch;
