@@ -22,7 +22,7 @@ pub struct Scene {
     /// The set-up form of every earlier command, in submission order.
     ops: Vec<Op>,
     /// Reused across renders: the tile bins that index `ops`.
-    bins: Bins,
+    pub(crate) bins: Bins,
     /// Reused across renders: per fragment state, what the tiles need of it.
     shaders: Vec<StateShader>,
 }

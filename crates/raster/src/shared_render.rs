@@ -30,7 +30,10 @@ pub struct RenderJob {
     depth_len: usize,
     geom: Geometry,
     bands: usize,
-    /// The next band to claim, and how many are drawn.
+    /// The bands in the order they are claimed: most operations first, so that the last
+    /// bands claimed are short ones and neither thread waits long for the other at the end.
+    order: Vec<usize>,
+    /// The next band to claim (an index into `order`), and how many are drawn.
     next: AtomicUsize,
     done: AtomicUsize,
     /// The first panic while drawing a band (a bug): `finish` raises it again.
@@ -50,6 +53,7 @@ impl Scene {
         self.prepare(&fb);
         let geom = Geometry::of(&fb);
         let bands = (geom.height as usize).div_ceil(TILE_SIZE as usize);
+        let order = self.bins.bands_by_work(bands);
         let (color, depth) = fb.color_and_depth_mut();
         let (color_len, depth_len) = (color.len(), depth.len());
         let (color, depth) = (color.as_mut_ptr(), depth.as_mut_ptr());
@@ -62,6 +66,7 @@ impl Scene {
             depth_len,
             geom,
             bands,
+            order,
             next: AtomicUsize::new(0),
             done: AtomicUsize::new(0),
             panic: Mutex::new(None),
@@ -70,14 +75,18 @@ impl Scene {
 }
 
 impl RenderJob {
+    /// Whether some band is not claimed yet (a thread calling [`RenderJob::help`] would draw).
+    pub fn has_unclaimed_bands(&self) -> bool {
+        self.next.load(Ordering::Relaxed) < self.order.len()
+    }
+
     /// Draw bands not yet claimed by another thread until none is left.
     pub fn help(&self) {
         let band_len = TILE_SIZE as usize * self.geom.width;
         loop {
-            let ty = self.next.fetch_add(1, Ordering::Relaxed);
-            if ty >= self.bands {
+            let Some(&ty) = self.order.get(self.next.fetch_add(1, Ordering::Relaxed)) else {
                 return;
-            }
+            };
             // Band `ty` counts from the end of the buffers (rasterizer row 0 is the last
             // stored row), as `Scene::execute` takes them with `rchunks`.
             let band = |len: usize| {
