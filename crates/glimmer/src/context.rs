@@ -179,13 +179,10 @@ impl Context {
         }
     }
 
-    /// Rasterize everything drawn so far into the framebuffer (after the chunk on the raster
-    /// thread, if one is in flight).
+    /// Rasterize everything drawn so far into the framebuffer (after the chunks handed to the
+    /// raster thread, if any).
     pub(crate) fn flush_scene(&mut self) {
-        self.wait_for_raster_thread();
-        if !self.scene.is_empty() {
-            self.scene.render(&mut self.framebuffer);
-        }
+        self.finish_scene();
     }
 
     /// glFinish / glFlush: all drawing is complete in the framebuffer when this returns.

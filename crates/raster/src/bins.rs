@@ -24,17 +24,6 @@ impl Bins {
         }
     }
 
-    /// The first `bands` rows of tiles, those with the most binned operations first (ties in
-    /// row order).
-    pub(crate) fn bands_by_work(&self, bands: usize) -> Vec<usize> {
-        let work = |ty: usize| -> usize {
-            self.lists.get(ty * self.tiles_x..(ty + 1) * self.tiles_x).map_or(0, |row| row.iter().map(Vec::len).sum())
-        };
-        let mut order: Vec<usize> = (0..bands).collect();
-        order.sort_by_key(|&ty| std::cmp::Reverse(work(ty)));
-        order
-    }
-
     /// Add operation `op` to every tile that `bbox` (rasterizer coordinates, clipped) touches.
     #[inline]
     pub(crate) fn add(&mut self, op: u32, bbox: Rect) {
@@ -52,29 +41,5 @@ impl Bins {
                 self.lists[ty * self.tiles_x + tx].push(op);
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Bands are ordered by the operations binned in their tiles, most first; equal ones keep
-    /// their row order; rows past the grid count as empty.
-    #[test]
-    fn bands_with_most_operations_come_first() {
-        let mut bins = Bins::default();
-        bins.reset(3 * TILE_SIZE, 4 * TILE_SIZE);
-        let tile = |tx: i32, ty: i32| Rect { x0: tx * TILE_SIZE, y0: ty * TILE_SIZE, x1: tx * TILE_SIZE + 1, y1: ty * TILE_SIZE + 1 };
-        // Band 0: 2 operations; band 1: 0; band 2: 3 (one spans two tiles: counted in each);
-        // band 3: 2.
-        bins.add(0, tile(0, 0));
-        bins.add(1, tile(2, 0));
-        bins.add(2, Rect { x0: 10, y0: 2 * TILE_SIZE, x1: TILE_SIZE + 10, y1: 2 * TILE_SIZE + 3 });
-        bins.add(3, tile(2, 2));
-        bins.add(4, tile(1, 3));
-        bins.add(5, tile(1, 3));
-        assert_eq!(bins.bands_by_work(4), vec![2, 0, 3, 1]);
-        assert_eq!(bins.bands_by_work(5), vec![2, 0, 3, 1, 4]);
     }
 }

@@ -9,8 +9,9 @@
 //!
 //! Commands are recorded into a [`Scene`], set up once each (in chunks, as they arrive),
 //! binned into 64×64 tiles and rasterized by bands of tiles in parallel — on rayon's pool
-//! ([`Scene::render`]), or by whichever threads claim the bands of a [`RenderJob`]; every tile
-//! runs its commands in submission order, so the image does not depend on the thread count.
+//! ([`Scene::render`]), or chunk after chunk by whichever threads are free
+//! ([`BandPipeline`]); every tile runs its commands in submission order, so the image does not
+//! depend on the thread count.
 //! On x86-64 with AVX2 and FMA the fragment stage runs 8 pixels at a time (avx2_fragment.rs),
 //! with the same arithmetic as the portable one.
 //!
@@ -37,6 +38,7 @@
 
 #[cfg(target_arch = "x86_64")]
 mod avx2_fragment;
+mod band_pipeline;
 mod bins;
 mod command;
 mod fixed;
@@ -48,7 +50,6 @@ mod scene;
 mod setup_line;
 mod setup_point;
 mod setup_tri;
-mod shared_render;
 #[cfg(target_arch = "x86_64")]
 mod small_block;
 mod span;
@@ -60,5 +61,5 @@ pub use fragment::{color_to_unorm8, depth_to_unorm};
 pub use fragment_state::{FragmentState, ScissorBox};
 pub use glimmer_framebuffer::Framebuffer;
 pub use scene::Scene;
-pub use shared_render::RenderJob;
+pub use band_pipeline::BandPipeline;
 pub use vertex::RasterVertex;

@@ -22,7 +22,7 @@ pub struct Scene {
     /// The set-up form of every earlier command, in submission order.
     ops: Vec<Op>,
     /// Reused across renders: the tile bins that index `ops`.
-    pub(crate) bins: Bins,
+    bins: Bins,
     /// Reused across renders: per fragment state, what the tiles need of it.
     shaders: Vec<StateShader>,
 }
@@ -127,14 +127,19 @@ impl Scene {
         (self.states.len() - 1) as u32
     }
 
-    /// Set up the remaining commands, then bin everything in submission order, clipped to `fb`
-    /// and to each operation's scissor box. The scissor test (§4.1.2) is this clipping of
-    /// the rectangles rasterized, never a per-pixel test.
+    /// Bin everything in submission order, clipped to `fb` and to each operation's scissor
+    /// box. The scissor test (§4.1.2) is this clipping of the rectangles rasterized, never a
+    /// per-pixel test.
     pub(crate) fn prepare(&mut self, fb: &Framebuffer) {
-        let (w, h) = (fb.width() as i32, fb.height() as i32);
+        self.prepare_for(&Geometry::of(fb));
+    }
+
+    /// [`Scene::prepare`] for a framebuffer of `geom`'s size and depth bits.
+    pub(crate) fn prepare_for(&mut self, geom: &Geometry) {
+        let (w, h) = (geom.width as i32, geom.height);
         self.bins.reset(w, h);
         self.shaders.clear();
-        self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, fb.depth_bits())));
+        self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, geom.depth_bits)));
         let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
         for (index, op) in self.ops.iter_mut().enumerate() {
             match op {
@@ -261,6 +266,7 @@ fn setup_one(cmd: &Command, before: Option<&Command>, states: &[FragmentState]) 
     prim.map_or(Op::Nothing, Op::Prim)
 }
 
+#[derive(Clone, Copy)]
 pub(crate) struct Geometry {
     pub width: usize,
     pub height: i32,

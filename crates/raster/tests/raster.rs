@@ -415,15 +415,16 @@ fn thread_count_does_not_change_the_image() {
     }
 }
 
-/// A scene drawn as a shared [`RenderJob`] — bands claimed by 1 to 4 threads, the last one
-/// finishing it — gives the image of `Scene::render`, with and without a depth buffer, and
-/// gives back an empty scene.
+/// Scenes submitted to a [`BandPipeline`] as successive chunks — drawn by the submitting
+/// thread alone or helped by 1 to 3 raster threads, with and without a depth buffer, and
+/// across a detach and a new attach — give the image of rendering each chunk in turn with
+/// `Scene::render`, and come back empty for reuse.
 #[test]
-fn shared_render_job_draws_what_render_draws() {
-    use glimmer_raster::RenderJob;
+fn band_pipeline_draws_what_render_draws_chunk_after_chunk() {
+    use glimmer_raster::BandPipeline;
     use std::sync::Arc;
     let mut rnd = xorshift(0x1234_5678);
-    let tris: Vec<[RasterVertex; 3]> = (0..600)
+    let tris: Vec<[RasterVertex; 3]> = (0..900)
         .map(|_| {
             let (cx, cy, size) = (rnd() * 300.0 - 20.0, rnd() * 400.0 - 20.0, 2.0 + rnd() * 60.0);
             std::array::from_fn(|_| {
@@ -431,11 +432,14 @@ fn shared_render_job_draws_what_render_draws() {
             })
         })
         .collect();
-    // 385 rows: six full bands and a partial one.
-    let fill = |depth_bits: u32| {
+    // Chunks of 0..7 × 60 triangles (order-dependent: blending, depth tests), the first with
+    // a clear. 385 rows: six full bands and a partial one.
+    let chunk = |c: usize| {
         let mut s = GlScene::new(385);
-        s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
-        for (i, v) in tris.iter().enumerate() {
+        if c == 0 {
+            s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
+        }
+        for (i, v) in tris.iter().enumerate().skip(c * 60).take(60 + 60 * (c % 7)) {
             let st = FragmentState {
                 depth_test: i % 4 != 0,
                 blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
@@ -443,26 +447,48 @@ fn shared_render_job_draws_what_render_draws() {
             };
             s.triangle(&st, *v);
         }
-        (s.scene, Framebuffer::new(261, 385, depth_bits).unwrap())
+        s.scene
     };
+    const CHUNKS: usize = 9;
     for depth_bits in [24, 0] {
-        let (mut scene, mut expected) = fill(depth_bits);
-        scene.render(&mut expected);
+        let mut expected = Framebuffer::new(261, 385, depth_bits).unwrap();
+        for c in 0..CHUNKS {
+            chunk(c).render(&mut expected);
+        }
         assert!(expected.color().iter().filter(|p| **p != expected.color()[0]).count() > 20_000, "the scene draws something");
         for helpers in 0..4 {
-            let (scene, fb) = fill(depth_bits);
-            let job = Arc::new(scene.into_job(fb));
+            let pipeline = Arc::new(BandPipeline::new());
             let threads: Vec<_> = (0..helpers)
                 .map(|_| {
-                    let job = Arc::clone(&job);
-                    std::thread::spawn(move || job.help())
+                    let p = Arc::clone(&pipeline);
+                    std::thread::spawn(move || p.work())
                 })
                 .collect();
-            let (scene, fb) = RenderJob::finish(job);
+            let mut fb = Framebuffer::new(261, 385, depth_bits).unwrap();
+            let mut reused = 0;
+            for c in 0..CHUNKS {
+                if !pipeline.is_attached() {
+                    pipeline.attach(fb);
+                    fb = Framebuffer::new(1, 1, 0).unwrap();
+                }
+                pipeline.wait_until_pending_at_most(1);
+                for scene in pipeline.take_finished() {
+                    assert!(scene.is_empty());
+                    reused += 1;
+                }
+                pipeline.submit(chunk(c));
+                if c == 4 {
+                    // Take the pixels back in mid-frame, as a glReadPixels would.
+                    fb = pipeline.detach().expect("attached");
+                }
+            }
+            let fb = pipeline.detach().expect("attached");
+            assert!(!pipeline.is_attached());
+            pipeline.stop();
             for t in threads {
                 t.join().unwrap();
             }
-            assert!(scene.is_empty());
+            assert!(reused + pipeline.take_finished().len() > 0, "finished scenes are given back");
             assert!(fb == expected, "{helpers} helpers, {depth_bits}-bit depth: the image differs");
         }
     }
