@@ -15,10 +15,11 @@ use crate::Context;
 const PRIMITIVES_PER_PART: usize = 8192;
 
 /// Stored scene commands after which the scene is handed to the raster thread. Smaller chunks
-/// shorten the start of a frame when only this thread works and the end when only the raster
-/// works, and bound memory (16 Ki: 19.5 MB peak RSS on spheres_8lights, 4 Ki: 14.2 MB, speed
-/// within noise); each chunk costs a pass over every tile's bin list.
-const CHUNK_COMMANDS: usize = 4096;
+/// shorten the start of a frame when only this thread works, and bound memory (with 3 chunks
+/// in flight, peak RSS on mid_lists: 4 Ki 17.7 MB, 2 Ki 14.6 MB, 1 Ki 12.5 MB); each chunk
+/// costs a pass over every tile's bin list (1 Ki: mid_immediate and teapots ~4 % slower than
+/// 2 Ki, mid_lists ~8 % faster).
+const CHUNK_COMMANDS: usize = 2048;
 
 /// Per-draw invariants, rebuilt only when the state they come from changes.
 #[derive(Default)]

@@ -14,7 +14,7 @@
 //! [`Context::flush_scene`], which takes the framebuffer back first.
 //!
 //! The thread is started by the first chunk and lives as long as the context (a frame hands
-//! over a chunk every 4096 primitives: starting a thread for each would cost more than its
+//! over a chunk every 2048 primitives: starting a thread for each would cost more than its
 //! setup saves).
 
 use std::sync::Arc;
@@ -25,16 +25,17 @@ use glimmer_raster::{BandPipeline, Scene};
 
 use crate::Context;
 
-/// Chunks handed over and not yet drawn, at most: while the raster thread draws one, the next
-/// waits, so that it goes on to it without waiting for the application thread (which sets up
-/// a third meanwhile).
-const MAX_IN_FLIGHT: usize = 2;
+/// Chunks handed over and not yet drawn, at most: while the threads draw one, the next ones
+/// wait, so that they go on to them without waiting for the application thread (which sets
+/// up another meanwhile). (2 chunks of 4 Ki commands: mid_lists and spheres_8lights ~8 %
+/// slower than 3 of 2 Ki.)
+const MAX_IN_FLIGHT: usize = 3;
 
 #[derive(Default)]
 pub(crate) struct RasterThread {
     pipeline: Arc<BandPipeline>,
     worker: Option<JoinHandle<()>>,
-    /// Drawn (empty) scenes, kept for their allocations.
+    /// A drawn (empty) scene, kept for its allocations.
     spare_scenes: Vec<Scene>,
     /// Stands in (1×1) for the framebuffer while the pipeline holds it.
     placeholder: Option<Framebuffer>,
@@ -55,7 +56,9 @@ impl RasterThread {
 
     fn keep_finished(&mut self) {
         for scene in self.pipeline.take_finished() {
-            if self.spare_scenes.len() < MAX_IN_FLIGHT {
+            // One spare: enough to start the next chunk without allocating, and each
+            // scene kept is ~0.3 MB of memory.
+            if self.spare_scenes.is_empty() {
                 self.spare_scenes.push(scene);
             }
         }
