@@ -287,9 +287,7 @@ impl BandPipeline {
     /// bin or draw). A panic while drawing a band is raised again here.
     pub fn wait_until_pending_at_most(&self, max: usize) {
         loop {
-            self.help();
-            let state = self.lock();
-            let mut state = state;
+            let mut state = self.lock();
             if let Some(payload) = state.panic.take() {
                 drop(state);
                 resume_unwind(payload);
@@ -301,6 +299,7 @@ impl BandPipeline {
                 state = self.changed.wait(state).unwrap_or_else(|p| p.into_inner());
             }
             drop(state);
+            self.help();
         }
     }
 
