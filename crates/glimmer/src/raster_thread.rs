@@ -35,7 +35,7 @@ const MAX_IN_FLIGHT: usize = 3;
 pub(crate) struct RasterThread {
     pipeline: Arc<BandPipeline>,
     worker: Option<JoinHandle<()>>,
-    /// A drawn (empty) scene, kept for its allocations.
+    /// Drawn (empty) scenes, kept for their allocations.
     spare_scenes: Vec<Scene>,
     /// Stands in (1×1) for the framebuffer while the pipeline holds it.
     placeholder: Option<Framebuffer>,
@@ -56,9 +56,10 @@ impl RasterThread {
 
     fn keep_finished(&mut self) {
         for scene in self.pipeline.take_finished() {
-            // One spare: enough to start the next chunk without allocating, and each
-            // scene kept is ~0.3 MB of memory.
-            if self.spare_scenes.is_empty() {
+            // As many spares as chunks in flight: no more scenes exist at once than with
+            // none kept, and no chunk's memory is freed and faulted in again (one spare:
+            // small_triangles took ~420 page faults per frame).
+            if self.spare_scenes.len() < MAX_IN_FLIGHT {
                 self.spare_scenes.push(scene);
             }
         }
