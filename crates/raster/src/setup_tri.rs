@@ -68,6 +68,7 @@ fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFr
 /// Set up a triangle drawn with fragment state `st` (index `state`); `flat_color`: its
 /// packed colour when flat-shaded. With `secondary_stored`, its secondary-colour planes are
 /// set up separately ([`setup_triangle_secondary`]) and stored after it.
+#[inline(always)]
 pub(crate) fn setup_triangle(
     v: &[SetupVertex; 3],
     st: &FragmentState,
