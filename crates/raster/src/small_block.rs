@@ -14,7 +14,7 @@
 use core::arch::x86_64::*;
 
 use crate::avx2_fragment::{LaneShader, shade_block};
-use crate::fixed::{Plane, Rect};
+use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ORDER, Plane, Rect};
 use crate::span::{BandTarget, PrimShader};
 
 /// Widest box (in pixels) the kernel draws.
@@ -33,23 +33,86 @@ const LANE_ROW: [i32; 8] = [0, 0, 0, 0, 1, 1, 1, 1];
 #[target_feature(enable = "avx2,fma")]
 pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], s: &PrimShader) -> bool {
     let xq = r.x0 & !3;
+    // Plain loops, not `array::from_fn` (its closure is not always inlined here).
+    let mut edges = [EdgeSteps { at_origin: 0, dcdx: 0, dcdy: 0 }; N];
+    for e in 0..N {
+        let p = &planes[e];
+        edges[e] = EdgeSteps { at_origin: (p.at_row(r.y0) - p.dcdx * xq as i64) as i32, dcdx: p.dcdx as i32, dcdy: p.dcdy as i32 };
+    }
+    draw_blocks(t, r, &edges, s)
+}
+
+/// Most pixels a triangle drawn by [`draw_small_triangle`] spans, in x and in y: every edge
+/// value it needs is then far within i32 (the products below stay under 2^28).
+const SMALL_TRIANGLE_EXTENT: i32 = 32;
+
+/// [`draw_small_blocks`] for a triangle given by its fixed-point outline `xy` (positively
+/// wound, as set up), with its edge values computed in i32 straight from the vertices instead
+/// of from 64-bit planes: false, drawing nothing, for a triangle spanning more than
+/// [`SMALL_TRIANGLE_EXTENT`] pixels, a box wider than [`BLOCK_WIDTH`], or what the kernel
+/// does not handle.
+///
+/// The values are the 64-bit planes' exactly: for the edge from vertex (x₀, y₀) to (x₁, y₁),
+/// `Plane::edge` gives E(x, y) = c + dcdy·y − dcdx·x with dcdx = (y₀ − y₁)·256,
+/// dcdy = (x₀ − x₁)·256 and c = (y₀ − y₁)·x₀ − (x₀ − x₁)·y₀ + bias, so at the box origin
+/// (X, Y) E = (y₀ − y₁)·(x₀ − 256·X) − (x₀ − x₁)·(y₀ − 256·Y) + bias. Within the extent,
+/// |y₀ − y₁|, |x₀ − x₁| ≤ 2^13 and the origin lies within 4 pixels of the triangle's box, so
+/// each product is below 2^27.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA.
+#[target_feature(enable = "avx2,fma")]
+pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32; 2]; 3], s: &PrimShader) -> bool {
+    const LIMIT: i32 = SMALL_TRIANGLE_EXTENT << FIXED_ORDER;
+    let (x, y) = ([xy[0][0], xy[1][0], xy[2][0]], [xy[0][1], xy[1][1], xy[2][1]]);
+    let extent_x = x[0].max(x[1]).max(x[2]) - x[0].min(x[1]).min(x[2]);
+    let extent_y = y[0].max(y[1]).max(y[2]) - y[0].min(y[1]).min(y[2]);
+    if (extent_x > LIMIT) | (extent_y > LIMIT) | (r.x1 - r.x0 >= BLOCK_WIDTH) {
+        return false;
+    }
+    let (ox, oy) = ((r.x0 & !3) << FIXED_ORDER, r.y0 << FIXED_ORDER);
+    let mut edges = [EdgeSteps { at_origin: 0, dcdx: 0, dcdy: 0 }; 3];
+    for i in 0..3 {
+        let j = (i + 1) % 3;
+        let (dx, dy) = (y[i] - y[j], x[i] - x[j]);
+        // Plane::edge's fill-convention bias.
+        let bias = ((dx < 0) | ((dx == 0) & if BOTTOM_EDGE_RULE { dy < 0 } else { dy > 0 })) as i32;
+        edges[i] = EdgeSteps { at_origin: dx * (x[i] - ox) - dy * (y[i] - oy) + bias, dcdx: dx << FIXED_ORDER, dcdy: dy << FIXED_ORDER };
+    }
+    draw_blocks(t, r, &edges, s)
+}
+
+/// One edge function in i32 for the block loop: its value at the start of the box's first
+/// aligned quad and first row, and its change per pixel in x (−dcdx) and in y (+dcdy).
+#[derive(Clone, Copy)]
+struct EdgeSteps {
+    at_origin: i32,
+    dcdx: i32,
+    dcdy: i32,
+}
+
+/// Shade the covered blocks of `r` (at most [`BLOCK_WIDTH`] wide) given its edges, or return
+/// false for what the kernel does not handle.
+#[target_feature(enable = "avx2,fma")]
+fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &[EdgeSteps; N], s: &PrimShader) -> bool {
+    let xq = r.x0 & !3;
     let quads = ((r.x1 - xq) >> 2) + 1;
     if (xq + 4 * quads) as usize > t.width {
         return false;
     }
     let Some(shader) = LaneShader::new(s) else { return false };
     match shader.variant() {
-        (false, false) => blocks::<N, false, false>(t, r, planes, &shader),
-        (true, false) => blocks::<N, true, false>(t, r, planes, &shader),
-        (false, true) => blocks::<N, false, true>(t, r, planes, &shader),
-        (true, true) => blocks::<N, true, true>(t, r, planes, &shader),
+        (false, false) => blocks::<N, false, false>(t, r, edges, &shader),
+        (true, false) => blocks::<N, true, false>(t, r, edges, &shader),
+        (false, true) => blocks::<N, false, true>(t, r, edges, &shader),
+        (true, true) => blocks::<N, true, true>(t, r, edges, &shader),
     }
     true
 }
 
-/// The block loop of [`draw_small_blocks`], compiled per fragment-stage variant.
+/// The block loop of [`draw_blocks`], compiled per fragment-stage variant.
 #[target_feature(enable = "avx2,fma")]
-fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &LaneShader) {
+fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, r: Rect, edges: &[EdgeSteps; N], shader: &LaneShader) {
     let xq = r.x0 & !3;
     let quads = ((r.x1 - xq) >> 2) + 1;
     // Edge e of lane (i, j) of the block at column x, row y: E = row_e(y) + dcdy·j − dcdx·i
@@ -64,10 +127,9 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut Band
     let mut step_x = [0i32; N];
     let mut step_y = [0i32; N];
     for e in 0..N {
-        let p = &planes[e];
-        let (dcdx, dcdy) = (p.dcdx as i32, p.dcdy as i32);
+        let EdgeSteps { at_origin, dcdx, dcdy } = edges[e];
         off[e] = _mm256_sub_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(dcdx), col), _mm256_mullo_epi32(_mm256_set1_epi32(dcdy), row));
-        row_at[e] = (p.at_row(r.y0) - p.dcdx * xq as i64) as i32;
+        row_at[e] = at_origin;
         step_x[e] = dcdx.wrapping_mul(4);
         step_y[e] = dcdy.wrapping_mul(2);
     }

@@ -247,7 +247,18 @@ fn draw_prim<A: MulAdd>(
     // Triangles have 3 edges, lines 4, points none (their box is the coverage): a fixed
     // count keeps the edges in registers.
     match prim.shape {
-        Shape::Triangle => draw_edges::<A, 3>(t, r, &prim.edges::<3>(), &shader, kernels),
+        Shape::Triangle => {
+            // Small triangles (most of them) straight from their outline, with no 64-bit
+            // planes and fit checks.
+            #[cfg(target_arch = "x86_64")]
+            if let Kernels::Avx2(Avx2Token(())) = kernels
+                // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
+                && unsafe { crate::small_block::draw_small_triangle(t, r, &prim.xy, &shader) }
+            {
+                return;
+            }
+            draw_edges::<A, 3>(t, r, &prim.edges::<3>(), &shader, kernels)
+        }
         Shape::LineXMajor | Shape::LineYMajor => draw_edges::<A, 4>(t, r, &prim.edges::<4>(), &shader, kernels),
         Shape::Box => draw_rows::<A, 0>(t, r, &[], &shader, kernels),
     }
@@ -858,8 +869,9 @@ mod tests {
     }
 
     /// `n` random triangles (85 %) and lines anywhere in and around four 32×32 tiles, cycling
-    /// through `states`, `size(rnd)` pixels across, with zero secondary colours at a share of
-    /// `zero_share`; each followed by its secondary-colour command when it needs one.
+    /// through `states`, `size(rnd)` pixels across, a third with their vertices on the
+    /// half-pixel grid, with zero secondary colours at a share of `zero_share`; each followed
+    /// by its secondary-colour command when it needs one.
     fn random_commands(states: &[FragmentState], seed: u32, n: usize, size: impl Fn(&mut dyn FnMut() -> f32) -> f32, zero_share: f32) -> Vec<Command> {
         let mut rnd = xorshift(seed);
         let mut commands = Vec::new();
@@ -868,13 +880,23 @@ mod tests {
             let size = size(&mut rnd);
             let (cx, cy) = (rnd() * 72.0 - 4.0, rnd() * 72.0 - 4.0);
             let zero = rnd() < zero_share;
+            // A third on the half-pixel grid: horizontal and vertical edges, vertices on pixel
+            // centres and edges through them (the fill convention's cases).
+            let on_grid = rnd() < 0.33;
+            let grid = |mut v: RasterVertex| {
+                if on_grid {
+                    v.position.x = (v.position.x * 2.0).round() / 2.0;
+                    v.position.y = (v.position.y * 2.0).round() / 2.0;
+                }
+                v
+            };
             if rnd() < 0.85 {
-                let v: [RasterVertex; 3] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+                let v: [RasterVertex; 3] = std::array::from_fn(|_| grid(random_vertex(&mut rnd, cx, cy, size, zero)));
                 let (c, s) = Command::triangle(st, state as u32, &v);
                 commands.push(c);
                 commands.extend(s);
             } else {
-                let v: [RasterVertex; 2] = std::array::from_fn(|_| random_vertex(&mut rnd, cx, cy, size, zero));
+                let v: [RasterVertex; 2] = std::array::from_fn(|_| grid(random_vertex(&mut rnd, cx, cy, size, zero)));
                 let (c, s) = Command::line(st, state as u32, &v, 1.0 + (rnd() * 3.0).floor());
                 commands.push(c);
                 commands.extend(s);
