@@ -121,13 +121,11 @@ fn depth_to_unorm(z: __m256, format: DepthFormat) -> __m256i {
             _mm256_and_si256(_mm256_castps_si256(t), _mm256_set1_epi32(0xffff))
         }
         DepthFormat::Z24 => {
-            // Round to nearest, ties to even (below 2^23 by adding and subtracting 2^23; from
-            // 2^23 on every f32 is an integer), then the exact conversion of an integer below 2^24.
+            // Round to nearest, ties to even, in the current rounding mode (the portable path
+            // adds and subtracts 2^23, rounding in that mode too): t < 2^24, so the conversion
+            // is exact.
             let t = _mm256_mul_ps(z, _mm256_set1_ps(16_777_215.0));
-            let two23 = _mm256_set1_ps(8_388_608.0);
-            let rounded = _mm256_sub_ps(_mm256_add_ps(t, two23), two23);
-            let small = _mm256_cmp_ps::<_CMP_LT_OQ>(t, two23);
-            _mm256_cvttps_epi32(_mm256_blendv_ps(t, rounded, small))
+            _mm256_cvtps_epi32(t)
         }
     }
 }
