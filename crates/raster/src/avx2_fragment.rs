@@ -50,6 +50,11 @@ pub(crate) struct LaneShader<'s> {
 
 impl<'s> LaneShader<'s> {
     /// The fragment stage of `s`, or None for what it does not handle.
+    ///
+    /// Inlined, so that the caller builds it in place: returned, its 600 bytes go through a
+    /// memcpy (which LLVM's own inlining choice sometimes left in: +4 % instructions on
+    /// small_triangles).
+    #[inline]
     #[target_feature(enable = "avx2,fma")]
     pub(crate) fn new(s: &'s PrimShader<'s>) -> Option<LaneShader<'s>> {
         let depth = match s.depth {
@@ -147,38 +152,49 @@ fn depth_pass(func: DepthFunc, z: __m256i, old: __m256i) -> __m256i {
     }
 }
 
-/// The 4 pixels (4-byte values: depths or packed colours) at `i` of row 0 and, with
-/// `two_rows`, at `i − width` of row 1 (the next rasterizer row is the previous stored one).
+/// Pointers to the 4 pixels (4-byte values: depths or packed colours) at `i` of row 0 and,
+/// with `two_rows`, at `i − width` of row 1 (the next rasterizer row is the previous stored
+/// one).
+///
+/// # Safety
+/// `i + 4 ≤ s.len()`, and with `two_rows` `width ≤ i` and `4 ≤ width` (the rows do not
+/// overlap).
 #[inline(always)]
-fn block_rows<T>(s: &mut [T], i: usize, width: usize, two_rows: bool) -> (&mut [T; 4], Option<&mut [T; 4]>) {
-    let (before, from) = s.split_at_mut(i);
-    let row0 = from.first_chunk_mut::<4>().expect("4 pixels on row 0");
-    let row1 = two_rows.then(|| before[i - width..].first_chunk_mut::<4>().expect("4 pixels on row 1"));
-    (row0, row1)
+unsafe fn block_rows<T>(s: &mut [T], i: usize, width: usize, two_rows: bool) -> (*mut T, Option<*mut T>) {
+    debug_assert!(i + 4 <= s.len() && (!two_rows || (width <= i && 4 <= width)), "block outside the band");
+    let base = s.as_mut_ptr();
+    // SAFETY: both offsets are inside `s` (the caller's promise).
+    unsafe { (base.add(i), two_rows.then(|| base.add(i - width))) }
 }
 
 /// Load a block's pixels (row 1's lanes zero when it has none).
+///
+/// # Safety
+/// Each pointer addresses 4 readable values of 4 bytes.
 #[target_feature(enable = "avx2,fma")]
-fn load_block<T: Copy>(row0: &[T; 4], row1: Option<&mut [T; 4]>) -> __m256i {
+unsafe fn load_block<T: Copy>(row0: *const T, row1: Option<*mut T>) -> __m256i {
     const { assert!(size_of::<T>() == 4) };
-    // SAFETY: each row is 16 readable bytes; the loads are unaligned ones.
-    let lo = unsafe { _mm_loadu_si128(row0.as_ptr().cast()) };
+    // SAFETY: each row is 16 readable bytes (the caller's promise); unaligned loads.
+    let lo = unsafe { _mm_loadu_si128(row0.cast()) };
     let hi = match row1 {
-        Some(r) => unsafe { _mm_loadu_si128(r.as_ptr().cast()) },
+        Some(r) => unsafe { _mm_loadu_si128(r.cast_const().cast()) },
         None => _mm_setzero_si128(),
     };
     _mm256_set_m128i(hi, lo)
 }
 
 /// Store the lanes of `v` into a block's rows.
+///
+/// # Safety
+/// Each pointer addresses 4 writable values of 4 bytes for which every bit pattern is valid
+/// (u32 depths, [u8; 4] colours).
 #[target_feature(enable = "avx2,fma")]
-fn store_block<T: Copy>(row0: &mut [T; 4], row1: Option<&mut [T; 4]>, v: __m256i) {
+unsafe fn store_block<T: Copy>(row0: *mut T, row1: Option<*mut T>, v: __m256i) {
     const { assert!(size_of::<T>() == 4) };
-    // SAFETY: each row is 16 writable bytes of plain 4-byte values (u32 depths or [u8; 4]
-    // colours, for which every bit pattern is valid); the stores are unaligned ones.
-    unsafe { _mm_storeu_si128(row0.as_mut_ptr().cast(), _mm256_castsi256_si128(v)) };
+    // SAFETY: each row is 16 writable bytes (the caller's promise); unaligned stores.
+    unsafe { _mm_storeu_si128(row0.cast(), _mm256_castsi256_si128(v)) };
     if let Some(r) = row1 {
-        unsafe { _mm_storeu_si128(r.as_mut_ptr().cast(), _mm256_extracti128_si256::<1>(v)) };
+        unsafe { _mm_storeu_si128(r.cast(), _mm256_extracti128_si256::<1>(v)) };
     }
 }
 
@@ -302,8 +318,16 @@ macro_rules! color_stage {
 /// Shade the lanes `bits` of the 4×2 block at column `x` (a multiple of 4), rows `y` and
 /// `y + 1` (only `y` without `two_rows`): the span shader's depth test, depth write, colour,
 /// blending and colour mask (`BLEND`, `SECONDARY`: as [`LaneShader::variant`] says).
+///
+/// # Safety
+/// The block lies inside the band: `x + 4 ≤ t.width`, row `y` (and `y + 1` with `two_rows`)
+/// among the band's rows (the block loop's box is inside its tile, and its quads end within
+/// the framebuffer's width).
+// Not inlined into the block loop: its register pressure there costs more (+2 % instructions
+// on spheres_8lights) than the call.
+#[inline(never)]
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn shade_block<const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, b: &LaneShader, x: i32, y: i32, bits: u32, two_rows: bool) {
+pub(crate) unsafe fn shade_block<const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, b: &LaneShader, x: i32, y: i32, bits: u32, two_rows: bool) {
     let s = b.s;
     let i = t.index(x, y);
     let width = t.width;
@@ -311,20 +335,23 @@ pub(crate) fn shade_block<const BLEND: bool, const SECONDARY: bool>(t: &mut Band
     let ys = _mm256_add_ps(_mm256_set1_ps(y as f32), _mm256_setr_ps(0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0));
     let mut live = lanes_of(bits);
     if let Some((func, write, format)) = b.depth {
-        let (row0, mut row1) = block_rows(t.depth, i, width, two_rows);
-        let old = load_block(row0, row1.as_deref_mut());
+        // SAFETY (the rows' pointers, loads and stores): the block is inside the band (the
+        // caller's promise), and the depth slice has the colour slice's layout.
+        let (row0, row1) = unsafe { block_rows(t.depth, i, width, two_rows) };
+        let old = unsafe { load_block(row0, row1) };
         let (passed, new) = depth_stage(b, func, format, xs, ys, old, live);
         live = passed;
         if write {
-            store_block(row0, row1, new);
+            unsafe { store_block(row0, row1, new) };
         }
         if _mm256_testz_si256(live, live) != 0 || s.mask == 0 {
             return;
         }
     }
-    let (row0, mut row1) = block_rows(t.color, i, width, two_rows);
-    let old = load_block(row0, row1.as_deref_mut());
-    store_block(row0, row1, color_stage!(b, xs, ys, old, live));
+    // SAFETY: as for the depth rows.
+    let (row0, row1) = unsafe { block_rows(t.color, i, width, two_rows) };
+    let old = unsafe { load_block(row0, row1) };
+    unsafe { store_block(row0, row1, color_stage!(b, xs, ys, old, live)) };
 }
 
 /// Shade the lanes `bits` of the 8 pixels from band index `i` on (rasterizer x = `x` on,

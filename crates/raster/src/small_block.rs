@@ -154,7 +154,9 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut Band
             }
             let bits = _mm256_movemask_ps(_mm256_castsi256_ps(neg)) as u32 & cols(q) & rows_mask;
             if bits != 0 {
-                shade_block::<BLEND, SECONDARY>(t, shader, xq + 4 * q, y, bits, two_rows);
+                // SAFETY: the box is inside the band (a tile's part) and its quads end within
+                // the framebuffer's width (`draw_blocks` checked).
+                unsafe { shade_block::<BLEND, SECONDARY>(t, shader, xq + 4 * q, y, bits, two_rows) };
             }
         }
         for e in 0..N {
