@@ -117,21 +117,22 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut Band
     let quads = ((r.x1 - xq) >> 2) + 1;
     // Edge e of lane (i, j) of the block at column x, row y: E = row_e(y) + dcdy·j − dcdx·i
     // with row_e(y) = c + dcdy·y − dcdx·x; inside where E > 0, i.e. where
-    // off − row < 0 with off = dcdx·i − dcdy·j (the sign test of draw_small).
+    // d = off − row_e < 0 with off = dcdx·i − dcdy·j (the sign test of draw_small). d is kept
+    // per lane and stepped: +4·dcdx per quad to the right, −2·dcdy per row pair down (i32
+    // wrapping arithmetic, as the scalar form's).
     let [c0, c1, c2, c3, c4, c5, c6, c7] = LANE_COL;
     let col = _mm256_setr_epi32(c0, c1, c2, c3, c4, c5, c6, c7);
     let [r0, r1, r2, r3, r4, r5, r6, r7] = LANE_ROW;
     let row = _mm256_setr_epi32(r0, r1, r2, r3, r4, r5, r6, r7);
-    let mut off = [_mm256_setzero_si256(); N];
-    let mut row_at = [0i32; N];
-    let mut step_x = [0i32; N];
-    let mut step_y = [0i32; N];
+    let mut d_row = [_mm256_setzero_si256(); N];
+    let mut step_x = [_mm256_setzero_si256(); N];
+    let mut step_y = [_mm256_setzero_si256(); N];
     for e in 0..N {
         let EdgeSteps { at_origin, dcdx, dcdy } = edges[e];
-        off[e] = _mm256_sub_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(dcdx), col), _mm256_mullo_epi32(_mm256_set1_epi32(dcdy), row));
-        row_at[e] = at_origin;
-        step_x[e] = dcdx.wrapping_mul(4);
-        step_y[e] = dcdy.wrapping_mul(2);
+        let off = _mm256_sub_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(dcdx), col), _mm256_mullo_epi32(_mm256_set1_epi32(dcdy), row));
+        d_row[e] = _mm256_sub_epi32(off, _mm256_set1_epi32(at_origin));
+        step_x[e] = _mm256_set1_epi32(dcdx.wrapping_mul(4));
+        step_y[e] = _mm256_set1_epi32(dcdy.wrapping_mul(2));
     }
     // Lanes inside the box: bit i + 4j for column i of row j; all of them but in the first
     // and the last quad.
@@ -145,12 +146,12 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut Band
     while y <= r.y1 {
         let two_rows = y < r.y1;
         let rows_mask = if two_rows { 0xff } else { 0x0f };
-        let mut base = row_at;
+        let mut d = d_row;
         for q in 0..quads {
             let mut neg = _mm256_set1_epi32(-1);
             for e in 0..N {
-                neg = _mm256_and_si256(neg, _mm256_sub_epi32(off[e], _mm256_set1_epi32(base[e])));
-                base[e] = base[e].wrapping_sub(step_x[e]);
+                neg = _mm256_and_si256(neg, d[e]);
+                d[e] = _mm256_add_epi32(d[e], step_x[e]);
             }
             let bits = _mm256_movemask_ps(_mm256_castsi256_ps(neg)) as u32 & cols(q) & rows_mask;
             if bits != 0 {
@@ -160,7 +161,7 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut Band
             }
         }
         for e in 0..N {
-            row_at[e] = row_at[e].wrapping_add(step_y[e]);
+            d_row[e] = _mm256_sub_epi32(d_row[e], step_y[e]);
         }
         y += 2;
     }
