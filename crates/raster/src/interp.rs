@@ -132,7 +132,19 @@ impl Interp {
         let b = basis;
         let split = |v: &crate::command::SetupVertex| {
             let (p, c) = (v.position, v.primary);
-            (Vec4::new(p.z, p.w, c.x * p.w, c.y * p.w), Vec4::new(c.z * p.w, c.w * p.w, 0.0, 0.0))
+            let cw = c * p.w;
+            // (z, w, r·w, g·w) and (b·w, a·w, 0, 0) by shuffling the two vectors: written as
+            // `Vec4::new(p.z, p.w, …)`, LLVM loads z, w, r, g with one unaligned load across
+            // the vertex's two 16-byte stores, which cannot be forwarded (a stall per vertex).
+            #[cfg(target_arch = "x86_64")]
+            {
+                use core::arch::x86_64::{__m128, _mm_movehl_ps, _mm_setzero_ps, _mm_shuffle_ps};
+                let (p, cw): (__m128, __m128) = (p.into(), cw.into());
+                // SAFETY: SSE is part of the x86-64 baseline; register-only operations.
+                unsafe { (Vec4::from(_mm_shuffle_ps::<0b01_00_11_10>(p, cw)), Vec4::from(_mm_movehl_ps(_mm_setzero_ps(), cw))) }
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            (Vec4::new(p.z, p.w, cw.x, cw.y), Vec4::new(cw.z, cw.w, 0.0, 0.0))
         };
         let [(lo0, hi0), (lo1, hi1), (lo2, hi2)] = v.map(split);
         let planes = |v0: Vec4, v1: Vec4, v2: Vec4| {
