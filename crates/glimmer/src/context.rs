@@ -179,12 +179,6 @@ impl Context {
         }
     }
 
-    /// Rasterize everything drawn so far into the framebuffer (after the chunks handed to the
-    /// raster thread, if any).
-    pub(crate) fn flush_scene(&mut self) {
-        self.finish_scene();
-    }
-
     /// glFinish / glFlush: all drawing is complete in the framebuffer when this returns.
     pub fn finish(&mut self) {
         if self.outside_begin_end().is_ok() {

@@ -101,12 +101,8 @@ impl Context {
     pub(crate) fn draw_batch(&mut self, mode: PrimitiveMode, indices: Option<&[u32]>) {
         // Independent triangles sent in order, none lit yet: light each distinct vertex once.
         // (Not quads: Mesa splits indexed quads along the other diagonal.)
-        let kept_once = indices.is_none()
-            && mode == PrimitiveMode::Triangles
-            && self.lists.nesting == 0
-            && self.batch.lit.is_empty()
-            && self.cache.vertices.deduplicate(&mut self.batch).is_some();
-        let cached = kept_once.then(|| self.cache.vertices.take_indices());
+        let dedup = indices.is_none() && mode == PrimitiveMode::Triangles && self.lists.nesting == 0 && self.batch.lit.is_empty();
+        let cached = if dedup { self.cache.vertices.deduplicate(&mut self.batch) } else { None };
         let indices = indices.or(cached.as_deref());
         self.light_pending();
         let batch = std::mem::take(&mut self.batch);

@@ -91,50 +91,43 @@ impl Context {
         }
         rt.pipeline.wait_until_pending_at_most(MAX_IN_FLIGHT - 1);
         rt.keep_finished();
+        if !self.submit_scene() {
+            self.scene.render(&mut self.framebuffer);
+        }
+    }
+
+    /// Queue the stored scene as the pipeline's next chunk (attaching the framebuffer first if
+    /// the pipeline does not hold it), or return false, doing nothing, if no stand-in
+    /// framebuffer can be made (then nothing is attached: the caller renders here).
+    fn submit_scene(&mut self) -> bool {
+        let rt = &mut self.raster_thread;
         if !rt.pipeline.is_attached() {
             let placeholder = match rt.placeholder.take() {
                 Some(p) => p,
                 None => match Framebuffer::new(1, 1, 0) {
                     Ok(p) => p,
-                    Err(_) => return self.scene.render(&mut self.framebuffer),
+                    Err(_) => return false,
                 },
             };
             rt.pipeline.attach(std::mem::replace(&mut self.framebuffer, placeholder));
         }
         let spare = rt.spare_scenes.pop().unwrap_or_default();
         rt.pipeline.submit(std::mem::replace(&mut self.scene, spare));
+        true
     }
 
-    /// Draw everything stored, the chunks handed over first, and take the framebuffer back:
-    /// the rest as one more chunk, drawn by both threads, when the raster thread runs (no
-    /// thread pool to wake, whose spinning workers would then compete with the raster
-    /// thread), else on rayon's pool.
-    pub(crate) fn finish_scene(&mut self) {
-        if self.raster_thread.worker.is_some() {
-            let rt = &mut self.raster_thread;
-            if !self.scene.is_empty() {
-                if !rt.pipeline.is_attached() {
-                    let placeholder = match rt.placeholder.take() {
-                        Some(p) => p,
-                        None => match Framebuffer::new(1, 1, 0) {
-                            Ok(p) => p,
-                            Err(_) => {
-                                self.wait_for_raster_thread();
-                                return self.scene.render(&mut self.framebuffer);
-                            }
-                        },
-                    };
-                    rt.pipeline.attach(std::mem::replace(&mut self.framebuffer, placeholder));
-                }
-                let spare = rt.spare_scenes.pop().unwrap_or_default();
-                rt.pipeline.submit(std::mem::replace(&mut self.scene, spare));
-            }
-            self.wait_for_raster_thread();
-        } else {
-            self.wait_for_raster_thread();
-            if !self.scene.is_empty() {
-                self.scene.render(&mut self.framebuffer);
-            }
+    /// Rasterize everything drawn so far into the framebuffer, the chunks handed over first,
+    /// and take the framebuffer back: the rest as one more chunk, drawn by both threads, when
+    /// the raster thread runs (no thread pool to wake, whose spinning workers would then
+    /// compete with the raster thread), else on rayon's pool.
+    pub(crate) fn flush_scene(&mut self) {
+        if self.raster_thread.worker.is_some() && !self.scene.is_empty() {
+            // (If it cannot be handed over, the scene stays, and is rendered below.)
+            let _ = self.submit_scene();
+        }
+        self.wait_for_raster_thread();
+        if !self.scene.is_empty() {
+            self.scene.render(&mut self.framebuffer);
         }
     }
 

@@ -57,9 +57,10 @@ fn same(b: &VertexBatch, i: usize, j: usize) -> bool {
 
 impl VertexCache {
     /// Keep each distinct vertex of `batch` (none lit yet) once, moved to the front in order of
-    /// first use, and return the indices of the original vertices into them; or None, leaving
-    /// the batch as it is, if it is short or its first vertices repeat none.
-    pub(crate) fn deduplicate(&mut self, batch: &mut VertexBatch) -> Option<&[u32]> {
+    /// first use, and return the indices of the original vertices into them (give the vector
+    /// back with [`VertexCache::restore_indices`] for reuse); or None, leaving the batch as it
+    /// is, if it is short or its first vertices repeat none.
+    pub(crate) fn deduplicate(&mut self, batch: &mut VertexBatch) -> Option<Vec<u32>> {
         let n = batch.len();
         debug_assert!(batch.lit.is_empty(), "vertices are kept once before any is lit");
         if n < MIN_VERTICES || n > u32::MAX as usize {
@@ -108,13 +109,7 @@ impl VertexCache {
         batch.normals.truncate(kept);
         batch.colors.truncate(kept);
         batch.edge_flags.truncate(kept);
-        Some(&self.indices)
-    }
-
-    /// Take the indices [`VertexCache::deduplicate`] returned (to use while the context is
-    /// borrowed); give them back with [`VertexCache::restore_indices`].
-    pub(crate) fn take_indices(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.indices)
+        Some(std::mem::take(&mut self.indices))
     }
 
     pub(crate) fn restore_indices(&mut self, indices: Vec<u32>) {
