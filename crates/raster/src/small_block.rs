@@ -32,14 +32,23 @@ const LANE_ROW: [i32; 8] = [0, 0, 0, 0, 1, 1, 1, 1];
 /// The CPU must have AVX2 and FMA.
 #[target_feature(enable = "avx2,fma")]
 pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], s: &PrimShader) -> bool {
+    const { assert!(N <= 4) };
     let xq = r.x0 & !3;
-    // Plain loops, not `array::from_fn` (its closure is not always inlined here).
-    let mut edges = [EdgeSteps { at_origin: 0, dcdx: 0, dcdy: 0 }; N];
+    let (mut at_origin, mut dcdx, mut dcdy) = ([0i32; 4], [0i32; 4], [0i32; 4]);
     for e in 0..N {
         let p = &planes[e];
-        edges[e] = EdgeSteps { at_origin: (p.at_row(r.y0) - p.dcdx * xq as i64) as i32, dcdx: p.dcdx as i32, dcdy: p.dcdy as i32 };
+        at_origin[e] = (p.at_row(r.y0) - p.dcdx * xq as i64) as i32;
+        (dcdx[e], dcdy[e]) = (p.dcdx as i32, p.dcdy as i32);
     }
-    draw_blocks(t, r, &edges, s)
+    // SAFETY: each array is 16 readable bytes; unaligned loads.
+    let edges = unsafe {
+        EdgeLanes {
+            at_origin: _mm_loadu_si128(at_origin.as_ptr().cast()),
+            dcdx: _mm_loadu_si128(dcdx.as_ptr().cast()),
+            dcdy: _mm_loadu_si128(dcdy.as_ptr().cast()),
+        }
+    };
+    draw_blocks::<N>(t, r, edges, s)
 }
 
 /// Most pixels a triangle drawn by [`draw_small_triangle`] spans, in x and in y: every edge
@@ -59,42 +68,63 @@ const SMALL_TRIANGLE_EXTENT: i32 = 32;
 /// |y₀ − y₁|, |x₀ − x₁| ≤ 2^13 and the origin lies within 4 pixels of the triangle's box, so
 /// each product is below 2^27.
 ///
+/// The three edges are computed at once, one per lane of 128-bit vectors (lane 3 repeats
+/// vertex 2 and is unused).
+///
 /// # Safety
 /// The CPU must have AVX2 and FMA.
 #[target_feature(enable = "avx2,fma")]
 pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32; 2]; 3], s: &PrimShader) -> bool {
     const LIMIT: i32 = SMALL_TRIANGLE_EXTENT << FIXED_ORDER;
-    let (x, y) = ([xy[0][0], xy[1][0], xy[2][0]], [xy[0][1], xy[1][1], xy[2][1]]);
-    let extent_x = x[0].max(x[1]).max(x[2]) - x[0].min(x[1]).min(x[2]);
-    let extent_y = y[0].max(y[1]).max(y[2]) - y[0].min(y[1]).min(y[2]);
-    if (extent_x > LIMIT) | (extent_y > LIMIT) | (r.x1 - r.x0 >= BLOCK_WIDTH) {
+    if r.x1 - r.x0 >= BLOCK_WIDTH {
         return false;
     }
-    let (ox, oy) = ((r.x0 & !3) << FIXED_ORDER, r.y0 << FIXED_ORDER);
-    let mut edges = [EdgeSteps { at_origin: 0, dcdx: 0, dcdy: 0 }; 3];
-    for i in 0..3 {
-        let j = (i + 1) % 3;
-        let (dx, dy) = (y[i] - y[j], x[i] - x[j]);
-        // Plane::edge's fill-convention bias.
-        let bias = ((dx < 0) | ((dx == 0) & if BOTTOM_EDGE_RULE { dy < 0 } else { dy > 0 })) as i32;
-        edges[i] = EdgeSteps { at_origin: dx * (x[i] - ox) - dy * (y[i] - oy) + bias, dcdx: dx << FIXED_ORDER, dcdy: dy << FIXED_ORDER };
+    // SAFETY: `xy` is 24 readable bytes: 16 from its start, 8 from its third vertex.
+    let (v01, v22) = unsafe { (_mm_loadu_si128(xy.as_ptr().cast()), _mm_loadl_epi64(xy[2].as_ptr().cast())) };
+    // v01 = (x₀, y₀, x₁, y₁), v22 = (x₂, y₂, x₂, y₂).
+    let v22 = _mm_unpacklo_epi64(v22, v22);
+    // Lanes 0, 1 of the max (min) of every vertex: the box's (max x, max y) and (min x, min y).
+    let hi = _mm_max_epi32(v01, v22);
+    let lo = _mm_min_epi32(v01, v22);
+    let extent = _mm_sub_epi32(_mm_max_epi32(hi, _mm_shuffle_epi32::<0b01_00_11_10>(hi)), _mm_min_epi32(lo, _mm_shuffle_epi32::<0b01_00_11_10>(lo)));
+    if _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(extent, _mm_set1_epi32(LIMIT)))) & 0b11 != 0 {
+        return false;
     }
-    draw_blocks(t, r, &edges, s)
+    // x = (x₀, x₁, x₂, x₂) and y likewise; xn, yn: the next vertex's (x₁, x₂, x₀, x₀).
+    let x = _mm_castps_si128(_mm_shuffle_ps::<0b10_10_10_00>(_mm_castsi128_ps(v01), _mm_castsi128_ps(v22)));
+    let y = _mm_castps_si128(_mm_shuffle_ps::<0b11_11_11_01>(_mm_castsi128_ps(v01), _mm_castsi128_ps(v22)));
+    let xn = _mm_shuffle_epi32::<0b00_00_10_01>(x);
+    let yn = _mm_shuffle_epi32::<0b00_00_10_01>(y);
+    let (dx, dy) = (_mm_sub_epi32(y, yn), _mm_sub_epi32(x, xn));
+    // Plane::edge's fill-convention bias: 1 where dx < 0, or dx = 0 and dy < 0 (> 0 without
+    // the bottom-edge rule); the mask is −1 there, subtracted below.
+    let zero = _mm_setzero_si128();
+    let dy_side = if BOTTOM_EDGE_RULE { _mm_cmpgt_epi32(zero, dy) } else { _mm_cmpgt_epi32(dy, zero) };
+    let bias = _mm_or_si128(_mm_cmpgt_epi32(zero, dx), _mm_and_si128(_mm_cmpeq_epi32(dx, zero), dy_side));
+    let (ox, oy) = (_mm_set1_epi32((r.x0 & !3) << FIXED_ORDER), _mm_set1_epi32(r.y0 << FIXED_ORDER));
+    let at = _mm_sub_epi32(_mm_mullo_epi32(dx, _mm_sub_epi32(x, ox)), _mm_mullo_epi32(dy, _mm_sub_epi32(y, oy)));
+    let edges = EdgeLanes {
+        at_origin: _mm_sub_epi32(at, bias),
+        dcdx: _mm_slli_epi32::<{ FIXED_ORDER as i32 }>(dx),
+        dcdy: _mm_slli_epi32::<{ FIXED_ORDER as i32 }>(dy),
+    };
+    draw_blocks::<3>(t, r, edges, s)
 }
 
-/// One edge function in i32 for the block loop: its value at the start of the box's first
-/// aligned quad and first row, and its change per pixel in x (−dcdx) and in y (+dcdy).
+/// Up to 4 edge functions in i32 for the block loop, one per lane: their values at the start
+/// of the box's first aligned quad and first row, and their changes per pixel in x (−dcdx)
+/// and in y (+dcdy).
 #[derive(Clone, Copy)]
-struct EdgeSteps {
-    at_origin: i32,
-    dcdx: i32,
-    dcdy: i32,
+struct EdgeLanes {
+    at_origin: __m128i,
+    dcdx: __m128i,
+    dcdy: __m128i,
 }
 
-/// Shade the covered blocks of `r` (at most [`BLOCK_WIDTH`] wide) given its edges, or return
-/// false for what the kernel does not handle.
+/// Shade the covered blocks of `r` (at most [`BLOCK_WIDTH`] wide) given its first `N`
+/// edges, or return false for what the kernel does not handle.
 #[target_feature(enable = "avx2,fma")]
-fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &[EdgeSteps; N], s: &PrimShader) -> bool {
+fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, s: &PrimShader) -> bool {
     let xq = r.x0 & !3;
     let quads = ((r.x1 - xq) >> 2) + 1;
     if (xq + 4 * quads) as usize > t.width {
@@ -110,9 +140,16 @@ fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &[EdgeSteps; 
     true
 }
 
+/// Lane `e` of `v` in all 8 lanes.
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn lane_of(v: __m128i, e: usize) -> __m256i {
+    _mm256_permutevar8x32_epi32(_mm256_castsi128_si256(v), _mm256_set1_epi32(e as i32))
+}
+
 /// The block loop of [`draw_blocks`], compiled per fragment-stage variant.
 #[target_feature(enable = "avx2,fma")]
-fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, r: Rect, edges: &[EdgeSteps; N], shader: &LaneShader) {
+fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, shader: &LaneShader) {
     let xq = r.x0 & !3;
     let quads = ((r.x1 - xq) >> 2) + 1;
     // Edge e of lane (i, j) of the block at column x, row y: E = row_e(y) + dcdy·j − dcdx·i
@@ -122,17 +159,18 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut Band
     // wrapping arithmetic, as the scalar form's).
     let [c0, c1, c2, c3, c4, c5, c6, c7] = LANE_COL;
     let col = _mm256_setr_epi32(c0, c1, c2, c3, c4, c5, c6, c7);
-    let [r0, r1, r2, r3, r4, r5, r6, r7] = LANE_ROW;
+    // Row 1's lanes all ones: dcdy·j is dcdy & row.
+    let [r0, r1, r2, r3, r4, r5, r6, r7] = LANE_ROW.map(|j| -j);
     let row = _mm256_setr_epi32(r0, r1, r2, r3, r4, r5, r6, r7);
     let mut d_row = [_mm256_setzero_si256(); N];
     let mut step_x = [_mm256_setzero_si256(); N];
     let mut step_y = [_mm256_setzero_si256(); N];
     for e in 0..N {
-        let EdgeSteps { at_origin, dcdx, dcdy } = edges[e];
-        let off = _mm256_sub_epi32(_mm256_mullo_epi32(_mm256_set1_epi32(dcdx), col), _mm256_mullo_epi32(_mm256_set1_epi32(dcdy), row));
-        d_row[e] = _mm256_sub_epi32(off, _mm256_set1_epi32(at_origin));
-        step_x[e] = _mm256_set1_epi32(dcdx.wrapping_mul(4));
-        step_y[e] = _mm256_set1_epi32(dcdy.wrapping_mul(2));
+        let (dcdx, dcdy) = (lane_of(edges.dcdx, e), lane_of(edges.dcdy, e));
+        let off = _mm256_sub_epi32(_mm256_mullo_epi32(dcdx, col), _mm256_and_si256(dcdy, row));
+        d_row[e] = _mm256_sub_epi32(off, lane_of(edges.at_origin, e));
+        step_x[e] = _mm256_slli_epi32::<2>(dcdx);
+        step_y[e] = _mm256_slli_epi32::<1>(dcdy);
     }
     // Lanes inside the box: bit i + 4j for column i of row j; all of them but in the first
     // and the last quad.
