@@ -187,6 +187,20 @@ impl Context {
         }
     }
 
+    /// [`Context::finish`], handing the colour rows to `copy` as the drawing of each part of
+    /// the framebuffer completes (the drop-in library copies them into the application's
+    /// buffer this way at glFinish, on both threads, while other parts still draw).
+    /// `copy(first_row, rows)` gets whole rows (`width` pixels each, bottom-up as stored)
+    /// from row `first_row` on; every row is handed over once, in any order, possibly from
+    /// another thread. Inside glBegin/glEnd it records GL_INVALID_OPERATION and copies
+    /// nothing.
+    pub fn finish_copying_rows(&mut self, copy: &glimmer_raster::RowCopy<'_>) {
+        if self.outside_begin_end().is_ok() {
+            self.mesa_flush(MesaFlush::Vertices);
+            self.flush_scene_copying(copy);
+        }
+    }
+
     /// The framebuffer with all drawing so far completed.
     pub fn framebuffer(&mut self) -> &Framebuffer {
         self.flush_scene();

@@ -21,7 +21,7 @@ use std::sync::Arc;
 use std::thread::JoinHandle;
 
 use glimmer_framebuffer::Framebuffer;
-use glimmer_raster::{BandPipeline, Scene};
+use glimmer_raster::{BandPipeline, RowCopy, Scene};
 
 use crate::Context;
 
@@ -129,6 +129,26 @@ impl Context {
         if !self.scene.is_empty() {
             self.scene.render(&mut self.framebuffer);
         }
+    }
+
+    /// [`Context::flush_scene`], handing the colour rows to `copy` (see
+    /// [`Context::finish_copying_rows`]): band by band as each draws its last chunk when the
+    /// pipeline holds the framebuffer, else all at once at the end.
+    pub(crate) fn flush_scene_copying(&mut self, copy: &RowCopy<'_>) {
+        if self.raster_thread.worker.is_some() && !self.scene.is_empty() {
+            let _ = self.submit_scene();
+        }
+        if self.scene.is_empty() {
+            let rt = &mut self.raster_thread;
+            if let Some(fb) = rt.pipeline.detach_copying(copy) {
+                rt.placeholder = Some(std::mem::replace(&mut self.framebuffer, fb));
+                rt.keep_finished();
+                return;
+            }
+        }
+        // Nothing handed over (or the scene could not be): drawn here, copied after.
+        self.flush_scene();
+        copy(0, self.framebuffer.color());
     }
 
     /// Wait for the chunks handed over, if any (drawing bands meanwhile), and take the

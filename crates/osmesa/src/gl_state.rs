@@ -341,10 +341,11 @@ pub extern "C" fn glEnd() {
 fn finish_and_copy() {
     with_current(|os| {
         let Some(gl) = os.gl.as_mut() else { return };
-        let inside = gl.gl_inside_begin_end();
-        gl.gl_finish();
-        if !inside {
-            os.flush_to_user();
+        if gl.gl_inside_begin_end() {
+            // GL_INVALID_OPERATION, and no copy.
+            gl.gl_finish();
+        } else {
+            os.finish_to_user();
         }
     })
 }

@@ -6,7 +6,7 @@ use std::ffi::c_void;
 use glimmer::Context;
 
 use crate::client_state::ClientState;
-use crate::pixel_copy::{copy_depth, copy_to_user, OsFormat, UserLayout};
+use crate::pixel_copy::{copy_depth, copy_to_user, OsFormat, UserLayout, UserRows};
 use crate::types::*;
 
 /// The depth buffer size Mesa 22.3.6 (gallium OSMesa) picks for the requested bits: with a
@@ -122,6 +122,32 @@ impl OsContext {
         copy_to_user(fb.color(), &layout, dst);
         if let Some(snapshot) = self.depth_snapshot.as_mut() {
             copy_depth(fb.depth(), bpv, snapshot);
+        }
+    }
+
+    /// glFinish / glFlush outside glBegin/glEnd: complete the drawing and copy the image into
+    /// the application's buffer ([`OsContext::flush_to_user`]), the rows of each part of the
+    /// framebuffer as soon as it is drawn, on every thread that draws.
+    pub fn finish_to_user(&mut self) {
+        let layout = self.layout();
+        let bpv = self.bytes_per_depth_value();
+        let Some(gl) = self.gl.as_mut() else { return };
+        // SAFETY: OSMesaMakeCurrent's contract: `buffer` holds at least the rows the layout
+        // describes (Mesa writes exactly these bytes too), and the application does not touch
+        // them during glFinish.
+        let rows = if self.buffer.is_null() { None } else { unsafe { UserRows::new(self.buffer as *mut u8, layout.byte_len(), layout) } };
+        match rows {
+            Some(rows) => {
+                gl.finish_copying_rows(&|first_row, pixels| rows.copy(first_row, pixels));
+                if let Some(snapshot) = self.depth_snapshot.as_mut() {
+                    copy_depth(gl.framebuffer().depth(), bpv, snapshot);
+                }
+            }
+            // No buffer, or rows that overlap (their order of writes matters): all at once.
+            None => {
+                gl.finish();
+                self.flush_to_user();
+            }
         }
     }
 

@@ -111,6 +111,59 @@ pub fn copy_to_user(color: &[[u8; 4]], layout: &UserLayout, dst: &mut [u8]) {
     }
 }
 
+/// The application's buffer, written part by part from any thread: each call of
+/// [`UserRows::copy`] writes the rows it is given, as [`copy_to_user`] writes them. Only for
+/// layouts whose rows do not overlap (then the order of the writes does not matter).
+pub struct UserRows {
+    dst: *mut u8,
+    layout: UserLayout,
+}
+
+// SAFETY: the rows of a layout without overlap occupy disjoint bytes, and each call writes
+// only the rows it was given: calls for disjoint rows (as `Context::finish_copying_rows`
+// makes them) touch disjoint bytes.
+unsafe impl Sync for UserRows {}
+
+impl UserRows {
+    /// The buffer at `dst`, `len` bytes long, for an image in `layout`; None if its rows
+    /// overlap (ROW_LENGTH < width) or `len` is short of the layout.
+    ///
+    /// # Safety
+    /// `dst` is valid for writes of `len` bytes, and nothing else reads or writes them while
+    /// the value lives.
+    pub unsafe fn new(dst: *mut u8, len: usize, layout: UserLayout) -> Option<Self> {
+        let row = layout.width * layout.format.bytes_per_pixel();
+        (layout.stride() >= row && len >= layout.byte_len()).then_some(UserRows { dst, layout })
+    }
+
+    /// Write the image rows `first_row..` (bottom-up, as stored) given as `rows` (whole rows
+    /// of `width` pixels; rows past the image are ignored).
+    pub fn copy(&self, first_row: usize, rows: &[[u8; 4]]) {
+        let UserLayout { width: w, height: h, .. } = self.layout;
+        if w == 0 {
+            return;
+        }
+        let stride = self.layout.stride();
+        let bpp = self.layout.format.bytes_per_pixel();
+        let count = (rows.len() / w).min(h.saturating_sub(first_row));
+        if self.layout.format == OsFormat::Rgba && self.layout.y_up && stride == w * 4 {
+            // Rows stored as glimmer stores them: one copy of the part.
+            // SAFETY: rows first_row.. first_row + count lie within the buffer (`new`'s
+            // length check) and are this call's alone (the type's contract).
+            let out = unsafe { std::slice::from_raw_parts_mut(self.dst.add(first_row * stride), count * stride) };
+            out.copy_from_slice(rows[..count * w].as_flattened());
+            return;
+        }
+        for i in 0..count {
+            let fb_row = first_row + i;
+            let dst_row = if self.layout.y_up { fb_row } else { h - 1 - fb_row };
+            // SAFETY: as above, for one row of `w` pixels.
+            let out = unsafe { std::slice::from_raw_parts_mut(self.dst.add(dst_row * stride), w * bpp) };
+            write_row(self.layout.format, &rows[i * w..(i + 1) * w], out);
+        }
+    }
+}
+
 fn write_row(format: OsFormat, src: &[[u8; 4]], out: &mut [u8]) {
     match format {
         OsFormat::Rgba => {
@@ -187,6 +240,38 @@ mod tests {
 
     // Expected bytes are Mesa 22.3.6 llvmpipe's output for the same scene (3×2 buffer,
     // OSMESA_ROW_LENGTH 5, buffer prefilled with 0xee).
+    /// Every layout without overlapping rows, copied in parts of 2 rows and 1 row in reverse
+    /// order through `UserRows`: the bytes `copy_to_user` writes, padding untouched.
+    #[test]
+    fn user_rows_in_parts_write_what_copy_to_user_writes() {
+        // A 3×3 image of distinct bytes.
+        let image: Vec<[u8; 4]> = (0..9u8).map(|i| [10 * i, 10 * i + 1, 10 * i + 2, 10 * i + 3]).collect();
+        for format in [OsFormat::Rgba, OsFormat::Bgra, OsFormat::Argb, OsFormat::Rgb, OsFormat::Bgr] {
+            for y_up in [true, false] {
+                for row_length in [0, 3, 5] {
+                    let layout = UserLayout { format, width: 3, height: 3, row_length, y_up };
+                    let mut whole = vec![0xeeu8; layout.byte_len() + 7];
+                    copy_to_user(&image, &layout, &mut whole);
+                    let mut parts = vec![0xeeu8; layout.byte_len() + 7];
+                    {
+                        // SAFETY: `parts` holds the layout's bytes and is not touched while
+                        // `rows` lives.
+                        let rows = unsafe { UserRows::new(parts.as_mut_ptr(), layout.byte_len(), layout) }.expect("rows do not overlap");
+                        rows.copy(2, &image[6..9]);
+                        rows.copy(0, &image[0..6]);
+                    }
+                    assert_eq!(parts, whole, "{format:?} y_up={y_up} row_length={row_length}");
+                }
+            }
+        }
+        // Overlapping rows (ROW_LENGTH < width) and a short buffer are refused.
+        let overlapping = UserLayout { format: OsFormat::Rgba, width: 3, height: 3, row_length: 2, y_up: true };
+        let mut buf = vec![0u8; 64];
+        assert!(unsafe { UserRows::new(buf.as_mut_ptr(), 64, overlapping) }.is_none());
+        let layout = UserLayout { row_length: 0, ..overlapping };
+        assert!(unsafe { UserRows::new(buf.as_mut_ptr(), layout.byte_len() - 1, layout) }.is_none());
+    }
+
     #[test]
     fn rgba_row_length_y_down_matches_mesa() {
         let want = hex("33 66 99 cc 33 66 99 cc 33 66 99 cc ee ee ee ee ee ee ee ee ff 00 00 80 33 66 99 cc 33 66 99 cc ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee");

@@ -11,6 +11,11 @@
 //!
 //! A chunk is binned by the first free thread (the raster thread, or the application thread
 //! when it waits), and given back for reuse once every band has drawn it.
+//!
+//! [`BandPipeline::detach_copying`] also hands each band's pixels to a copy (into the
+//! application's buffer, at glFinish) as soon as the band has drawn the last chunk: bands are
+//! copied by both threads, while others still draw, instead of the whole image by one thread
+//! after all.
 
 use std::any::Any;
 use std::collections::VecDeque;
@@ -31,12 +36,24 @@ struct Chunk {
     bands_left: AtomicUsize,
 }
 
-/// One band's progress: the next chunk (by submission count) it draws, and whether a thread
-/// is drawing it.
+/// One band's progress: the next chunk (by submission count) it draws, whether a thread
+/// is drawing it, and whether [`BandPipeline::detach_copying`]'s copy has had its pixels.
 struct Band {
     next: AtomicUsize,
     busy: AtomicBool,
+    copied: AtomicBool,
 }
+
+/// What [`BandPipeline::detach_copying`] hands each band's pixels to: the index of the band's
+/// first row in the framebuffer's colour buffer (rows bottom-up, as stored), and the band's
+/// rows (`width` pixels each). Called from any helping thread, for disjoint rows.
+pub type RowCopy<'a> = dyn Fn(usize, &[[u8; 4]]) + Sync + 'a;
+
+/// The copy of a [`BandPipeline::detach_copying`] in progress, its lifetime erased: it is
+/// called only with its band held and not yet copied, and `detach_copying` returns only once
+/// every band is copied and none is held.
+#[derive(Clone, Copy)]
+struct CopyOut(*const RowCopy<'static>);
 
 /// The framebuffer while the pipeline draws into it, and raw pointers to its buffers (each
 /// band's pixels reached only by the thread holding the band).
@@ -72,6 +89,8 @@ struct State {
     stopping: bool,
     /// The first panic while drawing a band (a bug): raised again on the application thread.
     panic: Option<Box<dyn Any + Send>>,
+    /// The band copy of a `detach_copying` in progress.
+    copy: Option<CopyOut>,
 }
 
 impl State {
@@ -137,7 +156,7 @@ impl BandPipeline {
         let submitted = self.submitted.load(Ordering::Relaxed);
         // (Chunks of an earlier attachment still queued are all drawn, waiting to be taken
         // back: the new bands start after them.)
-        state.bands = (0..bands).map(|_| Band { next: AtomicUsize::new(submitted), busy: AtomicBool::new(false) }).collect();
+        state.bands = (0..bands).map(|_| Band { next: AtomicUsize::new(submitted), busy: AtomicBool::new(false), copied: AtomicBool::new(false) }).collect();
         state.target = Some(Target { fb, color, color_len, depth, depth_len, geom });
     }
 
@@ -191,15 +210,20 @@ impl BandPipeline {
         true
     }
 
-    /// Bin and draw (band, chunk) pairs that are ready until none is; true if any was drawn.
+    /// Bin and draw (band, chunk) pairs that are ready until none is, and copy the bands that
+    /// are done during a `detach_copying`; true if any was drawn or copied.
     pub fn help(&self) -> bool {
         let mut drew = false;
         loop {
-            let bands = Arc::clone(&self.lock().bands);
+            let (bands, copying) = {
+                let state = self.lock();
+                (Arc::clone(&state.bands), state.copy.is_some())
+            };
             let mut found = self.bin_one();
             let submitted = self.submitted.load(Ordering::Acquire);
             for (ty, band) in bands.iter().enumerate() {
-                if band.next.load(Ordering::Acquire) >= submitted || band.busy.swap(true, Ordering::Acquire) {
+                let to_copy = copying && !band.copied.load(Ordering::Acquire);
+                if (band.next.load(Ordering::Acquire) >= submitted && !to_copy) || band.busy.swap(true, Ordering::Acquire) {
                     continue;
                 }
                 // Holding the band: draw every chunk it has not drawn yet that is binned.
@@ -220,6 +244,15 @@ impl BandPipeline {
                         }
                     }
                 }
+                // Done with every chunk: copied out now, while its pixels are in this
+                // thread's cache, if a copy is in progress.
+                if band.next.load(Ordering::Relaxed) >= self.submitted.load(Ordering::Acquire)
+                    && !band.copied.load(Ordering::Acquire)
+                    && self.copy_band(&bands, ty)
+                {
+                    band.copied.store(true, Ordering::Release);
+                    found = true;
+                }
                 // (A chunk submitted or binned after the last check is seen by the next pass.)
                 band.busy.store(false, Ordering::Release);
             }
@@ -228,6 +261,31 @@ impl BandPipeline {
             }
             drew = true;
         }
+    }
+
+    /// Hand band `ty`'s pixels (held by this thread, in `bands`, done with every chunk) to the
+    /// copy in progress; false if there is none (or these bands are stale).
+    fn copy_band(&self, bands: &Arc<[Band]>, ty: usize) -> bool {
+        let (copy, t) = {
+            let state = self.lock();
+            if !Arc::ptr_eq(bands, &state.bands) {
+                return false;
+            }
+            let (Some(copy), Some(t)) = (state.copy, state.target.as_ref()) else { return false };
+            (copy, (t.color, t.color_len, t.geom))
+        };
+        let (color_ptr, color_len, geom) = t;
+        let band_len = TILE_SIZE as usize * geom.width;
+        let end = color_len.saturating_sub(ty * band_len);
+        let start = end.saturating_sub(band_len);
+        // SAFETY: band `ty` is held by this thread alone and done drawing, its range lies
+        // inside the attached colour buffer; the copy outlives this call (`CopyOut`).
+        let (pixels, copy) = unsafe { (std::slice::from_raw_parts(color_ptr.add(start), end - start), &*copy.0) };
+        let first_row = start.checked_div(geom.width).unwrap_or(0);
+        if let Err(payload) = catch_unwind(AssertUnwindSafe(|| copy(first_row, pixels))) {
+            self.lock().panic.get_or_insert(payload);
+        }
+        true
     }
 
     /// Draw band `ty` of chunk `k` (held by this thread, in `bands`).
@@ -271,10 +329,13 @@ impl BandPipeline {
     fn ready(&self, state: &State) -> bool {
         let submitted = self.submitted.load(Ordering::Acquire);
         let unbinned = state.chunks.iter().any(|c| c.unbinned.lock().unwrap_or_else(|p| p.into_inner()).is_some());
+        let copying = state.copy.is_some();
         unbinned
             || state.bands.iter().any(|b| {
                 let k = b.next.load(Ordering::Acquire);
-                k < submitted && !b.busy.load(Ordering::Acquire) && state.chunk(k).is_some_and(|c| c.binned.get().is_some())
+                !b.busy.load(Ordering::Acquire)
+                    && ((k < submitted && state.chunk(k).is_some_and(|c| c.binned.get().is_some()))
+                        || (copying && k >= submitted && !b.copied.load(Ordering::Acquire)))
             })
     }
 
@@ -311,13 +372,54 @@ impl BandPipeline {
             return None;
         }
         self.wait_until_pending_at_most(0);
-        // Every band has drawn every chunk; a band may still be flagged busy by a thread
-        // that found nothing left: wait for it to let go.
+        self.release_bands();
+        self.lock().target.take().map(|t| t.fb)
+    }
+
+    /// [`BandPipeline::detach`], handing each band's colour rows to `copy` as soon as the band
+    /// has drawn every chunk (by whichever thread drew it last), or None, copying nothing, if
+    /// no framebuffer is attached. `copy` has had every row when this returns. A panic while
+    /// drawing or copying a band is raised again here.
+    pub fn detach_copying(&self, copy: &RowCopy<'_>) -> Option<Framebuffer> {
+        {
+            let mut state = self.lock();
+            state.target.as_ref()?;
+            // SAFETY (lifetime erased): `copy` is called only until every band is copied,
+            // which this function waits for before it clears `state.copy` and returns.
+            let erased: *const RowCopy<'static> = unsafe { std::mem::transmute(copy as *const RowCopy<'_>) };
+            state.copy = Some(CopyOut(erased));
+        }
+        self.signal();
+        let finished = catch_unwind(AssertUnwindSafe(|| {
+            self.wait_until_pending_at_most(0);
+            // Bands the other threads have not copied: copied here (a band a thread holds
+            // is copied by it, or left for the next pass).
+            let bands = Arc::clone(&self.lock().bands);
+            while !bands.iter().all(|b| b.copied.load(Ordering::Acquire)) {
+                if !self.help() {
+                    std::hint::spin_loop();
+                }
+            }
+        }));
+        self.release_bands();
+        let payload = {
+            let mut state = self.lock();
+            state.copy = None;
+            finished.err().or_else(|| state.panic.take())
+        };
+        if let Some(payload) = payload {
+            resume_unwind(payload);
+        }
+        self.lock().target.take().map(|t| t.fb)
+    }
+
+    /// Wait until no thread holds a band: every band has drawn every chunk, but a band may
+    /// still be flagged busy by a thread that found nothing left.
+    fn release_bands(&self) {
         let bands = Arc::clone(&self.lock().bands);
         while bands.iter().any(|b| b.busy.load(Ordering::Acquire)) {
             std::hint::spin_loop();
         }
-        self.lock().target.take().map(|t| t.fb)
     }
 
     /// The raster thread's loop: help while there is work, sleep while there is none, until

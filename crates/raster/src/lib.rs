@@ -61,5 +61,5 @@ pub use fragment::{color_to_unorm8, depth_to_unorm};
 pub use fragment_state::{FragmentState, ScissorBox};
 pub use glimmer_framebuffer::Framebuffer;
 pub use scene::Scene;
-pub use band_pipeline::BandPipeline;
+pub use band_pipeline::{BandPipeline, RowCopy};
 pub use vertex::RasterVertex;

@@ -482,8 +482,24 @@ fn band_pipeline_draws_what_render_draws_chunk_after_chunk() {
                     fb = pipeline.detach().expect("attached");
                 }
             }
-            let fb = pipeline.detach().expect("attached");
+            // The last detach hands the rows out as the bands finish: each row exactly once,
+            // with its final pixels.
+            let copied = std::sync::Mutex::new((vec![[0u8; 4]; 261 * 385], vec![0u32; 385]));
+            let fb = pipeline
+                .detach_copying(&|first_row, rows| {
+                    assert_eq!(rows.len() % 261, 0, "whole rows");
+                    let mut c = copied.lock().unwrap();
+                    c.0[first_row * 261..first_row * 261 + rows.len()].copy_from_slice(rows);
+                    for n in &mut c.1[first_row..first_row + rows.len() / 261] {
+                        *n += 1;
+                    }
+                })
+                .expect("attached");
             assert!(!pipeline.is_attached());
+            let (copy, times) = copied.into_inner().unwrap();
+            assert!(times.iter().all(|&n| n == 1), "{helpers} helpers: every row copied once");
+            assert!(copy == expected.color(), "{helpers} helpers, {depth_bits}-bit depth: the copied rows differ");
+            assert!(pipeline.detach_copying(&|_, _| panic!("nothing is attached")).is_none());
             pipeline.stop();
             for t in threads {
                 t.join().unwrap();
