@@ -91,6 +91,8 @@ struct State {
     panic: Option<Box<dyn Any + Send>>,
     /// The band copy of a `detach_copying` in progress.
     copy: Option<CopyOut>,
+    /// Threads asleep on `changed`: a change with none is signalled without a system call.
+    sleepers: usize,
 }
 
 impl State {
@@ -108,6 +110,8 @@ pub struct BandPipeline {
     changed: Condvar,
     /// Chunks submitted so far.
     submitted: AtomicUsize,
+    /// Changes signalled so far: a thread about to sleep watches it for a moment first.
+    changes: AtomicUsize,
 }
 
 // SAFETY: the raw pointers in `Target` address the framebuffer the pipeline owns; a band's
@@ -124,7 +128,7 @@ impl Default for BandPipeline {
 
 impl BandPipeline {
     pub fn new() -> Self {
-        BandPipeline { state: Mutex::default(), changed: Condvar::new(), submitted: AtomicUsize::new(0) }
+        BandPipeline { state: Mutex::default(), changed: Condvar::new(), submitted: AtomicUsize::new(0), changes: AtomicUsize::new(0) }
     }
 
     fn lock(&self) -> MutexGuard<'_, State> {
@@ -135,8 +139,41 @@ impl BandPipeline {
     /// Signal a change made visible to waiters: taking the lock first, so that a thread
     /// between its check and its wait (it holds the lock) cannot miss it.
     fn signal(&self) {
-        drop(self.lock());
-        self.changed.notify_all();
+        let state = self.lock();
+        self.notify(state);
+    }
+
+    /// Make a change made under `state` known: to the watching threads by `changes`, to the
+    /// sleeping ones by the condition variable (a system call, made only when one sleeps:
+    /// std's condition variable makes one at every notification otherwise).
+    fn notify(&self, state: MutexGuard<'_, State>) {
+        self.changes.fetch_add(1, Ordering::Release);
+        let sleepers = state.sleepers;
+        drop(state);
+        if sleepers > 0 {
+            self.changed.notify_all();
+        }
+    }
+
+    /// Wait for the next change after `seen` changes (read with the lock held, after finding
+    /// nothing ready): watch `changes` for a moment (about 20 µs; a chunk usually comes
+    /// soon, and waking a sleeping thread costs a system call on each side and the wake-up's
+    /// latency), then sleep until one is signalled.
+    fn wait_for_change(&self, seen: usize) {
+        const SPINS: u32 = 2000;
+        for _ in 0..SPINS {
+            if self.changes.load(Ordering::Acquire) != seen {
+                return;
+            }
+            std::hint::spin_loop();
+        }
+        let mut state = self.lock();
+        // (`changes` only moves with the lock held: checked under it, no signal is missed.)
+        if self.changes.load(Ordering::Acquire) == seen && !state.stopping {
+            state.sleepers += 1;
+            let mut state = self.changed.wait(state).unwrap_or_else(|p| p.into_inner());
+            state.sleepers -= 1;
+        }
     }
 
     /// Whether a framebuffer is attached (chunks may be in progress).
@@ -171,8 +208,7 @@ impl BandPipeline {
             bands_left: AtomicUsize::new(bands),
         }));
         self.submitted.fetch_add(1, Ordering::Release);
-        drop(state);
-        self.changed.notify_all();
+        self.notify(state);
     }
 
     /// The finished chunks' (emptied) scenes, oldest first, for reuse.
@@ -357,9 +393,12 @@ impl BandPipeline {
                 return;
             }
             if !self.ready(&state) {
-                state = self.changed.wait(state).unwrap_or_else(|p| p.into_inner());
+                let seen = self.changes.load(Ordering::Acquire);
+                drop(state);
+                self.wait_for_change(seen);
+            } else {
+                drop(state);
             }
-            drop(state);
             self.help();
         }
     }
@@ -434,14 +473,17 @@ impl BandPipeline {
                 return;
             }
             if !self.ready(&state) {
-                drop(self.changed.wait(state).unwrap_or_else(|p| p.into_inner()));
+                let seen = self.changes.load(Ordering::Acquire);
+                drop(state);
+                self.wait_for_change(seen);
             }
         }
     }
 
     /// Make [`BandPipeline::work`] return (once its current band is drawn).
     pub fn stop(&self) {
-        self.lock().stopping = true;
-        self.changed.notify_all();
+        let mut state = self.lock();
+        state.stopping = true;
+        self.notify(state);
     }
 }
