@@ -44,6 +44,8 @@ pub(crate) struct LaneShader<'s> {
     /// in memory, the plane evaluations take them as operands (no broadcast per step).
     coef: [[__m256; 3]; N_ATTRS],
     depth: Option<(DepthFunc, bool, DepthFormat)>,
+    /// The `DEPTH` parameter of [`shade_block`] for `depth`.
+    depth_variant: u8,
     color: LaneColor<'s>,
     blend: Option<(BlendFactor, BlendFactor)>,
 }
@@ -57,11 +59,18 @@ impl<'s> LaneShader<'s> {
     #[inline]
     #[target_feature(enable = "avx2,fma")]
     pub(crate) fn new(s: &'s PrimShader<'s>) -> Option<LaneShader<'s>> {
-        let depth = match s.depth {
-            None => None,
+        let (depth, depth_variant) = match s.depth {
+            None => (None, DEPTH_ANY),
             Some((func, write)) => match s.depth_bits {
-                16 => Some((func, write, DepthFormat::Z16)),
-                24 => Some((func, write, DepthFormat::Z24)),
+                16 => (Some((func, write, DepthFormat::Z16)), DEPTH_ANY),
+                24 => (
+                    Some((func, write, DepthFormat::Z24)),
+                    match (func, write) {
+                        (DepthFunc::Less, true) => DEPTH_LESS,
+                        (DepthFunc::Lequal, true) => DEPTH_LEQUAL,
+                        _ => DEPTH_ANY,
+                    },
+                ),
                 _ => return None,
             },
         };
@@ -73,7 +82,7 @@ impl<'s> LaneShader<'s> {
         };
         let ip = s.ip;
         let coef = core::array::from_fn(|k| [_mm256_set1_ps(ip.a0[k]), _mm256_set1_ps(ip.dadx[k]), _mm256_set1_ps(ip.dady[k])]);
-        Some(LaneShader { s, coef, depth, color, blend: s.blend })
+        Some(LaneShader { s, coef, depth, depth_variant, color, blend: s.blend })
     }
 
     /// Whether the primitive blends, and whether its colour sum has secondary-colour planes:
@@ -82,6 +91,33 @@ impl<'s> LaneShader<'s> {
     #[inline]
     pub(crate) fn variant(&self) -> (bool, bool) {
         (self.blend.is_some(), matches!(self.color, LaneColor::Perspective(LaneSum::Planes(_))))
+    }
+
+    /// The `DEPTH` parameter of [`shade_block`] to draw the primitive with: one of the depth
+    /// tests compiled on their own ([`DEPTH_LESS`], [`DEPTH_LEQUAL`]), or [`DEPTH_ANY`].
+    #[inline]
+    pub(crate) fn depth_variant(&self) -> u8 {
+        self.depth_variant
+    }
+}
+
+/// [`shade_block`]'s depth stage as [`LaneShader`] says (tested per block).
+pub(crate) const DEPTH_ANY: u8 = 0;
+/// [`shade_block`]'s depth stage known to be GL_LESS with depth writes on a 24-bit buffer
+/// (GL's default test; OSMesa's usual depth buffer): no per-block tests of the test.
+pub(crate) const DEPTH_LESS: u8 = 1;
+/// As [`DEPTH_LESS`], for GL_LEQUAL.
+pub(crate) const DEPTH_LEQUAL: u8 = 2;
+
+impl LaneShader<'_> {
+    /// The depth stage `DEPTH` stands for (see [`LaneShader::depth_variant`]).
+    #[inline(always)]
+    fn depth_of<const DEPTH: u8>(&self) -> Option<(DepthFunc, bool, DepthFormat)> {
+        match DEPTH {
+            DEPTH_LESS => Some((DepthFunc::Less, true, DepthFormat::Z24)),
+            DEPTH_LEQUAL => Some((DepthFunc::Lequal, true, DepthFormat::Z24)),
+            _ => self.depth,
+        }
     }
 }
 
@@ -317,24 +353,33 @@ macro_rules! color_stage {
 
 /// Shade the lanes `bits` of the 4×2 block at column `x` (a multiple of 4), rows `y` and
 /// `y + 1` (only `y` without `two_rows`): the span shader's depth test, depth write, colour,
-/// blending and colour mask (`BLEND`, `SECONDARY`: as [`LaneShader::variant`] says).
+/// blending and colour mask (`BLEND`, `SECONDARY`: as [`LaneShader::variant`] says;
+/// `DEPTH`: as [`LaneShader::depth_variant`] says).
 ///
 /// # Safety
 /// The block lies inside the band: `x + 4 ≤ t.width`, row `y` (and `y + 1` with `two_rows`)
 /// among the band's rows (the block loop's box is inside its tile, and its quads end within
 /// the framebuffer's width).
 // Not inlined into the block loop: its register pressure there costs more (+2 % instructions
-// on spheres_8lights) than the call.
+// on spheres_8lights) than the call. (Its index passed in from the loop instead of computed
+// here: +1.5 % instructions.)
 #[inline(never)]
 #[target_feature(enable = "avx2,fma")]
-pub(crate) unsafe fn shade_block<const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, b: &LaneShader, x: i32, y: i32, bits: u32, two_rows: bool) {
+pub(crate) unsafe fn shade_block<const BLEND: bool, const SECONDARY: bool, const DEPTH: u8>(
+    t: &mut BandTarget,
+    b: &LaneShader,
+    x: i32,
+    y: i32,
+    bits: u32,
+    two_rows: bool,
+) {
     let s = b.s;
     let i = t.index(x, y);
     let width = t.width;
     let xs = _mm256_add_ps(_mm256_set1_ps(x as f32), _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0));
     let ys = _mm256_add_ps(_mm256_set1_ps(y as f32), _mm256_setr_ps(0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0));
     let mut live = lanes_of(bits);
-    if let Some((func, write, format)) = b.depth {
+    if let Some((func, write, format)) = b.depth_of::<DEPTH>() {
         // SAFETY (the rows' pointers, loads and stores): the block is inside the band (the
         // caller's promise), and the depth slice has the colour slice's layout.
         let (row0, row1) = unsafe { block_rows(t.depth, i, width, two_rows) };

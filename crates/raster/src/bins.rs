@@ -25,7 +25,9 @@ impl Bins {
     }
 
     /// Add operation `op` to every tile that `bbox` (rasterizer coordinates, clipped) touches.
-    #[inline]
+    /// (Always inlined into the binning loop: LLVM's own choice varies from build to build,
+    /// and a call costs ~20 instructions per primitive.)
+    #[inline(always)]
     pub(crate) fn add(&mut self, op: u32, bbox: Rect) {
         // Coordinates are ≥ 0: shifts, not divisions.
         let shift = TILE_SIZE.trailing_zeros();

@@ -13,7 +13,7 @@
 
 use core::arch::x86_64::*;
 
-use crate::avx2_fragment::{LaneShader, shade_block};
+use crate::avx2_fragment::{DEPTH_ANY, DEPTH_LEQUAL, DEPTH_LESS, LaneShader, shade_block};
 use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ORDER, Plane, Rect};
 use crate::span::{BandTarget, PrimShader};
 
@@ -131,11 +131,14 @@ fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, s:
         return false;
     }
     let Some(shader) = LaneShader::new(s) else { return false };
-    match shader.variant() {
-        (false, false) => blocks::<N, false, false>(t, r, edges, &shader),
-        (true, false) => blocks::<N, true, false>(t, r, edges, &shader),
-        (false, true) => blocks::<N, false, true>(t, r, edges, &shader),
-        (true, true) => blocks::<N, true, true>(t, r, edges, &shader),
+    // The common depth tests compiled on their own for the common (opaque) colour stage.
+    match (shader.variant(), shader.depth_variant()) {
+        ((false, false), DEPTH_LESS) => blocks::<N, false, false, DEPTH_LESS>(t, r, edges, &shader),
+        ((false, false), DEPTH_LEQUAL) => blocks::<N, false, false, DEPTH_LEQUAL>(t, r, edges, &shader),
+        ((false, false), _) => blocks::<N, false, false, DEPTH_ANY>(t, r, edges, &shader),
+        ((true, false), _) => blocks::<N, true, false, DEPTH_ANY>(t, r, edges, &shader),
+        ((false, true), _) => blocks::<N, false, true, DEPTH_ANY>(t, r, edges, &shader),
+        ((true, true), _) => blocks::<N, true, true, DEPTH_ANY>(t, r, edges, &shader),
     }
     true
 }
@@ -149,7 +152,7 @@ fn lane_of(v: __m128i, e: usize) -> __m256i {
 
 /// The block loop of [`draw_blocks`], compiled per fragment-stage variant.
 #[target_feature(enable = "avx2,fma")]
-fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, shader: &LaneShader) {
+fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, shader: &LaneShader) {
     let xq = r.x0 & !3;
     let quads = ((r.x1 - xq) >> 2) + 1;
     // Edge e of lane (i, j) of the block at column x, row y: E = row_e(y) + dcdy·j − dcdx·i
@@ -195,7 +198,7 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool>(t: &mut Band
             if bits != 0 {
                 // SAFETY: the box is inside the band (a tile's part) and its quads end within
                 // the framebuffer's width (`draw_blocks` checked).
-                unsafe { shade_block::<BLEND, SECONDARY>(t, shader, xq + 4 * q, y, bits, two_rows) };
+                unsafe { shade_block::<BLEND, SECONDARY, DEPTH>(t, shader, xq + 4 * q, y, bits, two_rows) };
             }
         }
         for e in 0..N {

@@ -663,3 +663,32 @@ fn scissored_triangle_line_and_point_stay_in_the_box() {
     s.render(&mut f);
     assert_box(&f, (37, 20, 43, 26), [255; 4], [0; 4]);
 }
+
+/// §4.1.6: GL_LESS passes where the fragment's depth is below the stored one, GL_LEQUAL also
+/// where it is equal. The same triangle drawn twice has equal depths at every pixel: red then
+/// green leaves it red with GL_LESS and makes it green with GL_LEQUAL, for a small triangle
+/// (the 4×2-block path), a large one (the span path) and with 16- and 24-bit depth.
+#[test]
+fn less_rejects_and_lequal_accepts_an_equal_depth() {
+    let (red, green) = ([1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0]);
+    for depth_bits in [16, 24] {
+        for (size, center) in [(5.0f32, (10.3f32, 12.6f32)), (50.0, (30.2, 30.7))] {
+            for (func, expect) in [(DepthFunc::Less, [255, 0, 0, 255]), (DepthFunc::Lequal, [0, 255, 0, 255])] {
+                let mut f = Framebuffer::new(64, 64, depth_bits).unwrap();
+                let mut s = GlScene::new(64);
+                s.clear(Some([0.0; 4]), Some(1.0), [true; 4], None);
+                let st = FragmentState { depth_test: true, depth_func: func, ..Default::default() };
+                let tri = |c| {
+                    let (cx, cy) = center;
+                    [vert(cx - size, cy - size * 0.6, 0.3, 1.0, c), vert(cx + size, cy - size * 0.4, 0.5, 1.0, c), vert(cx + 0.2, cy + size, 0.7, 1.0, c)]
+                };
+                s.triangle(&st, tri(red));
+                s.triangle(&st, tri(green));
+                s.render(&mut f);
+                let drawn: Vec<_> = f.color().iter().filter(|p| **p != [0; 4]).collect();
+                assert!(drawn.len() > 20, "{size}: the triangle covers pixels");
+                assert!(drawn.iter().all(|p| **p == expect), "{func:?}, {depth_bits}-bit, size {size}: {:?}", drawn[0]);
+            }
+        }
+    }
+}
