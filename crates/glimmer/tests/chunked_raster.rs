@@ -123,3 +123,53 @@ fn a_context_moves_between_threads() {
     assert_eq!(again, fresh);
     drop(c);
 }
+
+/// `finish_copying_rows` (the drop-in's glFinish) hands out every row of the finished image
+/// exactly once: from the bands as they finish when chunks went to the raster thread, all at
+/// once when the frame was drawn without it (a small frame, or a second finish with nothing
+/// new drawn).
+#[test]
+fn finish_copying_rows_hands_out_the_finished_image_once() {
+    use std::sync::Mutex;
+    const W: usize = 96;
+    let copy_of = |c: &mut Context| {
+        let copied = Mutex::new((vec![[0u8; 4]; W * W], [0u32; W]));
+        c.finish_copying_rows(&|first_row, rows| {
+            assert_eq!(rows.len() % W, 0, "whole rows");
+            let mut c = copied.lock().unwrap();
+            c.0[first_row * W..first_row * W + rows.len()].copy_from_slice(rows);
+            for n in &mut c.1[first_row..first_row + rows.len() / W] {
+                *n += 1;
+            }
+        });
+        let (image, times) = copied.into_inner().unwrap();
+        assert!(times.iter().all(|&n| n == 1), "every row once: {times:?}");
+        image
+    };
+    // Chunks on the raster thread (40 000 triangles), then a finish with nothing new.
+    let mut c = Context::new(W as u32, W as u32).unwrap();
+    let expected = draw(&mut c, None);
+    c.gl_begin(gl::TRIANGLES);
+    c.gl_color4f(1.0, 0.0, 0.0, 1.0);
+    for (x, y) in [(-0.5, -0.5), (0.5, -0.5), (0.0, 0.5)] {
+        c.gl_vertex4f(x, y, -1.0, 1.0);
+    }
+    c.gl_end();
+    let copied = copy_of(&mut c);
+    assert!(copied == c.framebuffer().color(), "the copy is the finished image");
+    // `draw` read the image back before the last triangle.
+    assert!(copied.as_flattened() != expected.as_slice(), "with the last triangle");
+    assert!(copy_of(&mut c) == copied, "a second finish hands out the same image");
+    // A frame too small to be handed to the raster thread: drawn and copied at the finish.
+    let mut small = Context::new(W as u32, W as u32).unwrap();
+    small.gl_clear_color(0.2, 0.4, 0.6, 1.0);
+    small.gl_clear(gl::COLOR_BUFFER_BIT);
+    let copied = copy_of(&mut small);
+    // 0.2, 0.4, 0.6, 1 → round(c·255) = 51, 102, 153, 255.
+    assert!(copied.iter().all(|p| *p == [51, 102, 153, 255]));
+    // Inside glBegin/glEnd: GL_INVALID_OPERATION, nothing handed out.
+    c.gl_begin(gl::TRIANGLES);
+    c.finish_copying_rows(&|_, _| panic!("no copy inside glBegin/glEnd"));
+    c.gl_end();
+    assert_eq!(c.gl_get_error(), gl::INVALID_OPERATION);
+}

@@ -132,10 +132,15 @@ impl OsContext {
         let layout = self.layout();
         let bpv = self.bytes_per_depth_value();
         let Some(gl) = self.gl.as_mut() else { return };
-        // SAFETY: OSMesaMakeCurrent's contract: `buffer` holds at least the rows the layout
-        // describes (Mesa writes exactly these bytes too), and the application does not touch
-        // them during glFinish.
-        let rows = if self.buffer.is_null() { None } else { unsafe { UserRows::new(self.buffer as *mut u8, layout.byte_len(), layout) } };
+        let same_size = (gl.width() as usize, gl.height() as usize) == (layout.width, layout.height);
+        let rows = if self.buffer.is_null() || !same_size {
+            None
+        } else {
+            // SAFETY: OSMesaMakeCurrent's contract: `buffer` holds at least the rows the
+            // layout describes (Mesa writes exactly these bytes too), and the application
+            // does not touch them during glFinish.
+            unsafe { UserRows::new(self.buffer as *mut u8, layout.byte_len(), layout) }
+        };
         match rows {
             Some(rows) => {
                 gl.finish_copying_rows(&|first_row, pixels| rows.copy(first_row, pixels));
@@ -143,7 +148,8 @@ impl OsContext {
                     copy_depth(gl.framebuffer().depth(), bpv, snapshot);
                 }
             }
-            // No buffer, or rows that overlap (their order of writes matters): all at once.
+            // No buffer, a framebuffer of another size (MakeCurrent keeps them equal), or rows
+            // that overlap (their order of writes matters): all at once.
             None => {
                 gl.finish();
                 self.flush_to_user();
