@@ -34,14 +34,20 @@ pub(crate) struct VertexCache {
     indices: Vec<u32>,
 }
 
-/// A hash of the bits that make a vertex distinct (see [`same`]).
+/// A hash of the vertex's position x, y, z, normal and edge flag: vertices that differ only in
+/// what it leaves out (w, the colour) share a slot, and [`same`] keeps them apart. Three
+/// independent multiplies of two words each, not a chain of eleven (the batch's hottest loop
+/// in immediate mode).
 #[inline(always)]
 fn key_hash(b: &VertexBatch, i: usize) -> u32 {
-    let (p, n, c) = (b.object[i], b.normals[i], b.colors[i]);
-    let words = [p.x, p.y, p.z, p.w, n.x, n.y, n.z, c.x, c.y, c.z, c.w].map(f32::to_bits);
-    // Multiplicative hashing, word by word; the high bits are the best mixed.
-    let h = words.iter().fold(b.edge_flags[i] as u64, |h, &w| (h ^ w as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15));
-    (h >> 32) as u32
+    let (p, n) = (b.object[i], b.normals[i]);
+    let pair = |lo: f32, hi: f32| lo.to_bits() as u64 | (hi.to_bits() as u64) << 32;
+    let h = pair(p.x, p.y).wrapping_mul(0x9e37_79b9_7f4a_7c15)
+        ^ pair(p.z, n.x).wrapping_mul(0xc2b2_ae3d_27d4_eb4f)
+        ^ pair(n.y, n.z).wrapping_mul(0x1656_67b1_9e37_79f9)
+        ^ b.edge_flags[i] as u64;
+    // Fold the well-mixed high bits down; the table takes the low ones.
+    ((h ^ (h >> 32)).wrapping_mul(0xff51_afd7_ed55_8ccd) >> 32) as u32
 }
 
 /// Whether vertices `i` and `j` of `b` have the same bits in everything the batch holds.
