@@ -89,11 +89,14 @@ impl Context {
             // No thread: render here instead.
             return self.scene.render(&mut self.framebuffer);
         }
-        rt.pipeline.wait_until_pending_at_most(MAX_IN_FLIGHT - 1);
+        let pending = rt.pipeline.wait_until_pending_at_most(MAX_IN_FLIGHT - 1);
         rt.keep_finished();
         if !self.submit_scene() {
             self.scene.render(&mut self.framebuffer);
         }
+        // Non-temporal stores for the next chunk only if the raster thread had drawn every
+        // chunk before this one (see `Scene::stream_stores`).
+        self.scene.stream_stores(pending == 0);
     }
 
     /// Queue the stored scene as the pipeline's next chunk (attaching the framebuffer first if

@@ -199,6 +199,7 @@ impl BandPipeline {
 
     /// Queue `scene` after the chunks before (a framebuffer is attached).
     pub fn submit(&self, scene: Scene) {
+        scene.publish();
         let mut state = self.lock();
         assert!(state.target.is_some(), "a framebuffer is attached");
         let bands = state.bands.len();
@@ -381,16 +382,20 @@ impl BandPipeline {
     }
 
     /// Help until at most `max` chunks are pending (sleeping only while nothing is ready to
-    /// bin or draw). A panic while drawing a band is raised again here.
-    pub fn wait_until_pending_at_most(&self, max: usize) {
+    /// bin or draw), and return how many were pending when called. A panic while drawing a
+    /// band is raised again here.
+    pub fn wait_until_pending_at_most(&self, max: usize) -> usize {
+        let mut at_call = None;
         loop {
             let mut state = self.lock();
             if let Some(payload) = state.panic.take() {
                 drop(state);
                 resume_unwind(payload);
             }
-            if Self::pending(&state) <= max {
-                return;
+            let pending = Self::pending(&state);
+            let at_call = *at_call.get_or_insert(pending);
+            if pending <= max {
+                return at_call;
             }
             if !self.ready(&state) {
                 let seen = self.changes.load(Ordering::Acquire);

@@ -692,3 +692,46 @@ fn less_rejects_and_lequal_accepts_an_equal_depth() {
         }
     }
 }
+
+/// Operations stored with non-temporal stores (`Scene::stream_stores`) draw what ordinary
+/// stores draw: in a new scene (whose storage grows, so only part of the stores stream), in a
+/// reused one (every store within the kept capacity streams), and rendered on other threads.
+#[test]
+fn streamed_operations_draw_what_stored_ones_draw() {
+    let mut rnd = xorshift(0x5eed_1234);
+    let tris: Vec<[RasterVertex; 3]> = (0..3000)
+        .map(|_| {
+            let (cx, cy, size) = (rnd() * 200.0, rnd() * 150.0, 2.0 + rnd() * 30.0);
+            std::array::from_fn(|_| vert(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.5 + rnd() * 3.0, [rnd(), rnd(), rnd(), rnd()]))
+        })
+        .collect();
+    let record = |s: &mut GlScene| {
+        s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
+        for (i, v) in tris.iter().enumerate() {
+            let st = FragmentState {
+                depth_test: i % 5 != 0,
+                blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                ..Default::default()
+            };
+            s.triangle(&st, *v);
+        }
+    };
+    let mut expected = Framebuffer::new(200, 150, 24).unwrap();
+    let mut plain = GlScene::new(150);
+    record(&mut plain);
+    plain.render(&mut expected);
+    assert!(expected.color().iter().filter(|p| **p != expected.color()[0]).count() > 10_000, "the scene draws something");
+    let mut streamed = GlScene::new(150);
+    streamed.scene.stream_stores(true);
+    for round in 0..3 {
+        // Round 0: a new scene; 1 and 2: the same scene reused (its storage kept).
+        let mut fb = Framebuffer::new(200, 150, 24).unwrap();
+        record(&mut streamed);
+        if round == 2 {
+            streamed.render_with_threads(&mut fb, 2);
+        } else {
+            streamed.render(&mut fb);
+        }
+        assert!(fb == expected, "round {round}: the streamed scene's image differs");
+    }
+}
