@@ -393,9 +393,9 @@ impl BandPipeline {
                 resume_unwind(payload);
             }
             let pending = Self::pending(&state);
-            let at_call = *at_call.get_or_insert(pending);
+            let first = *at_call.get_or_insert(pending);
             if pending <= max {
-                return at_call;
+                return first;
             }
             if !self.ready(&state) {
                 let seen = self.changes.load(Ordering::Acquire);
@@ -445,12 +445,14 @@ impl BandPipeline {
                 }
             }
         }));
-        self.release_bands();
+        // No thread takes up the copy once it is cleared (`copy_band` reads it under the lock,
+        // holding its band); one that took it before holds its band until it is done.
         let payload = {
             let mut state = self.lock();
             state.copy = None;
             finished.err().or_else(|| state.panic.take())
         };
+        self.release_bands();
         if let Some(payload) = payload {
             resume_unwind(payload);
         }
