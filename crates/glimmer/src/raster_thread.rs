@@ -124,10 +124,7 @@ impl Context {
     /// the raster thread runs (no thread pool to wake, whose spinning workers would then
     /// compete with the raster thread), else on rayon's pool.
     pub(crate) fn flush_scene(&mut self) {
-        if self.raster_thread.worker.is_some() && !self.scene.is_empty() {
-            // (If it cannot be handed over, the scene stays, and is rendered below.)
-            let _ = self.submit_scene();
-        }
+        self.submit_rest();
         self.wait_for_raster_thread();
         if !self.scene.is_empty() {
             self.scene.render(&mut self.framebuffer);
@@ -138,15 +135,11 @@ impl Context {
     /// [`Context::finish_copying_rows`]): band by band as each draws its last chunk when the
     /// pipeline holds the framebuffer, else all at once at the end.
     pub(crate) fn flush_scene_copying(&mut self, copy: &RowCopy<'_>) {
-        if self.raster_thread.worker.is_some() && !self.scene.is_empty() {
-            let _ = self.submit_scene();
-        }
+        self.submit_rest();
         if self.scene.is_empty() {
-            let rt = &mut self.raster_thread;
-            if let Some(fb) = rt.pipeline.detach_copying(copy) {
-                rt.placeholder = Some(std::mem::replace(&mut self.framebuffer, fb));
-                rt.keep_finished();
-                return;
+            let fb = self.raster_thread.pipeline.detach_copying(copy);
+            if fb.is_some() {
+                return self.take_back(fb);
             }
         }
         // Nothing handed over (or the scene could not be): drawn here, copied after.
@@ -157,8 +150,23 @@ impl Context {
     /// Wait for the chunks handed over, if any (drawing bands meanwhile), and take the
     /// framebuffer back.
     pub(crate) fn wait_for_raster_thread(&mut self) {
+        let fb = self.raster_thread.pipeline.detach();
+        self.take_back(fb);
+    }
+
+    /// The rest of the stored scene as one more chunk, when the raster thread runs (if it
+    /// cannot be handed over, the scene stays, for the caller to render).
+    fn submit_rest(&mut self) {
+        if self.raster_thread.worker.is_some() && !self.scene.is_empty() {
+            let _ = self.submit_scene();
+        }
+    }
+
+    /// Put the framebuffer the pipeline gave back (if any) in place of the stand-in, and keep
+    /// the drawn scenes for reuse.
+    fn take_back(&mut self, fb: Option<Framebuffer>) {
         let rt = &mut self.raster_thread;
-        if let Some(fb) = rt.pipeline.detach() {
+        if let Some(fb) = fb {
             rt.placeholder = Some(std::mem::replace(&mut self.framebuffer, fb));
         }
         rt.keep_finished();

@@ -89,20 +89,19 @@ impl UserLayout {
 ///
 /// Mesa llvmpipe copies the image top row first and writes only `width` pixels of each row,
 /// leaving ROW_LENGTH padding untouched; with overlapping rows (ROW_LENGTH < width) the later
-/// (lower) rows win. We write in the same order.
+/// (lower) rows win, so those are written in the same order. Rows that do not overlap go
+/// through [`UserRows`], where the order does not matter.
 pub fn copy_to_user(color: &[[u8; 4]], layout: &UserLayout, dst: &mut [u8]) {
     let (w, h) = (layout.width, layout.height);
     if w == 0 || h == 0 || color.len() < w * h || dst.len() < layout.byte_len() {
         return;
     }
-    let stride = layout.stride();
-    let bpp = layout.format.bytes_per_pixel();
-    if layout.format == OsFormat::Rgba && layout.y_up && stride == w * 4 {
-        // The default layout is glimmer's own (RGBA bytes, rows bottom-up, no padding): one
-        // copy of the whole image, the same bytes as the row-by-row loop writes.
-        dst[..w * h * 4].copy_from_slice(color[..w * h].as_flattened());
+    // SAFETY: `dst` is borrowed mutably for the whole call and is `dst.len()` bytes long.
+    if let Some(rows) = unsafe { UserRows::new(dst.as_mut_ptr(), dst.len(), *layout) } {
+        rows.copy(0, &color[..w * h]);
         return;
     }
+    let (stride, bpp) = (layout.stride(), layout.format.bytes_per_pixel());
     for fb_row in (0..h).rev() {
         let dst_row = if layout.y_up { fb_row } else { h - 1 - fb_row };
         let src = &color[fb_row * w..(fb_row + 1) * w];
@@ -238,8 +237,6 @@ mod tests {
         s.split_whitespace().map(|b| u8::from_str_radix(b, 16).unwrap()).collect()
     }
 
-    // Expected bytes are Mesa 22.3.6 llvmpipe's output for the same scene (3×2 buffer,
-    // OSMESA_ROW_LENGTH 5, buffer prefilled with 0xee).
     /// Every layout without overlapping rows, copied in parts of 2 rows and 1 row in reverse
     /// order through `UserRows`: the bytes `copy_to_user` writes, padding untouched.
     #[test]
@@ -272,6 +269,8 @@ mod tests {
         assert!(unsafe { UserRows::new(buf.as_mut_ptr(), layout.byte_len() - 1, layout) }.is_none());
     }
 
+    // Expected bytes are Mesa 22.3.6 llvmpipe's output for the same scene (3×2 buffer,
+    // OSMESA_ROW_LENGTH 5, buffer prefilled with 0xee).
     #[test]
     fn rgba_row_length_y_down_matches_mesa() {
         let want = hex("33 66 99 cc 33 66 99 cc 33 66 99 cc ee ee ee ee ee ee ee ee ff 00 00 80 33 66 99 cc 33 66 99 cc ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee ee");
