@@ -89,23 +89,29 @@ enum ColorKind {
     SmoothNoSum,
 }
 
-/// A triangle, line or point, ready to rasterize: 124 bytes, so that LLVM moves it with
-/// vector moves instead of memcpy calls, and a tile streams less memory per primitive.
-/// In C layout, what binning reads (box, state, and the shape that tells an [`Op::Prim`]
-/// from the other operations) comes first: in an [`Op`] (64-byte aligned) it is one cache
-/// line of the record's two.
+/// A triangle, line or point, ready to rasterize, in 128 bytes (so that LLVM moves it with
+/// vector moves instead of memcpy calls, and a tile streams less memory per primitive).
+///
+/// In C layout with `shape` first and exactly 128 bytes: [`Op`] then keeps its variant in the
+/// values `shape` does not use (a niche) instead of a tag byte before the primitive. With a
+/// tag, a primitive sat 4 bytes into its record and setup's result was moved there with 16-byte
+/// loads straddling the smaller stores that had just written it (a failed store forwarding,
+/// ~8 per triangle). What binning reads (shape, state, box) comes first: in an [`Op`] (64-byte
+/// aligned) it is one cache line of the record's two.
 #[derive(Clone, Copy, Debug)]
 #[repr(C)]
 pub(crate) struct Prim {
+    pub shape: Shape,
+    color_kind: ColorKind,
+    /// Index into the scene's deduplicated fragment states.
+    pub state: u32,
     /// Covered pixels lie inside this box (clipped at the left and top; the tiles clip it to
     /// the framebuffer and the scissor box).
     pub bbox: Rect,
-    /// Index into the scene's deduplicated fragment states.
-    pub state: u32,
-    pub shape: Shape,
-    color_kind: ColorKind,
     /// [`PrimColor`] as `color_kind` and the packed colour or the bias bits.
     color_bits: u32,
+    /// Unused: makes the primitive 128 bytes (see above).
+    reserved: u32,
     /// Outline in fixed point (1/256 pixel), per `shape`.
     pub xy: [[i32; 2]; 3],
     pub interp: Interp,
@@ -119,7 +125,7 @@ impl Prim {
             PrimColor::Smooth(SumTerm::Zero { bias }) => (ColorKind::SmoothZeroSum, bias.to_bits()),
             PrimColor::Smooth(SumTerm::Planes) => (ColorKind::SmoothPlanesSum, 0),
         };
-        Prim { xy, bbox, interp, state, color_bits, shape, color_kind }
+        Prim { shape, color_kind, state, bbox, color_bits, reserved: 0, xy, interp }
     }
 
     #[inline(always)]

@@ -74,6 +74,17 @@ impl Scene {
     pub fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
         let index = self.state_index(state);
         let (cmd, secondary) = Command::triangle(state, index, &v);
+        if let (Command::Triangle { state, v, color, secondary: false }, None) = (&cmd, &secondary) {
+            // The usual triangle, on a path of its own: merged with the other commands' setup,
+            // its record went through the stack (written field by field, read back in 16-byte
+            // loads that cannot be forwarded from those stores).
+            let st = &self.states[*state as usize];
+            // A triangle that covers nothing stores nothing (nothing reads its place).
+            if let Some(prim) = crate::setup_tri::setup_triangle(v, st, UNCLIPPED, UNCLIPPED, *state, *color, false) {
+                push_op(&mut self.ops, Op::Prim(prim), self.streaming);
+            }
+            return;
+        }
         self.push(cmd, secondary);
     }
 

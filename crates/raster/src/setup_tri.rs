@@ -8,6 +8,7 @@ use crate::prim::{Prim, PrimColor, Shape};
 use crate::{FragmentState, RasterVertex};
 
 /// A triangle's fixed-point outline, made positively wound.
+#[derive(Debug, PartialEq)]
 struct TriFrame {
     /// Positions in rasterizer coordinates, in `order`.
     p: [[f32; 2]; 3],
@@ -22,8 +23,11 @@ struct TriFrame {
 /// (positions in rasterizer orientation, y down). None for triangles that cover no pixel
 /// (zero area after snapping, outside the framebuffer) or have non-finite / absurdly large
 /// coordinates.
+///
+/// The reference for [`triangle_frame`] (x86-64 runs the SSE2 form, the same arithmetic).
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
 #[inline(always)]
-fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFrame> {
+fn triangle_frame_scalar(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFrame> {
     let mut p = [[0.0f32; 2]; 3];
     // One test for all three vertices (`&`, not `&&`: no branch per comparison).
     let mut ok = true;
@@ -64,6 +68,66 @@ fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFr
     let xy = [[x[0], y[0]], [x[1], y[1]], [x[2], y[2]]];
     Some(TriFrame { p, order, xy, bbox })
 }
+
+/// [`triangle_frame_scalar`]'s result, from the vertices' (x, y, z, w) as 4-lane vectors:
+/// one compare for the range test of each vertex, the six snaps in two conversions and the
+/// box from lane-wise minima and maxima. Snapping is monotonic, so the extremes of the
+/// scaled positions snap to the extremes of the snapped ones; `cvtps2dq` rounds to nearest,
+/// ties to even, as [`snap`] does (below 2^29, exactly).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFrame> {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE2 is part of the x86-64 baseline; register-only operations.
+    unsafe {
+        let pos: [__m128; 3] = [v[0].position.into(), v[1].position.into(), v[2].position.into()];
+        // |x|, |y| ≤ MAX_COORD and z, w finite (|z|, |w| ≤ f32::MAX): false for NaN.
+        let magnitude = _mm_castsi128_ps(_mm_set1_epi32(0x7fff_ffff));
+        let limit = _mm_setr_ps(MAX_COORD, MAX_COORD, f32::MAX, f32::MAX);
+        let inside = |q: __m128| _mm_cmple_ps(_mm_and_ps(q, magnitude), limit);
+        let all = _mm_and_ps(_mm_and_ps(inside(pos[0]), inside(pos[1])), inside(pos[2]));
+        if _mm_movemask_ps(all) != 0xf {
+            return None;
+        }
+        // 256·(p − ½) of (x0, y0, x1, y1) and (x2, y2, x2, y2), as `snap(p − 0.5)` scales.
+        let (half, one) = (_mm_set1_ps(0.5), _mm_set1_ps(crate::fixed::FIXED_ONE as f32));
+        let scaled = |q: __m128| _mm_mul_ps(_mm_sub_ps(q, half), one);
+        let s01 = scaled(_mm_movelh_ps(pos[0], pos[1]));
+        let s22 = scaled(_mm_movelh_ps(pos[2], pos[2]));
+        let mut xy = [[0i32; 4]; 2];
+        _mm_storeu_si128(xy[0].as_mut_ptr().cast(), _mm_cvtps_epi32(s01));
+        _mm_storeu_si128(xy[1].as_mut_ptr().cast(), _mm_cvtps_epi32(s22));
+        let (mut x, mut y) = ([xy[0][0], xy[0][2], xy[1][0]], [xy[0][1], xy[0][3], xy[1][1]]);
+        let area = (x[0] - x[1]) as i64 * (y[2] - y[0]) as i64 - (x[2] - x[0]) as i64 * (y[0] - y[1]) as i64;
+        if area == 0 {
+            return None;
+        }
+        let mut p = [[v[0].position.x, v[0].position.y], [v[1].position.x, v[1].position.y], [v[2].position.x, v[2].position.y]];
+        let mut order = [0, 1, 2];
+        if area < 0 {
+            x.swap(0, 1);
+            y.swap(0, 1);
+            p.swap(0, 1);
+            order.swap(0, 1);
+        }
+        // (min x, min y) and (max x, max y) of the scaled positions, snapped: the box with
+        // llvmpipe's rounding for the bottom-edge convention, (x0, y0, x1, y1) in one vector.
+        let lo = _mm_min_ps(s01, s22);
+        let hi = _mm_max_ps(s01, s22);
+        let lo = _mm_min_ps(lo, _mm_movehl_ps(lo, lo));
+        let hi = _mm_max_ps(hi, _mm_movehl_ps(hi, hi));
+        let adj = crate::fixed::BOTTOM_EDGE_RULE as i32;
+        let edges = _mm_add_epi32(_mm_cvtps_epi32(_mm_movelh_ps(lo, hi)), _mm_setr_epi32(0, adj, -1, adj - 1));
+        let mut b = [0i32; 4];
+        _mm_storeu_si128(b.as_mut_ptr().cast(), _mm_srai_epi32::<8>(edges));
+        let bbox = Rect { x0: b[0], y0: b[1], x1: b[2], y1: b[3] }.clip_to(width, height)?;
+        let xy = [[x[0], y[0]], [x[1], y[1]], [x[2], y[2]]];
+        Some(TriFrame { p, order, xy, bbox })
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+use triangle_frame_scalar as triangle_frame;
 
 /// Set up a triangle drawn with fragment state `st` (index `state`); `flat_color`: its
 /// packed colour when flat-shaded. With `secondary_stored`, its secondary-colour planes are
@@ -108,4 +172,47 @@ pub(crate) fn constant_color(v: &RasterVertex, color_sum: bool) -> u32 {
         }
     }
     pack_color(c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{triangle_frame, triangle_frame_scalar};
+    use crate::command::SetupVertex;
+    use crate::fixed::MAX_COORD;
+    use glam::Vec4;
+    use proptest::prelude::*;
+
+    /// A coordinate: anywhere on a small grid of half, quarter and 1/512 pixels (ties of the
+    /// snap, shared vertices, zero areas), a random value, the range limit, or not finite.
+    fn coordinate() -> impl Strategy<Value = f32> {
+        prop_oneof![
+            6 => (-8i32..40).prop_map(|k| k as f32 * 0.5),
+            2 => (-2048i32..2048).prop_map(|k| k as f32 / 512.0 + 3.0),
+            4 => -3000.0f32..3000.0,
+            1 => prop_oneof![
+                Just(MAX_COORD), Just(-MAX_COORD), Just(MAX_COORD * 1.0000001), Just(MAX_COORD + 0.5),
+                Just(f32::INFINITY), Just(f32::NAN), Just(-0.0), Just(1.0e30)
+            ],
+        ]
+    }
+
+    fn vertex() -> impl Strategy<Value = SetupVertex> {
+        let zw = prop_oneof![8 => 0.0f32..1.0, 1 => Just(f32::NAN), 1 => Just(f32::INFINITY)];
+        (coordinate(), coordinate(), zw.clone(), zw).prop_map(|(x, y, z, w)| SetupVertex {
+            position: Vec4::new(x, y, z, w),
+            primary: Vec4::ONE,
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+        /// The SSE2 outline (one range compare per vertex, vector snaps, box from the extremes)
+        /// is the scalar one: same rejection, order, snapped vertices and box, clipped to small
+        /// and unclipped framebuffers alike.
+        #[test]
+        fn vector_frame_is_the_scalar_frame(v in [vertex(), vertex(), vertex()], clip in any::<bool>()) {
+            let (w, h) = if clip { (37, 23) } else { (1 << 22, 1 << 22) };
+            prop_assert_eq!(triangle_frame(&v, w, h), triangle_frame_scalar(&v, w, h));
+        }
+    }
 }

@@ -817,6 +817,17 @@ mod tests {
         assert!(field_end(&p.shape as *const Shape as usize, 1) <= 64);
     }
 
+    /// An operation record holds its primitive at offset 0, with no tag before it (the
+    /// variant lives in the shape byte's unused values): setup's result is stored as it is.
+    #[test]
+    fn primitive_starts_its_record() {
+        assert_eq!(std::mem::size_of::<Prim>(), 128);
+        let r = Rect { x0: 1, y0: 2, x1: 3, y1: 4 };
+        let op = Op::Prim(Prim::new(Shape::Triangle, [[0; 2]; 3], r, Interp::constant([0.0; 6]), 7, PrimColor::Constant(0)));
+        let Op::Prim(p) = &op else { panic!("not a primitive") };
+        assert_eq!(p as *const Prim as usize, &op as *const Op as usize);
+    }
+
     proptest::proptest! {
         /// Walking an edge row by row gives the floor divisions of every row exactly.
         #[test]

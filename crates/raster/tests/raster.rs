@@ -735,3 +735,28 @@ fn streamed_operations_draw_what_stored_ones_draw() {
         assert!(fb == expected, "round {round}: the streamed scene's image differs");
     }
 }
+
+/// A triangle that covers no pixel (zero area after snapping, beyond the coordinate range,
+/// NaN) stores nothing; one that covers pixels stores one operation, and the scene's image is
+/// that triangle's alone.
+#[test]
+fn triangles_that_cover_nothing_store_nothing() {
+    let white = [1.0; 4];
+    let st = FragmentState::default();
+    let mut s = GlScene::new(32);
+    // Collinear, all three within 1/512 pixel of each other, a NaN, and one far off-range.
+    s.triangle(&st, [vert(1.0, 1.0, 0.5, 1.0, white), vert(5.0, 5.0, 0.5, 1.0, white), vert(9.0, 9.0, 0.5, 1.0, white)]);
+    s.triangle(&st, [vert(4.0, 4.0, 0.5, 1.0, white), vert(4.001, 4.0, 0.5, 1.0, white), vert(4.0, 4.001, 0.5, 1.0, white)]);
+    s.triangle(&st, [vert(f32::NAN, 4.0, 0.5, 1.0, white), vert(20.0, 4.0, 0.5, 1.0, white), vert(4.0, 20.0, 0.5, 1.0, white)]);
+    s.triangle(&st, [vert(4.0, 4.0, 0.5, 1.0, white), vert(3.0e6, 4.0, 0.5, 1.0, white), vert(4.0, 20.0, 0.5, 1.0, white)]);
+    assert_eq!(s.scene.len(), 0);
+    s.triangle(&st, [vert(4.0, 4.0, 0.5, 1.0, white), vert(20.0, 4.0, 0.5, 1.0, white), vert(4.0, 20.0, 0.5, 1.0, white)]);
+    assert_eq!(s.scene.len(), 1);
+    let mut f = Framebuffer::new(32, 32, 0).unwrap();
+    s.render(&mut f);
+    // The right triangle (4,4)–(20,4)–(4,20): centres (i+½, j+½) with i, j ≥ 4 and
+    // i + j ≤ 22 strictly inside, 15·16/2 = 120; the 16 centres on the hypotenuse
+    // (i + j = 23) lie on a bottom-right edge in the rasterizer's y-down frame (excluded).
+    let lit = f.color().iter().filter(|p| **p == [255; 4]).count();
+    assert_eq!(lit, 120);
+}
