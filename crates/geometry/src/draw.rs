@@ -322,12 +322,17 @@ impl Batch<'_> {
         let color_of = |i: usize| if self.prim.flat { v[2] } else { i };
         // An edge is drawn in LINE/POINT mode when it is a boundary edge of the original
         // polygon and its starting vertex's edge flag is set (§2.6.2, Mesa draw_pipe_unfilled).
-        let flags = [
-            edges & 1 != 0 && self.edge_flag(v[0]),
-            edges & 2 != 0 && self.edge_flag(v[1]),
-            edges & 4 != 0 && self.edge_flag(v[2]),
-        ];
+        // A filled triangle inside the view volume does not read them.
         let mask = codes[0] | codes[1] | codes[2];
+        let flags = if mask == 0 && self.modes == [PolygonMode::Fill; 2] {
+            [false; 3]
+        } else {
+            [
+                edges & 1 != 0 && self.edge_flag(v[0]),
+                edges & 2 != 0 && self.edge_flag(v[1]),
+                edges & 4 != 0 && self.edge_flag(v[2]),
+            ]
+        };
         if mask == 0 {
             // Inside the view volume (most triangles): straight from the batch's arrays.
             let window = [self.window[v[0]], self.window[v[1]], self.window[v[2]]];

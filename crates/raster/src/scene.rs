@@ -188,6 +188,7 @@ impl Scene {
         }
     }
 
+    #[inline(always)]
     fn state_index(&mut self, state: &FragmentState) -> u32 {
         if self.states.last() != Some(state) {
             self.states.push(*state);
