@@ -94,9 +94,13 @@ impl Context {
         if !self.submit_scene() {
             self.scene.render(&mut self.framebuffer);
         }
-        // Non-temporal stores for the next chunk only if the raster thread had drawn every
-        // chunk before this one (see `Scene::stream_stores`).
-        self.scene.stream_stores(pending == 0);
+        // If the raster thread had drawn every chunk before this one, this thread is the
+        // bound: the next chunk's records go out with non-temporal stores and its triangles'
+        // setup is left to the thread that bins it (see `Scene::stream_stores`,
+        // `Scene::defer_setup`).
+        let app_bound = pending == 0;
+        self.scene.stream_stores(app_bound);
+        self.scene.defer_setup(app_bound);
     }
 
     /// Queue the stored scene as the pipeline's next chunk (attaching the framebuffer first if

@@ -1,6 +1,7 @@
 //! A primitive after setup, in the compact form the tiles read: its fixed-point outline,
 //! bounding box, attribute planes and colour source.
 
+use crate::command::SetupVertex;
 use crate::fixed::{Plane, Rect};
 use crate::interp::{Interp, SecondaryPlanes};
 use crate::{FragmentState, ScissorBox};
@@ -92,14 +93,17 @@ enum ColorKind {
 /// A triangle, line or point, ready to rasterize, in 128 bytes (so that LLVM moves it with
 /// vector moves instead of memcpy calls, and a tile streams less memory per primitive).
 ///
-/// In C layout with `shape` first and exactly 128 bytes: [`Op`] then keeps its variant in the
-/// values `shape` does not use (a niche) instead of a tag byte before the primitive. With a
-/// tag, a primitive sat 4 bytes into its record and setup's result was moved there with 16-byte
+/// In C layout with `shape` first, aligned to a cache line (124 bytes of fields, 128 with the
+/// alignment): [`Op`] then keeps its variant in the values `shape` and `color_kind` do not
+/// use (a niche) instead of a tag before the primitive, and is aligned like it. With a tag, a
+/// primitive sat 4 bytes into its record and setup's result was moved there with 16-byte
 /// loads straddling the smaller stores that had just written it (a failed store forwarding,
-/// ~8 per triangle). What binning reads (shape, state, box) comes first: in an [`Op`] (64-byte
-/// aligned) it is one cache line of the record's two.
+/// ~8 per triangle). With the alignment on the enum instead, rustc (1.95) gives up the niche
+/// once a variant as large as [`DeferredTriangle`] is added (a 192-byte record;
+/// `records_fit_128_bytes` checks). What binning reads (shape, state, box) comes first: it is
+/// one cache line of the record's two.
 #[derive(Clone, Copy, Debug)]
-#[repr(C)]
+#[repr(C, align(64))]
 pub(crate) struct Prim {
     pub shape: Shape,
     color_kind: ColorKind,
@@ -110,8 +114,6 @@ pub(crate) struct Prim {
     pub bbox: Rect,
     /// [`PrimColor`] as `color_kind` and the packed colour or the bias bits.
     color_bits: u32,
-    /// Unused: makes the primitive 128 bytes (see above).
-    reserved: u32,
     /// Outline in fixed point (1/256 pixel), per `shape`.
     pub xy: [[i32; 2]; 3],
     pub interp: Interp,
@@ -125,7 +127,7 @@ impl Prim {
             PrimColor::Smooth(SumTerm::Zero { bias }) => (ColorKind::SmoothZeroSum, bias.to_bits()),
             PrimColor::Smooth(SumTerm::Planes) => (ColorKind::SmoothPlanesSum, 0),
         };
-        Prim { shape, color_kind, state, bbox, color_bits, reserved: 0, xy, interp }
+        Prim { shape, color_kind, state, bbox, color_bits, xy, interp }
     }
 
     #[inline(always)]
@@ -174,14 +176,27 @@ pub(crate) struct ClearOp {
     pub rect: Rect,
 }
 
-/// One stored operation: 128 bytes, aligned to a cache line (see [`Prim`]).
+/// A triangle stored as it arrived, to be set up when its scene is binned (see
+/// [`crate::Scene::defer_setup`]): what [`crate::setup_tri::setup_triangle`] reads of a
+/// triangle without secondary-colour planes.
 #[derive(Clone, Copy, Debug)]
-#[repr(align(64))]
+pub(crate) struct DeferredTriangle {
+    pub state: u32,
+    /// The packed colour of a flat-shaded triangle.
+    pub color: u32,
+    pub v: [SetupVertex; 3],
+}
+
+/// One stored operation: 128 bytes, aligned to a cache line (as [`Prim`] is; see there).
+#[derive(Clone, Copy, Debug)]
 pub(crate) enum Op {
     Clear(ClearOp),
     Prim(Prim),
     /// The secondary-colour planes of the preceding primitive ([`SumTerm::Planes`]); not binned.
     Secondary(SecondaryPlanes),
+    /// A triangle not set up yet; binning replaces it with its [`Op::Prim`] (or
+    /// [`Op::Nothing`]), so the tiles never see one.
+    Deferred(DeferredTriangle),
     /// A command that draws nothing.
     Nothing,
 }

@@ -4,7 +4,8 @@ use crate::bins::{Bins, TILE_SIZE};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
 use crate::command::Command;
-use crate::prim::{ClearOp, Op};
+use crate::command::SetupVertex;
+use crate::prim::{ClearOp, DeferredTriangle, Op, Prim};
 use crate::span::{BandTarget, StateShader, run_tile};
 use crate::{FragmentState, RasterVertex, ScissorBox};
 use glimmer_framebuffer::Framebuffer;
@@ -27,6 +28,8 @@ pub struct Scene {
     shaders: Vec<StateShader>,
     /// Store operations with non-temporal stores ([`Scene::stream_stores`]).
     streaming: bool,
+    /// Store plain triangles before setup ([`Scene::defer_setup`]).
+    deferring: bool,
 }
 
 /// Store `op` at the end of `ops`; with `streaming`, within its capacity, with non-temporal
@@ -78,9 +81,13 @@ impl Scene {
             // The usual triangle, on a path of its own: merged with the other commands' setup,
             // its record went through the stack (written field by field, read back in 16-byte
             // loads that cannot be forwarded from those stores).
-            let st = &self.states[*state as usize];
+            if self.deferring {
+                let op = Op::Deferred(DeferredTriangle { state: *state, color: *color, v: *v });
+                push_op(&mut self.ops, op, self.streaming);
+                return;
+            }
             // A triangle that covers nothing stores nothing (nothing reads its place).
-            if let Some(prim) = crate::setup_tri::setup_triangle(v, st, UNCLIPPED, UNCLIPPED, *state, *color, false) {
+            if let Some(prim) = setup_plain_triangle(v, &self.states, *state, *color) {
                 push_op(&mut self.ops, Op::Prim(prim), self.streaming);
             }
             return;
@@ -104,7 +111,8 @@ impl Scene {
     ///
     /// Setup runs as commands arrive, on the caller's thread, while the vertices are in cache:
     /// that thread (the application's, in the context) keeps one core busy while the other
-    /// rasterizes (Mesa llvmpipe likewise sets up on the thread that draws).
+    /// rasterizes (Mesa llvmpipe likewise sets up on the thread that draws). Plain triangles
+    /// may instead be set up when binned ([`Scene::defer_setup`]).
     #[inline]
     fn push(&mut self, cmd: Command, secondary: Option<Command>) {
         let op = setup_one(&cmd, None, &self.states);
@@ -131,6 +139,20 @@ impl Scene {
     /// thread kept up with the previous one.
     pub fn stream_stores(&mut self, on: bool) {
         self.streaming = on;
+    }
+
+    /// Store the plain triangles that follow (those without secondary-colour planes) as
+    /// they arrive, and set them up when the scene is binned (`on`), or set each up as it
+    /// arrives.
+    ///
+    /// Setup is then done by the thread that bins the scene (whichever raster thread is free,
+    /// see [`crate::BandPipeline`]) instead of the thread that stores it, and the set-up record
+    /// is written in the cache of the thread that draws it. The context turns it on for a
+    /// chunk when the thread storing it (the application's) was the bound, as for
+    /// [`Scene::stream_stores`]. The image is the same either way: the same setup runs on
+    /// the same values, in submission order.
+    pub fn defer_setup(&mut self, on: bool) {
+        self.deferring = on;
     }
 
     /// Make the stored operations visible to other threads in order with what follows (the
@@ -231,6 +253,20 @@ impl Scene {
                         self.bins.add(index as u32, bbox);
                     }
                 }
+                Op::Deferred(d) => {
+                    let Some(p) = setup_plain_triangle(&d.v, &self.states, d.state, d.color) else {
+                        *op = Op::Nothing;
+                        continue;
+                    };
+                    let (state, bbox) = (p.state, p.bbox);
+                    *op = Op::Prim(p);
+                    let sh = &self.shaders[state as usize];
+                    if sh.draws
+                        && let Some(bbox) = intersect(sh.clip, bbox)
+                    {
+                        self.bins.add(index as u32, bbox);
+                    }
+                }
                 Op::Secondary(_) | Op::Nothing => {}
             }
         }
@@ -300,6 +336,13 @@ impl Scene {
 #[cfg(test)]
 pub(crate) fn setup_command(commands: &[Command], i: usize, states: &[FragmentState]) -> Op {
     setup_one(&commands[i], i.checked_sub(1).map(|j| &commands[j]), states)
+}
+
+/// Set up a triangle without secondary-colour planes (drawn with fragment state `state`
+/// of `states`; `color`: its packed colour when flat-shaded), as it arrives or when binned.
+#[inline(always)]
+fn setup_plain_triangle(v: &[SetupVertex; 3], states: &[FragmentState], state: u32, color: u32) -> Option<Prim> {
+    crate::setup_tri::setup_triangle(v, &states[state as usize], UNCLIPPED, UNCLIPPED, state, color, false)
 }
 
 /// Set up `cmd` (`before`: the command stored before it, whose vertices a secondary-colour

@@ -148,7 +148,8 @@ fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &
                 };
                 draw_prim::<A>(t, r, p, sh, secondary, kernels)
             }
-            Op::Secondary(_) | Op::Nothing => {}
+            // (Deferred triangles are set up when binned: none is left here.)
+            Op::Secondary(_) | Op::Deferred(_) | Op::Nothing => {}
         }
     }
 }

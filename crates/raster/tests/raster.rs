@@ -760,3 +760,56 @@ fn triangles_that_cover_nothing_store_nothing() {
     let lit = f.color().iter().filter(|p| **p == [255; 4]).count();
     assert_eq!(lit, 120);
 }
+
+/// Triangles stored before setup (`Scene::defer_setup`) and set up when binned draw what
+/// triangles set up as they arrive draw: mixed with lines, points, clears and flat, blended
+/// and depth-tested triangles, with deferral switched on and off in mid-scene, streamed or
+/// not, in a new and a reused scene, and rendered on one thread or a pool.
+#[test]
+fn deferred_setup_draws_what_immediate_setup_draws() {
+    let mut rnd = xorshift(0xdefe_44ed);
+    let tris: Vec<[RasterVertex; 3]> = (0..2500)
+        .map(|_| {
+            let (cx, cy, size) = (rnd() * 200.0, rnd() * 150.0, 1.0 + rnd() * 25.0);
+            std::array::from_fn(|_| vert(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.5 + rnd() * 3.0, [rnd(), rnd(), rnd(), rnd()]))
+        })
+        .collect();
+    let record = |s: &mut GlScene, defer: &dyn Fn(usize) -> bool| {
+        s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
+        for (i, v) in tris.iter().enumerate() {
+            s.scene.defer_setup(defer(i));
+            let st = FragmentState {
+                depth_test: i % 5 != 0,
+                blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                flat: i % 7 == 0,
+                ..Default::default()
+            };
+            s.triangle(&st, *v);
+            match i % 97 {
+                0 => s.line(&st, [v[0], v[1]], 1.5),
+                1 => s.point(&st, v[2], 3.0),
+                2 => s.clear(None, Some(0.7), [true; 4], None),
+                _ => {}
+            }
+        }
+    };
+    let mut expected = Framebuffer::new(200, 150, 24).unwrap();
+    let mut plain = GlScene::new(150);
+    record(&mut plain, &|_| false);
+    plain.render(&mut expected);
+    assert!(expected.color().iter().filter(|p| **p != expected.color()[0]).count() > 10_000, "the scene draws something");
+    let mut deferred = GlScene::new(150);
+    let patterns: [&dyn Fn(usize) -> bool; 2] = [&|_| true, &|i| (i / 300) % 2 == 0];
+    for (round, defer) in patterns.iter().cycle().take(4).enumerate() {
+        // Rounds 0, 1: a new scene, then reused; streamed from round 2 on.
+        deferred.scene.stream_stores(round >= 2);
+        let mut fb = Framebuffer::new(200, 150, 24).unwrap();
+        record(&mut deferred, defer);
+        if round == 3 {
+            deferred.render_with_threads(&mut fb, 2);
+        } else {
+            deferred.render(&mut fb);
+        }
+        assert!(fb == expected, "round {round}: the deferred scene's image differs");
+    }
+}
