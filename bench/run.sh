@@ -124,11 +124,18 @@ median_of() {
     printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { printf "%.1f", (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
 }
 min_of() { printf '%s\n' "$@" | grep -E '^[0-9]+(\.[0-9]+)?$' | sort -g | head -1; }
+# "median× (q1–q3)" of the ratios given as arguments (lower and upper quartile by rank)
+quartiles_of() {
+    printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END {
+        if (NR == 0) { print "-"; exit }
+        m = (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2
+        printf "%.2f× (%.2f–%.2f)", m, a[int((NR + 3) / 4)], a[NR + 1 - int((NR + 3) / 4)] }'
+}
 
 TABLE="| scene | size | llvmpipe ms | llvmpipe 1-thread ms | softpipe ms | glimmer ms | glimmer/llvmpipe speed | RSS llvmpipe | RSS glimmer | image match % |
 |---|---|---:|---:|---:|---:|---:|---:|---:|---:|"
-MINTABLE="| scene | llvmpipe min ms | glimmer min ms | speed ratio of the minima |
-|---|---:|---:|---:|"
+MINTABLE="| scene | llvmpipe min ms | glimmer min ms | speed ratio of the minima | paired speed ratio, median (quartiles) |
+|---|---:|---:|---:|---:|"
 NOTES=()
 for s in "${SCENES[@]}"; do
     set -- $s
@@ -152,7 +159,7 @@ for s in "${SCENES[@]}"; do
 
     # llvmpipe and glimmer alternately, so that a burst of load from other users of the machine
     # falls on both sides.
-    lp_meds=() lp_mins=() gl_meds=() gl_mins=()
+    lp_meds=() lp_mins=() gl_meds=() gl_mins=() paired=()
     gl=- ratio=- rss_gl=- match=- gl_min=""
     for ((round = 1; round <= ROUNDS; round++)); do
         run llvmpipe "$name" "$prog" "$mode" "$FRAMES"
@@ -168,6 +175,12 @@ for s in "${SCENES[@]}"; do
                     NOTES+=("$name: the glimmer run reported GL_RENDERER '$RENDERER' (drop-in not picked up)") ;;
             esac
             gl_meds+=("$g"); gl_mins+=("$(field "$LINE" min_ms)"); rss_gl=$(field "$LINE" rss_kb)
+            # This round's ratio: the two runs back to back, so a slow spell of the machine
+            # that spans both cancels out.
+            lp_r=${lp_meds[${#lp_meds[@]} - 1]}
+            if is_number "$g" && is_number "$lp_r"; then
+                paired+=("$(awk -v a="$lp_r" -v b="$g" 'BEGIN { if (b > 0) printf "%.4f", a / b }')")
+            fi
         fi
     done
     lp=$(median_of "${lp_meds[@]}"); lp_min=$(min_of "${lp_mins[@]}")
@@ -194,7 +207,7 @@ for s in "${SCENES[@]}"; do
         min_ratio=$(awk -v a="$lp_min" -v b="$gl_min" 'BEGIN { if (b > 0) printf "%.2f×", a / b; else print "-" }')
     fi
     MINTABLE+="
-| $name | $(awk -v m="${lp_min:-0}" 'BEGIN { printf "%.1f", m }') | $( [ -n "$gl_min" ] && awk -v m="$gl_min" 'BEGIN { printf "%.1f", m }' || echo -) | $min_ratio |"
+| $name | $(awk -v m="${lp_min:-0}" 'BEGIN { printf "%.1f", m }') | $( [ -n "$gl_min" ] && awk -v m="$gl_min" 'BEGIN { printf "%.1f", m }' || echo -) | $min_ratio | $(quartiles_of "${paired[@]}") |"
     TABLE+="
 | $name | ${size:--} | $lp | $lp1 | $sp | $gl | $ratio | $(mb "$rss_lp") | $(mb "$rss_gl") | $match |"
 done
@@ -251,7 +264,7 @@ REPORT="$TABLE
 
 $INFO
 
-Fastest frame of all runs of each side (less sensitive to the other users of this shared machine than the median):
+Fastest frame of all runs of each side, and the median (quartiles) of each round's ratio of its two back-to-back runs (both less sensitive to the other users of this shared machine than the ratio of the medians):
 
 $MINTABLE"
 printf '%s\n' "$REPORT"
