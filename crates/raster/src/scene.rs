@@ -244,29 +244,15 @@ impl Scene {
                         self.bins.add(index as u32, rect);
                     }
                 }
-                Op::Prim(p) => {
-                    // Only binned: the tiles clip the box again (the op stays unwritten).
-                    let sh = &self.shaders[p.state as usize];
-                    if sh.draws
-                        && let Some(bbox) = intersect(sh.clip, p.bbox)
-                    {
-                        self.bins.add(index as u32, bbox);
+                // Only binned: the tiles clip the box again (the op stays unwritten).
+                Op::Prim(p) => bin_prim(&mut self.bins, &self.shaders, index, p),
+                Op::Deferred(d) => match setup_plain_triangle(&d.v, &self.states, d.state, d.color) {
+                    Some(p) => {
+                        *op = Op::Prim(p);
+                        bin_prim(&mut self.bins, &self.shaders, index, &p);
                     }
-                }
-                Op::Deferred(d) => {
-                    let Some(p) = setup_plain_triangle(&d.v, &self.states, d.state, d.color) else {
-                        *op = Op::Nothing;
-                        continue;
-                    };
-                    let (state, bbox) = (p.state, p.bbox);
-                    *op = Op::Prim(p);
-                    let sh = &self.shaders[state as usize];
-                    if sh.draws
-                        && let Some(bbox) = intersect(sh.clip, bbox)
-                    {
-                        self.bins.add(index as u32, bbox);
-                    }
-                }
+                    None => *op = Op::Nothing,
+                },
                 Op::Secondary(_) | Op::Nothing => {}
             }
         }
@@ -336,6 +322,18 @@ impl Scene {
 #[cfg(test)]
 pub(crate) fn setup_command(commands: &[Command], i: usize, states: &[FragmentState]) -> Op {
     setup_one(&commands[i], i.checked_sub(1).map(|j| &commands[j]), states)
+}
+
+/// Bin primitive `p`, operation `index`, in the tiles its box covers within its state's
+/// clip rectangle (if its state draws at all).
+#[inline(always)]
+fn bin_prim(bins: &mut Bins, shaders: &[StateShader], index: usize, p: &Prim) {
+    let sh = &shaders[p.state as usize];
+    if sh.draws
+        && let Some(bbox) = intersect(sh.clip, p.bbox)
+    {
+        bins.add(index as u32, bbox);
+    }
 }
 
 /// Set up a triangle without secondary-colour planes (drawn with fragment state `state`
