@@ -1,6 +1,6 @@
-//! The batch kernel: the lighting equation for [`LANES`] vertices at a time, structure of
-//! arrays, so that every step is a loop over lanes that the compiler vectorises (pow
-//! included, see [`pow_lanes`]).
+//! The batch kernel: the lighting equation for `L` vertices at a time ([`LANES`], or
+//! [`WIDE_LANES`] with AVX-512), structure of arrays, so that every step is a loop over lanes
+//! that the compiler vectorises (pow included, see [`pow_lanes`]).
 //!
 //! Every lane does exactly the f32 operations of the one-vertex formulation, in the same order
 //! (glam's `dot` is (x·x' + y·y') + z·z', `normalize_or_zero` multiplies by 1/length, …),
@@ -18,29 +18,29 @@ use crate::pow::{UNIT_MAX, pow_positive_lanes, pow_unit_lanes};
 use crate::setup::{FaceSetup, LightingSetup, PreparedLight};
 use glimmer_state::{Vec3, Vec4, VertexColors};
 
-/// Vertices per block.
+/// Vertices per block (baseline and AVX2 builds).
 pub(crate) const LANES: usize = 8;
-type Lanes = [f32; LANES];
-type Lanes3 = [Lanes; 3];
+/// Vertices per block with AVX-512 (see `batch::run_wide`).
+pub(crate) const WIDE_LANES: usize = 16;
+type Lanes<const L: usize> = [f32; L];
+type Lanes3<const L: usize> = [Lanes<L>; 3];
 /// Per-lane masks: all ones or zero.
-type Mask = [u32; LANES];
-
-const ZERO: Lanes = [0.0; LANES];
+type Mask<const L: usize> = [u32; L];
 
 #[inline(always)]
-fn splat(v: f32) -> Lanes {
-    [v; LANES]
+fn splat<const L: usize>(v: f32) -> Lanes<L> {
+    [v; L]
 }
 
 #[inline(always)]
-fn splat3(v: Vec3) -> Lanes3 {
+fn splat3<const L: usize>(v: Vec3) -> Lanes3<L> {
     [splat(v.x), splat(v.y), splat(v.z)]
 }
 
 /// glam's `a.dot(b)` lane by lane.
 #[inline(always)]
-fn dot(a: &Lanes3, b: &Lanes3, out: &mut Lanes) {
-    for j in 0..LANES {
+fn dot<const L: usize>(a: &Lanes3<L>, b: &Lanes3<L>, out: &mut Lanes<L>) {
+    for j in 0..L {
         out[j] = (a[0][j] * b[0][j]) + (a[1][j] * b[1][j]) + (a[2][j] * b[2][j]);
     }
 }
@@ -60,11 +60,11 @@ fn keep(x: f32, m: u32) -> f32 {
 
 /// Is any lane of the mask set?
 #[inline(always)]
-fn any(m: &Mask) -> bool {
+fn any<const L: usize>(m: &Mask<L>) -> bool {
     m.iter().fold(0, |a, &b| a | b) != 0
 }
 
-/// Mask of 0 < x < ∞ (false for NaN), as two integer compares on the bits: written on floats,
+/// Mask<L> of 0 < x < ∞ (false for NaN), as two integer compares on the bits: written on floats,
 /// LLVM turns the pair of compares into a floating-point class test that it then evaluates
 /// lane by lane in scalar code.
 #[inline(always)]
@@ -76,8 +76,8 @@ fn positive_finite(x: f32) -> u32 {
 /// glam's `normalize_or_zero` lane by lane (`rcp.is_finite() && rcp > 0` as
 /// [`positive_finite`]).
 #[inline(always)]
-fn normalize_or_zero(v: &mut Lanes3) {
-    for j in 0..LANES {
+fn normalize_or_zero<const L: usize>(v: &mut Lanes3<L>) {
+    for j in 0..L {
         let (x, y, z) = (v[0][j], v[1][j], v[2][j]);
         let rcp = 1.0 / ((x * x) + (y * y) + (z * z)).sqrt();
         let ok = positive_finite(rcp);
@@ -94,19 +94,19 @@ fn normalize_or_zero(v: &mut Lanes3) {
 /// The usual bases (unit n·ĥ, spot cosines) go to the f32 pow (within 9.1e-8 of the exact
 /// power); anything else to the f64 one (within an f32 rounding of powf).
 #[inline(always)]
-fn pow_lanes(x: &Lanes, y: f32, wanted: &Mask, out: &mut Lanes) {
-    let positive: Mask = core::array::from_fn(|j| mask(x[j] > 0.0));
-    let needed: Mask = core::array::from_fn(|j| positive[j] & wanted[j]);
+fn pow_lanes<const L: usize>(x: &Lanes<L>, y: f32, wanted: &Mask<L>, out: &mut Lanes<L>) {
+    let positive: Mask<L> = core::array::from_fn(|j| mask(x[j] > 0.0));
+    let needed: Mask<L> = core::array::from_fn(|j| positive[j] & wanted[j]);
     if !any(&needed) {
-        *out = ZERO;
+        *out = [0.0; L];
         return;
     }
-    // Lanes whose power is not needed get x = 1 (any value in the domain would do).
-    let safe: Lanes = core::array::from_fn(|j| if needed[j] != 0 { x[j] } else { 1.0 });
-    let outside: Mask = core::array::from_fn(|j| {
+    // Lanes<L> whose power is not needed get x = 1 (any value in the domain would do).
+    let safe: Lanes<L> = core::array::from_fn(|j| if needed[j] != 0 { x[j] } else { 1.0 });
+    let outside: Mask<L> = core::array::from_fn(|j| {
         mask(!((safe[j] >= f32::MIN_POSITIVE) & (safe[j] <= UNIT_MAX)))
     });
-    let mut p = ZERO;
+    let mut p = [0.0; L];
     if any(&outside) {
         // n·ĥ > 1 (normals not of unit length) or a subnormal base: the f64 pow, within an
         // f32 rounding of powf everywhere.
@@ -116,29 +116,29 @@ fn pow_lanes(x: &Lanes, y: f32, wanted: &Mask, out: &mut Lanes) {
     }
     // Zero the other lanes with a bit mask: a select here would make the compiler move the
     // pow under a per-lane branch and give up vectorising it.
-    for j in 0..LANES {
+    for j in 0..L {
         out[j] = keep(p[j], needed[j]);
     }
 }
 
 /// One face's material-derived values for the block: constant (from the setup) or, under
 /// COLOR_MATERIAL, with the tracked parameter taken from each vertex's colour.
-struct FaceLanes {
-    base: Lanes3,
-    alpha: Lanes,
-    ambient: Lanes3,
-    diffuse: Lanes3,
-    specular: Lanes3,
+struct FaceLanes<const L: usize> {
+    base: Lanes3<L>,
+    alpha: Lanes<L>,
+    ambient: Lanes3<L>,
+    diffuse: Lanes3<L>,
+    specular: Lanes3<L>,
 }
 
-impl FaceLanes {
-    fn tracked(setup: &LightingSetup, face: &FaceSetup, colors: &[Vec4; LANES]) -> Self {
+impl<const L: usize> FaceLanes<L> {
+    fn tracked(setup: &LightingSetup, face: &FaceSetup, colors: &[Vec4; L]) -> Self {
         let mut f = FaceLanes {
-            base: [ZERO; 3],
-            alpha: ZERO,
-            ambient: [ZERO; 3],
-            diffuse: [ZERO; 3],
-            specular: [ZERO; 3],
+            base: [[0.0; L]; 3],
+            alpha: [0.0; L],
+            ambient: [[0.0; L]; 3],
+            diffuse: [[0.0; L]; 3],
+            specular: [[0.0; L]; 3],
         };
         for (j, &color) in colors.iter().enumerate() {
             let mut m = face.material;
@@ -160,55 +160,55 @@ impl FaceLanes {
 }
 
 /// Per-light geometry for the block: VP̂, ĥ, att·spot.
-struct GeometryLanes {
-    vp: Lanes3,
-    half: Lanes3,
-    scale: Lanes,
+struct GeometryLanes<const L: usize> {
+    vp: Lanes3<L>,
+    half: Lanes3<L>,
+    scale: Lanes<L>,
 }
 
 /// The running sums of one face.
-struct Sums {
-    color: Lanes3,
-    specular: Lanes3,
+struct Sums<const L: usize> {
+    color: Lanes3<L>,
+    specular: Lanes3<L>,
 }
 
 /// Add one light's terms to one face (`sign` −1 for the back face: n → −n, which negates
 /// both dot products exactly).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn accumulate<const TRACK: bool>(
+fn accumulate<const L: usize, const TRACK: bool>(
     setup: &LightingSetup,
     face: &FaceSetup,
-    lanes: Option<&FaceLanes>,
+    lanes: Option<&FaceLanes<L>>,
     light_index: usize,
     light: &PreparedLight,
-    geo: &GeometryLanes,
-    n_dot_vp: &Lanes,
-    n_dot_h: &Lanes,
-    sums: &mut Sums,
+    geo: &GeometryLanes<L>,
+    n_dot_vp: &Lanes<L>,
+    n_dot_h: &Lanes<L>,
+    sums: &mut Sums<L>,
 ) {
     // The specular factor (specular_factor): 0 unless n·VP > 0; 1 if every shininess is 0;
     // otherwise max(n·ĥ, 0)^srm with 0^y = 0 and x^0 = 1 for x > 0.
-    let mut sf = ZERO;
+    let mut sf = [0.0; L];
     if setup.all_shininess_zero {
         sf = splat(1.0);
     } else if face.shininess == 0.0 {
-        for j in 0..LANES {
+        for j in 0..L {
             sf[j] = if n_dot_h[j] > 0.0 { 1.0 } else { 0.0 };
         }
     } else {
-        let lit: Mask = core::array::from_fn(|j| mask(n_dot_vp[j] > 0.0));
+        let lit: Mask<L> = core::array::from_fn(|j| mask(n_dot_vp[j] > 0.0));
         // With a zero specular product (GL's default specular is black for lights 1–7) the
         // power only matters through 0·(att·spot·x^y), which is 0 like 0·(att·spot·0) as long
         // as x^y is finite: so no pow, unless some base is above UNIT_MAX (x^y may overflow).
         if TRACK || !face.specular_zero[light_index] || {
-            let beyond: Mask = core::array::from_fn(|j| lit[j] & mask(n_dot_h[j] > UNIT_MAX));
+            let beyond: Mask<L> = core::array::from_fn(|j| lit[j] & mask(n_dot_h[j] > UNIT_MAX));
             any(&beyond)
         } {
             pow_lanes(n_dot_h, face.shininess, &lit, &mut sf);
         }
     }
-    for j in 0..LANES {
+    for j in 0..L {
         if !(n_dot_vp[j] > 0.0) {
             sf[j] = 0.0;
         }
@@ -217,13 +217,13 @@ fn accumulate<const TRACK: bool>(
     for c in 0..3 {
         let (pa, pd, ps) = match (TRACK, lanes) {
             (true, Some(l)) => (
-                core::array::from_fn::<f32, LANES, _>(|j| light.ambient[c] * l.ambient[c][j]),
-                core::array::from_fn::<f32, LANES, _>(|j| light.diffuse[c] * l.diffuse[c][j]),
-                core::array::from_fn::<f32, LANES, _>(|j| light.specular[c] * l.specular[c][j]),
+                core::array::from_fn::<f32, L, _>(|j| light.ambient[c] * l.ambient[c][j]),
+                core::array::from_fn::<f32, L, _>(|j| light.diffuse[c] * l.diffuse[c][j]),
+                core::array::from_fn::<f32, L, _>(|j| light.specular[c] * l.specular[c][j]),
             ),
             _ => (splat(p.ambient[c]), splat(p.diffuse[c]), splat(p.specular[c])),
         };
-        for j in 0..LANES {
+        for j in 0..L {
             let s = geo.scale[j];
             sums.color[c][j] += pa[j] * s + pd[j] * (s * n_dot_vp[j].max(0.0));
             sums.specular[c][j] += ps[j] * (s * sf[j]);
@@ -231,7 +231,7 @@ fn accumulate<const TRACK: bool>(
     }
 }
 
-/// Clamp like glam's `Vec4::clamp(ZERO, ONE)` (SSE max/min: NaN → 0).
+/// Clamp like glam's `Vec4::clamp([0.0; L], ONE)` (SSE max/min: NaN → 0).
 #[inline(always)]
 fn clamp01(v: f32) -> f32 {
     let lo = if v > 0.0 { v } else { 0.0 };
@@ -240,7 +240,7 @@ fn clamp01(v: f32) -> f32 {
 
 /// (primary, secondary) of one lane, clamped (§2.14.6).
 #[inline(always)]
-fn finish(setup: &LightingSetup, sums: &Sums, alpha: f32, j: usize) -> (Vec4, Vec4) {
+fn finish<const L: usize>(setup: &LightingSetup, sums: &Sums<L>, alpha: f32, j: usize) -> (Vec4, Vec4) {
     let c = Vec3::new(sums.color[0][j], sums.color[1][j], sums.color[2][j]);
     let s = Vec3::new(sums.specular[0][j], sums.specular[1][j], sums.specular[2][j]);
     let (p, q) = if setup.separate_specular {
@@ -254,19 +254,19 @@ fn finish(setup: &LightingSetup, sums: &Sums, alpha: f32, j: usize) -> (Vec4, Ve
     )
 }
 
-/// Light `normals.len()` ≤ [`LANES`] vertices (the others lanes are padding).
+/// Light `normals.len()` ≤ `L` vertices (the other lanes are padding).
 #[inline(always)]
-pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
+pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     setup: &LightingSetup,
     eye: &[Vec4],
     normals: &[Vec3],
     colors: &[Vec4],
     out: &mut [VertexColors],
 ) {
-    let len = normals.len().min(out.len()).min(LANES);
-    let mut n: Lanes3 = [ZERO, ZERO, splat(1.0)];
-    let mut v: Lanes3 = [ZERO; 3];
-    let mut col = [Vec4::ZERO; LANES];
+    let len = normals.len().min(out.len()).min(L);
+    let mut n: Lanes3<L> = [[0.0; L], [0.0; L], splat(1.0)];
+    let mut v: Lanes3<L> = [[0.0; L]; 3];
+    let mut col = [Vec4::ZERO; L];
     for j in 0..len {
         let nj = normals[j];
         (n[0][j], n[1][j], n[2][j]) = (nj.x, nj.y, nj.z);
@@ -281,25 +281,25 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
     let [front, back] = &setup.faces;
     let front_lanes = TRACK.then(|| FaceLanes::tracked(setup, front, &col));
     let back_lanes = (TRACK && TWO_SIDE).then(|| FaceLanes::tracked(setup, back, &col));
-    let base = |face: &FaceSetup, lanes: &Option<FaceLanes>| match lanes {
+    let base = |face: &FaceSetup, lanes: &Option<FaceLanes<L>>| match lanes {
         Some(l) => l.base,
         None => splat3(face.base),
     };
     let mut sums_f = Sums {
         color: base(front, &front_lanes),
-        specular: [ZERO; 3],
+        specular: [[0.0; L]; 3],
     };
     let mut sums_b = Sums {
         color: base(back, &back_lanes),
-        specular: [ZERO; 3],
+        specular: [[0.0; L]; 3],
     };
 
     // The direction to the eye: (0,0,1), or −V̂ for a local viewer when ĥ is needed.
     let local_eye = POSITION && setup.local_viewer && setup.need_half;
-    let mut eye_dir: Lanes3 = [ZERO, ZERO, splat(1.0)];
+    let mut eye_dir: Lanes3<L> = [[0.0; L], [0.0; L], splat(1.0)];
     if local_eye {
         for c in 0..3 {
-            for j in 0..LANES {
+            for j in 0..L {
                 eye_dir[c][j] = -v[c][j];
             }
         }
@@ -308,12 +308,12 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
 
     let count = setup.light_count;
     let mut geo = GeometryLanes {
-        vp: [ZERO; 3],
-        half: [ZERO; 3],
-        scale: ZERO,
+        vp: [[0.0; L]; 3],
+        half: [[0.0; L]; 3],
+        scale: [0.0; L],
     };
-    let mut n_dot_vp = ZERO;
-    let mut n_dot_h = ZERO;
+    let mut n_dot_vp = [0.0; L];
+    let mut n_dot_h = [0.0; L];
     for (i, light) in setup.lights[..count].iter().enumerate() {
         let constant = &setup.constant_geometry[i];
         if !POSITION || !light.positional {
@@ -321,7 +321,7 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
             geo.scale = splat(constant.scale);
             if local_eye {
                 for c in 0..3 {
-                    for j in 0..LANES {
+                    for j in 0..L {
                         geo.half[c][j] = geo.vp[c][j] + eye_dir[c][j];
                     }
                 }
@@ -331,8 +331,8 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
             }
         } else {
             // Positional light: VP̂ = (P − V)/‖P − V‖, att, spot, ĥ (geometry.rs, per lane).
-            let mut d = ZERO;
-            for j in 0..LANES {
+            let mut d = [0.0; L];
+            for j in 0..L {
                 let tx = light.position.x - v[0][j];
                 let ty = light.position.y - v[1][j];
                 let tz = light.position.z - v[2][j];
@@ -343,50 +343,50 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
                 geo.vp[1][j] = if ok { ty / len } else { 0.0 };
                 geo.vp[2][j] = if ok { tz / len } else { 0.0 };
             }
-            let mut att = splat(1.0);
+            let mut att: Lanes<L> = splat(1.0);
             if light.attenuated {
                 let [k0, k1, k2] = light.attenuation;
-                for j in 0..LANES {
+                for j in 0..L {
                     att[j] = 1.0 / (k0 + k1 * d[j] + k2 * d[j] * d[j]);
                 }
             }
-            let mut spot = splat(1.0);
+            let mut spot: Lanes<L> = splat(1.0);
             if light.spot {
                 // spot_factor: x > cos(cutoff) ⇒ x^e (x^0 = 1), else 0; x = −VP̂·ŝ.
                 let sd = light.spot_direction;
-                let mut x = ZERO;
-                for j in 0..LANES {
+                let mut x = [0.0; L];
+                for j in 0..L {
                     x[j] = ((-geo.vp[0][j]) * sd.x)
                         + ((-geo.vp[1][j]) * sd.y)
                         + ((-geo.vp[2][j]) * sd.z);
                 }
                 if light.spot_exponent != 0.0 {
-                    let inside: Mask = core::array::from_fn(|j| mask(x[j] > light.cos_cutoff));
+                    let inside: Mask<L> = core::array::from_fn(|j| mask(x[j] > light.cos_cutoff));
                     pow_lanes(&x, light.spot_exponent, &inside, &mut spot);
                 }
-                for j in 0..LANES {
+                for j in 0..L {
                     if !(x[j] > light.cos_cutoff) {
                         spot[j] = 0.0;
                     }
                 }
             }
-            for j in 0..LANES {
+            for j in 0..L {
                 geo.scale[j] = att[j] * spot[j];
             }
             if setup.need_half {
                 for c in 0..3 {
-                    for j in 0..LANES {
+                    for j in 0..L {
                         geo.half[c][j] = geo.vp[c][j] + eye_dir[c][j];
                     }
                 }
                 normalize_or_zero(&mut geo.half);
             } else {
-                geo.half = [ZERO; 3];
+                geo.half = [[0.0; L]; 3];
             }
         }
         dot(&n, &geo.vp, &mut n_dot_vp);
         dot(&n, &geo.half, &mut n_dot_h);
-        accumulate::<TRACK>(
+        accumulate::<L, TRACK>(
             setup,
             front,
             front_lanes.as_ref(),
@@ -399,12 +399,12 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
         );
         if TWO_SIDE {
             // §2.14.1: the back colour uses the back material and −n.
-            for j in 0..LANES {
+            for j in 0..L {
                 n_dot_vp[j] = -n_dot_vp[j];
                 n_dot_h[j] = -n_dot_h[j];
             }
             let lanes = if TRACK { back_lanes.as_ref() } else { None };
-            accumulate::<TRACK>(
+            accumulate::<L, TRACK>(
                 setup,
                 back,
                 lanes,
@@ -418,7 +418,7 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
         }
     }
 
-    let alpha = |face: &FaceSetup, lanes: &Option<FaceLanes>, j: usize| match lanes {
+    let alpha = |face: &FaceSetup, lanes: &Option<FaceLanes<L>>, j: usize| match lanes {
         Some(l) => l.alpha[j],
         None => face.alpha,
     };
@@ -440,7 +440,10 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
 
 #[cfg(test)]
 mod tests {
-    use super::{LANES, Mask, ZERO, mask, pow_lanes};
+    use super::{LANES, mask, pow_lanes};
+
+    type Mask = super::Mask<LANES>;
+    const ZERO: [f32; LANES] = [0.0; LANES];
 
     const ALL: Mask = [u32::MAX; LANES];
 
