@@ -73,10 +73,10 @@ fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     run_blocks::<LANES, POSITION, TRACK, TWO_SIDE>(setup, eye, normals, colors, out);
 }
 
-/// [`run`] with AVX-512: blocks of [`WIDE_LANES`] vertices, one 512-bit register per lane
-/// array (32 registers: no spills). On AVX2, 16-lane blocks took 1.6 % more instructions on
-/// spheres_8lights than 8-lane ones (two registers per array, spilled); with AVX-512 they cut
-/// the lighting's share of spheres_8lights' samples from 16.6 % to 13.3 %.
+/// [`run`] with AVX-512: blocks of [`WIDE_LANES`] vertices, each lane array in one 512-bit
+/// register (of 32). On AVX2, 16-lane blocks took 1.6 % more instructions on spheres_8lights
+/// than 8-lane ones (two registers per array, and spills); with AVX-512 they cut the
+/// lighting's share of spheres_8lights' samples from 16.6 % to 13–14 % (BENCHMARKS.md).
 ///
 /// # Safety
 /// The CPU must have AVX-512 F, VL, DQ and BW (and so AVX2).

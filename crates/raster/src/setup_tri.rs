@@ -78,7 +78,8 @@ fn triangle_frame_scalar(v: &[SetupVertex; 3], width: i32, height: i32) -> Optio
 #[inline(always)]
 fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFrame> {
     use core::arch::x86_64::*;
-    // SAFETY: SSE2 is part of the x86-64 baseline; register-only operations.
+    // SAFETY: SSE2 is part of the x86-64 baseline; register operations, and unaligned 16-byte
+    // stores into local arrays of 16 bytes.
     unsafe {
         let pos: [__m128; 3] = [v[0].position.into(), v[1].position.into(), v[2].position.into()];
         // |x|, |y| ≤ MAX_COORD and z, w finite (|z|, |w| ≤ f32::MAX): false for NaN.
@@ -90,8 +91,8 @@ fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFr
             return None;
         }
         // 256·(p − ½) of (x0, y0, x1, y1) and (x2, y2, x2, y2), as `snap(p − 0.5)` scales.
-        let (half, one) = (_mm_set1_ps(0.5), _mm_set1_ps(crate::fixed::FIXED_ONE as f32));
-        let scaled = |q: __m128| _mm_mul_ps(_mm_sub_ps(q, half), one);
+        let (half, fixed_one) = (_mm_set1_ps(0.5), _mm_set1_ps(crate::fixed::FIXED_ONE as f32));
+        let scaled = |q: __m128| _mm_mul_ps(_mm_sub_ps(q, half), fixed_one);
         let s01 = scaled(_mm_movelh_ps(pos[0], pos[1]));
         let s22 = scaled(_mm_movelh_ps(pos[2], pos[2]));
         let mut xy = [[0i32; 4]; 2];
@@ -119,7 +120,7 @@ fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFr
         let adj = crate::fixed::BOTTOM_EDGE_RULE as i32;
         let edges = _mm_add_epi32(_mm_cvtps_epi32(_mm_movelh_ps(lo, hi)), _mm_setr_epi32(0, adj, -1, adj - 1));
         let mut b = [0i32; 4];
-        _mm_storeu_si128(b.as_mut_ptr().cast(), _mm_srai_epi32::<8>(edges));
+        _mm_storeu_si128(b.as_mut_ptr().cast(), _mm_srai_epi32::<{ crate::fixed::FIXED_ORDER as i32 }>(edges));
         let bbox = Rect { x0: b[0], y0: b[1], x1: b[2], y1: b[3] }.clip_to(width, height)?;
         let xy = [[x[0], y[0]], [x[1], y[1]], [x[2], y[2]]];
         Some(TriFrame { p, order, xy, bbox })
