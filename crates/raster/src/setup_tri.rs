@@ -19,6 +19,24 @@ struct TriFrame {
     bbox: Rect,
 }
 
+/// The outline order of a triangle with snapped vertices (`x`, `y`) and positions `p`, all
+/// three made positively wound in place (see `TriFrame::order`), or None for a zero area.
+#[inline(always)]
+fn wind_positively(x: &mut [i32; 3], y: &mut [i32; 3], p: &mut [[f32; 2]; 3]) -> Option<[usize; 3]> {
+    let area = (x[0] - x[1]) as i64 * (y[2] - y[0]) as i64 - (x[2] - x[0]) as i64 * (y[0] - y[1]) as i64;
+    if area == 0 {
+        return None;
+    }
+    let mut order = [0, 1, 2];
+    if area < 0 {
+        x.swap(0, 1);
+        y.swap(0, 1);
+        p.swap(0, 1);
+        order.swap(0, 1);
+    }
+    Some(order)
+}
+
 /// Snap, orient and bound a triangle of either winding in a `width`×`height` framebuffer
 /// (positions in rasterizer orientation, y down). None for triangles that cover no pixel
 /// (zero area after snapping, outside the framebuffer) or have non-finite / absurdly large
@@ -45,17 +63,7 @@ fn triangle_frame_scalar(v: &[SetupVertex; 3], width: i32, height: i32) -> Optio
         x[i] = snap(p[i][0] - 0.5);
         y[i] = snap(p[i][1] - 0.5);
     }
-    let area = (x[0] - x[1]) as i64 * (y[2] - y[0]) as i64 - (x[2] - x[0]) as i64 * (y[0] - y[1]) as i64;
-    if area == 0 {
-        return None;
-    }
-    let mut order = [0, 1, 2];
-    if area < 0 {
-        x.swap(0, 1);
-        y.swap(0, 1);
-        p.swap(0, 1);
-        order.swap(0, 1);
-    }
+    let order = wind_positively(&mut x, &mut y, &mut p)?;
 
     // Bounding box, inclusive, with llvmpipe's rounding for the bottom-edge convention (adj = 1).
     let adj = crate::fixed::BOTTOM_EDGE_RULE as i32;
@@ -99,18 +107,8 @@ fn triangle_frame(v: &[SetupVertex; 3], width: i32, height: i32) -> Option<TriFr
         _mm_storeu_si128(xy[0].as_mut_ptr().cast(), _mm_cvtps_epi32(s01));
         _mm_storeu_si128(xy[1].as_mut_ptr().cast(), _mm_cvtps_epi32(s22));
         let (mut x, mut y) = ([xy[0][0], xy[0][2], xy[1][0]], [xy[0][1], xy[0][3], xy[1][1]]);
-        let area = (x[0] - x[1]) as i64 * (y[2] - y[0]) as i64 - (x[2] - x[0]) as i64 * (y[0] - y[1]) as i64;
-        if area == 0 {
-            return None;
-        }
         let mut p = [[v[0].position.x, v[0].position.y], [v[1].position.x, v[1].position.y], [v[2].position.x, v[2].position.y]];
-        let mut order = [0, 1, 2];
-        if area < 0 {
-            x.swap(0, 1);
-            y.swap(0, 1);
-            p.swap(0, 1);
-            order.swap(0, 1);
-        }
+        let order = wind_positively(&mut x, &mut y, &mut p)?;
         // (min x, min y) and (max x, max y) of the scaled positions, snapped: the box with
         // llvmpipe's rounding for the bottom-edge convention, (x0, y0, x1, y1) in one vector.
         let lo = _mm_min_ps(s01, s22);

@@ -693,18 +693,24 @@ fn less_rejects_and_lequal_accepts_an_equal_depth() {
     }
 }
 
+/// `count` random triangles over a 200×150 framebuffer (seed `seed`): each within a square of
+/// side `min_size` + up to `size_span` pixels, random depths, 1/w and colours.
+fn random_triangles(seed: u32, count: usize, min_size: f32, size_span: f32) -> Vec<[RasterVertex; 3]> {
+    let mut rnd = xorshift(seed);
+    (0..count)
+        .map(|_| {
+            let (cx, cy, size) = (rnd() * 200.0, rnd() * 150.0, min_size + rnd() * size_span);
+            std::array::from_fn(|_| vert(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.5 + rnd() * 3.0, [rnd(), rnd(), rnd(), rnd()]))
+        })
+        .collect()
+}
+
 /// Operations stored with non-temporal stores (`Scene::stream_stores`) draw what ordinary
 /// stores draw: in a new scene (whose storage grows, so only part of the stores stream), in a
 /// reused one (every store within the kept capacity streams), and rendered on other threads.
 #[test]
 fn streamed_operations_draw_what_stored_ones_draw() {
-    let mut rnd = xorshift(0x5eed_1234);
-    let tris: Vec<[RasterVertex; 3]> = (0..3000)
-        .map(|_| {
-            let (cx, cy, size) = (rnd() * 200.0, rnd() * 150.0, 2.0 + rnd() * 30.0);
-            std::array::from_fn(|_| vert(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.5 + rnd() * 3.0, [rnd(), rnd(), rnd(), rnd()]))
-        })
-        .collect();
+    let tris = random_triangles(0x5eed_1234, 3000, 2.0, 30.0);
     let record = |s: &mut GlScene| {
         s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
         for (i, v) in tris.iter().enumerate() {
@@ -767,13 +773,7 @@ fn triangles_that_cover_nothing_store_nothing() {
 /// not, in a new and a reused scene, and rendered on one thread or a pool.
 #[test]
 fn deferred_setup_draws_what_immediate_setup_draws() {
-    let mut rnd = xorshift(0xdefe_44ed);
-    let tris: Vec<[RasterVertex; 3]> = (0..2500)
-        .map(|_| {
-            let (cx, cy, size) = (rnd() * 200.0, rnd() * 150.0, 1.0 + rnd() * 25.0);
-            std::array::from_fn(|_| vert(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.5 + rnd() * 3.0, [rnd(), rnd(), rnd(), rnd()]))
-        })
-        .collect();
+    let tris = random_triangles(0xdefe_44ed, 2500, 1.0, 25.0);
     let record = |s: &mut GlScene, defer: &dyn Fn(usize) -> bool| {
         s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
         for (i, v) in tris.iter().enumerate() {
