@@ -38,6 +38,7 @@ mod gl_api;
 mod material_flush;
 mod pipeline;
 mod raster_thread;
+mod recent_vertices;
 mod vertex_run;
 mod server_state;
 mod texture_units;

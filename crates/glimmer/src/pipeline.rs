@@ -8,6 +8,7 @@ use glimmer_raster::FragmentState;
 use glimmer_state::{LightingState, Mat4, PrimitiveMode, Vec4, VertexColors};
 
 use crate::vertex_batch::VertexBatch;
+use crate::recent_vertices::RecentVertices;
 use crate::vertex_cache::VertexCache;
 use crate::Context;
 
@@ -21,34 +22,63 @@ const PRIMITIVES_PER_PART: usize = 8192;
 /// 2 Ki, mid_lists ~8 % faster).
 const CHUNK_COMMANDS: usize = 2048;
 
+/// The least [`LightingSetup::vertex_work`] for which vertices are looked up in the recent
+/// draws' ones: below it, lighting a vertex again costs about what looking it up and copying
+/// its results does (teapots, one directional light: +1.8 % instructions with look-ups;
+/// spheres_8lights, 8 lights and a local viewer: −1.3 %).
+const REUSE_MIN_WORK: usize = 4;
+
 /// Per-draw invariants, rebuilt only when the state they come from changes.
 #[derive(Default)]
 pub struct PipelineCache {
     lighting: Option<(LightingState, LightingSetup)>,
     normals: Option<(Mat4, bool, bool, NormalTransform)>,
+    /// Bumped whenever `lighting` or `normals` is rebuilt: what `recent`'s results were lit with.
+    generation: u64,
     /// Geometry's reusable buffers, and identity indices for replaying display lists.
     draw: DrawScratch,
     identity: Vec<u32>,
     /// Immediate-mode GL_TRIANGLES: each distinct vertex kept once.
     vertices: VertexCache,
+    /// The last draws' lit vertices, for the strips that repeat them.
+    pub(crate) recent: RecentVertices,
+}
+
+/// The per-draw invariants of lit vertices, and the kept vertices lit with them.
+struct LitVertexState<'c> {
+    setup: &'c LightingSetup,
+    normals: &'c NormalTransform,
+    generation: u64,
+    recent: &'c mut RecentVertices,
 }
 
 impl PipelineCache {
-    fn lighting_setup(&mut self, state: &LightingState) -> &LightingSetup {
-        let stale = !matches!(&self.lighting, Some((s, _)) if s == state);
-        if stale {
+    /// The lighting setup for `state` and the normal transform for `modelview`, rebuilt where
+    /// they changed.
+    fn lit_vertex_state(&mut self, state: &LightingState, modelview: &Mat4, normalize: bool, rescale: bool) -> LitVertexState<'_> {
+        if !matches!(&self.lighting, Some((s, _)) if s == state) {
             self.lighting = Some((*state, LightingSetup::new(state)));
+            self.generation += 1;
         }
-        &self.lighting.as_ref().expect("just built").1
-    }
-
-    fn normal_transform(&mut self, modelview: &Mat4, normalize: bool, rescale: bool) -> &NormalTransform {
         let stale = !matches!(&self.normals, Some((m, n, r, _)) if m == modelview && *n == normalize && *r == rescale);
         if stale {
             self.normals = Some((*modelview, normalize, rescale, NormalTransform::new(modelview, normalize, rescale)));
+            self.generation += 1;
         }
-        &self.normals.as_ref().expect("just built").3
+        LitVertexState {
+            setup: &self.lighting.as_ref().expect("just built").1,
+            normals: &self.normals.as_ref().expect("just built").3,
+            generation: self.generation,
+            recent: &mut self.recent,
+        }
     }
+}
+
+/// Transform and light vertices `range` of `b` (its result arrays long enough).
+fn transform_and_light(modelview: &Mat4, projection: &Mat4, normals: &NormalTransform, setup: &LightingSetup, b: &mut VertexBatch, range: Range<usize>) {
+    glimmer_geometry::transform_positions(modelview, projection, &b.object[range.clone()], &mut b.eye[range.clone()], &mut b.clip[range.clone()]);
+    normals.apply_all(&b.normals[range.clone()], &mut b.eye_normals[range.clone()]);
+    glimmer_lighting::light_vertices(setup, &b.eye[range.clone()], &b.eye_normals[range.clone()], &b.colors[range.clone()], &mut b.lit[range]);
 }
 
 impl Context {
@@ -60,35 +90,35 @@ impl Context {
             return;
         }
         let batch = &mut self.batch;
-        batch.eye.resize(end, Vec4::ZERO);
         batch.clip.resize(end, Vec4::ZERO);
         batch.lit.resize(end, VertexColors::default());
         let modelview = *self.modelview.top();
-        glimmer_geometry::transform_positions(
-            &modelview,
-            self.projection.top(),
-            &batch.object[start..end],
-            &mut batch.eye[start..end],
-            &mut batch.clip[start..end],
-        );
+        let projection = self.projection.top();
         let lighting = &self.state.lighting.lighting;
         if lighting.enabled {
-            batch.eye_normals.resize(end, glimmer_state::Vec3::Z);
-            let transform = self.cache.normal_transform(
-                &modelview,
-                self.state.transform.normalize,
-                self.state.transform.rescale_normal,
-            );
-            transform.apply_all(&batch.normals[start..end], &mut batch.eye_normals[start..end]);
-            let setup = self.cache.lighting_setup(lighting);
-            glimmer_lighting::light_vertices(
-                setup,
-                &batch.eye[start..end],
-                &batch.eye_normals[start..end],
-                &batch.colors[start..end],
-                &mut batch.lit[start..end],
-            );
+            let (normalize, rescale) = (self.state.transform.normalize, self.state.transform.rescale_normal);
+            let v = self.cache.lit_vertex_state(lighting, &modelview, normalize, rescale);
+            if v.setup.vertex_work() >= REUSE_MIN_WORK && v.recent.wants(end - start) {
+                // Vertices a recent draw lit with this state take its results; the others are
+                // lit in the store.
+                let key = (v.generation, *projection);
+                let fresh = v.recent.look_up(key, &batch.object[start..end], &batch.normals[start..end], &batch.colors[start..end]);
+                transform_and_light(&modelview, projection, v.normals, v.setup, v.recent.store(), fresh);
+                v.recent.copy_out(&mut batch.clip[start..end], &mut batch.lit[start..end]);
+            } else {
+                batch.eye.resize(end, Vec4::ZERO);
+                batch.eye_normals.resize(end, glimmer_state::Vec3::Z);
+                transform_and_light(&modelview, projection, v.normals, v.setup, batch, start..end);
+            }
         } else {
+            batch.eye.resize(end, Vec4::ZERO);
+            glimmer_geometry::transform_positions(
+                &modelview,
+                projection,
+                &batch.object[start..end],
+                &mut batch.eye[start..end],
+                &mut batch.clip[start..end],
+            );
             // §2.14.6: without lighting the current colours are used, clamped.
             let secondary = self.state.current.secondary_color.clamp(Vec4::ZERO, Vec4::ONE);
             for (out, color) in batch.lit[start..end].iter_mut().zip(&batch.colors[start..end]) {
