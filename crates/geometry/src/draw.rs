@@ -122,6 +122,51 @@ pub fn draw_prepared<S: PrimitiveSink>(
     fragment: &FragmentState,
     sink: &mut S,
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has the features `draw_prepared_avx2` is compiled for (just detected).
+        return unsafe { draw_prepared_avx2(scratch, mode, clip, colors, edge_flags, indices, prim, viewport, fragment, sink) };
+    }
+    draw_prepared_inline(scratch, mode, clip, colors, edge_flags, indices, prim, viewport, fragment, sink);
+}
+
+/// [`draw_prepared`] compiled for AVX2 and FMA: the same IEEE operations (Rust never fuses
+/// a·b + c), in three-operand instructions.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn draw_prepared_avx2<S: PrimitiveSink>(
+    scratch: &DrawScratch,
+    mode: PrimitiveMode,
+    clip: &[Vec4],
+    colors: &[VertexColors],
+    edge_flags: Option<&[bool]>,
+    indices: Option<&[u32]>,
+    prim: &PrimitiveState,
+    viewport: &Viewport,
+    fragment: &FragmentState,
+    sink: &mut S,
+) {
+    draw_prepared_inline(scratch, mode, clip, colors, edge_flags, indices, prim, viewport, fragment, sink);
+}
+
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn draw_prepared_inline<S: PrimitiveSink>(
+    scratch: &DrawScratch,
+    mode: PrimitiveMode,
+    clip: &[Vec4],
+    colors: &[VertexColors],
+    edge_flags: Option<&[bool]>,
+    indices: Option<&[u32]>,
+    prim: &PrimitiveState,
+    viewport: &Viewport,
+    fragment: &FragmentState,
+    sink: &mut S,
+) {
     let n = clip.len().min(colors.len()).min(scratch.window.len());
     let clip = &clip[..n];
     let (scale, translate) = viewport.scale_translate();
@@ -365,6 +410,7 @@ impl Batch<'_> {
     }
 
     /// Facing, culling, face colours and polygon mode for one window-space triangle.
+    #[inline(always)]
     fn emit_triangle<S: PrimitiveSink>(
         &self,
         window: [Vec4; 3],
@@ -446,5 +492,108 @@ mod prepare_tests {
             let expected = window_position(*c, scale, translate);
             assert_eq!(w.to_array().map(f32::to_bits), expected.to_array().map(f32::to_bits), "clip {c}");
         }
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use glimmer_state::FrontFace;
+
+    /// Every primitive geometry emits, as the bits of its vertices.
+    #[derive(Default)]
+    struct Bits(Vec<(u8, bool, Vec<u32>)>);
+
+    fn vertex_bits(v: &RasterVertex) -> impl Iterator<Item = u32> {
+        [v.position, v.primary, v.secondary].into_iter().flat_map(|q| q.to_array().map(f32::to_bits))
+    }
+
+    impl PrimitiveSink for Bits {
+        fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
+            self.0.push((3, state.flat, v.iter().flat_map(vertex_bits).collect()));
+        }
+        fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
+            let mut bits: Vec<u32> = v.iter().flat_map(vertex_bits).collect();
+            bits.push(width.to_bits());
+            self.0.push((2, state.flat, bits));
+        }
+        fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
+            let mut bits: Vec<u32> = vertex_bits(&v).collect();
+            bits.push(size.to_bits());
+            self.0.push((1, state.flat, bits));
+        }
+    }
+
+    /// The AVX2 build of the draw (`draw_prepared_avx2`) emits what the baseline build emits,
+    /// bit for bit: random clip-space vertices (some outside the view volume, so clipped), in
+    /// every mode, indexed and not, filled, as lines and points, culled, flat.
+    #[test]
+    fn avx2_draw_emits_what_the_baseline_draw_emits() {
+        if !(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")) {
+            eprintln!("no AVX2 and FMA: only the baseline build runs here");
+            return;
+        }
+        let mut seed = 0x9e0_3e7u32;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        let n = 300;
+        let clip: Vec<Vec4> = (0..n)
+            .map(|_| {
+                let w = 0.5 + 2.0 * rnd();
+                Vec4::new((rnd() * 2.4 - 1.2) * w, (rnd() * 2.4 - 1.2) * w, (rnd() * 2.2 - 1.1) * w, w)
+            })
+            .collect();
+        let colors: Vec<VertexColors> = (0..n)
+            .map(|_| {
+                let c = |r: &mut dyn FnMut() -> f32| Vec4::new(r(), r(), r(), r());
+                VertexColors { front_primary: c(&mut rnd), front_secondary: c(&mut rnd), back_primary: c(&mut rnd), back_secondary: c(&mut rnd) }
+            })
+            .collect();
+        let edges: Vec<bool> = (0..n).map(|i| i % 5 != 0).collect();
+        let indices: Vec<u32> = (0..n as u32).map(|i| (i * 7) % n as u32).collect();
+        let viewport = Viewport { x: 0, y: 0, width: 200, height: 150, near: 0.0, far: 1.0, framebuffer_height: 150 };
+        let mut scratch = DrawScratch::default();
+        scratch.prepare(&clip, &viewport);
+        let fragment = FragmentState::default();
+        let modes = [
+            PrimitiveMode::Points,
+            PrimitiveMode::Lines,
+            PrimitiveMode::LineLoop,
+            PrimitiveMode::LineStrip,
+            PrimitiveMode::Triangles,
+            PrimitiveMode::TriangleStrip,
+            PrimitiveMode::TriangleFan,
+            PrimitiveMode::Quads,
+            PrimitiveMode::QuadStrip,
+            PrimitiveMode::Polygon,
+        ];
+        let mut emitted = 0;
+        for (k, &mode) in modes.iter().enumerate() {
+            for variant in 0..4 {
+                let prim = PrimitiveState {
+                    front_face: if variant == 1 { FrontFace::Cw } else { FrontFace::Ccw },
+                    cull: (variant == 1).then_some(Face::Back),
+                    polygon_mode: match variant {
+                        2 => [PolygonMode::Line, PolygonMode::Point],
+                        _ => [PolygonMode::Fill; 2],
+                    },
+                    flat: variant == 3,
+                    point_size: 2.0,
+                    line_width: 1.5,
+                };
+                let index = (k % 2 == 1).then_some(&indices[..]);
+                let (mut baseline, mut vector) = (Bits::default(), Bits::default());
+                draw_prepared_inline(&scratch, mode, &clip, &colors, Some(&edges), index, &prim, &viewport, &fragment, &mut baseline);
+                // SAFETY: the CPU has AVX2 and FMA (detected above).
+                unsafe { draw_prepared_avx2(&scratch, mode, &clip, &colors, Some(&edges), index, &prim, &viewport, &fragment, &mut vector) };
+                assert!(baseline.0 == vector.0, "{mode:?}, variant {variant}: the builds emit different primitives");
+                emitted += baseline.0.len();
+            }
+        }
+        assert!(emitted > 1000, "only {emitted} primitives emitted");
     }
 }

@@ -30,6 +30,22 @@ pub struct Scene {
     streaming: bool,
     /// Store plain triangles before setup ([`Scene::defer_setup`]).
     deferring: bool,
+    /// Whether the CPU has AVX2 and FMA, for [`Scene::triangle`].
+    avx2_fma: Avx2Fma,
+}
+
+/// Whether the CPU has AVX2 and FMA, detected when a scene is made: a field's test per
+/// triangle instead of the standard library's two cached detections (~20 instructions).
+#[derive(Debug, Clone, Copy)]
+struct Avx2Fma(bool);
+
+impl Default for Avx2Fma {
+    fn default() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        return Avx2Fma(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma"));
+        #[cfg(not(target_arch = "x86_64"))]
+        Avx2Fma(false)
+    }
 }
 
 /// Store `op` at the end of `ops`; with `streaming`, within its capacity, with non-temporal
@@ -75,8 +91,36 @@ impl Scene {
     }
 
     pub fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2_fma.0 {
+            // SAFETY: the CPU has the features `triangle_avx2` is compiled for (detected).
+            return unsafe { self.triangle_avx2(state, &v) };
+        }
+        self.triangle_baseline(state, &v);
+    }
+
+    /// [`Scene::triangle`] for CPUs without AVX2 (out of line, so that the dispatch above
+    /// stays a test and a call).
+    #[inline(never)]
+    fn triangle_baseline(&mut self, state: &FragmentState, v: &[RasterVertex; 3]) {
+        self.triangle_inline(state, v);
+    }
+
+    /// [`Scene::triangle`] compiled for AVX2 and FMA: the same IEEE operations (Rust never
+    /// fuses a·b + c), in three-operand instructions.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn triangle_avx2(&mut self, state: &FragmentState, v: &[RasterVertex; 3]) {
+        self.triangle_inline(state, v);
+    }
+
+    #[inline(always)]
+    fn triangle_inline(&mut self, state: &FragmentState, v: &[RasterVertex; 3]) {
         let index = self.state_index(state);
-        let (cmd, secondary) = Command::triangle(state, index, &v);
+        let (cmd, secondary) = Command::triangle(state, index, v);
         if let (Command::Triangle { state, v, color, secondary: false }, None) = (&cmd, &secondary) {
             // The usual triangle, on a path of its own: merged with the other commands' setup,
             // its record went through the stack (written field by field, read back in 16-byte
@@ -227,6 +271,27 @@ impl Scene {
 
     /// [`Scene::prepare`] for a framebuffer of `geom`'s size and depth bits.
     pub(crate) fn prepare_for(&mut self, geom: &Geometry) {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2_fma.0 {
+            // SAFETY: the CPU has the features `prepare_for_avx2` is compiled for (detected).
+            return unsafe { self.prepare_for_avx2(geom) };
+        }
+        self.prepare_for_inline(geom);
+    }
+
+    /// [`Scene::prepare_for`] compiled for AVX2 and FMA (binning, and the deferred triangles'
+    /// setup: the same operations as [`Scene::triangle_avx2`]'s).
+    ///
+    /// # Safety
+    /// The CPU must have AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn prepare_for_avx2(&mut self, geom: &Geometry) {
+        self.prepare_for_inline(geom);
+    }
+
+    #[inline(always)]
+    fn prepare_for_inline(&mut self, geom: &Geometry) {
         let (w, h) = (geom.width as i32, geom.height);
         self.bins.reset(w, h);
         self.shaders.clear();
@@ -393,4 +458,58 @@ impl Geometry {
 fn intersect(a: Rect, b: Rect) -> Option<Rect> {
     let r = Rect { x0: a.x0.max(b.x0), y0: a.y0.max(b.y0), x1: a.x1.min(b.x1), y1: a.y1.min(b.y1) };
     (r.x0 <= r.x1 && r.y0 <= r.y1).then_some(r)
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+    use crate::test_rng::xorshift;
+    use glam::Vec4;
+    use glimmer_state::BlendFactor;
+
+    /// The AVX2 builds of setup (`triangle_avx2`, and `prepare_for_avx2` for deferred
+    /// triangles) draw what the baseline builds draw: random triangles from under a pixel to
+    /// past the framebuffer, flat, blended and depth-tested, set up as they arrive and when
+    /// binned.
+    #[test]
+    fn avx2_setup_draws_what_baseline_setup_draws() {
+        if !Avx2Fma::default().0 {
+            eprintln!("no AVX2 and FMA: only the baseline build runs here");
+            return;
+        }
+        let mut rnd = xorshift(0x0a27_5e70);
+        let tris: Vec<[RasterVertex; 3]> = (0..3000)
+            .map(|i| {
+                let (cx, cy) = (rnd() * 220.0 - 10.0, rnd() * 170.0 - 10.0);
+                let size = if i % 50 == 0 { 400.0 } else { 0.5 + rnd() * 30.0 };
+                std::array::from_fn(|_| {
+                    let position = Vec4::new(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.3 + rnd() * 2.0);
+                    RasterVertex { position, primary: Vec4::new(rnd(), rnd(), rnd(), rnd()), secondary: Vec4::ZERO }
+                })
+            })
+            .collect();
+        let draw = |avx2: bool, defer: bool| {
+            let mut s = Scene::new();
+            s.avx2_fma = Avx2Fma(avx2);
+            s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
+            for (i, v) in tris.iter().enumerate() {
+                s.defer_setup(defer && (i / 100) % 2 == 0);
+                let st = FragmentState {
+                    depth_test: i % 5 != 0,
+                    blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                    flat: i % 7 == 0,
+                    ..Default::default()
+                };
+                s.triangle(&st, *v);
+            }
+            let mut fb = Framebuffer::new(200, 150, 24).unwrap();
+            s.render(&mut fb);
+            fb
+        };
+        for defer in [false, true] {
+            let baseline = draw(false, defer);
+            assert!(baseline.color().iter().filter(|p| **p != baseline.color()[0]).count() > 10_000, "the scene draws something");
+            assert!(draw(true, defer) == baseline, "deferred {defer}: the AVX2 setup's image differs");
+        }
+    }
 }
