@@ -7,8 +7,8 @@ use glimmer_lighting::LightingSetup;
 use glimmer_raster::FragmentState;
 use glimmer_state::{LightingState, Mat4, PrimitiveMode, Vec4, VertexColors};
 
-use crate::vertex_batch::VertexBatch;
 use crate::recent_vertices::RecentVertices;
+use crate::vertex_batch::VertexBatch;
 use crate::vertex_cache::VertexCache;
 use crate::Context;
 
@@ -21,12 +21,6 @@ const PRIMITIVES_PER_PART: usize = 8192;
 /// costs a pass over every tile's bin list (1 Ki: mid_immediate and teapots ~4 % slower than
 /// 2 Ki, mid_lists ~8 % faster).
 const CHUNK_COMMANDS: usize = 2048;
-
-/// The least [`LightingSetup::vertex_work`] for which vertices are looked up in the recent
-/// draws' ones: below it, lighting a vertex again costs about what looking it up and copying
-/// its results does (teapots, one directional light: +1.8 % instructions with look-ups;
-/// spheres_8lights, 8 lights and a local viewer: −1.3 %).
-const REUSE_MIN_WORK: usize = 4;
 
 /// Per-draw invariants, rebuilt only when the state they come from changes.
 #[derive(Default)]
@@ -98,7 +92,7 @@ impl Context {
         if lighting.enabled {
             let (normalize, rescale) = (self.state.transform.normalize, self.state.transform.rescale_normal);
             let v = self.cache.lit_vertex_state(lighting, &modelview, normalize, rescale);
-            if v.setup.vertex_work() >= REUSE_MIN_WORK && v.recent.wants(end - start) {
+            if v.recent.wants(end - start) {
                 // Vertices a recent draw lit with this state take its results; the others are
                 // lit in the store.
                 let key = (v.generation, *projection);

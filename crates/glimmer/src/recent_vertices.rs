@@ -294,9 +294,9 @@ mod tests {
     }
 
     /// A sphere of quad strips as gluSphere sends it (poles included: their rows repeat one
-    /// position), drawn with and without the kept vertices, under every kind of light, with
-    /// state changes between strips that must drop them: the images are the same, and the
-    /// vertices were reused.
+    /// position), drawn with and without the kept vertices, under every kind of light (and
+    /// under one directional light), with state changes between strips that must drop them:
+    /// the images are the same, and the vertices were reused.
     #[test]
     fn reused_vertices_draw_what_lit_ones_draw() {
         use crate::Context;
@@ -334,6 +334,14 @@ mod tests {
                 c.gl_shade_model(gl::FLAT);
                 c.gl_enable(gl::COLOR_MATERIAL);
             }
+            if variant == 6 {
+                // One directional light, no local viewer: colours from normals alone (the
+                // lighting's distinct-normals path).
+                c.gl_light_modeliv(gl::LIGHT_MODEL_LOCAL_VIEWER, &[0]);
+                for l in 1..4 {
+                    c.gl_disable(gl::LIGHT0 + l);
+                }
+            }
             c.gl_clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
             c.gl_translatef(0.0, 0.0, -2.5);
             let (slices, stacks) = (16, 10);
@@ -367,7 +375,7 @@ mod tests {
             assert_eq!(c.get_error_code(), 0);
             (c.framebuffer().read_rgba8(0, 0, SIZE, SIZE), c.cache.recent.reused)
         }
-        for variant in 0..6 {
+        for variant in 0..7 {
             let (reused, hits) = image(true, variant);
             let (lit, none) = image(false, variant);
             assert_eq!(none, 0);

@@ -10,9 +10,11 @@ pub struct VertexBatch {
     pub normals: Vec<Vec3>,
     pub colors: Vec<Vec4>,
     pub edge_flags: Vec<bool>,
-    /// Filled by the pipeline for vertices `0..lit.len()`: eye and clip coordinates, eye
-    /// normals and lit colours. Vertices are lit in order, possibly in several steps when a
-    /// glMaterial call comes between them (§2.14.2: Material is allowed inside Begin/End).
+    /// Filled by the pipeline for vertices `0..lit.len()`: clip coordinates and lit colours.
+    /// Vertices are lit in order, possibly in several steps when a glMaterial call comes
+    /// between them (§2.14.2: Material is allowed inside Begin/End). Eye coordinates and eye
+    /// normals are the lighting's inputs, filled only for the vertices lit here (not for those
+    /// that took a recent draw's results, `recent_vertices`).
     pub eye: Vec<Vec4>,
     pub clip: Vec<Vec4>,
     pub eye_normals: Vec<Vec3>,

@@ -216,13 +216,6 @@ impl LightingSetup {
         self.faces[0].tracked.is_some() || (self.two_side && self.faces[1].tracked.is_some())
     }
 
-    /// A rough measure of the work of lighting one vertex: one per enabled light, twice that
-    /// where the vertex's position is needed (a positional light or a local viewer: a
-    /// direction, a distance and a half-vector per vertex and light).
-    pub fn vertex_work(&self) -> usize {
-        self.light_count * if self.needs_position { 2 } else { 1 }
-    }
-
     /// Number of enabled lights.
     pub fn light_count(&self) -> usize {
         self.light_count
