@@ -77,7 +77,7 @@ mod tests {
 
     fn vertex(i: usize) -> (Vec4, Vec3, Vec4, bool) {
         let f = i as f32;
-        (Vec4::new(f, -f, 0.5 * f, 1.0), Vec3::new(0.0, f, 1.0), Vec4::new(0.1 * f, 0.2, 0.3, 1.0), i % 3 != 0)
+        (Vec4::new(f, -f, 0.5 * f, 1.0), Vec3::new(0.0, f, 1.0), Vec4::new(0.1 * f, 0.2, 0.3, 1.0), !i.is_multiple_of(3))
     }
 
     /// Pushed vertices land in order in all four arrays, whether the arrays grow (a new
