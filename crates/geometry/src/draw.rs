@@ -12,7 +12,7 @@ use crate::clip::{
 };
 use crate::facing::{ZeroArea, facing, is_culled, signed_area2};
 use crate::primitive_state::PrimitiveState;
-use crate::sink::PrimitiveSink;
+use crate::sink::{DrawSink, PrimitiveSink};
 use crate::viewport::Viewport;
 
 /// Per-batch buffers (window positions and clip codes of every vertex), kept between draws
@@ -177,6 +177,8 @@ fn draw_prepared_inline<S: PrimitiveSink>(
         ..*fragment
     };
     let state = if prim.flat { &flat_state } else { fragment };
+    let mut sink = sink.begin_draw(state);
+    let sink = &mut sink;
 
     let batch = Batch {
         clip,
@@ -188,7 +190,6 @@ fn draw_prepared_inline<S: PrimitiveSink>(
         prim,
         scale,
         translate,
-        state,
         modes: prim.effective_polygon_modes(),
     };
     let count = indices.map_or(n, <[u32]>::len);
@@ -276,7 +277,6 @@ struct Batch<'a> {
     prim: &'a PrimitiveState,
     scale: [f32; 3],
     translate: [f32; 3],
-    state: &'a FragmentState,
     /// Polygon modes [front, back] after Mesa's culled-face simplification.
     modes: [PolygonMode; 2],
 }
@@ -310,7 +310,7 @@ impl Batch<'_> {
         }
     }
 
-    fn point<S: PrimitiveSink>(&self, i: usize, sink: &mut S) {
+    fn point<D: DrawSink>(&self, i: usize, sink: &mut D) {
         // §2.12: a point whose vertex is outside the view volume is dropped. Mesa llvmpipe
         // has a guard band for points in its source (no depth buffer), but measured with
         // OSMesa, a size-8 point centred at x = −1 draws nothing with or without depth buffer.
@@ -319,10 +319,10 @@ impl Batch<'_> {
         }
         // §2.14.1: points take the front colour.
         let v = self.vertex(i, self.colors[i]);
-        sink.point(self.state, raster(v.window, &v.colors, Face::Front), self.prim.point_size);
+        sink.point(raster(v.window, &v.colors, Face::Front), self.prim.point_size);
     }
 
-    fn line<S: PrimitiveSink>(&self, v: [usize; 2], sink: &mut S) {
+    fn line<D: DrawSink>(&self, v: [usize; 2], sink: &mut D) {
         let codes = [self.codes[v[0]], self.codes[v[1]]];
         if codes[0] & codes[1] != 0 {
             return;
@@ -348,7 +348,6 @@ impl Batch<'_> {
         }
         // §2.14.1: lines take the front colour.
         sink.line(
-            self.state,
             [
                 raster(ends[0].window, &ends[0].colors, Face::Front),
                 raster(ends[1].window, &ends[1].colors, Face::Front),
@@ -357,7 +356,7 @@ impl Batch<'_> {
         );
     }
 
-    fn triangle<S: PrimitiveSink>(&self, v: [usize; 3], edges: u8, sink: &mut S) {
+    fn triangle<D: DrawSink>(&self, v: [usize; 3], edges: u8, sink: &mut D) {
         let codes = [self.codes[v[0]], self.codes[v[1]], self.codes[v[2]]];
         if codes[0] & codes[1] & codes[2] != 0 {
             return;
@@ -411,12 +410,12 @@ impl Batch<'_> {
 
     /// Facing, culling, face colours and polygon mode for one window-space triangle.
     #[inline(always)]
-    fn emit_triangle<S: PrimitiveSink>(
+    fn emit_triangle<D: DrawSink>(
         &self,
         window: [Vec4; 3],
         colors: [&VertexColors; 3],
         edges: [bool; 3],
-        sink: &mut S,
+        sink: &mut D,
     ) {
         let area2 = signed_area2(window[0], window[1], window[2]);
         if area2.is_nan() {
@@ -442,25 +441,25 @@ impl Batch<'_> {
         ];
         let mode = self.modes[if mode_face == Face::Front { 0 } else { 1 }];
         match mode {
-            PolygonMode::Fill => sink.triangle(self.state, r),
+            PolygonMode::Fill => sink.triangle(r),
             PolygonMode::Line => {
                 // Mesa draw_pipe_unfilled order: edge 2, edge 0, edge 1.
                 let w = self.prim.line_width;
                 if edges[2] {
-                    sink.line(self.state, [r[2], r[0]], w);
+                    sink.line([r[2], r[0]], w);
                 }
                 if edges[0] {
-                    sink.line(self.state, [r[0], r[1]], w);
+                    sink.line([r[0], r[1]], w);
                 }
                 if edges[1] {
-                    sink.line(self.state, [r[1], r[2]], w);
+                    sink.line([r[1], r[2]], w);
                 }
             }
             PolygonMode::Point => {
                 let s = self.prim.point_size;
                 for k in 0..3 {
                     if edges[k] {
-                        sink.point(self.state, r[k], s);
+                        sink.point(r[k], s);
                     }
                 }
             }
@@ -508,19 +507,28 @@ mod tests {
         [v.position, v.primary, v.secondary].into_iter().flat_map(|q| q.to_array().map(f32::to_bits))
     }
 
+    struct BitsDraw<'a>(&'a mut Bits, bool);
+
     impl PrimitiveSink for Bits {
-        fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
-            self.0.push((3, state.flat, v.iter().flat_map(vertex_bits).collect()));
+        type Draw<'s> = BitsDraw<'s>;
+        fn begin_draw(&mut self, state: &FragmentState) -> BitsDraw<'_> {
+            BitsDraw(self, state.flat)
         }
-        fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
+    }
+
+    impl DrawSink for BitsDraw<'_> {
+        fn triangle(&mut self, v: [RasterVertex; 3]) {
+            self.0.0.push((3, self.1, v.iter().flat_map(vertex_bits).collect()));
+        }
+        fn line(&mut self, v: [RasterVertex; 2], width: f32) {
             let mut bits: Vec<u32> = v.iter().flat_map(vertex_bits).collect();
             bits.push(width.to_bits());
-            self.0.push((2, state.flat, bits));
+            self.0.0.push((2, self.1, bits));
         }
-        fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
+        fn point(&mut self, v: RasterVertex, size: f32) {
             let mut bits: Vec<u32> = vertex_bits(&v).collect();
             bits.push(size.to_bits());
-            self.0.push((1, state.flat, bits));
+            self.0.0.push((1, self.1, bits));
         }
     }
 

@@ -33,6 +33,6 @@ pub mod viewport;
 pub use assembly::{Assembled, assemble, assemble_quad_strip_unclipped, assemble_quads_split_02};
 pub use draw::{DrawScratch, draw, draw_prepared, draw_with_scratch};
 pub use primitive_state::PrimitiveState;
-pub use sink::PrimitiveSink;
+pub use sink::{DrawSink, PrimitiveSink};
 pub use transform::{NormalTransform, transform_positions};
 pub use viewport::Viewport;

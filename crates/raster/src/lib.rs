@@ -60,6 +60,6 @@ pub mod vertex;
 pub use fragment::{color_to_unorm8, depth_to_unorm};
 pub use fragment_state::{FragmentState, ScissorBox};
 pub use glimmer_framebuffer::Framebuffer;
-pub use scene::Scene;
+pub use scene::{Scene, SceneDraw};
 pub use band_pipeline::{BandPipeline, RowCopy};
 pub use vertex::RasterVertex;

@@ -48,6 +48,36 @@ impl Default for Avx2Fma {
     }
 }
 
+/// A run of primitives drawn with one fragment state ([`Scene::draw_with`]): the state is
+/// looked up in the scene once, when the run starts.
+pub struct SceneDraw<'s> {
+    scene: &'s mut Scene,
+    state: FragmentState,
+    /// `state`'s index among the scene's states.
+    index: u32,
+}
+
+impl SceneDraw<'_> {
+    #[inline]
+    pub fn triangle(&mut self, v: [RasterVertex; 3]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.scene.avx2_fma.0 {
+            // SAFETY: the CPU has the features `triangle_avx2` is compiled for (detected).
+            return unsafe { self.scene.triangle_avx2(&self.state, self.index, &v) };
+        }
+        self.scene.triangle_baseline(&self.state, self.index, &v);
+    }
+
+    pub fn line(&mut self, v: [RasterVertex; 2], width: f32) {
+        let (cmd, secondary) = Command::line(&self.state, self.index, &v, width);
+        self.scene.push(cmd, secondary);
+    }
+
+    pub fn point(&mut self, v: RasterVertex, size: f32) {
+        self.scene.push(Command::point(&self.state, self.index, &v, size), None);
+    }
+}
+
 /// Store `op` at the end of `ops`; with `streaming`, within its capacity, with non-temporal
 /// stores (see [`Scene::stream_stores`]). Whoever reads the scene on another thread does so
 /// after [`Scene::publish`].
@@ -90,36 +120,47 @@ impl Scene {
         self.push(Command::Clear { color, depth, color_mask, scissor }, None);
     }
 
+    /// Start a run of primitives all drawn with fragment state `state`, looked up once for
+    /// the run instead of once per primitive (geometry hands over each draw as one).
+    #[inline]
+    pub fn draw_with(&mut self, state: &FragmentState) -> SceneDraw<'_> {
+        let index = self.state_index(state);
+        SceneDraw { scene: self, state: *state, index }
+    }
+
     pub fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2_fma.0 {
-            // SAFETY: the CPU has the features `triangle_avx2` is compiled for (detected).
-            return unsafe { self.triangle_avx2(state, &v) };
-        }
-        self.triangle_baseline(state, &v);
+        self.draw_with(state).triangle(v);
     }
 
-    /// [`Scene::triangle`] for CPUs without AVX2 (out of line, so that the dispatch above
-    /// stays a test and a call).
-    #[inline(never)]
-    fn triangle_baseline(&mut self, state: &FragmentState, v: &[RasterVertex; 3]) {
-        self.triangle_inline(state, v);
+    pub fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
+        self.draw_with(state).line(v, width);
     }
 
-    /// [`Scene::triangle`] compiled for AVX2 and FMA: the same IEEE operations (Rust never
-    /// fuses a·b + c), in three-operand instructions.
+    pub fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
+        self.draw_with(state).point(v, size);
+    }
+
+    /// [`SceneDraw::triangle`] compiled for AVX2 and FMA: the same IEEE operations (Rust
+    /// never fuses a·b + c), in three-operand instructions.
     ///
     /// # Safety
     /// The CPU must have AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn triangle_avx2(&mut self, state: &FragmentState, v: &[RasterVertex; 3]) {
-        self.triangle_inline(state, v);
+    unsafe fn triangle_avx2(&mut self, state: &FragmentState, index: u32, v: &[RasterVertex; 3]) {
+        self.triangle_inline(state, index, v);
     }
 
+    /// [`SceneDraw::triangle`] for CPUs without AVX2 (out of line, so that the dispatch
+    /// stays a test and a call).
+    #[inline(never)]
+    fn triangle_baseline(&mut self, state: &FragmentState, index: u32, v: &[RasterVertex; 3]) {
+        self.triangle_inline(state, index, v);
+    }
+
+    /// Store triangle `v` drawn with `state` (index `index` of the scene's states).
     #[inline(always)]
-    fn triangle_inline(&mut self, state: &FragmentState, v: &[RasterVertex; 3]) {
-        let index = self.state_index(state);
+    fn triangle_inline(&mut self, state: &FragmentState, index: u32, v: &[RasterVertex; 3]) {
         let (cmd, secondary) = Command::triangle(state, index, v);
         if let (Command::Triangle { state, v, color, secondary: false }, None) = (&cmd, &secondary) {
             // The usual triangle, on a path of its own: merged with the other commands' setup,
@@ -137,17 +178,6 @@ impl Scene {
             return;
         }
         self.push(cmd, secondary);
-    }
-
-    pub fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
-        let index = self.state_index(state);
-        let (cmd, secondary) = Command::line(state, index, &v, width);
-        self.push(cmd, secondary);
-    }
-
-    pub fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
-        let index = self.state_index(state);
-        self.push(Command::point(state, index, &v, size), None);
     }
 
     /// Set up `cmd`, and after it its `secondary` colours (whose setup reads `cmd`), and

@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use glam::Vec4;
-use glimmer_geometry::{PrimitiveSink, PrimitiveState, Viewport, draw};
+use glimmer_geometry::{DrawSink, PrimitiveSink, PrimitiveState, Viewport, draw};
 use glimmer_raster::{FragmentState, RasterVertex};
 use glimmer_state::{PrimitiveMode, VertexColors};
 
@@ -29,26 +29,28 @@ pub struct Recorder {
     pub prims: Vec<Prim>,
 }
 
+/// One draw's primitives, recorded with its state's flat flag.
+pub struct RecorderDraw<'a> {
+    rec: &'a mut Recorder,
+    flat: bool,
+}
+
 impl PrimitiveSink for Recorder {
-    fn triangle(&mut self, state: &FragmentState, v: [RasterVertex; 3]) {
-        self.prims.push(Prim::Tri {
-            flat: state.flat,
-            v,
-        });
+    type Draw<'s> = RecorderDraw<'s>;
+    fn begin_draw(&mut self, state: &FragmentState) -> RecorderDraw<'_> {
+        RecorderDraw { rec: self, flat: state.flat }
     }
-    fn line(&mut self, state: &FragmentState, v: [RasterVertex; 2], width: f32) {
-        self.prims.push(Prim::Line {
-            flat: state.flat,
-            v,
-            width,
-        });
+}
+
+impl DrawSink for RecorderDraw<'_> {
+    fn triangle(&mut self, v: [RasterVertex; 3]) {
+        self.rec.prims.push(Prim::Tri { flat: self.flat, v });
     }
-    fn point(&mut self, state: &FragmentState, v: RasterVertex, size: f32) {
-        self.prims.push(Prim::Point {
-            flat: state.flat,
-            v,
-            size,
-        });
+    fn line(&mut self, v: [RasterVertex; 2], width: f32) {
+        self.rec.prims.push(Prim::Line { flat: self.flat, v, width });
+    }
+    fn point(&mut self, v: RasterVertex, size: f32) {
+        self.rec.prims.push(Prim::Point { flat: self.flat, v, size });
     }
 }
 
