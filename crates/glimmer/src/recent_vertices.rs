@@ -8,7 +8,7 @@
 //! repeats one of them (equal bits in position, normal and colour) takes its results instead
 //! of being lit again. A vertex's results are a function of its inputs and that state only,
 //! and each vertex is lit alone (no lane of the lighting kernel sees another's), so the image
-//! does not change (tested in the context's tests).
+//! does not change (tested below, on a whole context, with and without the kept vertices).
 //!
 //! The lookup is a direct-mapped table, as in [`crate::vertex_cache`]: a collision only
 //! lights a vertex again. Draws that repeat little pay for the lookups and copies: after
@@ -62,8 +62,8 @@ pub(crate) struct RecentVertices {
     pub(crate) reused: u64,
 }
 
-/// A hash of position x, y, z and normal;
-/// [`RecentVertices::look_up`] compares every input bit.
+/// A hash of position x, y, z and normal ([`RecentVertices::look_up`] then compares every
+/// input bit).
 #[inline(always)]
 fn key_hash(p: Vec4, n: Vec3) -> usize {
     let pair = |lo: f32, hi: f32| lo.to_bits() as u64 | (hi.to_bits() as u64) << 32;
