@@ -209,8 +209,10 @@ impl Scene {
     /// without reading them, but the raster threads then read the records from memory instead
     /// of from the other core's cache. Measured (A/B): with the application thread the bound,
     /// teapots 0.78× and spheres_8lights 0.90× the time; with the raster threads the bound,
-    /// mid_arrays 1.05–1.12×. So the context turns them on for a chunk only when the raster
-    /// thread kept up with the previous one.
+    /// mid_arrays 1.05–1.12×. The context turned them on for a chunk only when the raster
+    /// thread kept up with the previous one, until setup moved to the binning thread in that
+    /// case (`Scene::defer_setup`): since then they measured 1.00×, and the context leaves
+    /// them off (BENCHMARKS.md, history 14).
     pub fn stream_stores(&mut self, on: bool) {
         self.streaming = on;
     }
