@@ -10,7 +10,7 @@
 //! and each vertex is lit alone (no lane of the lighting kernel sees another's), so the image
 //! does not change (tested below, on a whole context, with and without the kept vertices).
 //!
-//! The lookup is a direct-mapped table, as in [`crate::vertex_cache`]: a collision only
+//! The lookup is a direct-mapped table with [`crate::vertex_cache`]'s hash: a collision only
 //! lights a vertex again. Draws that repeat little pay for the lookups and copies: after
 //! [`POOR_DRAWS`] such draws in a row the cache stays off for [`OFF_DRAWS`] draws, then looks
 //! again. (Not after one or two: gluSphere sends its two polar fans first, then the strips
@@ -21,6 +21,7 @@ use std::ops::Range;
 use glimmer_state::{Mat4, Vec3, Vec4, VertexColors};
 
 use crate::vertex_batch::VertexBatch;
+use crate::vertex_cache::{position_normal_hash, same_bits3, same_bits4, slot_of};
 
 /// Most vertices kept (and the largest draw looked up): a few strips' worth.
 const CAPACITY: usize = 1024;
@@ -60,26 +61,6 @@ pub(crate) struct RecentVertices {
     poor: u32,
     /// Vertices that took kept results, over the context's life (for tests and profiling).
     pub(crate) reused: u64,
-}
-
-/// A hash of position x, y, z and normal ([`RecentVertices::look_up`] then compares every
-/// input bit).
-#[inline(always)]
-fn key_hash(p: Vec4, n: Vec3) -> usize {
-    let pair = |lo: f32, hi: f32| lo.to_bits() as u64 | (hi.to_bits() as u64) << 32;
-    let h = pair(p.x, p.y) ^ pair(p.z, n.x).rotate_left(21) ^ pair(n.y, n.z).rotate_left(43);
-    // The high bits of one multiply: every input bit reaches them.
-    (h.wrapping_mul(0x9e37_79b9_7f4a_7c15) >> (64 - SLOTS.trailing_zeros())) as usize
-}
-
-#[inline(always)]
-fn same_bits4(a: Vec4, b: Vec4) -> bool {
-    a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits)
-}
-
-#[inline(always)]
-fn same_bits3(a: Vec3, b: Vec3) -> bool {
-    a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits)
 }
 
 impl RecentVertices {
@@ -127,7 +108,7 @@ impl RecentVertices {
         let slots = &mut self.slots[..SLOTS];
         let inputs = object.iter().zip(normals).zip(colors);
         for (entry, ((&p, &nm), &c)) in self.entries[..n].iter_mut().zip(inputs) {
-            let slot = key_hash(p, nm);
+            let slot = slot_of(position_normal_hash(p, nm, 0), SLOTS);
             let j = slots[slot] as usize;
             // A stale slot (an entry dropped since, or reused by another vertex) fails the test.
             if j < kept && same_bits4(kept_object[j], p) && same_bits3(kept_normals[j], nm) && same_bits4(kept_colors[j], c) {

@@ -34,30 +34,49 @@ pub(crate) struct VertexCache {
     indices: Vec<u32>,
 }
 
-/// A hash of the vertex's position x, y, z, normal and edge flag: vertices that differ only in
-/// what it leaves out (w, the colour) share a slot, and [`same`] keeps them apart. Three
-/// independent multiplies of two words each, not a chain of eleven (the batch's hottest loop
-/// in immediate mode).
+/// A 64-bit hash of a vertex's position x, y, z and normal, with `extra` mixed in: the words
+/// rotated apart and xored, then one multiply, whose high bits every input bit reaches (tables
+/// take those, [`slot_of`]). Vertices that differ only in what it leaves out (w, the colour)
+/// share a slot, and the callers' bit comparisons keep them apart. (Shared with
+/// `recent_vertices`; it is the hottest loop of immediate mode.)
 #[inline(always)]
-fn key_hash(b: &VertexBatch, i: usize) -> u32 {
-    let (p, n) = (b.object[i], b.normals[i]);
+pub(crate) fn position_normal_hash(p: Vec4, n: Vec3, extra: u64) -> u64 {
     let pair = |lo: f32, hi: f32| lo.to_bits() as u64 | (hi.to_bits() as u64) << 32;
-    let h = pair(p.x, p.y).wrapping_mul(0x9e37_79b9_7f4a_7c15)
-        ^ pair(p.z, n.x).wrapping_mul(0xc2b2_ae3d_27d4_eb4f)
-        ^ pair(n.y, n.z).wrapping_mul(0x1656_67b1_9e37_79f9)
-        ^ b.edge_flags[i] as u64;
-    // Fold the well-mixed high bits down; the table takes the low ones.
-    ((h ^ (h >> 32)).wrapping_mul(0xff51_afd7_ed55_8ccd) >> 32) as u32
+    let h = pair(p.x, p.y) ^ pair(p.z, n.x).rotate_left(21) ^ pair(n.y, n.z).rotate_left(43) ^ extra;
+    h.wrapping_mul(0x9e37_79b9_7f4a_7c15)
+}
+
+/// The slot of a table of `slots` (a power of two) for `hash`: its high bits.
+#[inline(always)]
+pub(crate) fn slot_of(hash: u64, slots: usize) -> usize {
+    debug_assert!(slots.is_power_of_two() && slots > 1);
+    (hash >> (64 - slots.trailing_zeros())) as usize
+}
+
+/// Whether `a` and `b` have the same bits (so −0 ≠ +0, and a NaN equals its own bits).
+#[inline(always)]
+pub(crate) fn same_bits4(a: Vec4, b: Vec4) -> bool {
+    a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits)
+}
+
+/// [`same_bits4`] for three components.
+#[inline(always)]
+pub(crate) fn same_bits3(a: Vec3, b: Vec3) -> bool {
+    a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits)
+}
+
+/// The hash of vertex `i` of `b`: position, normal and edge flag.
+#[inline(always)]
+fn key_hash(b: &VertexBatch, i: usize) -> u64 {
+    position_normal_hash(b.object[i], b.normals[i], b.edge_flags[i] as u64)
 }
 
 /// Whether vertices `i` and `j` of `b` have the same bits in everything the batch holds.
 #[inline(always)]
 fn same(b: &VertexBatch, i: usize, j: usize) -> bool {
-    let bits4 = |v: Vec4| v.to_array().map(f32::to_bits);
-    let bits3 = |v: Vec3| v.to_array().map(f32::to_bits);
-    bits4(b.object[i]) == bits4(b.object[j])
-        && bits3(b.normals[i]) == bits3(b.normals[j])
-        && bits4(b.colors[i]) == bits4(b.colors[j])
+    same_bits4(b.object[i], b.object[j])
+        && same_bits3(b.normals[i], b.normals[j])
+        && same_bits4(b.colors[i], b.colors[j])
         && b.edge_flags[i] == b.edge_flags[j]
 }
 
@@ -73,7 +92,6 @@ impl VertexCache {
             return None;
         }
         let slots = (2 * n).next_power_of_two().min(MAX_SLOTS);
-        let mask = slots - 1;
         self.slots.clear();
         self.slots.resize(slots, EMPTY);
         self.indices.clear();
@@ -82,7 +100,7 @@ impl VertexCache {
         let probe = n.min(PROBE_VERTICES);
         let mut repeats = false;
         for i in 0..probe {
-            let slot = key_hash(batch, i) as usize & mask;
+            let slot = slot_of(key_hash(batch, i), slots);
             let j = self.slots[slot];
             if j != EMPTY && same(batch, i, j as usize) {
                 repeats = true;
@@ -97,7 +115,7 @@ impl VertexCache {
         // Compact in place: vertex i moves to `kept` (≤ i) unless an equal one was kept already.
         let mut kept = 0usize;
         for i in 0..n {
-            let slot = key_hash(batch, i) as usize & mask;
+            let slot = slot_of(key_hash(batch, i), slots);
             let j = self.slots[slot];
             if j != EMPTY && same(batch, i, j as usize) {
                 self.indices.push(j);

@@ -41,10 +41,7 @@ struct Avx2Fma(bool);
 
 impl Default for Avx2Fma {
     fn default() -> Self {
-        #[cfg(target_arch = "x86_64")]
-        return Avx2Fma(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma"));
-        #[cfg(not(target_arch = "x86_64"))]
-        Avx2Fma(false)
+        Avx2Fma(crate::span::avx2_fma_detected())
     }
 }
 
@@ -224,9 +221,9 @@ impl Scene {
     /// Setup is then done by the thread that bins the scene (whichever raster thread is free,
     /// see [`crate::BandPipeline`]) instead of the thread that stores it, and the set-up record
     /// is written in the cache of the thread that draws it. The context turns it on for a
-    /// chunk when the thread storing it (the application's) was the bound, as for
-    /// [`Scene::stream_stores`]. The image is the same either way: the same setup runs on
-    /// the same values, in submission order.
+    /// chunk when the thread storing it (the application's) was the bound: when the raster
+    /// thread had drawn every chunk before it. The image is the same either way: the same
+    /// setup runs on the same values, in submission order.
     pub fn defer_setup(&mut self, on: bool) {
         self.deferring = on;
     }

@@ -121,11 +121,21 @@ impl Kernels {
     #[inline]
     pub(crate) fn fastest() -> Kernels {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        if avx2_fma_detected() {
             return Kernels::Avx2(Avx2Token(()));
         }
         Kernels::Portable
     }
+}
+
+/// Whether the CPU has AVX2 and FMA, what every AVX2 build in this crate needs (the standard
+/// library caches the test).
+#[inline]
+pub(crate) fn avx2_fma_detected() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+    #[cfg(not(target_arch = "x86_64"))]
+    false
 }
 
 /// `kernels`: which kernels draw.
