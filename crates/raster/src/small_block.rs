@@ -57,9 +57,24 @@ const SMALL_TRIANGLE_EXTENT: i32 = 32;
 
 /// [`draw_small_blocks`] for a triangle given by its fixed-point outline `xy` (positively
 /// wound, as set up), with its edge values computed in i32 straight from the vertices instead
-/// of from 64-bit planes: false, drawing nothing, for a triangle spanning more than
-/// [`SMALL_TRIANGLE_EXTENT`] pixels, a box wider than [`BLOCK_WIDTH`], or what the kernel
-/// does not handle.
+/// of from 64-bit planes ([`small_triangle_edges`]): false, drawing nothing, for a triangle
+/// spanning more than [`SMALL_TRIANGLE_EXTENT`] pixels, a box wider than [`BLOCK_WIDTH`], or
+/// what the kernel does not handle.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA.
+#[target_feature(enable = "avx2,fma")]
+pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32; 2]; 3], s: &PrimShader) -> bool {
+    match small_triangle_edges(r, xy) {
+        Some(edges) => draw_blocks::<3>(t, r, edges, s),
+        None => false,
+    }
+}
+
+/// The edge values of the triangle with fixed-point outline `xy` (positively wound, as set
+/// up) in i32, at the start of box `r`'s first aligned quad and first row: None for a
+/// triangle spanning more than [`SMALL_TRIANGLE_EXTENT`] pixels or a box wider than
+/// [`BLOCK_WIDTH`].
 ///
 /// The values are the 64-bit planes' exactly: for the edge from vertex (x₀, y₀) to (x₁, y₁),
 /// `Plane::edge` gives E(x, y) = c + dcdy·y − dcdx·x with dcdx = (y₀ − y₁)·256,
@@ -70,14 +85,12 @@ const SMALL_TRIANGLE_EXTENT: i32 = 32;
 ///
 /// The three edges are computed at once, one per lane of 128-bit vectors (lane 3 repeats
 /// vertex 2 and is unused).
-///
-/// # Safety
-/// The CPU must have AVX2 and FMA.
+#[inline]
 #[target_feature(enable = "avx2,fma")]
-pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32; 2]; 3], s: &PrimShader) -> bool {
+pub(crate) fn small_triangle_edges(r: Rect, xy: &[[i32; 2]; 3]) -> Option<EdgeLanes> {
     const LIMIT: i32 = SMALL_TRIANGLE_EXTENT << FIXED_ORDER;
     if r.x1 - r.x0 >= BLOCK_WIDTH {
-        return false;
+        return None;
     }
     // SAFETY: `xy` is 24 readable bytes: 16 from its start, 8 from its third vertex.
     let (v01, v22) = unsafe { (_mm_loadu_si128(xy.as_ptr().cast()), _mm_loadl_epi64(xy[2].as_ptr().cast())) };
@@ -88,7 +101,7 @@ pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32
     let lo = _mm_min_epi32(v01, v22);
     let extent = _mm_sub_epi32(_mm_max_epi32(hi, _mm_shuffle_epi32::<0b01_00_11_10>(hi)), _mm_min_epi32(lo, _mm_shuffle_epi32::<0b01_00_11_10>(lo)));
     if _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(extent, _mm_set1_epi32(LIMIT)))) & 0b11 != 0 {
-        return false;
+        return None;
     }
     // x = (x₀, x₁, x₂, x₂) and y likewise; xn, yn: the next vertex's (x₁, x₂, x₀, x₀).
     let x = _mm_castps_si128(_mm_shuffle_ps::<0b10_10_10_00>(_mm_castsi128_ps(v01), _mm_castsi128_ps(v22)));
@@ -103,22 +116,21 @@ pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32
     let bias = _mm_or_si128(_mm_cmpgt_epi32(zero, dx), _mm_and_si128(_mm_cmpeq_epi32(dx, zero), dy_side));
     let (ox, oy) = (_mm_set1_epi32((r.x0 & !3) << FIXED_ORDER), _mm_set1_epi32(r.y0 << FIXED_ORDER));
     let at = _mm_sub_epi32(_mm_mullo_epi32(dx, _mm_sub_epi32(x, ox)), _mm_mullo_epi32(dy, _mm_sub_epi32(y, oy)));
-    let edges = EdgeLanes {
+    Some(EdgeLanes {
         at_origin: _mm_sub_epi32(at, bias),
         dcdx: _mm_slli_epi32::<{ FIXED_ORDER as i32 }>(dx),
         dcdy: _mm_slli_epi32::<{ FIXED_ORDER as i32 }>(dy),
-    };
-    draw_blocks::<3>(t, r, edges, s)
+    })
 }
 
 /// Up to 4 edge functions in i32 for the block loop, one per lane: their values at the start
 /// of the box's first aligned quad and first row, and their changes per pixel in x (−dcdx)
 /// and in y (+dcdy).
 #[derive(Clone, Copy)]
-struct EdgeLanes {
-    at_origin: __m128i,
-    dcdx: __m128i,
-    dcdy: __m128i,
+pub(crate) struct EdgeLanes {
+    pub(crate) at_origin: __m128i,
+    pub(crate) dcdx: __m128i,
+    pub(crate) dcdy: __m128i,
 }
 
 /// Shade the covered blocks of `r` (at most [`BLOCK_WIDTH`] wide) given its first `N`

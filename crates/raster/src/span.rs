@@ -108,6 +108,11 @@ pub(crate) enum Kernels {
     /// the CPU has AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
     Avx2(Avx2Token),
+    /// As [`Kernels::Avx2`], with small triangles in 4×4 blocks by the AVX-512 kernel
+    /// ([`crate::avx512_block`]) where it handles them. Only made by [`Kernels::fastest`],
+    /// when the CPU also has AVX-512 F, VL, DQ and BW.
+    #[cfg(target_arch = "x86_64")]
+    Avx512(Avx2Token, Avx512Token),
 }
 
 /// Proof that the CPU has AVX2 and FMA (only [`Kernels::fastest`] makes one).
@@ -115,17 +120,56 @@ pub(crate) enum Kernels {
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub(crate) struct Avx2Token(());
 
+/// Proof that the CPU has AVX-512 F, VL, DQ and BW (only [`Kernels::fastest`] makes one).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) struct Avx512Token(());
+
 impl Kernels {
-    /// The AVX2 kernels where the CPU has AVX2 and FMA (a cached feature test), else the
+    /// The AVX-512 kernels where the CPU has AVX-512 (F, VL, DQ, BW) besides AVX2 and FMA,
+    /// else the AVX2 kernels where it has AVX2 and FMA (cached feature tests), else the
     /// portable ones.
     #[inline]
     pub(crate) fn fastest() -> Kernels {
         #[cfg(target_arch = "x86_64")]
         if avx2_fma_detected() {
+            if avx512_detected() {
+                return Kernels::Avx512(Avx2Token(()), Avx512Token(()));
+            }
             return Kernels::Avx2(Avx2Token(()));
         }
         Kernels::Portable
     }
+
+    /// The AVX2 kernels' proof, with either AVX kernels.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn avx2(self) -> Option<Avx2Token> {
+        match self {
+            Kernels::Avx2(token) | Kernels::Avx512(token, _) => Some(token),
+            Kernels::SpanWalkOnly | Kernels::Portable => None,
+        }
+    }
+
+    /// These kernels without the AVX-512 one (tests draw with each).
+    #[cfg(all(test, target_arch = "x86_64"))]
+    fn without_avx512(self) -> Kernels {
+        match self {
+            Kernels::Avx512(token, _) => Kernels::Avx2(token),
+            k => k,
+        }
+    }
+}
+
+/// Whether the CPU has AVX-512 F, VL, DQ and BW, what the AVX-512 kernel needs (besides
+/// AVX2 and FMA; the standard library caches the test).
+#[cfg(target_arch = "x86_64")]
+#[inline]
+fn avx512_detected() -> bool {
+    std::arch::is_x86_feature_detected!("avx512f")
+        && std::arch::is_x86_feature_detected!("avx512vl")
+        && std::arch::is_x86_feature_detected!("avx512dq")
+        && std::arch::is_x86_feature_detected!("avx512bw")
 }
 
 /// Whether the CPU has AVX2 and FMA, what every AVX2 build in this crate needs (the standard
@@ -262,7 +306,15 @@ fn draw_prim<A: MulAdd>(
             // Small triangles (most of them) straight from their outline, with no 64-bit
             // planes and fit checks.
             #[cfg(target_arch = "x86_64")]
-            if let Kernels::Avx2(Avx2Token(())) = kernels
+            if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
+                // SAFETY: both tokens exist only where the CPU has AVX2, FMA and AVX-512 F,
+                // VL, DQ and BW.
+                && unsafe { crate::avx512_block::draw_small_triangle(t, r, &prim.xy, &shader) }
+            {
+                return;
+            }
+            #[cfg(target_arch = "x86_64")]
+            if let Some(Avx2Token(())) = kernels.avx2()
                 // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
                 && unsafe { crate::small_block::draw_small_triangle(t, r, &prim.xy, &shader) }
             {
@@ -284,7 +336,7 @@ fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[
     // Columns from the aligned quad holding r.x0.
     let quads = ((r.x0 & 3) + width + 3) >> 2;
     #[cfg(target_arch = "x86_64")]
-    if let Kernels::Avx2(Avx2Token(())) = kernels
+    if let Some(Avx2Token(())) = kernels.avx2()
         && width <= crate::small_block::BLOCK_WIDTH
         && small_fits_i32(planes, r, 4 * quads)
         // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
@@ -386,7 +438,7 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
 #[inline(always)]
 fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, kernels: Kernels) {
     #[cfg(target_arch = "x86_64")]
-    if let Kernels::Avx2(Avx2Token(())) = kernels
+    if let Some(Avx2Token(())) = kernels.avx2()
         // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
         && let Some(lanes) = unsafe { crate::avx2_fragment::LaneShader::new(shader) }
     {
@@ -892,8 +944,9 @@ mod tests {
 
     /// `n` random triangles (85 %) and lines anywhere in and around four 32×32 tiles, cycling
     /// through `states`, `size(rnd)` pixels across, a third with their vertices on the
-    /// half-pixel grid, with zero secondary colours at a share of `zero_share`; each followed
-    /// by its secondary-colour command when it needs one.
+    /// half-pixel grid, with zero secondary colours at a share of `zero_share`, some
+    /// triangles drawn twice; each followed by its secondary-colour command when it needs
+    /// one.
     fn random_commands(states: &[FragmentState], seed: u32, n: usize, size: impl Fn(&mut dyn FnMut() -> f32) -> f32, zero_share: f32) -> Vec<Command> {
         let mut rnd = xorshift(seed);
         let mut commands = Vec::new();
@@ -917,6 +970,17 @@ mod tests {
                 let (c, s) = Command::triangle(st, state as u32, &v);
                 commands.push(c);
                 commands.extend(s);
+                // Some drawn again in other colours: the same depths, which GL_LEQUAL and
+                // GL_EQUAL let through and GL_LESS does not (a second pass).
+                if rnd() < 0.15 {
+                    let again = v.map(|mut v| {
+                        v.primary = Vec4::ONE - v.primary;
+                        v
+                    });
+                    let (c, s) = Command::triangle(st, state as u32, &again);
+                    commands.push(c);
+                    commands.extend(s);
+                }
             } else {
                 let v: [RasterVertex; 2] = std::array::from_fn(|_| grid(random_vertex(&mut rnd, cx, cy, size, zero)));
                 let (c, s) = Command::line(st, state as u32, &v, 1.0 + (rnd() * 3.0).floor());
@@ -1021,7 +1085,7 @@ mod tests {
         /// framebuffer 61 pixels wide (quads past its right edge declined).
         #[test]
         fn avx2_kernels_match_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
-            let avx2 = Kernels::fastest();
+            let avx2 = Kernels::fastest().without_avx512();
             if avx2 == Kernels::Portable {
                 eprintln!("no AVX2 and FMA on this CPU: the AVX2 kernels are not used here");
                 return Ok(());
@@ -1037,6 +1101,35 @@ mod tests {
             proptest::prop_assert!(blocks.color().iter().filter(|&&p| p != [0; 4]).count() > 20);
             proptest::prop_assert!(lanes == walk, "the lane-mask path and the span walk differ");
             proptest::prop_assert!(blocks == walk, "the AVX2 kernels and the portable span walk differ");
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
+
+        /// The AVX-512 kernel (4×4 blocks for small triangles) draws exactly what the portable
+        /// span walk draws, and what the AVX2 kernels draw, on the AVX2 test's states
+        /// (those it declines, blending and secondary colours, go to the AVX2 kernels):
+        /// random triangles mostly of 0.3 to 16 pixels, so that boxes end in every row of a
+        /// block and start in every column of a quad, on 16- and 24-bit depth and a
+        /// framebuffer 61 pixels wide.
+        #[test]
+        fn avx512_kernel_matches_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
+            let avx512 = Kernels::fastest();
+            if !matches!(avx512, Kernels::Avx512(..)) {
+                eprintln!("no AVX-512 on this CPU: the AVX-512 kernel is not used here");
+                return Ok(());
+            }
+            let states = block_states();
+            let size = |rnd: &mut dyn FnMut() -> f32| if rnd() < 0.9 { 0.3 + rnd() * 16.0 } else { 16.0 + rnd() * 40.0 };
+            let commands = random_commands(&states, seed, n, size, 0.7);
+            let ops = set_up(&commands, &states);
+            let blocks16 = draw_into::<HardFma>(&ops, &states, avx512, width, depth_bits);
+            let blocks8 = draw_into::<HardFma>(&ops, &states, avx512.without_avx512(), width, depth_bits);
+            let walk = draw_into::<HardFma>(&ops, &states, Kernels::SpanWalkOnly, width, depth_bits);
+            proptest::prop_assert!(blocks16.color().iter().filter(|&&p| p != [0; 4]).count() > 20);
+            proptest::prop_assert!(blocks16 == walk, "the AVX-512 kernel and the portable span walk differ");
+            proptest::prop_assert!(blocks16 == blocks8, "the AVX-512 and AVX2 kernels differ");
         }
     }
 
