@@ -13,8 +13,8 @@
 //! ([`BandPipeline`]); every tile runs its commands in submission order, so the image does not
 //! depend on the thread count.
 //! On x86-64 with AVX2 and FMA the fragment stage runs 8 pixels at a time (avx2_fragment.rs),
-//! and small triangles 16 at a time with AVX-512 (avx512_block.rs), with the same arithmetic
-//! as the portable one.
+//! and 16 at a time with AVX-512 (avx512_fragment.rs, small triangles in avx512_block.rs), with
+//! the same arithmetic as the portable one.
 //!
 //! Mesa llvmpipe (22.3) rules reproduced here, each checked bit for bit against OSMesa in
 //! tests/mesa_compare.rs:
@@ -41,6 +41,8 @@
 mod avx2_fragment;
 #[cfg(target_arch = "x86_64")]
 mod avx512_block;
+#[cfg(target_arch = "x86_64")]
+mod avx512_fragment;
 mod band_pipeline;
 mod bins;
 mod command;

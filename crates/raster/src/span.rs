@@ -438,6 +438,12 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
 #[inline(always)]
 fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, kernels: Kernels) {
     #[cfg(target_arch = "x86_64")]
+    if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
+        && let Some(wide) = crate::avx512_fragment::WideShader::new(shader)
+    {
+        return rows_avx512(t, r, planes, &wide);
+    }
+    #[cfg(target_arch = "x86_64")]
     if let Some(Avx2Token(())) = kernels.avx2()
         // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
         && let Some(lanes) = unsafe { crate::avx2_fragment::LaneShader::new(shader) }
@@ -490,6 +496,24 @@ fn rows_avx2<A: MulAdd, const N: usize, const BLEND: bool, const SECONDARY: bool
             } else {
                 shade_span::<A, 8>(t, shader, i, first_lanes(len), x as f32, y as f32);
             }
+            done += len;
+        }
+    });
+}
+
+/// [`draw_rows`] with the AVX-512 fragment stage, 16 pixels per step (its masked loads and
+/// stores let a span end anywhere in the band).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn rows_avx512<const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], wide: &crate::avx512_fragment::WideShader) {
+    walk_rows(t, r, planes, |t, start, xa, n, y| {
+        let mut done = 0;
+        while done < n {
+            let len = (n - done).min(16);
+            // SAFETY: this runs only with an Avx512Token (draw_rows), which exists
+            // only where the CPU has AVX2, FMA and AVX-512 F, VL, DQ and BW; the span is
+            // inside the band's row.
+            unsafe { crate::avx512_fragment::shade_row16(t, wide, start + done, xa + done as i32, y, len) };
             done += len;
         }
     });
@@ -1107,28 +1131,29 @@ mod tests {
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
 
-        /// The AVX-512 kernel (4×4 blocks for small triangles) draws exactly what the portable
-        /// span walk draws, and what the AVX2 kernels draw, on the AVX2 test's states
-        /// (those it declines, blending and secondary colours, go to the AVX2 kernels):
-        /// random triangles mostly of 0.3 to 16 pixels, so that boxes end in every row of a
-        /// block and start in every column of a quad, on 16- and 24-bit depth and a
+        /// The AVX-512 kernels (4×4 blocks for small triangles, rows of 16 for the span walk)
+        /// draw exactly what the portable span walk draws, and what the AVX2 kernels draw, on
+        /// the AVX2 test's states (what they decline, blending and secondary colours, goes to
+        /// the AVX2 kernels): random triangles, most of 0.3 to 16 pixels, so that boxes end
+        /// in every row of a block and start in every column of a quad, the others up to 56
+        /// pixels (spans of every length and start), on 16- and 24-bit depth and a
         /// framebuffer 61 pixels wide.
         #[test]
-        fn avx512_kernel_matches_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
+        fn avx512_kernels_match_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
             let avx512 = Kernels::fastest();
             if !matches!(avx512, Kernels::Avx512(..)) {
                 eprintln!("no AVX-512 on this CPU: the AVX-512 kernel is not used here");
                 return Ok(());
             }
             let states = block_states();
-            let size = |rnd: &mut dyn FnMut() -> f32| if rnd() < 0.9 { 0.3 + rnd() * 16.0 } else { 16.0 + rnd() * 40.0 };
+            let size = |rnd: &mut dyn FnMut() -> f32| if rnd() < 0.7 { 0.3 + rnd() * 16.0 } else { 16.0 + rnd() * 40.0 };
             let commands = random_commands(&states, seed, n, size, 0.7);
             let ops = set_up(&commands, &states);
             let blocks16 = draw_into::<HardFma>(&ops, &states, avx512, width, depth_bits);
             let blocks8 = draw_into::<HardFma>(&ops, &states, avx512.without_avx512(), width, depth_bits);
             let walk = draw_into::<HardFma>(&ops, &states, Kernels::SpanWalkOnly, width, depth_bits);
             proptest::prop_assert!(blocks16.color().iter().filter(|&&p| p != [0; 4]).count() > 20);
-            proptest::prop_assert!(blocks16 == walk, "the AVX-512 kernel and the portable span walk differ");
+            proptest::prop_assert!(blocks16 == walk, "the AVX-512 kernels and the portable span walk differ");
             proptest::prop_assert!(blocks16 == blocks8, "the AVX-512 and AVX2 kernels differ");
         }
     }
