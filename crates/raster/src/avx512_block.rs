@@ -17,8 +17,8 @@
 use core::arch::x86_64::*;
 
 use crate::avx512_fragment::{WideDepth, WideShader, colors, depth_stage, masked_color};
-use crate::fixed::Rect;
-use crate::small_block::{EdgeLanes, small_triangle_edges};
+use crate::fixed::{Plane, Rect};
+use crate::small_block::{EdgeLanes, plane_edges, small_triangle_edges};
 use crate::span::{BandTarget, PrimShader};
 
 /// Column (within the block) and row of each lane.
@@ -47,12 +47,38 @@ pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32
         return false;
     }
     let Some(edges) = small_triangle_edges(r, xy) else { return false };
-    match w.depth {
-        Some(WideDepth::LESS) => blocks::<DEPTH_LESS>(t, r, edges, &w),
-        Some(WideDepth::LEQUAL) => blocks::<DEPTH_LEQUAL>(t, r, edges, &w),
-        _ => blocks::<DEPTH_ANY>(t, r, edges, &w),
-    }
+    draw_blocks::<3>(t, r, edges, &w);
     true
+}
+
+/// Draw the pixels of `r` (at most [`crate::small_block::BLOCK_WIDTH`] wide; every edge
+/// value within i32, as `small_fits_i32` checks) covered by the `N` edges `planes` (pieces
+/// of larger triangles, lines), or return false, drawing nothing, for what the kernel does
+/// not handle.
+///
+/// # Safety
+/// The CPU must have AVX2, FMA and AVX-512 F, VL, DQ and BW.
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
+pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], s: &PrimShader) -> bool {
+    let Some(w) = WideShader::new(s) else { return false };
+    let xq = r.x0 & !3;
+    let quads = ((r.x1 - xq) >> 2) + 1;
+    if (xq + 4 * quads) as usize > t.width {
+        return false;
+    }
+    draw_blocks::<N>(t, r, plane_edges(r, planes), &w);
+    true
+}
+
+/// [`blocks`] for the depth stage of `w`.
+#[inline]
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
+fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, w: &WideShader) {
+    match w.depth {
+        Some(WideDepth::LESS) => blocks::<N, DEPTH_LESS>(t, r, edges, w),
+        Some(WideDepth::LEQUAL) => blocks::<N, DEPTH_LEQUAL>(t, r, edges, w),
+        _ => blocks::<N, DEPTH_ANY>(t, r, edges, w),
+    }
 }
 
 /// Lane `e` of `v` in all 16 lanes.
@@ -100,10 +126,10 @@ unsafe fn store_rows(p: [*mut i32; 4], v: __m512i, k: __mmask16) {
     }
 }
 
-/// The block loop of [`draw_small_triangle`], compiled per depth variant (`DEPTH`): every
+/// The block loop of the `N` edges `edges`, compiled per depth variant (`DEPTH`): every
 /// 4×4 block from the box's first aligned quad and first row, its covered lanes shaded.
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-fn blocks<const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, w: &WideShader) {
+fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, w: &WideShader) {
     let depth = match DEPTH {
         DEPTH_LESS => Some(WideDepth::LESS),
         DEPTH_LEQUAL => Some(WideDepth::LEQUAL),
@@ -113,13 +139,13 @@ fn blocks<const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, w: &Wi
     let quads = ((r.x1 - xq) >> 2) + 1;
     // SAFETY: 16 readable i32 each.
     let (col, row) = unsafe { (_mm512_loadu_epi32(LANE_COL.as_ptr()), _mm512_loadu_epi32(LANE_ROW.as_ptr())) };
-    // Edge e at lane (i, j) of the block at column x, row y: inside where
+    // Edge e at lane (i, j) of the block at column x, row y: inside where, for every edge,
     // d = dcdx·i − dcdy·j − row_e(y, x) < 0 (`small_block`'s form); d is stepped by 4·dcdx
     // per block to the right and by −4·dcdy per block down (i32 wrapping arithmetic).
-    let mut d_row = [_mm512_setzero_si512(); 3];
-    let mut step_x = [_mm512_setzero_si512(); 3];
-    let mut step_y = [_mm512_setzero_si512(); 3];
-    for e in 0..3 {
+    let mut d_row = [_mm512_setzero_si512(); N];
+    let mut step_x = [_mm512_setzero_si512(); N];
+    let mut step_y = [_mm512_setzero_si512(); N];
+    for e in 0..N {
         let (dcdx, dcdy) = (lane_of(edges.dcdx, e), lane_of(edges.dcdy, e));
         let off = _mm512_sub_epi32(_mm512_mullo_epi32(dcdx, col), _mm512_mullo_epi32(dcdy, row));
         d_row[e] = _mm512_sub_epi32(off, lane_of(edges.at_origin, e));
@@ -145,10 +171,12 @@ fn blocks<const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, w: &Wi
         let ys = _mm512_add_ps(_mm512_set1_ps(y as f32), rowf);
         let mut d = d_row;
         for q in 0..quads {
-            let inside = _mm512_movepi32_mask(_mm512_and_si512(_mm512_and_si512(d[0], d[1]), d[2]));
-            for e in 0..3 {
+            let mut neg = _mm512_set1_epi32(-1);
+            for e in 0..N {
+                neg = _mm512_and_si512(neg, d[e]);
                 d[e] = _mm512_add_epi32(d[e], step_x[e]);
             }
+            let inside = _mm512_movepi32_mask(neg);
             let cols = (if q == 0 { first } else { 0xf }) & (if q == quads - 1 { last } else { 0xf });
             let mut live = inside & rows_bits & (cols * 0x1111) as u16;
             if live == 0 {
@@ -178,7 +206,7 @@ fn blocks<const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, w: &Wi
             let new = masked_color(w, colors(w, xs, ys), || unsafe { load_rows(p.map(|p| p.cast_const())) });
             unsafe { store_rows(p, new, live) };
         }
-        for e in 0..3 {
+        for e in 0..N {
             d_row[e] = _mm512_sub_epi32(d_row[e], step_y[e]);
         }
         y += 4;

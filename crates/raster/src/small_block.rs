@@ -32,6 +32,14 @@ const LANE_ROW: [i32; 8] = [0, 0, 0, 0, 1, 1, 1, 1];
 /// The CPU must have AVX2 and FMA.
 #[target_feature(enable = "avx2,fma")]
 pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], s: &PrimShader) -> bool {
+    draw_blocks::<N>(t, r, plane_edges(r, planes), s)
+}
+
+/// The first `N` (at most 4) edges `planes` in i32 at the start of box `r`'s first aligned
+/// quad and first row (exact where `small_fits_i32` says they fit).
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn plane_edges<const N: usize>(r: Rect, planes: &[Plane; N]) -> EdgeLanes {
     const { assert!(N <= 4) };
     let xq = r.x0 & !3;
     let (mut at_origin, mut dcdx, mut dcdy) = ([0i32; 4], [0i32; 4], [0i32; 4]);
@@ -41,14 +49,13 @@ pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Re
         (dcdx[e], dcdy[e]) = (p.dcdx as i32, p.dcdy as i32);
     }
     // SAFETY: each array is 16 readable bytes; unaligned loads.
-    let edges = unsafe {
+    unsafe {
         EdgeLanes {
             at_origin: _mm_loadu_si128(at_origin.as_ptr().cast()),
             dcdx: _mm_loadu_si128(dcdx.as_ptr().cast()),
             dcdy: _mm_loadu_si128(dcdy.as_ptr().cast()),
         }
-    };
-    draw_blocks::<N>(t, r, edges, s)
+    }
 }
 
 /// Most pixels a triangle drawn by [`draw_small_triangle`] spans, in x and in y: every edge

@@ -339,10 +339,18 @@ fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[
     if let Some(Avx2Token(())) = kernels.avx2()
         && width <= crate::small_block::BLOCK_WIDTH
         && small_fits_i32(planes, r, 4 * quads)
-        // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
-        && unsafe { crate::small_block::draw_small_blocks(t, r, planes, shader) }
     {
-        return;
+        if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
+            // SAFETY: both tokens exist only where the CPU has AVX2, FMA and AVX-512 F, VL,
+            // DQ and BW.
+            && unsafe { crate::avx512_block::draw_small_blocks(t, r, planes, shader) }
+        {
+            return;
+        }
+        // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
+        if unsafe { crate::small_block::draw_small_blocks(t, r, planes, shader) } {
+            return;
+        }
     }
     if kernels != Kernels::SpanWalkOnly && width <= SMALL_WIDTH && small_fits_i32(planes, r, 4 * quads) {
         match quads {
