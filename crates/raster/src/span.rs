@@ -2,7 +2,8 @@
 //! functions, then the fragment pipeline on up to 16 pixels at a time (4, 8 or 16 lanes).
 //!
 //! The kernels are compiled twice ([`run_tile`]): for x86-64 with AVX2 and FMA, chosen at
-//! run time when the CPU has them, and for the baseline target. Every per-pixel stage is a
+//! run time when the CPU has them (with the AVX-512 kernels where it also has AVX-512, see
+//! [`Kernels`]), and for the baseline target. Every per-pixel stage of the portable kernels is a
 //! fixed 16-lane loop without branches (pixels past the end of a span are masked off), so
 //! LLVM vectorizes it; per-primitive decisions (depth function, colour source, blending,
 //! masks) are taken once per primitive or per span, never per pixel.
@@ -108,9 +109,10 @@ pub(crate) enum Kernels {
     /// the CPU has AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
     Avx2(Avx2Token),
-    /// As [`Kernels::Avx2`], with small triangles in 4×4 blocks by the AVX-512 kernel
-    /// ([`crate::avx512_block`]) where it handles them. Only made by [`Kernels::fastest`],
-    /// when the CPU also has AVX-512 F, VL, DQ and BW.
+    /// As [`Kernels::Avx2`], with the AVX-512 fragment stage ([`crate::avx512_fragment`])
+    /// where it handles the primitive: boxes of up to 16 pixels in 4×4 blocks
+    /// ([`crate::avx512_block`]), larger ones by the span walk in rows of 16. Only made by
+    /// [`Kernels::fastest`], when the CPU also has AVX-512 F, VL, DQ and BW.
     #[cfg(target_arch = "x86_64")]
     Avx512(Avx2Token, Avx512Token),
 }
