@@ -1,9 +1,10 @@
-//! Small triangles on x86-64 with AVX-512: coverage and fragments of 4×4 blocks, 16 pixels
-//! per step, in one function.
+//! Small boxes on x86-64 with AVX-512: coverage and fragments of 4×4 blocks, 16 pixels per
+//! step, in one function.
 //!
-//! Where the CPU has AVX-512 (F, VL, DQ, BW), the small triangles that the AVX2 kernel
-//! ([`crate::small_block`]) covers in 4×2 blocks are drawn here in blocks of 4 columns by 4
-//! rows: lane l is column l mod 4 of row l / 4. On spheres_8lights' triangles (about 5
+//! Where the CPU has AVX-512 (F, VL, DQ, BW), the boxes of up to 16 pixels across that the
+//! AVX2 kernel ([`crate::small_block`]) covers in 4×2 blocks — small triangles from their
+//! outline, pieces of larger triangles and lines from their 64-bit planes — are drawn here in
+//! blocks of 4 columns by 4 rows: lane l is column l mod 4 of row l / 4. On spheres_8lights' triangles (about 5
 //! pixels each) that is 1.78 blocks with pixels per triangle instead of 2.34, and 3.1 blocks
 //! tested instead of 5.2 (counted on its frames). The fragments are shaded in the block loop
 //! itself (its state fits the 32 vector registers), lane masks carry coverage and the depth
