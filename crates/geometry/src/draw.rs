@@ -87,6 +87,27 @@ impl DrawScratch {
     /// given in clip coordinates (§2.12; see `UserClipPlanes::to_clip_space`). With none
     /// enabled this is exactly `prepare`.
     pub fn prepare_with_user_planes(&mut self, clip: &[Vec4], viewport: &Viewport, user: &UserClipPlanes) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has the features `prepare_avx2` is compiled for (just detected).
+            return unsafe { self.prepare_avx2(clip, viewport, user) };
+        }
+        self.prepare_inline(clip, viewport, user);
+    }
+
+    /// [`DrawScratch::prepare_with_user_planes`] compiled for AVX2 and FMA: the same IEEE
+    /// operations (Rust never fuses a·b + c), in three-operand instructions.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn prepare_avx2(&mut self, clip: &[Vec4], viewport: &Viewport, user: &UserClipPlanes) {
+        self.prepare_inline(clip, viewport, user);
+    }
+
+    #[inline(always)]
+    fn prepare_inline(&mut self, clip: &[Vec4], viewport: &Viewport, user: &UserClipPlanes) {
         let (s, t) = viewport.scale_translate();
         // `window_position` in vector form: the same roundings in the same order per lane
         // (x·oow, then ·scale, then +translate; no fused operations), w replaced by oow.
@@ -471,6 +492,50 @@ impl Batch<'_> {
 mod prepare_tests {
     use super::*;
     use crate::viewport::window_position;
+
+    /// The AVX2 build of `DrawScratch::prepare_with_user_planes` gives the baseline build's
+    /// window positions and clip codes bit for bit: random clip coordinates inside and outside
+    /// the view volume (w of either sign, zero, tiny, NaN), with and without user planes.
+    #[test]
+    fn avx2_prepare_matches_the_baseline_prepare() {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if !(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")) {
+                eprintln!("no AVX2 and FMA: only the baseline build runs here");
+                return;
+            }
+            let viewport = Viewport { x: 3, y: -7, width: 801, height: 599, near: 0.1, far: 0.9, framebuffer_height: 600 };
+            let mut seed = 0x9e37_79b9u32;
+            let mut rnd = move || {
+                seed ^= seed << 13;
+                seed ^= seed >> 17;
+                seed ^= seed << 5;
+                (seed >> 8) as f32 / (1u32 << 24) as f32 * 4.0 - 2.0
+            };
+            let specials = [0.0, -0.0, 1e-30, -1e-30, f32::NAN, f32::INFINITY];
+            let clip: Vec<Vec4> = (0..4_000)
+                .map(|i| {
+                    let w = if i % 16 == 0 { specials[(i / 16) % specials.len()] } else { rnd() * 2.0 };
+                    Vec4::new(rnd() * 3.0, rnd() * 3.0, rnd() * 3.0, w)
+                })
+                .collect();
+            let mut user = UserClipPlanes::NONE;
+            for (i, plane) in [(0, Vec4::new(1.0, 0.0, 0.0, 0.5)), (3, Vec4::new(-0.3, 1.0, 0.2, 0.0)), (5, Vec4::new(0.0, 0.0, -1.0, 1.0))] {
+                user.planes[i] = plane;
+                user.set_enabled(i, true);
+            }
+            for planes in [UserClipPlanes::NONE, user] {
+                let (mut base, mut avx2) = (DrawScratch::default(), DrawScratch::default());
+                base.prepare_inline(&clip, &viewport, &planes);
+                // SAFETY: the CPU has AVX2 and FMA (checked above).
+                unsafe { avx2.prepare_avx2(&clip, &viewport, &planes) };
+                let bits = |s: &DrawScratch| s.window.iter().flat_map(|w| w.to_array().map(f32::to_bits)).collect::<Vec<_>>();
+                assert_eq!(bits(&avx2), bits(&base), "window positions");
+                assert_eq!(avx2.codes, base.codes, "clip codes");
+                assert!(base.codes.iter().any(|&c| c >> crate::clip::USER_PLANE_SHIFT != 0) == (planes.enabled != 0));
+            }
+        }
+    }
 
     /// The vector form in `DrawScratch::prepare` gives `window_position`'s bits exactly.
     #[test]
