@@ -153,10 +153,11 @@ impl Kernels {
         }
     }
 
-    /// These kernels without the AVX-512 one (tests draw with each).
-    #[cfg(all(test, target_arch = "x86_64"))]
+    /// These kernels without the AVX-512 ones (tests draw with each).
+    #[cfg(test)]
     fn without_avx512(self) -> Kernels {
         match self {
+            #[cfg(target_arch = "x86_64")]
             Kernels::Avx512(token, _) => Kernels::Avx2(token),
             k => k,
         }
@@ -1148,6 +1149,7 @@ mod tests {
         /// in every row of a block and start in every column of a quad, the others up to 56
         /// pixels (spans of every length and start), on 16- and 24-bit depth and a
         /// framebuffer 61 pixels wide.
+        #[cfg(target_arch = "x86_64")]
         #[test]
         fn avx512_kernels_match_span_walk(seed in 1u32.., n in 80usize..300, depth_bits in proptest::sample::select(vec![16u32, 24]), width in proptest::sample::select(vec![61u32, 64])) {
             let avx512 = Kernels::fastest();
