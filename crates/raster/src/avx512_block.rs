@@ -17,9 +17,9 @@
 
 use core::arch::x86_64::*;
 
-use crate::avx512_fragment::{WideDepth, WideShader, colors, depth_stage, masked_color};
-use crate::fixed::{Plane, Rect};
-use crate::small_block::{EdgeLanes, plane_edges, small_triangle_edges};
+use crate::avx512_fragment::{WideDepth, WideShader, shade_lanes};
+use crate::fixed::Rect;
+use crate::small_block::{EdgeLanes, quads_fit};
 use crate::span::{BandTarget, PrimShader};
 
 /// Column (within the block) and row of each lane.
@@ -32,54 +32,21 @@ const DEPTH_ANY: u8 = 0;
 const DEPTH_LESS: u8 = 1;
 const DEPTH_LEQUAL: u8 = 2;
 
-/// Draw the pixels of `r` (the tile ∩ the triangle's box ∩ the clip rectangle) covered by
-/// the triangle with fixed-point outline `xy`, or return false, drawing nothing, for what the
-/// kernel does not handle (see the module's documentation) or what
-/// [`small_triangle_edges`] declines.
-///
-/// # Safety
-/// The CPU must have AVX2, FMA and AVX-512 F, VL, DQ and BW.
+/// Shade the covered blocks of `r` (at most [`crate::small_block::BLOCK_WIDTH`] wide; its
+/// first `N` edges `edges`, as for the AVX2 kernel), or return false, drawing nothing, for
+/// what the kernel does not handle (see the module's documentation).
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32; 2]; 3], s: &PrimShader) -> bool {
+pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, s: &PrimShader) -> bool {
     let Some(w) = WideShader::new(s) else { return false };
-    let xq = r.x0 & !3;
-    let quads = ((r.x1 - xq) >> 2) + 1;
-    if (xq + 4 * quads) as usize > t.width {
+    if !quads_fit(t, r) {
         return false;
     }
-    let Some(edges) = small_triangle_edges(r, xy) else { return false };
-    draw_blocks::<3>(t, r, edges, &w);
-    true
-}
-
-/// Draw the pixels of `r` (at most [`crate::small_block::BLOCK_WIDTH`] wide; every edge
-/// value within i32, as `small_fits_i32` checks) covered by the `N` edges `planes` (pieces
-/// of larger triangles, lines), or return false, drawing nothing, for what the kernel does
-/// not handle.
-///
-/// # Safety
-/// The CPU must have AVX2, FMA and AVX-512 F, VL, DQ and BW.
-#[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], s: &PrimShader) -> bool {
-    let Some(w) = WideShader::new(s) else { return false };
-    let xq = r.x0 & !3;
-    let quads = ((r.x1 - xq) >> 2) + 1;
-    if (xq + 4 * quads) as usize > t.width {
-        return false;
-    }
-    draw_blocks::<N>(t, r, plane_edges(r, planes), &w);
-    true
-}
-
-/// [`blocks`] for the depth stage of `w`.
-#[inline]
-#[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, w: &WideShader) {
     match w.depth {
-        Some(WideDepth::LESS) => blocks::<N, DEPTH_LESS>(t, r, edges, w),
-        Some(WideDepth::LEQUAL) => blocks::<N, DEPTH_LEQUAL>(t, r, edges, w),
-        _ => blocks::<N, DEPTH_ANY>(t, r, edges, w),
+        Some(WideDepth::LESS) => blocks::<N, DEPTH_LESS>(t, r, edges, &w),
+        Some(WideDepth::LEQUAL) => blocks::<N, DEPTH_LEQUAL>(t, r, edges, &w),
+        _ => blocks::<N, DEPTH_ANY>(t, r, edges, &w),
     }
+    true
 }
 
 /// Lane `e` of `v` in all 16 lanes.
@@ -158,7 +125,6 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: E
     let first = (0xfu32 << (r.x0 - xq)) & 0xf;
     let last = 0xfu32 >> (3 - ((r.x1 - xq) & 3));
     let width = t.width;
-    let (color_base, depth_base) = (t.color.as_mut_ptr().cast::<i32>(), t.depth.as_mut_ptr().cast::<i32>());
     let mut y = r.y0;
     while y <= r.y1 {
         // Rows y..y + 4 inside the box; the others' lanes are off, and their row pointers
@@ -179,33 +145,31 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: E
             }
             let inside = _mm512_movepi32_mask(neg);
             let cols = (if q == 0 { first } else { 0xf }) & (if q == quads - 1 { last } else { 0xf });
-            let mut live = inside & rows_bits & (cols * 0x1111) as u16;
+            let live = inside & rows_bits & (cols * 0x1111) as u16;
             if live == 0 {
                 continue;
             }
             let x = xq + 4 * q;
             let i = i_row + 4 * q as usize;
             let xs = _mm512_add_ps(_mm512_set1_ps(x as f32), colf);
-            if let Some(d) = depth {
-                // SAFETY: rows y..y + rows of the box are in the band, row k at
-                // i − k·width, and the block's quad ends within the framebuffer's width
-                // (checked): 16 bytes from each pointer are inside the depth rows.
-                let p = back.map(|b| unsafe { depth_base.add(i - b) });
-                let old = unsafe { load_rows(p.map(|p| p.cast_const())) };
-                let (passed, z) = depth_stage(w, d, xs, ys, old, live);
-                live = passed;
-                if d.write {
-                    // SAFETY: as for the loads; only the passing lanes are written.
-                    unsafe { store_rows(p, z, live) };
-                }
-                if live == 0 || w.s.mask == 0 {
-                    continue;
-                }
-            }
-            // SAFETY: as for the depth rows, in the colour rows (same layout).
-            let p = back.map(|b| unsafe { color_base.add(i - b) });
-            let new = masked_color(w, colors(w, xs, ys), || unsafe { load_rows(p.map(|p| p.cast_const())) });
-            unsafe { store_rows(p, new, live) };
+            // Row k of the block at i − back[k] of either slice.
+            let rows_of = |base: *mut i32| back.map(|b| base.wrapping_add(i - b));
+            // SAFETY: rows y..y + rows of the box are in the band, row k at i − k·width (the
+            // others repeat row y), and the block's quad ends within the framebuffer's width
+            // (`draw_blocks` checked): 16 bytes from each row's pointer are inside the depth
+            // and colour slices; only the lanes of a store's mask are written.
+            unsafe {
+                shade_lanes(
+                    t,
+                    w,
+                    depth,
+                    xs,
+                    ys,
+                    live,
+                    |base, _| load_rows(rows_of(base).map(|p| p.cast_const())),
+                    |base, v, k| store_rows(rows_of(base), v, k),
+                )
+            };
         }
         for e in 0..N {
             d_row[e] = _mm512_sub_epi32(d_row[e], step_y[e]);

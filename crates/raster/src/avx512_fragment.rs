@@ -126,7 +126,7 @@ fn depth_pass(func: DepthFunc, live: __mmask16, z: __m512i, old: __m512i) -> __m
 /// `old`: the lanes that pass, and the depths to store there.
 #[inline]
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-pub(crate) fn depth_stage(w: &WideShader, d: WideDepth, xs: __m512, ys: __m512, old: __m512i, live: __mmask16) -> (__mmask16, __m512i) {
+fn depth_stage(w: &WideShader, d: WideDepth, xs: __m512, ys: __m512, old: __m512i, live: __mmask16) -> (__mmask16, __m512i) {
     let z = depth_to_unorm(plane(w.s, Z, xs, ys), d.z24);
     (depth_pass(d.func, live, z, old), z)
 }
@@ -135,7 +135,7 @@ pub(crate) fn depth_stage(w: &WideShader, d: WideDepth, xs: __m512, ys: __m512, 
 /// perspective-correct plane value times `1/w`, plus the colour-sum bias times `1/w`.
 #[inline]
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-pub(crate) fn colors(w: &WideShader, xs: __m512, ys: __m512) -> __m512i {
+fn colors(w: &WideShader, xs: __m512, ys: __m512) -> __m512i {
     match w.color {
         WideColor::Constant(c) => _mm512_set1_epi32(c as i32),
         WideColor::Perspective(bias) => {
@@ -160,13 +160,50 @@ pub(crate) fn colors(w: &WideShader, xs: __m512, ys: __m512) -> __m512i {
 /// `src` through the colour mask.
 #[inline]
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-pub(crate) fn masked_color(w: &WideShader, src: __m512i, old: impl FnOnce() -> __m512i) -> __m512i {
+fn masked_color(w: &WideShader, src: __m512i, old: impl FnOnce() -> __m512i) -> __m512i {
     let mask = w.s.mask;
     if mask == u32::MAX {
         return src;
     }
     let mask = _mm512_set1_epi32(mask as i32);
     _mm512_or_si512(_mm512_and_si512(src, mask), _mm512_andnot_si512(mask, old()))
+}
+
+/// The fragment stage of the lanes `live` at pixel centres `xs`, `ys`: the depth test and
+/// depth write as `depth` says, then the colours through the colour mask. The lanes' pixels
+/// are read by `load` and written by `store` (only the lanes of their mask), given the base
+/// pointer of the band's depth values or of its colours (both slices have the same layout).
+///
+/// # Safety
+/// The CPU must have AVX2, FMA and AVX-512 F, VL, DQ and BW; `load` and `store` must be
+/// sound for both base pointers (with `depth`, `t` has a depth slice).
+#[inline]
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn shade_lanes(
+    t: &mut BandTarget,
+    w: &WideShader,
+    depth: Option<WideDepth>,
+    xs: __m512,
+    ys: __m512,
+    mut live: __mmask16,
+    load: impl Fn(*mut i32, __mmask16) -> __m512i,
+    store: impl Fn(*mut i32, __m512i, __mmask16),
+) {
+    if let Some(d) = depth {
+        let base = t.depth.as_mut_ptr().cast::<i32>();
+        let (passed, z) = depth_stage(w, d, xs, ys, load(base, live), live);
+        live = passed;
+        if d.write {
+            store(base, z, live);
+        }
+        if live == 0 || w.s.mask == 0 {
+            return;
+        }
+    }
+    let base = t.color.as_mut_ptr().cast::<i32>();
+    let new = masked_color(w, colors(w, xs, ys), || load(base, live));
+    store(base, new, live);
 }
 
 /// Shade the `n` pixels (1 to 16) from band index `i` on (rasterizer x = `x` on, row `y`;
@@ -182,23 +219,19 @@ pub(crate) unsafe fn shade_row16(t: &mut BandTarget, w: &WideShader, i: usize, x
     let lane_x = _mm512_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0);
     let xs = _mm512_add_ps(_mm512_set1_ps(x as f32), lane_x);
     let ys = _mm512_set1_ps(y as f32);
-    let mut live = (0xffffu32 >> (16 - n)) as __mmask16;
-    if let Some(d) = w.depth {
-        // SAFETY: `i + n` is within the depth slice (the caller's promise; it has the colour
-        // slice's layout) and masked loads and stores touch only the first `n` values.
-        let p = unsafe { t.depth.as_mut_ptr().add(i) }.cast::<i32>();
-        let old = unsafe { _mm512_maskz_loadu_epi32(live, p) };
-        let (passed, z) = depth_stage(w, d, xs, ys, old, live);
-        live = passed;
-        if d.write {
-            unsafe { _mm512_mask_storeu_epi32(p, live, z) };
-        }
-        if live == 0 || w.s.mask == 0 {
-            return;
-        }
-    }
-    // SAFETY: as for the depth values, in the colour slice (4-byte pixels of plain bytes).
-    let p = unsafe { t.color.as_mut_ptr().add(i) }.cast::<i32>();
-    let new = masked_color(w, colors(w, xs, ys), || unsafe { _mm512_maskz_loadu_epi32(live, p) });
-    unsafe { _mm512_mask_storeu_epi32(p, live, new) };
+    let live = (0xffffu32 >> (16 - n)) as __mmask16;
+    // SAFETY: values i..i + n are inside both slices (the caller's promise), and masked loads
+    // and stores touch only their lanes, all among the first `n`.
+    unsafe {
+        shade_lanes(
+            t,
+            w,
+            w.depth,
+            xs,
+            ys,
+            live,
+            |base, k| _mm512_maskz_loadu_epi32(k, base.add(i)),
+            |base, v, k| _mm512_mask_storeu_epi32(base.add(i), k, v),
+        )
+    };
 }

@@ -24,17 +24,6 @@ pub(crate) const BLOCK_WIDTH: i32 = 16;
 const LANE_COL: [i32; 8] = [0, 1, 2, 3, 0, 1, 2, 3];
 const LANE_ROW: [i32; 8] = [0, 0, 0, 0, 1, 1, 1, 1];
 
-/// Draw the pixels of `r` (at most [`BLOCK_WIDTH`] wide; every edge value within i32, as
-/// `small_fits_i32` checks) covered by `planes`, or return false, drawing nothing, for what
-/// this kernel does not handle.
-///
-/// # Safety
-/// The CPU must have AVX2 and FMA.
-#[target_feature(enable = "avx2,fma")]
-pub(crate) unsafe fn draw_small_blocks<const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], s: &PrimShader) -> bool {
-    draw_blocks::<N>(t, r, plane_edges(r, planes), s)
-}
-
 /// The first `N` (at most 4) edges `planes` in i32 at the start of box `r`'s first aligned
 /// quad and first row (exact where `small_fits_i32` says they fit).
 #[inline]
@@ -58,25 +47,9 @@ pub(crate) fn plane_edges<const N: usize>(r: Rect, planes: &[Plane; N]) -> EdgeL
     }
 }
 
-/// Most pixels a triangle drawn by [`draw_small_triangle`] spans, in x and in y: every edge
-/// value it needs is then far within i32 (the products below stay under 2^28).
+/// Most pixels a triangle whose edges [`small_triangle_edges`] gives spans, in x and in y:
+/// every edge value it needs is then far within i32 (the products below stay under 2^28).
 const SMALL_TRIANGLE_EXTENT: i32 = 32;
-
-/// [`draw_small_blocks`] for a triangle given by its fixed-point outline `xy` (positively
-/// wound, as set up), with its edge values computed in i32 straight from the vertices instead
-/// of from 64-bit planes ([`small_triangle_edges`]): false, drawing nothing, for a triangle
-/// spanning more than [`SMALL_TRIANGLE_EXTENT`] pixels, a box wider than [`BLOCK_WIDTH`], or
-/// what the kernel does not handle.
-///
-/// # Safety
-/// The CPU must have AVX2 and FMA.
-#[target_feature(enable = "avx2,fma")]
-pub(crate) unsafe fn draw_small_triangle(t: &mut BandTarget, r: Rect, xy: &[[i32; 2]; 3], s: &PrimShader) -> bool {
-    match small_triangle_edges(r, xy) {
-        Some(edges) => draw_blocks::<3>(t, r, edges, s),
-        None => false,
-    }
-}
 
 /// The edge values of the triangle with fixed-point outline `xy` (positively wound, as set
 /// up) in i32, at the start of box `r`'s first aligned quad and first row: None for a
@@ -140,13 +113,21 @@ pub(crate) struct EdgeLanes {
     pub(crate) dcdy: __m128i,
 }
 
-/// Shade the covered blocks of `r` (at most [`BLOCK_WIDTH`] wide) given its first `N`
-/// edges, or return false for what the kernel does not handle.
-#[target_feature(enable = "avx2,fma")]
-fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, s: &PrimShader) -> bool {
+/// Whether the aligned quads of box `r` end within the framebuffer's width (the block
+/// kernels load whole quads; boxes whose last quad reaches past it are declined).
+#[inline(always)]
+pub(crate) fn quads_fit(t: &BandTarget, r: Rect) -> bool {
     let xq = r.x0 & !3;
     let quads = ((r.x1 - xq) >> 2) + 1;
-    if (xq + 4 * quads) as usize > t.width {
+    (xq + 4 * quads) as usize <= t.width
+}
+
+/// Shade the covered blocks of `r` (at most [`BLOCK_WIDTH`] wide; its first `N` edges
+/// `edges`, from [`small_triangle_edges`] or [`plane_edges`]), or return false, drawing
+/// nothing, for what the kernel does not handle.
+#[target_feature(enable = "avx2,fma")]
+pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, s: &PrimShader) -> bool {
+    if !quads_fit(t, r) {
         return false;
     }
     let Some(shader) = LaneShader::new(s) else { return false };

@@ -309,17 +309,10 @@ fn draw_prim<A: MulAdd>(
             // Small triangles (most of them) straight from their outline, with no 64-bit
             // planes and fit checks.
             #[cfg(target_arch = "x86_64")]
-            if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
-                // SAFETY: both tokens exist only where the CPU has AVX2, FMA and AVX-512 F,
-                // VL, DQ and BW.
-                && unsafe { crate::avx512_block::draw_small_triangle(t, r, &prim.xy, &shader) }
-            {
-                return;
-            }
-            #[cfg(target_arch = "x86_64")]
-            if let Some(Avx2Token(())) = kernels.avx2()
+            if let Some(avx2) = kernels.avx2()
                 // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
-                && unsafe { crate::small_block::draw_small_triangle(t, r, &prim.xy, &shader) }
+                && let Some(edges) = unsafe { crate::small_block::small_triangle_edges(r, &prim.xy) }
+                && draw_blocks::<3>(t, r, edges, &shader, avx2, kernels)
             {
                 return;
             }
@@ -328,6 +321,24 @@ fn draw_prim<A: MulAdd>(
         Shape::LineXMajor | Shape::LineYMajor => draw_edges::<A, 4>(t, r, &prim.edges::<4>(), &shader, kernels),
         Shape::Box => draw_rows::<A, 0>(t, r, &[], &shader, kernels),
     }
+}
+
+/// Shade the covered blocks of box `r` (at most [`crate::small_block::BLOCK_WIDTH`] wide, its
+/// first `N` edges `edges`) with the AVX-512 block kernel, or where it declines the
+/// primitive, or without an [`Avx512Token`], the AVX2 one (whose token the caller has); false,
+/// drawing nothing, if that declines too.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: crate::small_block::EdgeLanes, shader: &PrimShader, _: Avx2Token, kernels: Kernels) -> bool {
+    if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
+        // SAFETY: both tokens exist only where the CPU has AVX2, FMA and AVX-512 F, VL, DQ
+        // and BW.
+        && unsafe { crate::avx512_block::draw_blocks::<N>(t, r, edges, shader) }
+    {
+        return true;
+    }
+    // SAFETY: an Avx2Token (the argument) exists only where the CPU has AVX2 and FMA.
+    unsafe { crate::small_block::draw_blocks::<N>(t, r, edges, shader) }
 }
 
 /// Boxes of up to [`SMALL_WIDTH`] pixels (most tiles of small triangles) are drawn by
@@ -339,21 +350,13 @@ fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[
     // Columns from the aligned quad holding r.x0.
     let quads = ((r.x0 & 3) + width + 3) >> 2;
     #[cfg(target_arch = "x86_64")]
-    if let Some(Avx2Token(())) = kernels.avx2()
+    if let Some(avx2) = kernels.avx2()
         && width <= crate::small_block::BLOCK_WIDTH
         && small_fits_i32(planes, r, 4 * quads)
-    {
-        if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
-            // SAFETY: both tokens exist only where the CPU has AVX2, FMA and AVX-512 F, VL,
-            // DQ and BW.
-            && unsafe { crate::avx512_block::draw_small_blocks(t, r, planes, shader) }
-        {
-            return;
-        }
         // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
-        if unsafe { crate::small_block::draw_small_blocks(t, r, planes, shader) } {
-            return;
-        }
+        && draw_blocks::<N>(t, r, unsafe { crate::small_block::plane_edges(r, planes) }, shader, avx2, kernels)
+    {
+        return;
     }
     if kernels != Kernels::SpanWalkOnly && width <= SMALL_WIDTH && small_fits_i32(planes, r, 4 * quads) {
         match quads {
