@@ -493,6 +493,16 @@ mod prepare_tests {
     use super::*;
     use crate::viewport::window_position;
 
+    /// Xorshift values uniform in [−2, 2).
+    fn uniform(mut seed: u32) -> impl FnMut() -> f32 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            (seed >> 8) as f32 / (1u32 << 24) as f32 * 4.0 - 2.0
+        }
+    }
+
     /// The AVX2 build of `DrawScratch::prepare_with_user_planes` gives the baseline build's
     /// window positions and clip codes bit for bit: random clip coordinates inside and outside
     /// the view volume (w of either sign, zero, tiny, NaN), with and without user planes.
@@ -505,13 +515,7 @@ mod prepare_tests {
                 return;
             }
             let viewport = Viewport { x: 3, y: -7, width: 801, height: 599, near: 0.1, far: 0.9, framebuffer_height: 600 };
-            let mut seed = 0x9e37_79b9u32;
-            let mut rnd = move || {
-                seed ^= seed << 13;
-                seed ^= seed >> 17;
-                seed ^= seed << 5;
-                (seed >> 8) as f32 / (1u32 << 24) as f32 * 4.0 - 2.0
-            };
+            let mut rnd = uniform(0x9e37_79b9);
             let specials = [0.0, -0.0, 1e-30, -1e-30, f32::NAN, f32::INFINITY];
             let clip: Vec<Vec4> = (0..4_000)
                 .map(|i| {
@@ -542,13 +546,7 @@ mod prepare_tests {
     fn prepare_matches_window_position() {
         let viewport = Viewport { x: 3, y: -7, width: 801, height: 599, near: 0.1, far: 0.9, framebuffer_height: 600 };
         let (scale, translate) = viewport.scale_translate();
-        let mut seed = 0x1234_5678u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed >> 8) as f32 / (1u32 << 24) as f32 * 4.0 - 2.0
-        };
+        let mut rnd = uniform(0x1234_5678);
         let clip: Vec<Vec4> = (0..10_000).map(|_| Vec4::new(rnd() * 3.0, rnd() * 3.0, rnd(), rnd() + 2.5)).collect();
         let mut scratch = DrawScratch::default();
         scratch.prepare(&clip, &viewport);
