@@ -36,7 +36,7 @@ const DEPTH_LEQUAL: u8 = 2;
 /// first `N` edges `edges`, as for the AVX2 kernel), or return false, drawing nothing, for
 /// what the kernel does not handle (see the module's documentation).
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, s: &PrimShader) -> bool {
+pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &EdgeLanes, s: &PrimShader) -> bool {
     let Some(w) = WideShader::new(s) else { return false };
     if !quads_fit(t, r) {
         return false;
@@ -97,7 +97,7 @@ unsafe fn store_rows(p: [*mut i32; 4], v: __m512i, k: __mmask16) {
 /// The block loop of the `N` edges `edges`, compiled per depth variant (`DEPTH`): every
 /// 4×4 block from the box's first aligned quad and first row, its covered lanes shaded.
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, w: &WideShader) {
+fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &EdgeLanes, w: &WideShader) {
     let depth = match DEPTH {
         DEPTH_LESS => Some(WideDepth::LESS),
         DEPTH_LEQUAL => Some(WideDepth::LEQUAL),

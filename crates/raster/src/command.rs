@@ -35,6 +35,21 @@ pub(crate) enum Command {
     Secondary { s: [[f32; 3]; 3] },
 }
 
+/// Whether triangle `v` drawn with `st` needs its secondary-colour planes (a
+/// [`Command::Secondary`] after it): with colour sum, smooth shading and a secondary colour
+/// that is not zero at some vertex.
+#[inline(always)]
+pub(crate) fn triangle_needs_secondary(st: &FragmentState, v: &[RasterVertex; 3]) -> bool {
+    st.color_sum && !st.flat && needs_secondary_planes(v)
+}
+
+/// The packed colour of triangle `v` drawn flat-shaded with `st` (else 0): its provoking
+/// vertex's, the last one (GL's default convention, as llvmpipe's flatshade_first = false).
+#[inline(always)]
+pub(crate) fn triangle_flat_color(st: &FragmentState, v: &[RasterVertex; 3]) -> u32 {
+    if st.flat { constant_color(&v[2], st.color_sum) } else { 0 }
+}
+
 /// The secondary colour's RGB of `v`.
 #[inline(always)]
 fn secondary_rgb(v: &RasterVertex) -> [f32; 3] {
@@ -46,9 +61,8 @@ impl Command {
     /// after it, if it needs one.
     #[inline(always)]
     pub(crate) fn triangle(st: &FragmentState, state: u32, v: &[RasterVertex; 3]) -> (Command, Option<Command>) {
-        let secondary = st.color_sum && !st.flat && needs_secondary_planes(v);
-        // Provoking vertex: the last one (GL's default convention), as llvmpipe's flatshade_first = false.
-        let color = if st.flat { constant_color(&v[2], st.color_sum) } else { 0 };
+        let secondary = triangle_needs_secondary(st, v);
+        let color = triangle_flat_color(st, v);
         let cmd = Command::Triangle { state, v: [(&v[0]).into(), (&v[1]).into(), (&v[2]).into()], color, secondary };
         (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(&v[0]), secondary_rgb(&v[1]), secondary_rgb(&v[2])] }))
     }

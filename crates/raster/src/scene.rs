@@ -3,7 +3,7 @@
 use crate::bins::{Bins, TILE_SIZE};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
-use crate::command::Command;
+use crate::command::{Command, triangle_flat_color, triangle_needs_secondary};
 use crate::command::SetupVertex;
 use crate::prim::{ClearOp, DeferredTriangle, Op, Prim};
 use crate::span::{BandTarget, StateShader, run_tile};
@@ -158,22 +158,25 @@ impl Scene {
     /// Store triangle `v` drawn with `state` (index `index` of the scene's states).
     #[inline(always)]
     fn triangle_inline(&mut self, state: &FragmentState, index: u32, v: &[RasterVertex; 3]) {
-        let (cmd, secondary) = Command::triangle(state, index, v);
-        if let (Command::Triangle { state, v, color, secondary: false }, None) = (&cmd, &secondary) {
-            // The usual triangle, on a path of its own: merged with the other commands' setup,
-            // its record went through the stack (written field by field, read back in 16-byte
-            // loads that cannot be forwarded from those stores).
+        if !triangle_needs_secondary(state, v) {
+            // The usual triangle, on a path of its own that builds no `Command`: merged with
+            // the other commands' setup, its record went through the stack (written field by
+            // field, read back in 16-byte loads that cannot be forwarded from those stores),
+            // and with a `Command` built first, setup waited on its stores to the stack.
+            let color = triangle_flat_color(state, v);
+            let v = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1]), SetupVertex::from(&v[2])];
             if self.deferring {
-                let op = Op::Deferred(DeferredTriangle { state: *state, color: *color, v: *v });
+                let op = Op::Deferred(DeferredTriangle { state: index, color, v });
                 push_op(&mut self.ops, op, self.streaming);
                 return;
             }
             // A triangle that covers nothing stores nothing (nothing reads its place).
-            if let Some(prim) = setup_plain_triangle(v, &self.states, *state, *color) {
+            if let Some(prim) = setup_plain_triangle(&v, &self.states, index, color) {
                 push_op(&mut self.ops, Op::Prim(prim), self.streaming);
             }
             return;
         }
+        let (cmd, secondary) = Command::triangle(state, index, v);
         self.push(cmd, secondary);
     }
 

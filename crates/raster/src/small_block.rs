@@ -126,7 +126,7 @@ pub(crate) fn quads_fit(t: &BandTarget, r: Rect) -> bool {
 /// `edges`, from [`small_triangle_edges`] or [`plane_edges`]), or return false, drawing
 /// nothing, for what the kernel does not handle.
 #[target_feature(enable = "avx2,fma")]
-pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, s: &PrimShader) -> bool {
+pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &EdgeLanes, s: &PrimShader) -> bool {
     if !quads_fit(t, r) {
         return false;
     }
@@ -152,7 +152,7 @@ fn lane_of(v: __m128i, e: usize) -> __m256i {
 
 /// The block loop of [`draw_blocks`], compiled per fragment-stage variant.
 #[target_feature(enable = "avx2,fma")]
-fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: EdgeLanes, shader: &LaneShader) {
+fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &EdgeLanes, shader: &LaneShader) {
     let xq = r.x0 & !3;
     let quads = ((r.x1 - xq) >> 2) + 1;
     // Edge e of lane (i, j) of the block at column x, row y: E = row_e(y) + dcdy·j − dcdx·i

@@ -333,12 +333,12 @@ fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: crate::small_
     if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
         // SAFETY: both tokens exist only where the CPU has AVX2, FMA and AVX-512 F, VL, DQ
         // and BW.
-        && unsafe { crate::avx512_block::draw_blocks::<N>(t, r, edges, shader) }
+        && unsafe { crate::avx512_block::draw_blocks::<N>(t, r, &edges, shader) }
     {
         return true;
     }
     // SAFETY: an Avx2Token (the argument) exists only where the CPU has AVX2 and FMA.
-    unsafe { crate::small_block::draw_blocks::<N>(t, r, edges, shader) }
+    unsafe { crate::small_block::draw_blocks::<N>(t, r, &edges, shader) }
 }
 
 /// Boxes of up to [`SMALL_WIDTH`] pixels (most tiles of small triangles) are drawn by
