@@ -66,7 +66,7 @@ impl Assembled {
 /// non-indexed quads that reach its rasterizer without the draw pipeline
 /// (lp_setup_draw_arrays tries to draw each quad as a rectangle); see `draw`. The provoking
 /// vertex is not kept (it only happens without flat shading).
-#[inline]
+#[inline(always)]
 pub fn assemble_quads_split_02(count: usize, mut emit: impl FnMut(Assembled)) {
     let mut i = 0;
     while i + 3 < count {
@@ -86,7 +86,7 @@ pub fn assemble_quads_split_02(count: usize, mut emit: impl FnMut(Assembled)) {
 /// (2k+2, 2k, 2k+3). Mesa llvmpipe's rasterizer front end (lp_setup_vbuf.c) emits this
 /// order when the draw pipeline is not needed; it only shows where the halves of a
 /// self-overlapping quad overlap (blending, depth ties). Measured with OSMesa.
-#[inline]
+#[inline(always)]
 pub fn assemble_quad_strip_unclipped(count: usize, mut emit: impl FnMut(Assembled)) {
     let mut i = 0;
     while i + 3 < count {
@@ -103,7 +103,7 @@ pub fn assemble_quad_strip_unclipped(count: usize, mut emit: impl FnMut(Assemble
 }
 
 /// Calls `emit` for every primitive that `count` vertices of `mode` make, in Mesa's order.
-#[inline]
+#[inline(always)]
 pub fn assemble(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(Assembled)) {
     use Assembled::*;
     match mode {

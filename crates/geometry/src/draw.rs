@@ -214,35 +214,10 @@ fn draw_prepared_inline<S: PrimitiveSink>(
         modes: prim.effective_polygon_modes(),
     };
     let count = indices.map_or(n, <[u32]>::len);
-    let vertex = |k: usize| -> Option<usize> {
-        match indices {
-            None => Some(k),
-            Some(ix) => {
-                let i = ix[k] as usize;
-                (i < n).then_some(i)
-            }
-        }
-    };
-    let mut run = |p: Assembled| match p {
-        Assembled::Point(a) => {
-            if let Some(a) = vertex(a) {
-                batch.point(a, sink);
-            }
-        }
-        Assembled::Line([a, b]) => {
-            if let (Some(a), Some(b)) = (vertex(a), vertex(b)) {
-                batch.line([a, b], sink);
-            }
-        }
-        Assembled::Triangle {
-            v: [a, b, c],
-            edges,
-        } => {
-            if let (Some(a), Some(b), Some(c)) = (vertex(a), vertex(b), vertex(c)) {
-                batch.triangle([a, b, c], edges, sink);
-            }
-        }
-    };
+    // Each primitive's step is inlined into the assembly loops (the closures are marked
+    // `inline(always)`), so that it is compiled with the caller's target features and
+    // sees that every array of the batch has `n` elements. Out of line, it was a call per
+    // triangle, baseline code, and a bounds check per array (~150 instructions a triangle).
     // Mesa llvmpipe runs a draw in segments of 4096 vertices. A segment goes through its draw
     // pipeline (clipping, polygon modes) only if it needs to; otherwise its primitives go
     // straight to the rasterizer's front end (lp_setup_vbuf.c), which decomposes two modes
@@ -274,16 +249,19 @@ fn draw_prepared_inline<S: PrimitiveSink>(
                     lo <= hi && batch.codes[lo..=hi].iter().any(|&c| c != 0)
                 }
             };
-            let mut shifted = |p: Assembled| run(p.offset(start));
             match (clipped, mode) {
-                (true, _) => assemble(mode, len, &mut shifted),
-                (false, PrimitiveMode::Quads) => assemble_quads_split_02(len, &mut shifted),
-                (false, _) => assemble_quad_strip_unclipped(len, &mut shifted),
+                (true, _) => assemble(mode, len, #[inline(always)] |p| batch.primitive(p.offset(start), indices, sink)),
+                (false, PrimitiveMode::Quads) => {
+                    assemble_quads_split_02(len, #[inline(always)] |p| batch.primitive(p.offset(start), indices, sink))
+                }
+                (false, _) => {
+                    assemble_quad_strip_unclipped(len, #[inline(always)] |p| batch.primitive(p.offset(start), indices, sink))
+                }
             }
             start += len;
         }
     } else {
-        assemble(mode, count, run);
+        assemble(mode, count, #[inline(always)] |p| batch.primitive(p, indices, sink));
     }
 }
 
@@ -316,6 +294,39 @@ fn raster(window: Vec4, c: &VertexColors, face: Face) -> RasterVertex {
 }
 
 impl Batch<'_> {
+    /// Draw assembled primitive `p`, whose vertex positions index the batch's arrays or,
+    /// with `indices`, `indices` (a primitive using an index past the arrays is skipped).
+    #[inline(always)]
+    fn primitive<D: DrawSink>(&self, p: Assembled, indices: Option<&[u32]>, sink: &mut D) {
+        let n = self.clip.len();
+        let vertex = |k: usize| -> Option<usize> {
+            match indices {
+                None => Some(k),
+                Some(ix) => {
+                    let i = ix[k] as usize;
+                    (i < n).then_some(i)
+                }
+            }
+        };
+        match p {
+            Assembled::Point(a) => {
+                if let Some(a) = vertex(a) {
+                    self.point(a, sink);
+                }
+            }
+            Assembled::Line([a, b]) => {
+                if let (Some(a), Some(b)) = (vertex(a), vertex(b)) {
+                    self.line([a, b], sink);
+                }
+            }
+            Assembled::Triangle { v: [a, b, c], edges } => {
+                if let (Some(a), Some(b), Some(c)) = (vertex(a), vertex(b), vertex(c)) {
+                    self.triangle([a, b, c], edges, sink);
+                }
+            }
+        }
+    }
+
     #[inline]
     fn edge_flag(&self, i: usize) -> bool {
         self.edge_flags
@@ -377,6 +388,8 @@ impl Batch<'_> {
         );
     }
 
+    /// A triangle: inside the view volume (most of them) here, else clipped out of line.
+    #[inline(always)]
     fn triangle<D: DrawSink>(&self, v: [usize; 3], edges: u8, sink: &mut D) {
         let codes = [self.codes[v[0]], self.codes[v[1]], self.codes[v[2]]];
         if codes[0] & codes[1] & codes[2] != 0 {
@@ -405,6 +418,14 @@ impl Batch<'_> {
             self.emit_triangle(window, colors, flags, sink);
             return;
         }
+        self.triangle_clipped(v, flags, mask, sink);
+    }
+
+    /// The triangle `v` (its vertices' clip codes or-ed in `mask`, not 0) clipped to the view
+    /// volume and the user planes, then drawn as a fan.
+    #[inline(never)]
+    fn triangle_clipped<D: DrawSink>(&self, v: [usize; 3], flags: [bool; 3], mask: u16, sink: &mut D) {
+        let color_of = |i: usize| if self.prim.flat { v[2] } else { i };
         let verts = [
             self.vertex(v[0], self.colors[color_of(v[0])]),
             self.vertex(v[1], self.colors[color_of(v[1])]),
@@ -461,6 +482,15 @@ impl Batch<'_> {
             raster(window[2], colors[2], color_face),
         ];
         let mode = self.modes[if mode_face == Face::Front { 0 } else { 1 }];
+        match mode {
+            PolygonMode::Fill => sink.triangle(r),
+            _ => self.emit_unfilled(mode, r, edges, sink),
+        }
+    }
+
+    /// A triangle drawn as its edges (GL_LINE) or its vertices (GL_POINT), per edge flag.
+    #[inline(never)]
+    fn emit_unfilled<D: DrawSink>(&self, mode: PolygonMode, r: [RasterVertex; 3], edges: [bool; 3], sink: &mut D) {
         match mode {
             PolygonMode::Fill => sink.triangle(r),
             PolygonMode::Line => {
