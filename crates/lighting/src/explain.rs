@@ -3,6 +3,7 @@
 //! prints.
 
 use crate::attenuation::{distance_attenuation, is_unattenuated};
+use crate::clamp::clamp_lit4;
 use crate::color_material::material_for_vertex;
 use crate::specular::{shininess_is_zero, specular_factor};
 use crate::spot::{cos_cutoff, spot_factor};
@@ -214,8 +215,8 @@ fn face_sums(
         primary_sum: primary,
         secondary_sum,
         alpha,
-        primary: primary.extend(alpha).clamp(Vec4::ZERO, Vec4::ONE),
-        secondary: secondary_sum.extend(1.0).clamp(Vec4::ZERO, Vec4::ONE),
+        primary: clamp_lit4(primary.extend(alpha)),
+        secondary: clamp_lit4(secondary_sum.extend(1.0)),
     }
 }
 

@@ -12,6 +12,7 @@
 // `!(x > 0.0)` is meant: it is true for NaN.
 #![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
+use crate::clamp::clamp_lit;
 use crate::color_material::replace_tracked;
 use crate::explain::vertex_point;
 use crate::pow::{UNIT_MAX, pow_positive_lanes, pow_unit_lanes};
@@ -231,13 +232,6 @@ fn accumulate<const L: usize, const TRACK: bool>(
     }
 }
 
-/// Clamp like glam's `Vec4::clamp([0.0; L], ONE)` (SSE max/min: NaN → 0).
-#[inline(always)]
-fn clamp01(v: f32) -> f32 {
-    let lo = if v > 0.0 { v } else { 0.0 };
-    if lo < 1.0 { lo } else { 1.0 }
-}
-
 /// (primary, secondary) of one lane, clamped (§2.14.6).
 #[inline(always)]
 fn finish<const L: usize>(setup: &LightingSetup, sums: &Sums<L>, alpha: f32, j: usize) -> (Vec4, Vec4) {
@@ -249,8 +243,8 @@ fn finish<const L: usize>(setup: &LightingSetup, sums: &Sums<L>, alpha: f32, j: 
         (c + s, Vec3::ZERO)
     };
     (
-        Vec4::new(clamp01(p.x), clamp01(p.y), clamp01(p.z), clamp01(alpha)),
-        Vec4::new(clamp01(q.x), clamp01(q.y), clamp01(q.z), 1.0),
+        Vec4::new(clamp_lit(p.x), clamp_lit(p.y), clamp_lit(p.z), clamp_lit(alpha)),
+        Vec4::new(clamp_lit(q.x), clamp_lit(q.y), clamp_lit(q.z), 1.0),
     )
 }
 

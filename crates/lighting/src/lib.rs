@@ -21,7 +21,8 @@
 //! * 0^0: when every active shininess is 0 the specular factor is (n·VP > 0); otherwise it is
 //!   pow(max(n·ĥ, 0), srm) with pow(0, y) = 0 ([`specular_factor`]);
 //! * no small-attenuation cut-off; attenuation skipped for directional lights;
-//! * lit secondary colour with SINGLE_COLOR contributes nothing (RGB 0).
+//! * lit secondary colour with SINGLE_COLOR contributes nothing (RGB 0);
+//! * the output clamp makes a NaN lit colour 1 (an overflowing specular term, 0 × ∞).
 //!
 //! Where Mesa 22.3.6 departs from the spec we follow the spec: the vertex w is divided out
 //! (Mesa ignores it), and back-face COLOR_MATERIAL light products are computed in full (Mesa
@@ -29,6 +30,7 @@
 
 mod attenuation;
 mod batch;
+mod clamp;
 mod color_index;
 mod color_material;
 mod equation;

@@ -56,18 +56,18 @@ fn black_specular_blocks_equal_the_scalar_path() {
 #[test]
 fn an_overflowing_power_still_gives_the_scalar_nan() {
     // GL_NORMALIZE off and n = (0, 0, 3): n·ĥ = 3 and 3^128 ≈ 1.2e61 overflows f32 to ∞, so the
-    // black specular term is 0·(1·∞) = NaN in the reference (§2.14.6 clamps it: NaN → 0 here)
-    // and the whole primary colour is 0, not 0.5·3 + … clamped to 1. The batch path must not
-    // skip that pow.
+    // black specular term is 0·(1·∞) = NaN in the reference, which the output clamp makes 1 as
+    // Mesa llvmpipe does (tests/osmesa/t8.c): the primary colour is 1, not the diffuse
+    // 0.25·3 = 0.75. The batch path must not skip that pow.
     let mut s = dark_state();
     s.lights[0].specular = rgba(0.0, 0.0, 0.0, 1.0);
-    s.front.diffuse = rgba(0.5, 0.5, 0.5, 1.0);
+    s.front.diffuse = rgba(0.25, 0.25, 0.25, 1.0);
     s.front.specular = Vec4::ONE;
     s.front.shininess = 128.0;
     let c = lit(&s, point(0.0, 0.0, -1.0), v3(0.0, 0.0, 3.0), Vec4::ONE);
-    assert_eq!(c.front_primary, rgba(0.0, 0.0, 0.0, 1.0));
-    // With shininess 1 the power is finite (3): 0·3 = 0 and the diffuse 1.5 clamps to 1.
+    assert_eq!(c.front_primary, Vec4::ONE);
+    // With shininess 1 the power is finite (3): 0·3 = 0 and the colour is the diffuse 0.75.
     s.front.shininess = 1.0;
     let c = lit(&s, point(0.0, 0.0, -1.0), v3(0.0, 0.0, 3.0), Vec4::ONE);
-    assert_eq!(c.front_primary, Vec4::ONE);
+    assert_eq!(c.front_primary, rgba(0.75, 0.75, 0.75, 1.0));
 }

@@ -281,3 +281,32 @@ fn mesa_has_no_small_attenuation_cutoff() {
     let c = lit(&s, point(0.0, 0.5, -0.5), Vec3::Z, Vec4::ONE);
     assert_close(c.front_primary, rgba(0.0005, 0.0005, 0.0005, 1.0), 1e-7);
 }
+
+#[test]
+fn mesa_nan_lit_colours_clamp_to_one() {
+    // tests/osmesa/t8.c. Directional light (0,0,1,0), NORMALIZE off, n = (0,0,3): n·ĥ = 3 and
+    // 3^124.5 overflows to +∞. Light specular (0, 1, −1), material specular 1: the specular
+    // term is (0·∞, ∞, −∞) = (NaN, ∞, −∞). The spec leaves NaN undefined; Mesa llvmpipe's
+    // clamp takes the minimum with 1 first, so NaN → 1. OSMesa: 1.000000 1.000000 0.000000 1.
+    let mut s = dark_state();
+    s.lights[0].specular = rgba(0.0, 1.0, -1.0, 1.0);
+    s.front.specular = Vec4::ONE;
+    s.front.shininess = 124.5;
+    let v = point(0.0, 0.5, -0.5);
+    let c = lit(&s, v, Vec3::new(0.0, 0.0, 3.0), Vec4::ONE);
+    assert_eq!(c.front_primary, rgba(1.0, 1.0, 0.0, 1.0));
+    // SEPARATE_SPECULAR_COLOR: the same in the secondary colour (primary 0, its alpha 1 from
+    // the black diffuse). OSMesa with COLOR_SUM, primary + secondary: 1 1 0 1.
+    s.model.color_control = ColorControl::SeparateSpecularColor;
+    let c = lit(&s, v, Vec3::new(0.0, 0.0, 3.0), Vec4::ONE);
+    assert_eq!(c.front_primary, rgba(0.0, 0.0, 0.0, 1.0));
+    assert_eq!(c.front_secondary, rgba(1.0, 1.0, 0.0, 1.0));
+    // NaN inputs: emission (NaN, 0.5, +∞) and diffuse alpha NaN, no specular.
+    // OSMesa: 1.000000 0.500000 1.000000 1.000000.
+    s.model.color_control = ColorControl::SingleColor;
+    s.lights[0].specular = rgba(0.0, 0.0, 0.0, 1.0);
+    s.front.emission = rgba(f32::NAN, 0.5, f32::INFINITY, 1.0);
+    s.front.diffuse = rgba(0.0, 0.0, 0.0, f32::NAN);
+    let c = lit(&s, v, Vec3::Z, Vec4::ONE);
+    assert_eq!(c.front_primary, rgba(1.0, 0.5, 1.0, 1.0));
+}
