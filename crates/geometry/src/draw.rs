@@ -234,6 +234,14 @@ fn draw_prepared_inline<S: PrimitiveSink>(
     };
     if fast_path_differs && batch.modes == [PolygonMode::Fill; 2] {
         const SEGMENT: usize = 4096;
+        // Mesa trims the draw to whole primitives first (draw_pt's trim): a vertex left over
+        // after the last quad is not fetched, so its being outside the view does not switch
+        // the segment to the pipeline (measured with OSMesa, see tests/mesa_paths.rs).
+        let count = match mode {
+            PrimitiveMode::Quads => count & !3,
+            _ if count < 4 => 0,
+            _ => count & !1,
+        };
         let mut start = 0;
         while start < count {
             // Whole primitives stay in a segment: 4096 is a multiple of 4 and of 2.

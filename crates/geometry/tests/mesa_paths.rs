@@ -68,3 +68,28 @@ fn non_fill_polygon_modes_use_the_pipeline_split() {
     let p = run(PrimitiveMode::Quads, &v, &id_colors(4), None, &line);
     assert_eq!(ids(&p), vec![vec![0, 1, 3], vec![1, 2, 3]]);
 }
+
+#[test]
+fn a_vertex_left_over_after_the_last_quad_does_not_switch_the_split() {
+    // Measured with OSMesa (immediate mode, 2 quads of a random scene): a 9th GL_QUADS vertex,
+    // or a 9th GL_QUAD_STRIP vertex, outside the view leaves the quads on the 0–2 split / the
+    // fast path's strip order: Mesa trims the draw to whole primitives before it looks at the
+    // vertices. An outside vertex that belongs to a quad does switch it.
+    let prim = PrimitiveState::default();
+    let mut v = quads(9);
+    v[8].x = 2.0;
+    assert_eq!(first_quad(&v, &prim), SPLIT_02);
+    v[8].x = 0.5;
+    v[7].x = 2.0;
+    assert_eq!(first_quad(&v, &prim), SPLIT_13);
+    // QUAD_STRIP: quad 0 of the fast path is (0, 1, 3), (2, 0, 3); of the pipeline (0, 1, 2),
+    // (1, 3, 2) as `assemble` emits it. A 7th, odd vertex outside: still the fast path.
+    let strip = |v: &[Vec4]| ids(&run(PrimitiveMode::QuadStrip, v, &id_colors(v.len()), None, &prim)[..2]);
+    let mut s = quads(7);
+    let fast = strip(&s);
+    s[6].x = 2.0;
+    assert_eq!(strip(&s), fast);
+    s[6].x = 0.5;
+    s[5].x = 2.0;
+    assert_ne!(strip(&s), fast);
+}
