@@ -196,3 +196,36 @@ fn a_run_with_an_invalid_mode_behaves_like_its_calls() {
     assert_eq!(immediate.0, gl::INVALID_ENUM);
     assert_eq!(run(true), immediate);
 }
+
+/// §2.6.1: three vertices of GL_QUADS or GL_QUAD_STRIP make no quad, in a list as in immediate
+/// mode. (Mesa 22.3.6 draws them as a triangle when they are a display list's only
+/// primitive: conformance/programs/quirk_dlist_short_quads.c, a documented difference.)
+#[test]
+fn an_incomplete_quad_in_a_list_draws_nothing() {
+    for mode in [gl::QUADS, gl::QUAD_STRIP] {
+        let mut c = Context::new(16, 16).unwrap();
+        c.gl_clear(gl::COLOR_BUFFER_BIT);
+        c.gl_new_list(1, gl::COMPILE);
+        c.gl_begin(mode);
+        for (x, y) in [(-0.8, -0.8), (0.8, -0.6), (0.0, 0.8)] {
+            c.gl_vertex4f(x, y, 0.0, 1.0);
+        }
+        c.gl_end();
+        c.gl_end_list();
+        c.gl_call_list(1);
+        assert_eq!(c.get_error_code(), 0);
+        let image = c.framebuffer().read_rgba8(0, 0, 16, 16);
+        assert!(image.chunks(4).all(|p| p[..3] == [0, 0, 0]), "mode {mode:#x} drew something");
+        // Four vertices make the quad.
+        c.gl_new_list(2, gl::COMPILE);
+        c.gl_begin(mode);
+        for (x, y) in [(-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8)] {
+            c.gl_vertex4f(x, y, 0.0, 1.0);
+        }
+        c.gl_end();
+        c.gl_end_list();
+        c.gl_call_list(2);
+        let image = c.framebuffer().read_rgba8(0, 0, 16, 16);
+        assert!(image.chunks(4).filter(|p| p[..3] != [0, 0, 0]).count() > 100, "mode {mode:#x}: the quad");
+    }
+}

@@ -25,8 +25,9 @@
 //! * the output clamp makes a NaN lit colour 1 (an overflowing specular term, 0 × ∞).
 //!
 //! Where Mesa 22.3.6 departs from the spec we follow the spec: the vertex w is divided out
-//! (Mesa ignores it), and back-face COLOR_MATERIAL light products are computed in full (Mesa
-//! computes only their red channel).
+//! (Mesa ignores it), back-face COLOR_MATERIAL light products are computed in full (Mesa
+//! computes only their red channel), and with every shininess 0 the specular factor of a spot or
+//! attenuated light is 1 where n·VP > 0 (Mesa takes (n·VP)^(n·VP) there).
 
 mod attenuation;
 mod batch;

@@ -252,3 +252,31 @@ fn edge_13_rejected_scalar_position_leaves_the_default_light_from_plus_z() {
     let c = lit(&s, point(0.0, 0.0, -1.0), Vec3::X, Vec4::ONE);
     assert_close(c.front_primary, rgba(0.0, 0.0, 0.0, 1.0), 1e-6);
 }
+
+#[test]
+fn edge_02_zero_shininess_with_a_spot_or_an_attenuated_light() {
+    // srm = 0 everywhere and n·VP > 0: §2.14.1 gives the specular factor (n⊙ĥ)^0 = 1 for a
+    // spot light and an attenuated positional light as for any other. Mesa 22.3.6 takes
+    // (n·VP)^(n·VP) for those two (its shininess-zero vertex program feeds n·VP to every input
+    // of LIT): a documented difference, conformance/programs/quirk_zero_shininess_spot.c.
+    // Light at (0, 0, 2), vertex at the origin with n = (0.6, 0, 0.8): VP̂ = +z, n·VP = 0.8,
+    // ĥ = +z, n·ĥ = 0.8 > 0. White specular light and material, everything else black.
+    let mut s = dark_state();
+    s.lights[0].position = rgba(0.0, 0.0, 2.0, 1.0);
+    s.front.specular = Vec4::ONE;
+    s.front.shininess = 0.0;
+    let n = v3(0.6, 0.0, 0.8);
+    // Attenuation 1/(k0 + k1·d) = 1/(0.5 + 0.25·2) = 1: specular = 1·1·1.
+    s.lights[0].constant_attenuation = 0.5;
+    s.lights[0].linear_attenuation = 0.25;
+    let c = lit(&s, point(0.0, 0.0, 0.0), n, Vec4::ONE);
+    assert_close(c.front_primary, Vec4::ONE, 1e-6);
+    // A spot light aimed at the vertex (exponent 0, cutoff 30): spot = 1, specular 1 again
+    // (Mesa: 0.8^0.8 = 0.8365).
+    s.lights[0].constant_attenuation = 1.0;
+    s.lights[0].linear_attenuation = 0.0;
+    s.lights[0].spot_direction = v3(0.0, 0.0, -1.0);
+    s.lights[0].spot_cutoff = 30.0;
+    let c = lit(&s, point(0.0, 0.0, 0.0), n, Vec4::ONE);
+    assert_close(c.front_primary, Vec4::ONE, 1e-6);
+}
