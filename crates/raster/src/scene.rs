@@ -3,8 +3,7 @@
 use crate::bins::{Bins, TILE_SIZE};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
-use crate::command::{Command, triangle_flat_color, triangle_needs_secondary};
-use crate::command::SetupVertex;
+use crate::command::{Command, SetupVertex, triangle_flat_color, triangle_needs_secondary};
 use crate::prim::{ClearOp, DeferredTriangle, Op, Prim};
 use crate::span::{BandTarget, StateShader, run_tile};
 use crate::{FragmentState, RasterVertex, ScissorBox};
