@@ -17,7 +17,9 @@
  * how many vertices went before (its vertex buffer's wrap); none of those is among these 48.
  *
  * Each scene is its own image (scene_NN.ppm/.pam). RANDOM_SCENES (default 48) and RANDOM_SEED
- * (default 1) can be set at build time to explore more (`gcc -DRANDOM_SCENES=500 ...`). */
+ * (default 1) can be set at build time to explore more (`gcc -DRANDOM_SCENES=500 ...`), and
+ * -DEXTRA_STATE adds random viewports, depth ranges, scissor boxes, colour masks and line widths;
+ * with -DTRACE, -DTRACE_DEPTH also prints every written depth value (24 bits). */
 #include "../common.h"
 
 #ifndef RANDOM_SCENES
@@ -461,6 +463,13 @@ static void reset_state(void)
     glBlendFunc(GL_ONE, GL_ZERO);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glPointSize(1);
+#ifdef EXTRA_STATE
+    glViewport(0, 0, W, H);
+    glDepthRange(0, 1);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glLineWidth(1);
+#endif
 }
 
 static void scene(int k)
@@ -572,6 +581,36 @@ static void scene(int k)
         trace("  point size %g\n", size);
     }
 
+#ifdef EXTRA_STATE
+    /* Exploring more state (not in the default scenes): viewport, depth range, scissor,
+     * colour mask, line width and point size. */
+    if (chance(40)) {
+        int x = below(40) - 10, y = below(40) - 10, w = 40 + below(70), h = 40 + below(70);
+        glViewport(x, y, w, h);
+        trace("  viewport %d %d %d %d\n", x, y, w, h);
+    }
+    if (chance(30)) {
+        float n = uniform(0, 0.5f), f = uniform(0.5f, 1);
+        glDepthRange(n, f);
+        trace("  depth range %g %g\n", n, f);
+    }
+    if (chance(25)) {
+        int x = below(60), y = below(60), w = below(60), h = below(60);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(x, y, w, h);
+        trace("  scissor %d %d %d %d\n", x, y, w, h);
+    }
+    if (chance(15)) {
+        int r = chance(50), g = chance(50), b = chance(50);
+        glColorMask(r, g, b, GL_TRUE);
+        trace("  color mask %d %d %d\n", r, g, b);
+    }
+    if (chance(20)) {
+        float lw = uniform(1, 4);
+        glLineWidth(lw);
+        trace("  line width %g\n", lw);
+    }
+#endif
     GLUquadric *q = gluNewQuadric();
     gluQuadricNormals(q, chance(80) ? GLU_SMOOTH : GLU_FLAT);
     if (chance(15)) gluQuadricOrientation(q, GLU_INSIDE);
@@ -582,6 +621,14 @@ static void scene(int k)
     char name[32];
     snprintf(name, sizeof name, "scene_%02d", k);
     conf_check_errors(name);
+#ifdef TRACE_DEPTH
+    {
+        static GLuint depth[W * H];
+        glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
+        for (int i = 0; i < W * H; i++)
+            if (depth[i] != 0xffffffffu) trace("  depth %d %d %u\n", i % W, i / W, depth[i] >> 8);
+    }
+#endif
     finish_and_write(conf_outdir, name);
 }
 
