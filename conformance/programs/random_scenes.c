@@ -6,9 +6,10 @@
  * display-list primitives of every type with random positions, colours and normals (some zero,
  * some not unit).
  *
- * It covers combinations the other programs do not set up one by one, and found three
- * differences from Mesa that are now fixed (a NaN lit colour, a quad's left-over vertex, see
- * the git log). It avoids what differs on purpose or does not repeat on Mesa:
+ * It covers combinations the other programs do not set up one by one, and found differences
+ * from Mesa that are now fixed (a NaN lit colour, a quad's left-over vertex, the fused window
+ * transform behind depth ties; see the git log). It avoids what differs on purpose or does not
+ * repeat on Mesa:
  *   - COLOR_MATERIAL(GL_BACK) with two-sided lighting (quirk_colormat_back);
  *   - a specular term beside a zero shininess (quirk_zero_shininess_spot);
  *   - a display list holding one incomplete quad (quirk_dlist_short_quads);

@@ -109,13 +109,13 @@ impl DrawScratch {
     #[inline(always)]
     fn prepare_inline(&mut self, clip: &[Vec4], viewport: &Viewport, user: &UserClipPlanes) {
         let (s, t) = viewport.scale_translate();
-        // `window_position` in vector form: the same roundings in the same order per lane
-        // (x·oow, then ·scale, then +translate; no fused operations), w replaced by oow.
+        // `vertex_window_position` in vector form: the same roundings in the same order per
+        // lane (x·oow, then one fused ·scale + translate), w replaced by oow.
         let (scale, translate) = (Vec4::new(s[0], s[1], s[2], 0.0), Vec4::new(t[0], t[1], t[2], 0.0));
         self.window.clear();
         self.window.extend(clip.iter().map(|&c| {
             let oow = 1.0 / c.w;
-            let p = c * oow * scale + translate;
+            let p = (c * oow).mul_add(scale, translate);
             Vec4::new(p.x, p.y, p.z, oow)
         }));
         self.codes.clear();
@@ -529,7 +529,7 @@ impl Batch<'_> {
 #[cfg(test)]
 mod prepare_tests {
     use super::*;
-    use crate::viewport::window_position;
+    use crate::viewport::vertex_window_position;
 
     /// Xorshift values uniform in [−2, 2).
     fn uniform(mut seed: u32) -> impl FnMut() -> f32 {
@@ -579,7 +579,7 @@ mod prepare_tests {
         }
     }
 
-    /// The vector form in `DrawScratch::prepare` gives `window_position`'s bits exactly.
+    /// The vector form in `DrawScratch::prepare` gives `vertex_window_position`'s bits exactly.
     #[test]
     fn prepare_matches_window_position() {
         let viewport = Viewport { x: 3, y: -7, width: 801, height: 599, near: 0.1, far: 0.9, framebuffer_height: 600 };
@@ -589,7 +589,7 @@ mod prepare_tests {
         let mut scratch = DrawScratch::default();
         scratch.prepare(&clip, &viewport);
         for (c, w) in clip.iter().zip(&scratch.window) {
-            let expected = window_position(*c, scale, translate);
+            let expected = vertex_window_position(*c, scale, translate);
             assert_eq!(w.to_array().map(f32::to_bits), expected.to_array().map(f32::to_bits), "clip {c}");
         }
     }

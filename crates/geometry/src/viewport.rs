@@ -38,16 +38,20 @@ impl Viewport {
     /// orientation (down from the top row of the framebuffer).
     ///
     /// Mesa (_mesa_get_viewport_xform) computes these once in float:
-    /// scale = (w/2, h/2, (f−n)/2), translate = (x + w/2, y + h/2, (n+f)/2), the depth terms in
-    /// double and rounded to float. Its state tracker then flips y for a window-system
+    /// scale = (w/2, h/2, (f−n)/2), translate = (x + w/2, y + h/2, (n+f)/2), the depth terms
+    /// from the depth range as it stores it, in float (measured: the depth of 3,000 random
+    /// points under glDepthRange(0.1, 0.7) is llvmpipe's with these, 62 % of it with the
+    /// range's double values). Its state tracker then flips y for a window-system
     /// framebuffer of height H (st_atom_viewport.c): scale_y = −h/2, translate_y =
     /// H − (y + h/2), both in float. We compute the same, in the same order, so that the
     /// rasterizer gets Mesa's y bit for bit (H − y_gl can differ from it by an ulp).
     pub fn scale_translate(&self) -> ([f32; 3], [f32; 3]) {
         let hw = self.width as f32 * 0.5;
         let hh = self.height as f32 * 0.5;
-        let sz = ((self.far - self.near) / 2.0) as f32;
-        let tz = ((self.near + self.far) / 2.0) as f32;
+        // Mesa keeps the depth range in float: (f−n)/2 and (n+f)/2 of the float values.
+        let (n, f) = (self.near as f32, self.far as f32);
+        let sz = 0.5 * (f - n);
+        let tz = 0.5 * (n + f);
         let gl_ty = hh + self.y as f32;
         (
             [hw, -hh, sz],
@@ -56,17 +60,47 @@ impl Viewport {
     }
 
     /// The window position of a clip-space position in rasterizer orientation:
-    /// (x_w, y down from the top, z_w, 1/w_c).
+    /// (x_w, y down from the top, z_w, 1/w_c), as the clipper makes it for the vertices it
+    /// creates ([`window_position`]).
     #[inline]
     pub fn to_window(&self, clip: Vec4) -> Vec4 {
         let (s, t) = self.scale_translate();
         window_position(clip, s, t)
     }
+
+    /// The window position of a vertex of the draw, as Mesa's vertex stage makes it
+    /// ([`vertex_window_position`]).
+    #[inline]
+    pub fn vertex_to_window(&self, clip: Vec4) -> Vec4 {
+        let (s, t) = self.scale_translate();
+        vertex_window_position(clip, s, t)
+    }
 }
 
-/// Divide by w and map to the window the way Mesa's draw module does: oow = 1/w, then
-/// (x·oow)·scale + translate for each axis, w replaced by oow (draw_llvm generate_viewport,
-/// draw_pipe_clip interp).
+/// The window position of a vertex the draw sends, as llvmpipe's vertex stage computes it:
+/// oow = 1/w, then (x·oow)·scale + translate fused in one multiply-add per axis, w replaced
+/// by oow (draw_llvm's generated viewport transform; LLVM fuses its multiply-adds on a CPU
+/// with FMA, as the reference machine has).
+///
+/// Measured with OSMesa against the unfused form: the interpolated depths of random
+/// triangles match llvmpipe's at every pixel instead of differing by one unit (of 2^24) at
+/// 0–67 % of them (a quarter on average), and a point's depth under a non-default depth range
+/// too (conformance/programs/depth_values.c). Colours rarely show it (an ulp of a window
+/// coordinate seldom moves a colour by 1/255; on the bench scenes, 5–76 pixels of each image
+/// are now identical to llvmpipe's that were one unit off).
+#[inline]
+pub fn vertex_window_position(clip: Vec4, scale: [f32; 3], translate: [f32; 3]) -> Vec4 {
+    let oow = 1.0 / clip.w;
+    Vec4::new(
+        (clip.x * oow).mul_add(scale[0], translate[0]),
+        (clip.y * oow).mul_add(scale[1], translate[1]),
+        (clip.z * oow).mul_add(scale[2], translate[2]),
+        oow,
+    )
+}
+
+/// The window position of a vertex made by clipping, as Mesa's clipper computes it (C code,
+/// draw_pipe_clip's interp, not fused): (x·oow)·scale + translate.
 #[inline]
 pub fn window_position(clip: Vec4, scale: [f32; 3], translate: [f32; 3]) -> Vec4 {
     let oow = 1.0 / clip.w;

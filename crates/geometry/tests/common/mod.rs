@@ -128,9 +128,10 @@ pub fn ids(prims: &[Prim]) -> Vec<Vec<usize>> {
         .collect()
 }
 
-/// Window position (rasterizer orientation, y down) of a clip position in the test viewport.
+/// Window position (rasterizer orientation, y down) of a vertex of the draw at clip position
+/// `p` in the test viewport.
 pub fn window(p: Vec4) -> Vec4 {
-    viewport().to_window(p)
+    viewport().vertex_to_window(p)
 }
 
 /// A window position in rasterizer orientation as GL window coordinates (y up) of the test
