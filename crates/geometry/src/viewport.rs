@@ -86,8 +86,8 @@ impl Viewport {
 /// triangles match llvmpipe's at every pixel instead of differing by one unit (of 2^24) at
 /// 0–67 % of them (a quarter on average), and a point's depth under a non-default depth range
 /// too (conformance/programs/depth_values.c). Colours rarely show it (an ulp of a window
-/// coordinate seldom moves a colour by 1/255; on the bench scenes, 5–76 pixels of each image
-/// are now identical to llvmpipe's that were one unit off).
+/// coordinate seldom moves a colour by 1/255: on the bench scenes 3–18 more pixels of each
+/// image are identical to llvmpipe's, of the 8–94 that were one unit off).
 #[inline]
 pub fn vertex_window_position(clip: Vec4, scale: [f32; 3], translate: [f32; 3]) -> Vec4 {
     let oow = 1.0 / clip.w;
