@@ -274,6 +274,24 @@ void conf_tile(int c, int r, int cols, int rows)
     glViewport(c * tw, conf_cur.height - (r + 1) * th, tw, th);
 }
 
+void conf_strip_sphere(float r, int slices, int stacks)
+{
+    for (int j = 0; j < stacks; j++) {
+        float t0 = 3.14159265f * j / stacks, t1 = 3.14159265f * (j + 1) / stacks;
+        glBegin(GL_QUAD_STRIP);
+        for (int i = 0; i <= slices; i++) {
+            float p = 2.0f * 3.14159265f * i / slices;
+            float x0 = sinf(t0) * cosf(p), y0 = sinf(t0) * sinf(p), z0 = cosf(t0);
+            float x1 = sinf(t1) * cosf(p), y1 = sinf(t1) * sinf(p), z1 = cosf(t1);
+            glNormal3f(x0, y0, z0);
+            glVertex3f(r * x0, r * y0, r * z0);
+            glNormal3f(x1, y1, z1);
+            glVertex3f(r * x1, r * y1, r * z1);
+        }
+        glEnd();
+    }
+}
+
 void conf_sphere(double r, int slices, int stacks)
 {
     GLUquadric *q = gluNewQuadric();

@@ -74,6 +74,10 @@ void conf_grid_quads(float x0, float y0, float x1, float y1, float z, int n);
 void conf_tile(int c, int r, int cols, int rows);
 /* gluSphere(r, slices, stacks) with GLU_SMOOTH normals, GLU_FILL. */
 void conf_sphere(double r, int slices, int stacks);
+/* A sphere of latitude GL_QUAD_STRIPs with per-vertex normals, without GLU (libGLU 9.0.2's
+ * gluSphere leaves the y of its south-pole normal uninitialised, so the colours drawn there
+ * change from run to run when lighting makes them depend on it; valgrind shows it). */
+void conf_strip_sphere(float r, int slices, int stacks);
 /* Drain errors and report them if any are pending (sanity: programs should be error-free). */
 void conf_check_errors(const char *where);
 

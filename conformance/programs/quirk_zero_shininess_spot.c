@@ -12,24 +12,6 @@
  * with attenuation, a spot light. */
 #include "../common.h"
 
-static void sphere(float r, int slices, int stacks)
-{
-    for (int j = 0; j < stacks; j++) {
-        float t0 = 3.14159265f * j / stacks, t1 = 3.14159265f * (j + 1) / stacks;
-        glBegin(GL_QUAD_STRIP);
-        for (int i = 0; i <= slices; i++) {
-            float p = 2.0f * 3.14159265f * i / slices;
-            float x0 = sinf(t0) * cosf(p), y0 = sinf(t0) * sinf(p), z0 = cosf(t0);
-            float x1 = sinf(t1) * cosf(p), y1 = sinf(t1) * sinf(p), z1 = cosf(t1);
-            glNormal3f(x0, y0, z0);
-            glVertex3f(r * x0, r * y0, r * z0);
-            glNormal3f(x1, y1, z1);
-            glVertex3f(r * x1, r * y1, r * z1);
-        }
-        glEnd();
-    }
-}
-
 int main(int argc, char **argv)
 {
     conf_begin(argc, argv, 96, 32);
@@ -60,7 +42,7 @@ int main(int argc, char **argv)
         const GLfloat dir[3] = {-1.5f, -1, -2};
         glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, dir);
         glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, k == 2 ? 60.0f : 180.0f);
-        sphere(0.9f, 24, 16);
+        conf_strip_sphere(0.9f, 24, 16);
     }
     conf_check_errors("quirk_zero_shininess_spot");
     finish_and_write(conf_outdir, "quirk_zero_shininess_spot");

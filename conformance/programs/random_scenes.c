@@ -322,27 +322,6 @@ static void dump_state(void)
 }
 #endif
 
-/* A sphere of latitude quad strips with per-vertex normals (not gluSphere: libGLU 9.0.2
- * leaves the y of its south-pole normal uninitialised with GLU_SMOOTH, which the drawn colours
- * of both sides then depend on from run to run; valgrind shows it). */
-static void sphere(float r, int slices, int stacks)
-{
-    for (int j = 0; j < stacks; j++) {
-        float t0 = 3.14159265f * j / stacks, t1 = 3.14159265f * (j + 1) / stacks;
-        glBegin(GL_QUAD_STRIP);
-        for (int i = 0; i <= slices; i++) {
-            float p = 2.0f * 3.14159265f * i / slices;
-            float x0 = sinf(t0) * cosf(p), y0 = sinf(t0) * sinf(p), z0 = cosf(t0);
-            float x1 = sinf(t1) * cosf(p), y1 = sinf(t1) * sinf(p), z1 = cosf(t1);
-            glNormal3f(x0, y0, z0);
-            glVertex3f(r * x0, r * y0, r * z0);
-            glNormal3f(x1, y1, z1);
-            glVertex3f(r * x1, r * y1, r * z1);
-        }
-        glEnd();
-    }
-}
-
 static void random_object(GLUquadric *q, int colors)
 {
     glPushMatrix();
@@ -375,7 +354,7 @@ static void random_object(GLUquadric *q, int colors)
         float r = uniform(0.3f, 1.0f);
         int sl = 8 + below(24), st = 6 + below(18);
         trace("    sphere %.9g %d %d\n", r, sl, st);
-        if (DRAWN) sphere(r, sl, st);
+        if (DRAWN) conf_strip_sphere(r, sl, st);
     } else if (kind == 1) {
         float r0 = uniform(0, 0.6f), r1 = uniform(0, 0.6f), h = uniform(0.3f, 1.5f);
         int sl = 6 + below(20), st = 1 + below(4);

@@ -96,7 +96,8 @@ impl DrawScratch {
     }
 
     /// [`DrawScratch::prepare_with_user_planes`] compiled for AVX2 and FMA: the same IEEE
-    /// operations (Rust never fuses a·b + c), in three-operand instructions.
+    /// operations (Rust fuses only the explicit `mul_add`, in every build), in three-operand
+    /// instructions.
     ///
     /// # Safety
     /// The CPU must have AVX2 and FMA.
@@ -396,6 +397,14 @@ impl Batch<'_> {
         );
     }
 
+    /// Where triangle `v`'s vertices take their colours from: §2.14.7, flat shading copies the
+    /// provoking (last) vertex's colours before clipping, so vertices made by clipping carry
+    /// them too.
+    #[inline(always)]
+    fn triangle_colors(&self, v: [usize; 3]) -> [usize; 3] {
+        if self.prim.flat { [v[2]; 3] } else { v }
+    }
+
     /// A triangle: inside the view volume (most of them) here, else clipped out of line.
     #[inline(always)]
     fn triangle<D: DrawSink>(&self, v: [usize; 3], edges: u8, sink: &mut D) {
@@ -403,9 +412,6 @@ impl Batch<'_> {
         if codes[0] & codes[1] & codes[2] != 0 {
             return;
         }
-        // §2.14.7: flat shading copies the provoking (last) vertex's colours before clipping,
-        // so vertices made by clipping carry them too.
-        let color_of = |i: usize| if self.prim.flat { v[2] } else { i };
         // An edge is drawn in LINE/POINT mode when it is a boundary edge of the original
         // polygon and its starting vertex's edge flag is set (§2.6.2, Mesa draw_pipe_unfilled).
         // A filled triangle inside the view volume does not read them.
@@ -422,7 +428,8 @@ impl Batch<'_> {
         if mask == 0 {
             // Inside the view volume (most triangles): straight from the batch's arrays.
             let window = [self.window[v[0]], self.window[v[1]], self.window[v[2]]];
-            let colors = [&self.colors[color_of(v[0])], &self.colors[color_of(v[1])], &self.colors[color_of(v[2])]];
+            let c = self.triangle_colors(v);
+            let colors = [&self.colors[c[0]], &self.colors[c[1]], &self.colors[c[2]]];
             self.emit_triangle(window, colors, flags, sink);
             return;
         }
@@ -433,11 +440,11 @@ impl Batch<'_> {
     /// volume and the user planes, then drawn as a fan.
     #[inline(never)]
     fn triangle_clipped<D: DrawSink>(&self, v: [usize; 3], flags: [bool; 3], mask: u16, sink: &mut D) {
-        let color_of = |i: usize| if self.prim.flat { v[2] } else { i };
+        let c = self.triangle_colors(v);
         let verts = [
-            self.vertex(v[0], self.colors[color_of(v[0])]),
-            self.vertex(v[1], self.colors[color_of(v[1])]),
-            self.vertex(v[2], self.colors[color_of(v[2])]),
+            self.vertex(v[0], self.colors[c[0]]),
+            self.vertex(v[1], self.colors[c[1]]),
+            self.vertex(v[2], self.colors[c[2]]),
         ];
         let mut poly = ClippedPolygon::default();
         if !clip_triangle_with_user_planes(verts, flags, mask, self.user_planes, self.scale, self.translate, &mut poly) {
