@@ -62,6 +62,10 @@ pub struct Context {
     pub(crate) raster_thread: RasterThread,
     /// Mesa's pending glMaterial/glColor values (see `material_flush`).
     pub(crate) material_flush: MaterialFlush,
+    /// The materials are what [`MaterialFlush::settle`] gives for the current flush state
+    /// and some earlier colour: set by a settling glColor between Begin and End, cleared by
+    /// every command (see [`Context::set_current_color`]).
+    pub(crate) colors_settled: bool,
     /// Inert capabilities (bits as in `MiscEnables::inert`) already warned about.
     pub(crate) warned_inert: u32,
 }
@@ -93,6 +97,7 @@ impl Context {
             array_buffers: ArrayBuffers::default(),
             raster_thread: RasterThread::default(),
             material_flush: MaterialFlush::default(),
+            colors_settled: false,
             warned_inert: 0,
         })
     }

@@ -78,6 +78,32 @@ impl Context {
         }
     }
 
+    /// glColor: never an error, allowed anywhere (fast path as for [`Context::emit_vertex`]).
+    ///
+    /// With COLOR_MATERIAL, the materials become what Mesa's next copy of the pending colour
+    /// gives (§2.14.3). Between Begin and End, a colour that follows a settled one with no
+    /// other command in between (the usual glColor per vertex) only replaces the tracked
+    /// parameters: [`MaterialFlush::settle_new_color`].
+    #[inline]
+    pub(crate) fn set_current_color(&mut self, c: Vec4) {
+        let inside = self.begin_mode.is_some();
+        if inside && !self.material_flush.draw_has_colors() {
+            // Mesa draws the vertices before the primitive's first glColor on their own,
+            // without a colour attribute: light them now, as such.
+            self.light_like_mesa(false, |ctx| ctx.light_pending());
+        }
+        self.material_flush.attrib_given(true);
+        self.state.current.color = c;
+        let lighting = &mut self.state.lighting.lighting;
+        if lighting.color_material.enabled {
+            if !(self.colors_settled && self.material_flush.settle_new_color(lighting, c)) {
+                self.settle_materials();
+            }
+            // Outside Begin/End, glGet's flushes change what a settle gives.
+            self.colors_settled = inside;
+        }
+    }
+
     /// glNormal: never an error, allowed anywhere (fast path as for [`Context::emit_vertex`]).
     #[inline]
     pub(crate) fn set_current_normal(&mut self, n: Vec3) {
@@ -86,6 +112,9 @@ impl Context {
     }
 
     fn execute_command(&mut self, cmd: Command) -> GlResult {
+        // Any command may change what a full settle of the materials gives (glMaterial,
+        // glColorMaterial, glPopAttrib, ...): the next colour settles them in full.
+        self.colors_settled = false;
         match cmd {
             Command::Begin(mode) => {
                 let mode = PrimitiveMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
@@ -107,19 +136,7 @@ impl Context {
             }
             Command::Vertex(v) => self.emit_vertex(v),
             Command::Normal(n) => self.set_current_normal(n),
-            Command::Color(c) => {
-                if self.begin_mode.is_some() && !self.material_flush.draw_has_colors() {
-                    // Mesa draws the vertices before the primitive's first glColor on their own,
-                    // without a colour attribute: light them now, as such.
-                    self.light_like_mesa(false, |ctx| ctx.light_pending());
-                }
-                self.material_flush.attrib_given(true);
-                self.state.current.color = c;
-                // §2.14.3 tracking, as Mesa's next copy of the pending colour does it.
-                if self.state.lighting.lighting.color_material.enabled {
-                    self.settle_materials();
-                }
-            }
+            Command::Color(c) => self.set_current_color(c),
             Command::SecondaryColor(c) => {
                 // The batch keeps no secondary colour per vertex: unlit vertices take the current
                 // one when they are lit, so light the earlier vertices of the primitive now (with

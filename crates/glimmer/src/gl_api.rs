@@ -37,7 +37,12 @@ impl Context {
     }
     #[inline]
     pub fn gl_color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
-        let _ = self.submit(Command::Color(Vec4::new(r, g, b, a)));
+        let c = Vec4::new(r, g, b, a);
+        if self.lists.is_compiling() {
+            let _ = self.submit(Command::Color(c));
+        } else {
+            self.set_current_color(c);
+        }
     }
     /// glSecondaryColor3f (GL 1.4; alpha 1).
     pub fn gl_secondary_color3f(&mut self, r: f32, g: f32, b: f32) {

@@ -215,6 +215,21 @@ impl MaterialFlush {
         self.settle(lighting, color);
     }
 
+    /// [`MaterialFlush::settle`] for colour `color` when `lighting` is what settle gave for an
+    /// earlier colour with this same flush state: false, changing nothing, unless the result
+    /// differs only in the tracked parameters, which `color` then replaces. That is when
+    /// `color` differs from the last copied colour (settle then latches it over everything
+    /// tracked); the untracked parameters are settle's already, as nothing else changed.
+    pub fn settle_new_color(&self, lighting: &mut LightingState, color: Vec4) -> bool {
+        if !(self.color_given && color != self.copied_color) {
+            return false;
+        }
+        let cm = lighting.color_material;
+        cm.apply(color, &mut lighting.front, true);
+        cm.apply(color, &mut lighting.back, false);
+        true
+    }
+
     /// glPopAttrib has restored `lighting`; pending glMaterial values still come back over it.
     pub fn restored(&mut self, lighting: &mut LightingState, color: Vec4) {
         self.base = [lighting.front, lighting.back];
@@ -355,5 +370,124 @@ mod tests {
         let mut f = MaterialFlush::default();
         f.material_given(Face::FrontAndBack, TrackableParam::of_pname(gl::AMBIENT_AND_DIFFUSE), &l);
         assert_eq!(f.pending, [[None; 4]; 2]);
+    }
+
+    /// One call of the sequences below.
+    #[derive(Clone, Debug)]
+    enum Call {
+        Begin,
+        End,
+        Color(usize),
+        Vertex(f32),
+        Material { back: bool, pname: usize, value: usize },
+        GetMaterial,
+        ColorMaterial { face: usize, mode: usize },
+        Toggle,
+        CallList,
+    }
+
+    fn call() -> impl proptest::strategy::Strategy<Value = Call> {
+        use proptest::prelude::*;
+        prop_oneof![
+            2 => Just(Call::Begin),
+            2 => Just(Call::End),
+            8 => (0..PALETTE.len()).prop_map(Call::Color),
+            4 => (-1.0f32..1.0).prop_map(Call::Vertex),
+            2 => (any::<bool>(), 0..5usize, 0..PALETTE.len()).prop_map(|(back, pname, value)| Call::Material { back, pname, value }),
+            1 => Just(Call::GetMaterial),
+            1 => (0..3usize, 0..5usize).prop_map(|(face, mode)| Call::ColorMaterial { face, mode }),
+            1 => Just(Call::Toggle),
+            1 => Just(Call::CallList),
+        ]
+    }
+
+    /// Colours, with the initial current colour (the first copied one) among them.
+    const PALETTE: [[f32; 4]; 4] = [[1.0, 1.0, 1.0, 1.0], [0.2, 0.4, 0.6, 1.0], [0.9, 0.1, 0.3, 0.5], [0.0, 0.7, 0.2, 1.0]];
+    const PNAMES: [u32; 5] = [gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::EMISSION, gl::AMBIENT_AND_DIFFUSE];
+    const FACES: [u32; 3] = [gl::FRONT, gl::BACK, gl::FRONT_AND_BACK];
+
+    /// Run `calls` on `ctx`, its colours through the immediate-mode fast path (`fast`) or as
+    /// commands (each settles the materials in full); the lighting state after each call.
+    fn run(ctx: &mut crate::Context, calls: &[Call], fast: bool) -> Vec<LightingState> {
+        use crate::command::Command;
+        ctx.gl_new_list(1, gl::COMPILE);
+        ctx.gl_color4f(0.3, 0.3, 0.8, 1.0);
+        ctx.gl_materialfv(gl::FRONT, gl::SPECULAR, &[0.5, 0.5, 0.5, 1.0]);
+        ctx.gl_color4f(0.6, 0.2, 0.2, 1.0);
+        ctx.gl_end_list();
+        ctx.gl_enable(gl::LIGHTING);
+        ctx.gl_enable(gl::LIGHT0);
+        ctx.gl_enable(gl::COLOR_MATERIAL);
+        let mut states = Vec::new();
+        for c in calls {
+            match *c {
+                Call::Begin => ctx.gl_begin(gl::TRIANGLES),
+                Call::End => ctx.gl_end(),
+                Call::Color(i) => {
+                    let [r, g, b, a] = PALETTE[i];
+                    if fast {
+                        ctx.gl_color4f(r, g, b, a);
+                    } else {
+                        let _ = ctx.submit(Command::Color(Vec4::new(r, g, b, a)));
+                    }
+                }
+                Call::Vertex(x) => {
+                    ctx.gl_normal3f(x, 0.5, 1.0);
+                    ctx.gl_vertex4f(x, -x, 0.0, 1.0);
+                }
+                Call::Material { back, pname, value } => {
+                    ctx.gl_materialfv(if back { gl::BACK } else { gl::FRONT }, PNAMES[pname], &PALETTE[value])
+                }
+                Call::GetMaterial => {
+                    let mut out = [0.0; 4];
+                    ctx.gl_get_materialfv(gl::FRONT, gl::DIFFUSE, &mut out);
+                }
+                Call::ColorMaterial { face, mode } => ctx.gl_color_material(FACES[face], PNAMES[mode]),
+                Call::Toggle => {
+                    if ctx.lighting_state().color_material.enabled {
+                        ctx.gl_disable(gl::COLOR_MATERIAL)
+                    } else {
+                        ctx.gl_enable(gl::COLOR_MATERIAL)
+                    }
+                }
+                Call::CallList => ctx.gl_call_list(1),
+            }
+            states.push(*ctx.lighting_state());
+        }
+        ctx.gl_end();
+        ctx.finish();
+        states
+    }
+
+    /// The case where the last copied colour matters: a glMaterial of a tracked parameter
+    /// given while COLOR_MATERIAL is off survives its enabling and becomes Mesa's material at
+    /// glBegin; inside, a colour equal to the copied one (the initial white) brings it back
+    /// instead of latching (diffuse 0.9, 0.1, 0.3 after the last call, not white).
+    #[test]
+    fn a_colour_equal_to_the_copied_one_brings_the_material_back() {
+        let calls = [
+            Call::Toggle,
+            Call::Material { back: false, pname: 1, value: 2 },
+            Call::Toggle,
+            Call::Begin,
+            Call::Color(1),
+            Call::Color(0),
+        ];
+        let (mut fast, mut full) = (crate::Context::new(8, 8).unwrap(), crate::Context::new(8, 8).unwrap());
+        let states = run(&mut fast, &calls, true);
+        assert_eq!(states.last().unwrap().front.diffuse, Vec4::from(PALETTE[2]));
+        assert_eq!(states, run(&mut full, &calls, false));
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(400))]
+        /// The fast path's cheap settle of a colour that follows a settled one gives, after
+        /// every call, the materials a full settle gives, and the same image.
+        #[test]
+        fn colours_settled_cheaply_are_settled_in_full(calls in proptest::collection::vec(call(), 1..60)) {
+            let (mut fast, mut full) = (crate::Context::new(8, 8).unwrap(), crate::Context::new(8, 8).unwrap());
+            proptest::prop_assert_eq!(run(&mut fast, &calls, true), run(&mut full, &calls, false));
+            proptest::prop_assert_eq!(fast.framebuffer().color(), full.framebuffer().color());
+        }
     }
 }
