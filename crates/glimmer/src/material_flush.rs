@@ -383,7 +383,7 @@ mod tests {
         GetMaterial,
         ColorMaterial { face: usize, mode: usize },
         Toggle,
-        CallList,
+        List,
     }
 
     fn call() -> impl proptest::strategy::Strategy<Value = Call> {
@@ -397,7 +397,7 @@ mod tests {
             1 => Just(Call::GetMaterial),
             1 => (0..3usize, 0..5usize).prop_map(|(face, mode)| Call::ColorMaterial { face, mode }),
             1 => Just(Call::Toggle),
-            1 => Just(Call::CallList),
+            1 => Just(Call::List),
         ]
     }
 
@@ -450,7 +450,7 @@ mod tests {
                         ctx.gl_enable(gl::COLOR_MATERIAL)
                     }
                 }
-                Call::CallList => ctx.gl_call_list(1),
+                Call::List => ctx.gl_call_list(1),
             }
             states.push(*ctx.lighting_state());
         }
