@@ -110,7 +110,8 @@ fn is_packed_type(ty: GLenum) -> bool {
 /// One depth value (`d` of `bits` bits) in the destination type.
 fn encode_depth(ty: GLenum, d: u32, bits: u32, out: &mut [u8]) {
     let max = if bits == 32 { u32::MAX } else { (1u32 << bits) - 1 };
-    let f = (d as f64 / max as f64) as f32;
+    // (A closure: the division only for the types that need it.)
+    let f = || (d as f64 / max as f64) as f32;
     // The value widened to 32 bits by bit replication (Mesa: 0x800000 of 24 bits → 0x80000080).
     let u32v = match bits {
         16 => (d << 16) | d,
@@ -119,12 +120,12 @@ fn encode_depth(ty: GLenum, d: u32, bits: u32, out: &mut [u8]) {
     };
     match ty {
         gl::UNSIGNED_BYTE => out[0] = (u32v >> 24) as u8,
-        gl::BYTE => out[0] = (f * 127.0).round() as i8 as u8,
+        gl::BYTE => out[0] = (f() * 127.0).round() as i8 as u8,
         gl::UNSIGNED_SHORT => out.copy_from_slice(&((u32v >> 16) as u16).to_ne_bytes()),
-        gl::SHORT => out.copy_from_slice(&((f * 32767.0).round() as i16).to_ne_bytes()),
+        gl::SHORT => out.copy_from_slice(&((f() * 32767.0).round() as i16).to_ne_bytes()),
         gl::UNSIGNED_INT => out.copy_from_slice(&u32v.to_ne_bytes()),
         gl::INT => out.copy_from_slice(&((d as f64 / max as f64 * 2147483647.0).round() as i32).to_ne_bytes()),
-        gl::FLOAT => out.copy_from_slice(&f.to_ne_bytes()),
+        gl::FLOAT => out.copy_from_slice(&f().to_ne_bytes()),
         _ => {}
     }
 }
@@ -176,51 +177,218 @@ pub unsafe extern "C" fn glReadPixels(
         let has_alpha = os.format.has_alpha();
         let (pixel, row, start) = pack_layout(&modes, width as usize, comps.len(), tb);
         let fb = gl.framebuffer();
-        let (fw, fh) = (fb.width() as i64, fb.height() as i64);
-        let (color, depths, bits) = (fb.color(), fb.depth(), fb.depth_bits());
+        let source = ReadSource { width: fb.width() as usize, height: fb.height() as usize, color: fb.color(), depth: fb.depth(), depth_bits: fb.depth_bits() };
         let total = start + (height as usize - 1) * row + width as usize * pixel;
         // SAFETY: GL contract: `pixels` holds the packed image the pack state describes.
         let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, total) };
-        for j in 0..height as i64 {
-            let sy = y as i64 + j;
-            if sy < 0 || sy >= fh {
-                continue;
-            }
-            for i in 0..width as i64 {
-                let sx = x as i64 + i;
-                if sx < 0 || sx >= fw {
-                    continue;
-                }
-                let src = (sy * fw + sx) as usize;
-                let at = start + j as usize * row + i as usize * pixel;
-                if depth {
-                    let out = &mut dst[at..at + tb];
-                    encode_depth(type_, depths[src], bits, out);
-                    if modes.swap_bytes {
-                        out.reverse();
-                    }
-                    continue;
-                }
-                let mut px = color[src];
-                if !has_alpha {
-                    px[3] = 255;
-                }
-                for (k, &c) in comps.iter().enumerate() {
-                    let (value, lum) = if c == 4 { (px[0] as u32 + px[1] as u32 + px[2] as u32, true) } else { (px[c] as u32, false) };
-                    let out = &mut dst[at + k * tb..at + (k + 1) * tb];
-                    encode(type_, value, lum, out);
-                    if modes.swap_bytes {
-                        out.reverse();
-                    }
-                }
-            }
-        }
+        let request = ReadRequest { x, y, width, height, comps, depth, type_, type_bytes: tb, swap_bytes: modes.swap_bytes, has_alpha, pixel, row, start };
+        read_pixels_into(&source, &request, dst);
     })
+}
+
+/// The framebuffer glReadPixels reads: rows bottom-up, as GL numbers them.
+struct ReadSource<'a> {
+    width: usize,
+    height: usize,
+    color: &'a [[u8; 4]],
+    depth: &'a [u32],
+    depth_bits: u32,
+}
+
+/// A validated glReadPixels: the rectangle, what each destination pixel holds (the
+/// components `comps` of `type_`, or the depth with `depth`) and where it goes
+/// ([`pack_layout`]'s bytes per pixel, row stride and start).
+struct ReadRequest<'a> {
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    comps: &'a [usize],
+    depth: bool,
+    type_: GLenum,
+    type_bytes: usize,
+    swap_bytes: bool,
+    has_alpha: bool,
+    pixel: usize,
+    row: usize,
+    start: usize,
+}
+
+/// Write the pixels of `r` inside the framebuffer into `dst`; the others are not written
+/// (Mesa clips the rectangle the same way). The rectangle is clipped once, then each row is
+/// converted at once: RGBA bytes are copied, other colour reads go through a table of the
+/// 256 encoded values of the type (luminance clamps its sum to 255 first, as [`encode`]).
+fn read_pixels_into(src: &ReadSource, r: &ReadRequest, dst: &mut [u8]) {
+    let (fw, fh) = (src.width as i64, src.height as i64);
+    // Columns i of the rectangle with 0 ≤ x + i < fw, rows j with 0 ≤ y + j < fh.
+    let i0 = (-(r.x as i64)).clamp(0, r.width as i64);
+    let i1 = (fw - r.x as i64).clamp(i0, r.width as i64);
+    let j0 = (-(r.y as i64)).clamp(0, r.height as i64);
+    let j1 = (fh - r.y as i64).clamp(j0, r.height as i64);
+    if i0 == i1 {
+        return;
+    }
+    let n = (i1 - i0) as usize;
+    let table = (!r.depth).then(|| encoded_values(r.type_, r.type_bytes, r.swap_bytes));
+    let rgba_bytes = !r.depth && r.type_ == gl::UNSIGNED_BYTE && r.comps == [0, 1, 2, 3];
+    for j in j0..j1 {
+        let first = ((r.y as i64 + j) * fw + r.x as i64 + i0) as usize;
+        let at = r.start + j as usize * r.row + i0 as usize * r.pixel;
+        let out = &mut dst[at..at + n * r.pixel];
+        if r.depth {
+            for (o, &d) in out.chunks_exact_mut(r.pixel).zip(&src.depth[first..first + n]) {
+                encode_depth(r.type_, d, src.depth_bits, o);
+                if r.swap_bytes {
+                    o.reverse();
+                }
+            }
+            continue;
+        }
+        let colors = &src.color[first..first + n];
+        if rgba_bytes {
+            out.copy_from_slice(colors.as_flattened());
+            if !r.has_alpha {
+                out.chunks_exact_mut(4).for_each(|o| o[3] = 255);
+            }
+            continue;
+        }
+        let table = table.as_ref().expect("colour reads have a table");
+        match r.type_bytes {
+            1 => encode_row_of::<1>(colors, r, table, out),
+            2 => encode_row_of::<2>(colors, r, table, out),
+            _ => encode_row_of::<4>(colors, r, table, out),
+        }
+    }
+}
+
+/// [`encode_row`] for the request's number of components.
+#[inline(always)]
+fn encode_row_of<const TB: usize>(colors: &[[u8; 4]], r: &ReadRequest, table: &[[u8; 4]; 256], out: &mut [u8]) {
+    match *r.comps {
+        [a] => encode_row::<TB, 1>(colors, [a], r.has_alpha, table, out),
+        [a, b] => encode_row::<TB, 2>(colors, [a, b], r.has_alpha, table, out),
+        [a, b, c] => encode_row::<TB, 3>(colors, [a, b, c], r.has_alpha, table, out),
+        [a, b, c, d] => encode_row::<TB, 4>(colors, [a, b, c, d], r.has_alpha, table, out),
+        _ => unreachable!("formats have 1 to 4 components"),
+    }
+}
+
+/// One row of colour reads of the `N` components `comps` (indexes into RGBA, 4 for
+/// luminance) of `TB` bytes each, from `table`.
+#[inline(always)]
+fn encode_row<const TB: usize, const N: usize>(colors: &[[u8; 4]], comps: [usize; N], has_alpha: bool, table: &[[u8; 4]; 256], out: &mut [u8]) {
+    for (o, px) in out.chunks_exact_mut(TB * N).zip(colors) {
+        // R, G, B, A and the luminance (§4.3.2: R + G + B, clamped), without a branch.
+        let [red, green, blue, alpha] = px.map(usize::from);
+        let values = [red, green, blue, if has_alpha { alpha } else { 255 }, (red + green + blue).min(255)];
+        for (k, &c) in comps.iter().enumerate() {
+            let bytes: &[u8; TB] = table[values[c]][..TB].try_into().expect("TB ≤ 4");
+            o[k * TB..(k + 1) * TB].copy_from_slice(bytes);
+        }
+    }
+}
+
+/// The bytes [`encode`] (then the byte swap) gives each colour value 0..=255 in `type_`.
+fn encoded_values(type_: GLenum, type_bytes: usize, swap_bytes: bool) -> [[u8; 4]; 256] {
+    let mut table = [[0u8; 4]; 256];
+    for (v, out) in table.iter_mut().enumerate() {
+        let bytes = &mut out[..type_bytes];
+        encode(type_, v as u32, false, bytes);
+        if swap_bytes {
+            bytes.reverse();
+        }
+    }
+    table
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// glReadPixels pixel by pixel, as it was written first: the reference for
+    /// [`read_pixels_into`].
+    fn read_pixels_reference(src: &ReadSource, r: &ReadRequest, dst: &mut [u8]) {
+        let (fw, fh) = (src.width as i64, src.height as i64);
+        for j in 0..r.height as i64 {
+            let sy = r.y as i64 + j;
+            if sy < 0 || sy >= fh {
+                continue;
+            }
+            for i in 0..r.width as i64 {
+                let sx = r.x as i64 + i;
+                if sx < 0 || sx >= fw {
+                    continue;
+                }
+                let s = (sy * fw + sx) as usize;
+                let at = r.start + j as usize * r.row + i as usize * r.pixel;
+                if r.depth {
+                    let out = &mut dst[at..at + r.type_bytes];
+                    encode_depth(r.type_, src.depth[s], src.depth_bits, out);
+                    if r.swap_bytes {
+                        out.reverse();
+                    }
+                    continue;
+                }
+                let mut px = src.color[s];
+                if !r.has_alpha {
+                    px[3] = 255;
+                }
+                for (k, &c) in r.comps.iter().enumerate() {
+                    let (value, lum) = if c == 4 { (px[0] as u32 + px[1] as u32 + px[2] as u32, true) } else { (px[c] as u32, false) };
+                    let out = &mut dst[at + k * r.type_bytes..at + (k + 1) * r.type_bytes];
+                    encode(r.type_, value, lum, out);
+                    if r.swap_bytes {
+                        out.reverse();
+                    }
+                }
+            }
+        }
+    }
+
+    /// Row-wise reads write exactly the bytes of pixel-by-pixel ones (and no others), for
+    /// every format and type, pack mode, alpha or none, and rectangles inside, across and
+    /// outside a 7×5 framebuffer of random colours and depths.
+    #[test]
+    fn row_reads_are_pixel_reads() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move |n: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % n
+        };
+        let (fw, fh) = (7usize, 5usize);
+        let formats = [gl::RGBA, gl::RGB, gl::BGRA, gl::BGR, gl::RED, gl::GREEN, gl::BLUE, gl::ALPHA, gl::LUMINANCE, gl::LUMINANCE_ALPHA, gl::DEPTH_COMPONENT];
+        let types = [gl::UNSIGNED_BYTE, gl::BYTE, gl::UNSIGNED_SHORT, gl::SHORT, gl::UNSIGNED_INT, gl::INT, gl::FLOAT];
+        for case in 0..4000 {
+            let color: Vec<[u8; 4]> = (0..fw * fh).map(|_| [0; 4].map(|_: u8| next(256) as u8)).collect();
+            let depth_bits = [16, 24, 32][case % 3];
+            let depth: Vec<u32> = (0..fw * fh).map(|_| (next(1 << 32) as u32) >> (32 - depth_bits)).collect();
+            let src = ReadSource { width: fw, height: fh, color: &color, depth: &depth, depth_bits };
+            let format = formats[next(formats.len() as u64) as usize];
+            let type_ = types[next(types.len() as u64) as usize];
+            let depth_read = format == gl::DEPTH_COMPONENT;
+            let comps = format_components(format).unwrap_or(&[0]);
+            let tb = type_bytes(type_).unwrap();
+            let modes = PixelModes {
+                swap_bytes: next(2) == 1,
+                row_length: [0, 0, 9, 12][next(4) as usize],
+                skip_rows: next(3) as i32,
+                skip_pixels: next(3) as i32,
+                alignment: [1, 2, 4, 8][next(4) as usize],
+                ..PixelModes::default()
+            };
+            let (x, y) = (next(14) as i32 - 4, next(12) as i32 - 4);
+            let (width, height) = (next(12) as i32 + 1, next(9) as i32 + 1);
+            let (pixel, row, start) = pack_layout(&modes, width as usize, comps.len(), tb);
+            let r = ReadRequest { x, y, width, height, comps, depth: depth_read, type_, type_bytes: tb, swap_bytes: modes.swap_bytes, has_alpha: next(4) != 0, pixel, row, start };
+            let total = start + (height as usize - 1) * row.max(width as usize * pixel) + width as usize * pixel + 16;
+            let (mut fast, mut reference) = (vec![0xa5u8; total], vec![0xa5u8; total]);
+            read_pixels_into(&src, &r, &mut fast);
+            read_pixels_reference(&src, &r, &mut reference);
+            assert_eq!(fast, reference, "case {case}: format {format:#x} type {type_:#x} at ({x}, {y}) {width}x{height} {modes:?}");
+        }
+    }
 
     #[test]
     fn rows_are_padded_to_the_alignment() {
