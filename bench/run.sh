@@ -55,6 +55,8 @@ SCENES=(
     "mid_immediate mid_spheres immediate"
     "mid_arrays mid_spheres arrays"
     "mid_lists mid_spheres lists"
+    "mid_colors mid_spheres colors"
+    "mid_readback mid_spheres readback"
     "teapots teapots -"
 )
 

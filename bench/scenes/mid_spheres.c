@@ -3,14 +3,21 @@
  *   arrays     glDrawElements(GL_TRIANGLES, GL_UNSIGNED_INT) from client vertex + normal arrays
  *   lists      glCallList of a display list compiled once from the immediate-mode calls
  * 16 spheres (4 x 4) of 40 slices x 20 stacks (1,600 triangles each, 25,600 in all), two lights
- * (directional + positional with attenuation), 800x600. The three modes draw identical images. */
+ * (directional + positional with attenuation), 800x600. The three modes draw identical images.
+ * Two more modes time what headless programs add to the immediate one:
+ *   colors     a glColor3fv per vertex (a colour from the normal) tracked by
+ *              glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE)
+ *   readback   glReadPixels(GL_RGBA, GL_UNSIGNED_BYTE) of the whole frame after drawing it */
 #include "bench.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 static bench_mesh mesh;
 static GLuint list;
-static enum { IMMEDIATE, ARRAYS, LISTS } path;
+static enum { IMMEDIATE, ARRAYS, LISTS, COLORS, READBACK } path;
+static float *colors;
+static unsigned char *pixels;
 
 bench_scene scene_describe(const char *mode)
 {
@@ -18,13 +25,26 @@ bench_scene scene_describe(const char *mode)
     if (mode && strcmp(mode, "immediate") == 0) s.name = "mid_immediate";
     if (mode && strcmp(mode, "arrays") == 0) s.name = "mid_arrays";
     if (mode && strcmp(mode, "lists") == 0) s.name = "mid_lists";
+    if (mode && strcmp(mode, "colors") == 0) s.name = "mid_colors";
+    if (mode && strcmp(mode, "readback") == 0) s.name = "mid_readback";
     return s;
 }
 
 void scene_init(const char *mode)
 {
-    path = strcmp(mode, "immediate") == 0 ? IMMEDIATE : strcmp(mode, "arrays") == 0 ? ARRAYS : LISTS;
+    path = strcmp(mode, "immediate") == 0 ? IMMEDIATE
+         : strcmp(mode, "arrays") == 0    ? ARRAYS
+         : strcmp(mode, "colors") == 0    ? COLORS
+         : strcmp(mode, "readback") == 0  ? READBACK
+                                          : LISTS;
     mesh = bench_sphere_mesh(0.9f, 40, 20);
+    if (path == COLORS) {
+        colors = malloc(sizeof(float) * 3 * mesh.nverts);
+        for (int v = 0; v < 3 * mesh.nverts; v++) colors[v] = 0.5f + 0.5f * mesh.nrm[v];
+        glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+        glEnable(GL_COLOR_MATERIAL);
+    }
+    if (path == READBACK) pixels = malloc(800 * 600 * 4);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     gluPerspective(40.0, 800.0 / 600.0, 1.0, 50.0);
@@ -65,10 +85,21 @@ void scene_frame(void)
         glTranslatef(-3.3f + 2.2f * i, -2.4f + 1.6f * j, -10.0f);
         glRotatef(90.0f, 1, 0, 0);
         switch (path) {
-        case IMMEDIATE: bench_mesh_immediate(&mesh); break;
+        case IMMEDIATE: case READBACK: bench_mesh_immediate(&mesh); break;
+        case COLORS:
+            glBegin(GL_TRIANGLES);
+            for (int v = 0; v < 3 * mesh.ntris; v++) {
+                unsigned i = mesh.idx[v];
+                glColor3fv(colors + 3 * i);
+                glNormal3fv(mesh.nrm + 3 * i);
+                glVertex3fv(mesh.pos + 3 * i);
+            }
+            glEnd();
+            break;
         case ARRAYS: bench_mesh_elements(&mesh); break;
         case LISTS: glCallList(list); break;
         }
         glPopMatrix();
     }
+    if (path == READBACK) glReadPixels(0, 0, 800, 600, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
 }
