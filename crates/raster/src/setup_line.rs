@@ -6,7 +6,8 @@
 //! follow the diamond-exit rule: an endpoint's pixel is drawn when the line leaves that
 //! pixel's diamond (|dx| + |dy| < ½ around its centre), so the start pixel is drawn if
 //! the start lies inside its diamond or the line exits it, and the last pixel is not drawn
-//! if the end lies inside its diamond. The width is rounded to an integer (at least 1).
+//! if the end lies inside its diamond. The width is rounded to an integer (at least 1; halves
+//! away from zero).
 //! Colours are interpolated along the major axis only, perspective-correct.
 //!
 //! All of this happens in rasterizer coordinates (y down), where Mesa applies it.
@@ -114,7 +115,9 @@ fn line_frame(v: &[SetupVertex; 2], line_width: f32, width: i32, height: i32) ->
     let mut x2diff = p2[0] - p2[0].floor() - 0.5;
     let mut y2diff = p2[1] - p2[1].floor() - 0.5;
     let _ = &mut y1diff;
-    let fixed_width = line_width.round_ties_even() as i32 * FIXED_ONE;
+    // The width rounded half away from zero (C's round), as llvmpipe does: 2.5 draws 3
+    // pixels wide (measured: widths 2.5, 4.5 and 6.5 differed from Mesa with ties to even).
+    let fixed_width = line_width.round() as i32 * FIXED_ONE;
     let half = fixed_width / 2;
 
     let (mut x_off, mut y_off, mut x_off_end, mut y_off_end) = (0.0f32, 0.0f32, 0.0f32, 0.0f32);
@@ -268,4 +271,25 @@ fn line_frame(v: &[SetupVertex; 2], line_width: f32, width: i32, height: i32) ->
 
     debug_assert_eq!(Shape::line_outline(shape, &ends), (x, y));
     Some(LineFrame { shape, xy: ends, bbox, p1, info_dx, info_dy, oneoverarea })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec4;
+
+    /// An x-major line's half width (fixed point, 1/256 pixel) for glLineWidth `w`.
+    fn half_width(w: f32) -> i32 {
+        let v = [Vec4::new(10.25, 20.5, 0.5, 1.0), Vec4::new(40.75, 25.0, 0.5, 1.0)].map(|position| SetupVertex { position, primary: Vec4::ONE });
+        let f = line_frame(&v, w, 64, 64).expect("the line is inside");
+        assert_eq!(f.shape, Shape::LineXMajor);
+        f.xy[2][0]
+    }
+
+    /// Widths are rounded half away from zero, as llvmpipe rounds them: 2.5 → 3 pixels
+    /// (half 1.5 px = 384), 4.5 → 5; 1.5 → 2, 2.49 → 2; below 1 (and NaN) 1.
+    #[test]
+    fn line_widths_round_half_away_from_zero() {
+        assert_eq!([2.5, 4.5, 1.5, 2.49, 3.5, 0.25, f32::NAN].map(half_width), [384, 640, 256, 256, 512, 128, 128]);
+    }
 }
