@@ -4,7 +4,10 @@
  * (normal (0,0,1)); a triangle drawn under a modelview loaded with glLoadTransposeMatrixf (translate+shear).
  * misc_gl.txt: matrices after glLoadTransposeMatrixf/d and glMultTransposeMatrixf/d (as glGetFloatv and via
  * GL_TRANSPOSE_MODELVIEW_MATRIX), glReadPixels of 4 chosen pixels as GL_RGBA/GL_RGB/GL_BGRA with
- * GL_UNSIGNED_BYTE and GL_FLOAT (flat-coloured areas only, so the values are exact), GL_PACK_ALIGNMENT effects on a 3x2 GL_RGB read. */
+ * GL_UNSIGNED_BYTE and GL_FLOAT (flat-coloured areas only, so the values are exact), GL_PACK_ALIGNMENT effects on a 3x2 GL_RGB read.
+ * Image rect_split, 128x128, perspective, depth test: glRect is Mesa's Begin(GL_QUADS), not a GL_POLYGON: a
+ * coplanar glRecti drawn over a glRectf (the depth ties show the split diagonal), a flat-shaded glRectf lit by
+ * a positional light (the quad's provoking vertex is its fourth corner), and a smooth lit one (local viewer). */
 #include "../common.h"
 
 int main(int argc, char **argv)
@@ -95,5 +98,46 @@ int main(int argc, char **argv)
     }
     report_errors_drain("errors at end");
     finish_and_write(conf_outdir, "misc");
+
+    glDisable(GL_CULL_FACE);
+    glClearColor(0.1f, 0.1f, 0.2f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(50, 1, 1, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    GLfloat near_corner[4] = {-1.5f, -1.5f, -4.0f, 1}, white[4] = {1, 1, 1, 1};
+    glLightfv(GL_LIGHT0, GL_POSITION, near_corner);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.3f);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 20);
+    glNormal3f(0, 0, 1);
+    glPushMatrix();
+    glTranslatef(0, 0, -6);
+    glRotatef(72, 1, 1, 0);
+    glRectf(-1.5f, -1, 1, 1.2f);
+    glNormal3f(0.3f, 0.3f, 0.9f);
+    glRecti(-2, -2, 0, 0);
+    glPopMatrix();
+    glShadeModel(GL_FLAT);
+    glNormal3f(0.2f, 0.1f, 1);
+    glPushMatrix();
+    glTranslatef(1.2f, 1.0f, -5);
+    glRotatef(-30, 0, 1, 0);
+    glRectf(-0.8f, -0.8f, 0.9f, 0.7f);
+    glPopMatrix();
+    glShadeModel(GL_SMOOTH);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    glPushMatrix();
+    glTranslatef(-1.3f, 1.1f, -5);
+    glRotatef(35, 1, 0, 0);
+    glRectd(-0.8, -0.6, 0.7, 0.8);
+    glPopMatrix();
+    finish_and_write(conf_outdir, "rect_split");
     return 0;
 }

@@ -350,11 +350,15 @@ impl Context {
             }
             Command::Error(e) => return Err(e),
             Command::Rect { x1, y1, x2, y2 } => {
-                // §2.10: Rect is Begin(POLYGON) with the four corners counter-clockwise from (x1,y1).
+                // §2.10: Rect is a polygon of the four corners counter-clockwise from (x1,y1).
+                // Mesa draws it as Begin(QUADS) (vbo's Rectf), which splits it along the other
+                // diagonal than a POLYGON's fan and shades it flat with the fourth corner's
+                // colour: glimmer does the same (the depth values of a glRect differed from
+                // Mesa's by one unit at ~half of its pixels with the polygon).
                 self.mesa_begin();
                 self.material_flush.vertex_given();
                 self.material_flush.primitive_ended();
-                self.begin_mode = Some(PrimitiveMode::Polygon);
+                self.begin_mode = Some(PrimitiveMode::Quads);
                 self.batch.clear();
                 let c = &self.state.current;
                 let (n, col, e) = (c.normal, c.color, c.edge_flag);
@@ -363,7 +367,7 @@ impl Context {
                 }
                 self.begin_mode = None;
                 let has_colors = self.material_flush.draw_has_colors();
-                self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(PrimitiveMode::Polygon, None));
+                self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(PrimitiveMode::Quads, None));
             }
         }
         Ok(())
