@@ -10,9 +10,13 @@
 //! - The distance to a plane is dot(p, plane) with the planes (−1,0,0,1), (1,0,0,1),
 //!   (0,−1,0,1), (0,1,0,1), (0,0,1,1), (0,0,−1,1); distance ≥ 0 is inside; a NaN or infinite
 //!   distance discards the whole primitive.
-//! - A new vertex is always interpolated from the *outside* vertex: t = d_out/(d_out − d_in),
-//!   v = out + t·(in − out), for the clip position and every colour; its window position is
-//!   then computed from the interpolated clip position.
+//! - An edge makes a new vertex when one end is inside (distance ≥ 0) and the other outside
+//!   (< 0): a vertex on the plane (distance 0) is inside, so an edge from another inside vertex
+//!   to it is not cut (one from an outside vertex is, and the new vertex is a copy of it).
+//! - A new vertex is interpolated from the edge's end nearer to the plane (the inside one on a
+//!   tie): from the outside vertex t = d_out/(d_out − d_in), v = out + t·(in − out), else from
+//!   the inside one t = d_in/(d_in − d_out), v = in + t·(out − in), for the clip position and
+//!   every colour; its window position is then computed from the interpolated clip position.
 //! - Edges along a view-volume plane are not polygon edges (no line in LINE mode).
 //! - Lines: t0, t1 are the largest entry parameters over the planes; the line is dropped if
 //!   t0 + t1 ≥ 1, and an endpoint is replaced only if it was out of some plane.
@@ -168,10 +172,30 @@ impl ClippedPolygon {
     }
 }
 
-/// Mesa's "different signs" test: one distance ≤ 0 ≤ the other, and they are not equal.
+/// Where the edge between `inside` (distance `d_in` ≥ 0 to the plane) and `outside`
+/// (`d_out` < 0) crosses the plane, interpolated from the endpoint nearer to the plane:
+/// from `outside` with t = d_out/(d_out − d_in) when it is strictly nearer (−d_out < d_in),
+/// else from `inside` with t = d_in/(d_in − d_out). Mesa 22.3.6 llvmpipe's clipper does this
+/// (the spec leaves the choice); always interpolating from the outside vertex gave near-clipped
+/// triangles depths one or more units (of 2^24) off llvmpipe's at up to all of their pixels,
+/// in about one triangle in ten of random near-clipped ones (measured with OSMesa; exact with
+/// this rule over ~1,500 triangles clipped by the near, far and side planes). t is one
+/// division: choosing the end by t < 0.5 with t = distance · 1/(d_in − d_out), as another Mesa
+/// version does, puts 4–16 % of their pixels off again.
 #[inline]
-fn different_signs(a: f32, b: f32) -> bool {
-    a * b <= 0.0 && a - b != 0.0
+fn intersection(
+    inside: &ClipVertex,
+    d_in: f32,
+    outside: &ClipVertex,
+    d_out: f32,
+    scale: [f32; 3],
+    translate: [f32; 3],
+) -> ClipVertex {
+    if -d_out < d_in {
+        interpolate(d_out / (d_out - d_in), outside, inside, scale, translate)
+    } else {
+        interpolate(d_in / (d_in - d_out), inside, outside, scale, translate)
+    }
 }
 
 /// Clips a triangle against the view-volume planes in `mask` into `out`. Returns false when
@@ -239,7 +263,12 @@ pub fn clip_triangle_with_user_planes(
                 output.edges[count] = edge_prev;
                 count += 1;
             }
-            if different_signs(d, d_prev) {
+            // Mesa 22.3.6: an edge is cut when it goes from inside (d ≥ 0) to outside (d < 0)
+            // or back; a vertex exactly on the plane is inside. (Counting d = 0 as a change of
+            // sign, as older Mesa did, adds a copy of that vertex with the clipper's window
+            // transform, which the fan then uses: measurably not llvmpipe's depths.)
+            let crosses = if d_prev >= 0.0 { d < 0.0 } else { d >= 0.0 };
+            if crosses {
                 if count >= MAX_CLIPPED {
                     return false;
                 }
@@ -247,13 +276,11 @@ pub fn clip_triangle_with_user_planes(
                     // Leaving: the new vertex starts an edge along the clip plane, which is
                     // not a polygon edge for a view-volume plane; Mesa llvmpipe draws it for
                     // a user plane.
-                    let t = d / (d - d_prev);
-                    output.vertices[count] = interpolate(t, &vert, &prev, scale, translate);
+                    output.vertices[count] = intersection(&prev, d_prev, &vert, d, scale, translate);
                     output.edges[count] = is_user_plane;
                 } else {
                     // Entering: the new vertex continues the clipped original edge.
-                    let t = d_prev / (d_prev - d);
-                    output.vertices[count] = interpolate(t, &prev, &vert, scale, translate);
+                    output.vertices[count] = intersection(&vert, d, &prev, d_prev, scale, translate);
                     output.edges[count] = edge_prev;
                 }
                 count += 1;

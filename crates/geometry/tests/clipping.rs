@@ -37,11 +37,11 @@ fn triangle_crossing_the_near_plane() {
         None,
         &PrimitiveState::default(),
     );
-    // Entering on edge v0→v1: t = d0/(d0 − d1) = −2/(−2 − 1) = 2/3 from the outside vertex v0:
-    //   A = v0 + 2/3·(v1 − v0) = (−0.5 + 2/3, −0.5, −3 + 2, 1) = (1/6, −0.5, −1, 1),
-    //   colour 0 + 2/3·0.3 = 0.2.
-    // Leaving on edge v2→v0: t = d0/(d0 − d2) = 2/3 from v0: B = v0 + 2/3·(v2 − v0)
-    //   = (−1/6, 1/6, −1, 1), colour 2/3·0.6 = 0.4.
+    // Entering on edge v0→v1: the inside vertex v1 is nearer the plane (1 < 2), so
+    //   t = d1/(d1 − d0) = 1/(1 + 2) = 1/3 from v1: A = v1 + 1/3·(v0 − v1)
+    //   = (0.5 − 1/3, −0.5, 0 − 1, 1) = (1/6, −0.5, −1, 1), colour 0.3 − 1/3·0.3 = 0.2.
+    // Leaving on edge v2→v0: t = 1/3 from v2: B = v2 + 1/3·(v0 − v2)
+    //   = (−1/6, 1/6, −1, 1), colour 0.6 − 1/3·0.6 = 0.4.
     // Polygon [A, v1, v2, B], fanned as (v1, v2, A), (v2, B, A).
     // GL window (100×100, depth [0,1]): x = (x+1)·50, y = (y+1)·50, z = z·0.5 + 0.5.
     let a = Vec4::new((1.0 / 6.0 + 1.0) * 50.0, 25.0, 0.0, 1.0);
@@ -65,6 +65,81 @@ fn triangle_crossing_the_near_plane() {
     assert!((t0[2].primary.x - 0.2).abs() < 1e-6 && (t0[2].secondary.y - 0.2).abs() < 1e-6);
     assert!((t1[1].primary.x - 0.4).abs() < 1e-6 && (t1[1].secondary.y - 0.4).abs() < 1e-6);
     assert_eq!(t0[0].primary.x, 0.3);
+}
+
+/// The near plane (clip-code bit 4) only, for [`clip_triangle`].
+const NEAR: u8 = 1 << 4;
+
+fn clip_vertex(clip: Vec4) -> ClipVertex {
+    let vp = Viewport::new(100, 100);
+    ClipVertex { clip, window: vp.vertex_to_window(clip), colors: colors(clip.x) }
+}
+
+#[test]
+fn new_vertex_is_interpolated_from_the_end_nearer_the_plane() {
+    let vp = Viewport::new(100, 100);
+    let (s, t) = vp.scale_translate();
+    // Mesa llvmpipe's rounding: from the end nearer the plane. The edge v1→v0 (x 0.1 → 0.6)
+    // meets z = −w a quarter of the way from whichever end is at distance 0.5 (the other is
+    // at 1.5): from that end x = 0.1 + 0.25·0.5 rounds to 0.225f32, from the far end
+    // 0.6 + 0.75·(0.1 − 0.6) rounds two floats above it.
+    let from_near_end = 0.1f32 + 0.25 * (0.6f32 - 0.1);
+    let from_far_end = 0.6f32 + 0.75 * (0.1f32 - 0.6);
+    assert_eq!(from_near_end, 0.225);
+    assert_eq!(from_far_end, f32::from_bits(0.225f32.to_bits() + 2));
+    // Inside end nearer: v1, v2 at distance z + w = 0.5, v0 at −1.5.
+    let v = [
+        clip_vertex(Vec4::new(0.6, 0.0, -2.5, 1.0)),
+        clip_vertex(Vec4::new(0.1, 0.0, -0.5, 1.0)),
+        clip_vertex(Vec4::new(0.1, 0.5, -0.5, 1.0)),
+    ];
+    let mut out = ClippedPolygon::default();
+    assert!(clip_triangle(v, [true; 3], NEAR, s, t, &mut out));
+    // [A (entering v0→v1), v1, v2, B (leaving v2→v0)]; y of B = 0.5 + 0.25·(0 − 0.5).
+    let p = out.vertices();
+    assert_eq!(p.len(), 4);
+    assert_eq!(p[0].clip, Vec4::new(0.225, 0.0, -1.0, 1.0));
+    assert_eq!(p[3].clip, Vec4::new(0.225, 0.375, -1.0, 1.0));
+    // The colour (red = x here) with the same t, and the window position from the new clip
+    // position (Mesa's clipper: unfused (x·oow)·scale + translate).
+    assert_eq!(p[0].colors.front_primary.x, 0.225);
+    assert_eq!(p[0].window, vp.to_window(p[0].clip));
+    // Outside end nearer: v0 at −0.5 from the plane, v1, v2 at 1.5; now x goes 0.1 → 0.6
+    // from the outside end.
+    let v = [
+        clip_vertex(Vec4::new(0.1, 0.0, -1.5, 1.0)),
+        clip_vertex(Vec4::new(0.6, 0.0, 0.5, 1.0)),
+        clip_vertex(Vec4::new(0.6, 0.5, 0.5, 1.0)),
+    ];
+    assert!(clip_triangle(v, [true; 3], NEAR, s, t, &mut out));
+    let p = out.vertices();
+    assert_eq!(p.len(), 4);
+    assert_eq!(p[0].clip, Vec4::new(0.225, 0.0, -1.0, 1.0));
+    // y: 0 + 0.25·(0.5 − 0).
+    assert_eq!(p[3].clip, Vec4::new(0.225, 0.125, -1.0, 1.0));
+}
+
+#[test]
+fn vertex_on_the_plane_is_inside_and_cuts_no_edge() {
+    let (s, t) = Viewport::new(100, 100).scale_translate();
+    // v0 on the near plane (z + w = 0), v1 inside, v2 outside. Only the edges v1→v2 and v2→v0
+    // go between inside and outside; the one entering at v0 is interpolated from v0 (the
+    // nearer end, t = 0), so it is v0 again. Counting distance 0 as a sign change on v0→v1
+    // too (Mesa's older clipper) would add a fifth vertex.
+    let v = [
+        clip_vertex(Vec4::new(0.0, 0.0, -1.0, 1.0)),
+        clip_vertex(Vec4::new(0.5, 0.0, 0.0, 1.0)),
+        clip_vertex(Vec4::new(0.0, 0.5, -3.0, 1.0)),
+    ];
+    let mut out = ClippedPolygon::default();
+    assert!(clip_triangle(v, [true; 3], NEAR, s, t, &mut out));
+    let p = out.vertices();
+    assert_eq!(p.len(), 4);
+    assert_eq!(p[0], v[0]);
+    assert_eq!(p[1], v[1]);
+    // v1→v2 leaves: distances 1 and −2, from v1 with t = 1/3.
+    assert_eq!(p[2].clip, Vec4::new(0.5 + (1.0 / 3.0) * (0.0 - 0.5), 0.5 / 3.0, -1.0, 1.0));
+    assert_eq!(p[3].clip, v[0].clip);
 }
 
 #[test]
