@@ -38,6 +38,22 @@ pub(crate) fn snap(a: f32) -> i32 {
     (scaled + ROUND).to_bits() as i32
 }
 
+/// llvmpipe's `subpixel_snap` of line and point setup (lp_setup_line.c, lp_setup_point.c):
+/// `util_iround(256·a)`, which on x86-64 is `(int)(f + 0.5f)` for f ≥ 0 and `(int)(f − 0.5f)`
+/// otherwise, f = 256·a in float. Unlike [`snap`] (triangle setup's vector conversion, ties to
+/// even), a tie rounds away from zero: 256·a = 65408.5 gives 65409, not 65408. (The float
+/// addition itself rounds, so at |f| ≥ 2^23 an odd f becomes f ± 1, as in Mesa.)
+#[inline]
+pub(crate) fn snap_iround(a: f32) -> i32 {
+    iround(a * FIXED_ONE as f32)
+}
+
+/// Mesa's `util_iround` on x86-64: add or subtract ½ in float, then truncate toward zero.
+#[inline]
+pub(crate) fn iround(f: f32) -> i32 {
+    if f >= 0.0 { (f + 0.5) as i32 } else { (f - 0.5) as i32 }
+}
+
 /// An edge half-plane in pixel units: covered where `c + dcdy·y − dcdx·x > 0`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub(crate) struct Plane {
@@ -150,6 +166,31 @@ mod tests {
         }
         assert_eq!(snap(MAX_COORD), 1 << 28);
         assert_eq!(snap(-MAX_COORD), -(1 << 28));
+    }
+
+    #[test]
+    fn line_and_point_snap_rounds_ties_away_from_zero() {
+        // 256·a exactly halfway: triangles round to even, lines and points away from zero.
+        let y = 255.0 + 128.5 / 256.0;
+        assert_eq!(snap(y), 65_408);
+        assert_eq!(snap_iround(y), 65_409);
+        assert_eq!(snap_iround(2.5 / 256.0), 3);
+        assert_eq!(snap_iround(1.5 / 256.0), 2);
+        assert_eq!(snap_iround(-2.5 / 256.0), -3);
+        assert_eq!(snap_iround(-0.5 / 256.0), -1);
+        assert_eq!(snap_iround(0.25 / 256.0), 0);
+        assert_eq!(snap_iround(0.75 / 256.0), 1);
+        // The float addition of ½ rounds first: just below ½ it reaches 1.
+        assert_eq!(iround(0.499_999_97), 1);
+        assert_eq!(iround(2.5), 3);
+        assert_eq!(iround(-2.5), -3);
+        // Away from ties both roundings agree.
+        for i in -5000..5000 {
+            let a = i as f32 * 0.37 + 0.001;
+            if (a * 256.0).fract().abs() != 0.5 {
+                assert_eq!(snap_iround(a), snap(a), "{a}");
+            }
+        }
     }
 
     #[test]

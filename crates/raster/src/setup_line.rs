@@ -7,11 +7,13 @@
 //! pixel's diamond (|dx| + |dy| < ½ around its centre), so the start pixel is drawn if
 //! the start lies inside its diamond or the line exits it, and the last pixel is not drawn
 //! if the end lies inside its diamond. The width is rounded to an integer (at least 1).
+//! Positions and width round as llvmpipe's line setup does (util_iround: halves away from
+//! zero), not as its triangle setup does (ties to even): see [`snap_iround`].
 //! Colours are interpolated along the major axis only, perspective-correct.
 //!
 //! All of this happens in rasterizer coordinates (y down), where Mesa applies it.
 
-use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Rect, snap};
+use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Rect, iround, snap_iround};
 use crate::command::SetupVertex;
 use crate::interp::{Planes, SecondaryPlanes, premultiplied, premultiplied_secondary, vertex_attrs};
 use crate::prim::{Prim, PrimColor, Shape};
@@ -114,7 +116,8 @@ fn line_frame(v: &[SetupVertex; 2], line_width: f32, width: i32, height: i32) ->
     let mut x2diff = p2[0] - p2[0].floor() - 0.5;
     let mut y2diff = p2[1] - p2[1].floor() - 0.5;
     let _ = &mut y1diff;
-    let fixed_width = line_width.round_ties_even() as i32 * FIXED_ONE;
+    // The width rounds as Mesa's util_iround does: halves away from zero (2.5 → 3).
+    let fixed_width = iround(line_width) * FIXED_ONE;
     let half = fixed_width / 2;
 
     let (mut x_off, mut y_off, mut x_off_end, mut y_off_end) = (0.0f32, 0.0f32, 0.0f32, 0.0f32);
@@ -181,10 +184,12 @@ fn line_frame(v: &[SetupVertex; 2], line_width: f32, width: i32, height: i32) ->
                 y_off_end = x_off_end * dydx;
             }
         }
-        let xa = snap(s1[0] + x_off - 0.5);
-        let xb = snap(s2[0] + x_off_end - 0.5);
-        let ya = snap(s1[1] + y_off - 0.5);
-        let yb = snap(s2[1] + y_off_end - 0.5);
+        // Fixed-point positions with ties away from zero (util_iround, see `snap_iround`): an end
+        // moved to y − ½ = 185.517578125 (256·y = 47492.5) snaps to 47493, not 47492.
+        let xa = snap_iround(s1[0] + x_off - 0.5);
+        let xb = snap_iround(s2[0] + x_off_end - 0.5);
+        let ya = snap_iround(s1[1] + y_off - 0.5);
+        let yb = snap_iround(s2[1] + y_off_end - 0.5);
         x = [xa, xb, xb, xa];
         y = [ya - half, yb - half, yb + half, ya + half];
         shape = Shape::LineXMajor;
@@ -243,10 +248,10 @@ fn line_frame(v: &[SetupVertex; 2], line_width: f32, width: i32, height: i32) ->
                 x_off_end = y_off_end * dxdy;
             }
         }
-        let xa = snap(s1[0] + x_off - 0.5);
-        let xb = snap(s2[0] + x_off_end - 0.5);
-        let ya = snap(s1[1] + y_off - 0.5);
-        let yb = snap(s2[1] + y_off_end - 0.5);
+        let xa = snap_iround(s1[0] + x_off - 0.5);
+        let xb = snap_iround(s2[0] + x_off_end - 0.5);
+        let ya = snap_iround(s1[1] + y_off - 0.5);
+        let yb = snap_iround(s2[1] + y_off_end - 0.5);
         x = [xa - half, xb - half, xb + half, xa + half];
         y = [ya, yb, yb, ya];
         shape = Shape::LineYMajor;
@@ -268,4 +273,41 @@ fn line_frame(v: &[SetupVertex; 2], line_width: f32, width: i32, height: i32) ->
 
     debug_assert_eq!(Shape::line_outline(shape, &ends), (x, y));
     Some(LineFrame { shape, xy: ends, bbox, p1, info_dx, info_dy, oneoverarea })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::line_frame;
+    use crate::command::SetupVertex;
+    use glam::Vec4;
+
+    fn vertex(x: f32, y: f32) -> SetupVertex {
+        SetupVertex { position: Vec4::new(x, y, 0.5, 1.0), primary: Vec4::ONE }
+    }
+
+    /// A line from x = 30.25 leftwards, ending half a 1/256 step right of pixel 10's centre
+    /// column (on its centre row): the end lies inside pixel 10's diamond, so no shift, and
+    /// its edge snaps to 256·(10.501953125 − ½) = 2560.5 → 2561 (llvmpipe rounds ties away
+    /// from zero), right of the centre: pixel 10 is not drawn. Rounding to even (2560) would
+    /// put the centre on that edge, which owns it (a left edge), and draw it.
+    #[test]
+    fn endpoint_tie_rounds_away_from_zero() {
+        let v = [vertex(30.25, 20.5), vertex(10.5 + 1.0 / 512.0, 20.5)];
+        let f = line_frame(&v, 1.0, 64, 64).unwrap();
+        assert_eq!(f.xy[1], [2561, 5120]);
+        assert_eq!((f.bbox.x0, f.bbox.y0, f.bbox.y1), (11, 20, 20));
+        // Drawn rightwards from there, the start pixel is drawn (diamond exit): its edge moves
+        // to x = 9.5, no tie.
+        let f = line_frame(&[v[1], v[0]], 1.0, 64, 64).unwrap();
+        assert_eq!(f.xy[1], [9 * 256 + 128, 5120]);
+        assert_eq!(f.bbox.x0, 10);
+    }
+
+    /// Width 2.5 rounds to 3 (util_iround), not to 2.
+    #[test]
+    fn half_widths_round_up() {
+        let v = [vertex(10.5, 20.5), vertex(30.5, 20.5)];
+        assert_eq!(line_frame(&v, 2.5, 64, 64).unwrap().xy[2], [3 * 256 / 2, 0]);
+        assert_eq!(line_frame(&v, 1.5, 64, 64).unwrap().xy[2], [256, 0]);
+    }
 }

@@ -4,7 +4,7 @@
 //! a square of round(size) pixels (at least 1), see [`setup_point`]. Verified against OSMesa
 //! (tests/mesa_compare.rs, points_match_mesa). All attributes are constant: the vertex's.
 
-use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Rect, snap};
+use crate::fixed::{BOTTOM_EDGE_RULE, FIXED_ONE, MAX_COORD, Rect, snap_iround};
 use crate::command::SetupVertex;
 use crate::interp::{Interp, vertex_attrs};
 use crate::prim::{Prim, PrimColor, Shape};
@@ -24,9 +24,12 @@ pub(crate) fn setup_point(v: &SetupVertex, size: f32, color: u32, width: i32, he
     // pixels; odd sizes centre on the pixel containing the vertex, even sizes on the pixel
     // corner nearest to it. In GL window coordinates a size-1 point at (x, y) covers pixel
     // (floor(x), floor(y)).
-    let x0 = snap(px);
-    let y0 = snap(py) - adj;
-    let fixed_width = FIXED_ONE.max((snap(size) + FIXED_ONE / 2 - 1) & !(FIXED_ONE - 1));
+    // The centre and size snap to 1/256 pixel with ties away from zero (llvmpipe's point
+    // setup uses util_iround, not the triangles' round-to-even): a centre at y = 255 + 128.5/256
+    // snaps to 65409, and a 2-pixel point there covers rows 255–256, not 254–255.
+    let x0 = snap_iround(px);
+    let y0 = snap_iround(py) - adj;
+    let fixed_width = FIXED_ONE.max((snap_iround(size) + FIXED_ONE / 2 - 1) & !(FIXED_ONE - 1));
     let int_width = fixed_width >> 8;
     let (bx0, by0) = if int_width == 1 {
         (x0 >> 8, y0 >> 8)
@@ -38,4 +41,27 @@ pub(crate) fn setup_point(v: &SetupVertex, size: f32, color: u32, width: i32, he
     let bbox = Rect { x0: bx0, y0: by0, x1: bx0 + int_width - 1, y1: by0 + int_width - 1 }.clip_to(width, height)?;
     // The covered pixels are exactly the box: no edges.
     Some(Prim::new(Shape::Box, [[0; 2]; 3], bbox, Interp::constant(vertex_attrs(v)), state, PrimColor::Constant(color)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::setup_point;
+    use crate::command::SetupVertex;
+    use crate::fixed::Rect;
+    use glam::Vec4;
+
+    fn bbox(x: f32, y: f32, size: f32) -> Rect {
+        let v = SetupVertex { position: Vec4::new(x, y, 0.5, 1.0), primary: Vec4::ONE };
+        setup_point(&v, size, 0, 800, 600, 0).unwrap().bbox
+    }
+
+    /// The survey's case: y = 255 + 128.5/256 (256·y = 65408.5, a tie) snaps to 65409, so a
+    /// 2-pixel point covers rows 255–256 (round-to-even's 65408 gives 254–255).
+    #[test]
+    fn centre_tie_rounds_away_from_zero() {
+        let y = 255.0 + 128.5 / 256.0;
+        assert_eq!(bbox(177.5, y, 2.0), Rect { x0: 177, y0: 255, x1: 178, y1: 256 });
+        // Size 1 at y = 40 + 0.5/256: 10240.5 → 10241, minus the bottom-edge adjustment: row 40.
+        assert_eq!(bbox(12.25, 40.0 + 0.5 / 256.0, 1.0), Rect { x0: 12, y0: 40, x1: 12, y1: 40 });
+    }
 }
