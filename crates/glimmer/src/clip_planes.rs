@@ -1,6 +1,6 @@
 //! glClipPlane / glGetClipPlane (§2.12) and the user clip planes a draw clips against.
 
-use glimmer_state::{gl, inverse_or_identity, plane_times_matrix, GlError, GlResult, UserClipPlanes, Vec4, MAX_CLIP_PLANES};
+use glimmer_state::{gl, plane_times_matrix, GlError, GlResult, UserClipPlanes, Vec4, MAX_CLIP_PLANES};
 
 use crate::command::Command;
 use crate::Context;
@@ -34,23 +34,31 @@ impl Context {
     }
 
     /// §2.12: the plane is stored as p · M⁻¹ with M the current modelview matrix, so that
-    /// dot(stored, eye position) is the plane's value at the vertex's object position. Mesa
-    /// 22.3.6 uses the identity for a singular modelview (measured).
+    /// dot(stored, eye position) is the plane's value at the vertex's object position. M⁻¹ is
+    /// the inverse Mesa 22.3.6 computes (its matrix analysis, then the routine of the matrix's
+    /// type; the identity for a singular matrix): see `glimmer_state::mesa_matrix`. Mesa then
+    /// brings an enabled plane to clip space at once, analysing the projection.
     pub(crate) fn execute_clip_plane(&mut self, plane: u32, equation: Vec4) -> GlResult {
         let i = plane_index(plane)?;
-        let inverse = inverse_or_identity(self.modelview.top());
+        let inverse = self.modelview.analysed_inverse();
         self.state.transform.clip_planes.planes[i] = plane_times_matrix(equation, &inverse);
+        if self.state.transform.clip_planes.is_enabled(i) {
+            self.projection.analyse();
+        }
         Ok(())
     }
 
     /// The enabled user planes in clip coordinates (eye plane · P⁻¹ with the current
-    /// projection), as Mesa llvmpipe clips against them; none enabled costs nothing.
-    pub(crate) fn user_clip_planes(&self) -> UserClipPlanes {
+    /// projection, P⁻¹ as Mesa computes it), as Mesa llvmpipe clips against them; none
+    /// enabled costs nothing. This is a draw, where Mesa analyses both matrices.
+    pub(crate) fn user_clip_planes(&mut self) -> UserClipPlanes {
+        self.modelview.analyse();
+        let projection_inverse = self.projection.analysed_inverse();
         let planes = &self.state.transform.clip_planes;
         if planes.enabled == 0 {
             return UserClipPlanes::NONE;
         }
-        planes.to_clip_space(self.projection.top())
+        planes.to_clip_space(&projection_inverse)
     }
 }
 

@@ -93,7 +93,13 @@ impl Context {
             Capability::AutoNormal => s.misc_enables.auto_normal = on,
             Capability::Texture2D => s.misc_enables.texture_2d = on,
             Capability::ScissorTest => s.scissor.enabled = on,
-            Capability::ClipPlane(i) => s.transform.clip_planes.set_enabled(i as usize, on),
+            Capability::ClipPlane(i) => {
+                // Mesa brings a plane it enables to clip space at once, analysing the projection.
+                if on && !s.transform.clip_planes.is_enabled(i as usize) {
+                    self.projection.analyse();
+                }
+                self.state.transform.clip_planes.set_enabled(i as usize, on);
+            }
             Capability::Inert(i) => {
                 let bit = 1u32 << i;
                 if on {

@@ -1,7 +1,7 @@
 //! Executing one [`Command`]: the semantics of each GL call.
 
 use glimmer_state::{
-    gl, set_material_fv_except_tracked, set_material_iv_except_tracked, BlendFactor, DepthFunc, Face, FrontFace, GlError, GlResult, Mat4,
+    gl, set_material_fv_except_tracked, set_material_iv_except_tracked, BlendFactor, DepthFunc, Face, FrontFace, GlError, GlResult,
     MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec3, Vec4, MAX_LIGHTS,
 };
 
@@ -239,7 +239,7 @@ impl Context {
             Command::MatrixMode(mode) => {
                 self.state.transform.matrix_mode = MatrixMode::from_gl(mode).ok_or(GlError::InvalidEnum)?;
             }
-            Command::LoadIdentity => self.current_stack().load(Mat4::IDENTITY),
+            Command::LoadIdentity => self.current_stack().load_identity(),
             Command::LoadMatrix(m) => self.current_stack().load(m),
             Command::MultMatrix(m) => self.current_stack().multiply(m),
             // The stack applies these with Mesa's own arithmetic, so matrices match it to the bit.

@@ -34,16 +34,18 @@ impl UserClipPlanes {
         }
     }
 
-    /// The enabled planes carried from eye to clip coordinates by `projection`: each becomes
-    /// plane · P⁻¹ (row vector times the inverse), so that dot(plane · P⁻¹, P·e) = dot(plane, e).
-    /// Mesa 22.3.6 llvmpipe does this (`_ClipUserPlane`, handed to its draw module, which
-    /// dots it with the clip-space position). Disabled planes are left as they are.
-    pub fn to_clip_space(&self, projection: &Mat4) -> UserClipPlanes {
-        let inverse = inverse_or_identity(projection);
+    /// The enabled planes carried from eye to clip coordinates by the projection whose inverse
+    /// is `projection_inverse`: each becomes plane · P⁻¹ (row vector times the inverse), so that
+    /// dot(plane · P⁻¹, P·e) = dot(plane, e). Mesa 22.3.6 llvmpipe does this (`_ClipUserPlane`,
+    /// handed to its draw module, which dots it with the clip-space position), with P⁻¹ as
+    /// Mesa's matrix code computes it (see [`crate::mesa_matrix`]): a glam inverse differs from
+    /// it in the last bits, enough to move the clipped edge of some pixels.
+    /// Disabled planes are left as they are.
+    pub fn to_clip_space(&self, projection_inverse: &Mat4) -> UserClipPlanes {
         let mut out = *self;
         for (i, p) in out.planes.iter_mut().enumerate() {
             if self.is_enabled(i) {
-                *p = plane_times_matrix(*p, &inverse);
+                *p = plane_times_matrix(*p, projection_inverse);
             }
         }
         out
@@ -55,18 +57,6 @@ impl UserClipPlanes {
 pub fn plane_times_matrix(plane: Vec4, m: &Mat4) -> Vec4 {
     let dot = |c: Vec4| plane.x * c.x + plane.y * c.y + plane.z * c.z + plane.w * c.w;
     Vec4::new(dot(m.x_axis), dot(m.y_axis), dot(m.z_axis), dot(m.w_axis))
-}
-
-/// The inverse of `m`, or the identity when `m` is singular: Mesa 22.3.6 uses an identity
-/// inverse for a matrix it cannot invert (measured: glClipPlane under glScalef(0, 1, 1)
-/// stores the equation unchanged).
-pub fn inverse_or_identity(m: &Mat4) -> Mat4 {
-    let det = m.determinant();
-    if det == 0.0 || !det.is_finite() {
-        return Mat4::IDENTITY;
-    }
-    let inv = m.inverse();
-    if inv.is_finite() { inv } else { Mat4::IDENTITY }
 }
 
 #[cfg(test)]
@@ -84,19 +74,13 @@ mod tests {
     }
 
     #[test]
-    fn singular_matrix_inverts_to_identity() {
-        let m = Mat4::from_scale(glam::Vec3::new(0.0, 1.0, 1.0));
-        assert_eq!(inverse_or_identity(&m), Mat4::IDENTITY);
-    }
-
-    #[test]
     fn clip_space_plane_gives_the_eye_distance() {
         // Ortho-like projection scaling x by 2 and translating z: P·e = (2x, y, z − 1, 1).
         let p = Mat4::from_cols_array(&[2., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 0., 0., 0., -1., 1.]);
         let mut planes = UserClipPlanes::NONE;
         planes.planes[2] = Vec4::new(1.0, 0.0, 1.0, 0.5); // x + z + 0.5 ≥ 0 in eye space
         planes.set_enabled(2, true);
-        let clip = planes.to_clip_space(&p);
+        let clip = planes.to_clip_space(&p.inverse());
         // P⁻¹ maps c to (c.x/2, c.y, c.z + c.w, c.w): plane · P⁻¹ = (0.5, 0, 1, 1 + 0.5).
         assert_eq!(clip.planes[2], Vec4::new(0.5, 0.0, 1.0, 1.5));
         let e = Vec4::new(0.25, 3.0, -2.0, 1.0); // eye distance 0.25 − 2 + 0.5 = −1.25

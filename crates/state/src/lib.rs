@@ -25,8 +25,9 @@ pub mod material;
 pub mod material_params;
 pub mod matrix_builders;
 pub mod matrix_stack;
+pub mod mesa_matrix;
 
-pub use clip_planes::{inverse_or_identity, plane_times_matrix, MAX_CLIP_PLANES, UserClipPlanes};
+pub use clip_planes::{plane_times_matrix, MAX_CLIP_PLANES, UserClipPlanes};
 pub use color::VertexColors;
 pub use color_material::ColorMaterial;
 pub use enums::*;

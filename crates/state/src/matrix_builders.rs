@@ -227,8 +227,17 @@ pub fn post_ortho(m: &mut Mat4, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) 
 
 /// glRotatef applied to `m` (nothing happens where [`rotate`] is the identity).
 pub fn post_rotate(m: &mut Mat4, angle_deg: f32, x: f32, y: f32, z: f32) {
-    if let Some(r) = rotation(angle_deg, x, y, z) {
-        *m *= r;
+    post_rotate_applied(m, angle_deg, x, y, z);
+}
+
+/// [`post_rotate`], telling whether a rotation was multiplied in.
+pub(crate) fn post_rotate_applied(m: &mut Mat4, angle_deg: f32, x: f32, y: f32, z: f32) -> bool {
+    match rotation(angle_deg, x, y, z) {
+        Some(r) => {
+            *m *= r;
+            true
+        }
+        None => false,
     }
 }
 

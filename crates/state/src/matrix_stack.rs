@@ -1,6 +1,7 @@
 //! A matrix stack (§2.11.2): the top is the current matrix.
 
-use crate::matrix_builders::{post_frustum, post_ortho, post_rotate, post_scale, post_translate};
+use crate::matrix_builders::{post_frustum, post_ortho, post_rotate_applied, post_scale, post_translate};
+use crate::mesa_matrix::{TrackedMatrix, FLAG_GENERAL_SCALE, FLAG_PERSPECTIVE, FLAG_ROTATION, FLAG_TRANSLATION, FLAG_UNIFORM_SCALE};
 use crate::{GlError, GlResult, MatrixMode};
 use glam::Mat4;
 
@@ -13,7 +14,8 @@ pub const MAX_TEXTURE_STACK_DEPTH: usize = 10;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct MatrixStack {
-    stack: Vec<Mat4>,
+    /// Each matrix with Mesa's flags and inverse (see [`crate::mesa_matrix`]).
+    stack: Vec<TrackedMatrix>,
     max_depth: usize,
 }
 
@@ -21,7 +23,7 @@ impl MatrixStack {
     /// A stack holding just the identity, that can grow to `max_depth` matrices.
     pub fn new(max_depth: usize) -> Self {
         let mut stack = Vec::with_capacity(max_depth);
-        stack.push(Mat4::IDENTITY);
+        stack.push(TrackedMatrix::IDENTITY);
         MatrixStack { stack, max_depth }
     }
 
@@ -35,11 +37,33 @@ impl MatrixStack {
     }
 
     pub fn top(&self) -> &Mat4 {
+        self.tracked().matrix()
+    }
+
+    /// The top with its flags and inverse.
+    pub fn tracked(&self) -> &TrackedMatrix {
         self.stack.last().expect("a matrix stack is never empty")
     }
 
-    pub fn top_mut(&mut self) -> &mut Mat4 {
+    fn tracked_mut(&mut self) -> &mut TrackedMatrix {
         self.stack.last_mut().expect("a matrix stack is never empty")
+    }
+
+    /// Mesa's analysis of the top (type and inverse), as at a draw or a glClipPlane.
+    pub fn analyse(&mut self) {
+        self.tracked_mut().analyse();
+    }
+
+    /// The top's inverse as Mesa computes it (analysing the top first).
+    pub fn analysed_inverse(&mut self) -> Mat4 {
+        self.tracked_mut().analysed_inverse()
+    }
+
+    /// Applies `f` to the top's values and records an operation of kind `flags`.
+    fn modify(&mut self, flags: u32, f: impl FnOnce(&mut Mat4)) {
+        let top = self.tracked_mut();
+        f(top.values_mut());
+        top.mark(flags);
     }
 
     /// The number of matrices on the stack (GL_*_STACK_DEPTH).
@@ -51,12 +75,13 @@ impl MatrixStack {
         self.max_depth
     }
 
-    /// glPushMatrix: STACK_OVERFLOW when full.
+    /// glPushMatrix: STACK_OVERFLOW when full. Mesa analyses the top before copying it.
     pub fn push(&mut self) -> GlResult {
         if self.stack.len() >= self.max_depth {
             return Err(GlError::StackOverflow);
         }
-        let top = *self.top();
+        self.analyse();
+        let top = *self.tracked();
         self.stack.push(top);
         Ok(())
     }
@@ -70,39 +95,58 @@ impl MatrixStack {
         Ok(())
     }
 
-    /// Replace the top (glLoadMatrix, glLoadIdentity).
+    /// glLoadMatrix: replace the top (a general matrix to Mesa; nothing changes when the
+    /// values are bitwise the same).
     pub fn load(&mut self, m: Mat4) {
-        *self.top_mut() = m;
+        self.tracked_mut().load(m);
     }
 
-    /// Post-multiply the top: top = top · m (glMultMatrix and the helpers built on it).
+    /// glLoadIdentity (Mesa keeps the operation flags of the matrix it replaces).
+    pub fn load_identity(&mut self) {
+        self.tracked_mut().set_identity();
+    }
+
+    /// Post-multiply the top: top = top · m (glMultMatrix). Mesa ignores an identity `m`.
     pub fn multiply(&mut self, m: Mat4) {
-        let top = self.top_mut();
-        *top *= m;
+        if m == Mat4::IDENTITY {
+            return;
+        }
+        let top = self.tracked_mut();
+        *top.values_mut() *= m;
+        top.mark_general();
     }
 
     /// glTranslatef on the top, with Mesa's in-place arithmetic.
     pub fn translate(&mut self, x: f32, y: f32, z: f32) {
-        post_translate(self.top_mut(), x, y, z);
+        self.modify(FLAG_TRANSLATION, |m| post_translate(m, x, y, z));
     }
 
-    /// glScalef on the top, with Mesa's in-place arithmetic.
+    /// glScalef on the top, with Mesa's in-place arithmetic (a uniform scale when the three
+    /// factors are within 1e-8 of each other, as Mesa decides).
     pub fn scale(&mut self, x: f32, y: f32, z: f32) {
-        post_scale(self.top_mut(), x, y, z);
+        let uniform = (x - y).abs() < 1e-8 && (x - z).abs() < 1e-8;
+        self.modify(if uniform { FLAG_UNIFORM_SCALE } else { FLAG_GENERAL_SCALE }, |m| post_scale(m, x, y, z));
     }
 
-    /// glRotatef on the top (see [`crate::matrix_builders::rotate`]).
+    /// glRotatef on the top (see [`crate::matrix_builders::rotate`]); no rotation (angle 0, a
+    /// too short axis) leaves the top and its flags as they are.
     pub fn rotate(&mut self, angle_deg: f32, x: f32, y: f32, z: f32) {
-        post_rotate(self.top_mut(), angle_deg, x, y, z);
+        if post_rotate_applied(self.tracked_mut().values_mut(), angle_deg, x, y, z) {
+            self.tracked_mut().mark(FLAG_ROTATION);
+        }
     }
 
     /// glFrustum on the top; INVALID_VALUE leaves it unchanged.
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> GlResult {
-        post_frustum(self.top_mut(), l, r, b, t, n, f)
+        post_frustum(self.tracked_mut().values_mut(), l, r, b, t, n, f)?;
+        self.tracked_mut().mark(FLAG_PERSPECTIVE);
+        Ok(())
     }
 
     /// glOrtho on the top; INVALID_VALUE leaves it unchanged.
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) -> GlResult {
-        post_ortho(self.top_mut(), l, r, b, t, n, f)
+        post_ortho(self.tracked_mut().values_mut(), l, r, b, t, n, f)?;
+        self.tracked_mut().mark(FLAG_GENERAL_SCALE | FLAG_TRANSLATION);
+        Ok(())
     }
 }
