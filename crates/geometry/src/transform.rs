@@ -57,7 +57,13 @@ pub struct NormalTransform {
 
 impl NormalTransform {
     pub fn new(modelview: &Mat4, normalize: bool, rescale: bool) -> Self {
-        let inv = mesa_inverse(modelview);
+        Self::from_inverse(&mesa_inverse(modelview), normalize, rescale)
+    }
+
+    /// As [`NormalTransform::new`], from the modelview's inverse `inv` (Mesa takes the one its
+    /// matrix analysis made, whose routine depends on how the matrix was built).
+    pub fn from_inverse(inv: &Mat4, normalize: bool, rescale: bool) -> Self {
+        let inv = *inv;
         let mut matrix = Mat3::from_mat4(inv).transpose();
         // §2.11.3: f = 1/sqrt(m31² + m32² + m33²) with m_ij of M⁻¹, i.e. its third row.
         // Mesa (update_modelview_scale) uses inv[2], inv[6], inv[10] and treats a sum below

@@ -26,7 +26,7 @@ const CHUNK_COMMANDS: usize = 2048;
 #[derive(Default)]
 pub struct PipelineCache {
     lighting: Option<(LightingState, LightingSetup)>,
-    normals: Option<(Mat4, bool, bool, NormalTransform)>,
+    normals: Option<(Mat4, Mat4, bool, bool, NormalTransform)>,
     /// Bumped whenever `lighting` or `normals` is rebuilt: what `recent`'s results were lit with.
     generation: u64,
     /// Geometry's reusable buffers, and identity indices for replaying display lists.
@@ -49,19 +49,19 @@ struct LitVertexState<'c> {
 impl PipelineCache {
     /// The lighting setup for `state` and the normal transform for `modelview`, rebuilt where
     /// they changed.
-    fn lit_vertex_state(&mut self, state: &LightingState, modelview: &Mat4, normalize: bool, rescale: bool) -> LitVertexState<'_> {
+    fn lit_vertex_state(&mut self, state: &LightingState, modelview: &Mat4, inverse: &Mat4, normalize: bool, rescale: bool) -> LitVertexState<'_> {
         if !matches!(&self.lighting, Some((s, _)) if s == state) {
             self.lighting = Some((*state, LightingSetup::new(state)));
             self.generation += 1;
         }
-        let stale = !matches!(&self.normals, Some((m, n, r, _)) if m == modelview && *n == normalize && *r == rescale);
+        let stale = !matches!(&self.normals, Some((m, i, n, r, _)) if m == modelview && i == inverse && *n == normalize && *r == rescale);
         if stale {
-            self.normals = Some((*modelview, normalize, rescale, NormalTransform::new(modelview, normalize, rescale)));
+            self.normals = Some((*modelview, *inverse, normalize, rescale, NormalTransform::from_inverse(inverse, normalize, rescale)));
             self.generation += 1;
         }
         LitVertexState {
             setup: &self.lighting.as_ref().expect("just built").1,
-            normals: &self.normals.as_ref().expect("just built").3,
+            normals: &self.normals.as_ref().expect("just built").4,
             generation: self.generation,
             recent: &mut self.recent,
         }
@@ -87,11 +87,13 @@ impl Context {
         batch.clip.resize(end, Vec4::ZERO);
         batch.lit.resize(end, VertexColors::default());
         let modelview = *self.modelview.top();
-        let projection = self.projection.top();
         let lighting = &self.state.lighting.lighting;
+        // Mesa's normals go through the inverse its matrix analysis made at the draw.
+        let inverse = if lighting.enabled { self.modelview.analysed_inverse() } else { Mat4::IDENTITY };
+        let projection = self.projection.top();
         if lighting.enabled {
             let (normalize, rescale) = (self.state.transform.normalize, self.state.transform.rescale_normal);
-            let v = self.cache.lit_vertex_state(lighting, &modelview, normalize, rescale);
+            let v = self.cache.lit_vertex_state(lighting, &modelview, &inverse, normalize, rescale);
             if v.recent.wants(end - start) {
                 // Vertices a recent draw lit with this state take its results; the others are
                 // lit in the store.
@@ -260,5 +262,37 @@ impl Context {
             far: v.far,
             framebuffer_height: self.format.height as i32,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glimmer_state::{gl, Vec3};
+
+    /// The normals of a draw go through the inverse Mesa's matrix analysis makes: for a
+    /// modelview built by glRotate and glTranslate that is the transposed rotation, so the
+    /// normal matrix (the inverse's transpose) is the rotation itself, bit for bit (a generic
+    /// 4×4 inverse is off in the last bits here: checked below).
+    #[test]
+    fn normals_use_the_analysed_inverse() {
+        let mut ctx = crate::Context::new(4, 4).unwrap();
+        ctx.gl_translatef(0.5, -0.25, -3.0);
+        ctx.gl_rotatef(33.0, 0.3, 1.0, 0.2);
+        ctx.gl_enable(gl::LIGHTING);
+        ctx.gl_begin(gl::TRIANGLES);
+        for (x, y) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] {
+            ctx.gl_vertex4f(x, y, 0.0, 1.0);
+        }
+        ctx.gl_end();
+        let modelview = *ctx.modelview.top();
+        let (_, _, _, _, normals) = ctx.cache.normals.as_ref().expect("a lit draw builds the normal transform");
+        let rotation = glam::Mat3::from_mat4(modelview);
+        let generic = glimmer_geometry::NormalTransform::new(&modelview, false, false);
+        let mut generic_differs = false;
+        for n in [Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(0.3, -0.7, 0.2)] {
+            assert_eq!(normals.apply(n).to_array().map(f32::to_bits), (rotation * n).to_array().map(f32::to_bits), "normal {n}");
+            generic_differs |= generic.apply(n) != rotation * n;
+        }
+        assert!(generic_differs, "the case shows the difference");
     }
 }
