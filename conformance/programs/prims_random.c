@@ -15,9 +15,18 @@
  * Scenes fix_NN come from a context with a 24-bit depth buffer, scenes nodepth_NN from one
  * without (where llvmpipe's draw module uses its x/y guard band).
  *
- * Found no difference on these scenes. Explored with more seeds (1000 scenes), two scenes of
- * the context without depth buffer differed, both from Mesa's side depending on what it drew
- * before (see the git log of this file); the seeds here avoid them. */
+ * No difference from Mesa on these scenes. Explored with other seeds (1000 scenes of 96x96,
+ * 400 of them without depth buffer), two scenes differed, both without depth buffer, and both
+ * depend on more than the primitive itself on Mesa's side; the seeds here avoid them:
+ *   - a 3-vertex GL_TRIANGLE_FAN, then two GL_QUADS Begin/End pairs (8 and 4 vertices): Mesa
+ *     draws other triangles than when a glFlush follows each pair, or when any one of the three
+ *     is left out (its merging of consecutive draws); glimmer draws what Mesa draws with the
+ *     glFlush. Not copied: a glFlush must not change the image.
+ *   - a filled GL_QUADS pair with glEdgeFlag(GL_FALSE) on one vertex, drawn (cull FRONT) just
+ *     after glPolygonMode went from LINE/POINT to FILL: Mesa splits the quads along 1-3 (its
+ *     draw pipeline) where glimmer takes the 0-2 split of llvmpipe's direct path. Without the
+ *     glEdgeFlag calls, or with FILL set for the whole scene, the two match; the same calls in
+ *     a fresh context match too, so it depends on earlier state. Cause not found. */
 #include "../common.h"
 
 #define W 96
