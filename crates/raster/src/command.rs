@@ -2,6 +2,7 @@
 //! command is ~110 bytes (kept in registers and on the stack, moved without memcpy calls).
 
 use crate::interp::needs_secondary_planes;
+use crate::fragment::pack_color;
 use crate::setup_tri::constant_color;
 use crate::{FragmentState, RasterVertex, ScissorBox};
 use glam::Vec4;
@@ -50,6 +51,31 @@ pub(crate) fn triangle_flat_color(st: &FragmentState, v: &[RasterVertex; 3]) -> 
     if st.flat { constant_color(&v[2], st.color_sum) } else { 0 }
 }
 
+/// The packed colour of point `v`. Flat-shaded, llvmpipe gives the colours constant
+/// coefficients (lp_setup_point.c constant_coef): the vertex's colour as it is. Smooth-shaded,
+/// colours are perspective inputs, and a point's coefficient is the colour premultiplied by
+/// the vertex's 1/w (point_persp_coeff: a0 = c·oow, no slopes), which the fragment shader
+/// multiplies by 1/(its interpolated oow), as for triangles: `(c·oow)·(1/oow)` in f32, not
+/// always `c` (colour 0.1 at w = 4.6 becomes 0.099999994, unorm8 25, not 26). With colour sum
+/// the secondary colour's term is formed the same way and added after
+/// (`(p·oow)·w + (s·oow)·w`, as the span shader sums its planes).
+#[inline(always)]
+pub(crate) fn point_color(v: &RasterVertex, color_sum: bool, flat: bool) -> u32 {
+    if flat {
+        return constant_color(v, color_sum);
+    }
+    let oow = v.position.w;
+    let w = 1.0 / oow;
+    let mut c = v.primary.to_array().map(|x| (x * oow) * w);
+    if color_sum {
+        let s = v.secondary.to_array();
+        for ch in 0..3 {
+            c[ch] += (s[ch] * oow) * w;
+        }
+    }
+    pack_color(c)
+}
+
 /// The secondary colour's RGB of `v`.
 #[inline(always)]
 fn secondary_rgb(v: &RasterVertex) -> [f32; 3] {
@@ -77,9 +103,46 @@ impl Command {
         (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(&v[0]), secondary_rgb(&v[1]), [0.0; 3]] }))
     }
 
-    /// A point drawn with `st` (index `state`): constant colour (llvmpipe's constant_coef).
+    /// A point drawn with `st` (index `state`): one colour for the whole point, see
+    /// [`point_color`].
     #[inline(always)]
     pub(crate) fn point(st: &FragmentState, state: u32, v: &RasterVertex, size: f32) -> Command {
-        Command::Point { state, v: v.into(), size, color: constant_color(v, st.color_sum) }
+        Command::Point { state, v: v.into(), size, color: point_color(v, st.color_sum, st.flat) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::point_color;
+    use crate::RasterVertex;
+    use glam::Vec4;
+
+    fn point(w_clip: f32, primary: Vec4, secondary: Vec4) -> RasterVertex {
+        RasterVertex { position: Vec4::new(10.5, 10.5, 0.5, 1.0 / w_clip), primary, secondary }
+    }
+
+    /// Blue 0.1 at w_clip = 3.4: (0.1·(1/3.4))·3.4 = 0.099999994 in f32, which llvmpipe writes
+    /// as 25 (0.1 itself is 25.50000038 → 26). Flat shading and w = 1 keep the colour as it is.
+    #[test]
+    fn smooth_point_colour_goes_through_the_perspective_divide() {
+        let c = Vec4::new(1.0, 0.0, 0.1, 1.0);
+        let v = point(3.4, c, Vec4::ZERO);
+        assert_eq!((0.1f32 * (1.0 / 3.4f32)) * 3.4f32, 0.099999994);
+        assert_eq!(point_color(&v, false, false).to_le_bytes(), [255, 0, 25, 255]);
+        assert_eq!(point_color(&v, false, true).to_le_bytes(), [255, 0, 26, 255]);
+        assert_eq!(point_color(&point(1.0, c, Vec4::ZERO), false, false).to_le_bytes(), [255, 0, 26, 255]);
+    }
+
+    /// With colour sum each colour's term goes through the divide, then they add: blue
+    /// 0.05 + 0.05 at w_clip = 3.4 is 0.099999994 (25; the plain sum 0.1 would be 26), and
+    /// 0.09 + 0.01 is 0.1 (26; dividing the sum 0.099999994 instead would give 25).
+    #[test]
+    fn smooth_point_colour_sum_adds_two_perspective_terms() {
+        let blue = |p: f32, s: f32| {
+            let v = point(3.4, Vec4::new(0.0, 0.0, p, 1.0), Vec4::new(0.0, 0.0, s, 0.0));
+            point_color(&v, true, false).to_le_bytes()[2]
+        };
+        assert_eq!(blue(0.05, 0.05), 25);
+        assert_eq!(blue(0.09, 0.01), 26);
     }
 }
