@@ -300,3 +300,39 @@ void conf_sphere(double r, int slices, int stacks)
     gluSphere(q, r, slices, stacks);
     gluDeleteQuadric(q);
 }
+
+float conf_uniform(unsigned *state, float lo, float hi)
+{
+    unsigned x = *state;
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    *state = x;
+    return lo + (hi - lo) * (float)(x >> 8) / 16777216.0f;
+}
+
+/* One FNV-1a step per byte of v, low byte first. */
+static void fnv_word(unsigned *h, unsigned v)
+{
+    for (int k = 0; k < 4; k++) *h = (*h ^ ((v >> (8 * k)) & 0xff)) * 16777619u;
+}
+
+void conf_report_covered(const char *key, int w, int h)
+{
+    GLuint *depth = malloc(sizeof(GLuint) * (size_t)w * (size_t)h);
+    GLubyte *color = malloc(4 * (size_t)w * (size_t)h);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, color);
+    unsigned hd = 2166136261u, hc = 2166136261u, n = 0;
+    for (int i = 0; i < w * h; i++) {
+        if (depth[i] == 0xffffffffu) continue;
+        n++;
+        fnv_word(&hd, depth[i] >> 8);
+        fnv_word(&hd, (unsigned)i);
+        fnv_word(&hc, (unsigned)color[4 * i] | (unsigned)color[4 * i + 1] << 8 | (unsigned)color[4 * i + 2] << 16 |
+                          (unsigned)color[4 * i + 3] << 24);
+    }
+    report(key, "%u pixels depth h%08x colour h%08x", n, hd, hc);
+    free(depth);
+    free(color);
+}

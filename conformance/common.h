@@ -78,6 +78,14 @@ void conf_sphere(double r, int slices, int stacks);
  * gluSphere leaves the y of its south-pole normal uninitialised, so the colours drawn there
  * change from run to run when lighting makes them depend on it; valgrind shows it). */
 void conf_strip_sphere(float r, int slices, int stacks);
+/* A uniform float in [lo, hi) from the xorshift32 generator whose state is *state (advanced). */
+float conf_uniform(unsigned *state, float lo, float hi);
+
+/* Report under `key` the drawn pixels of the current w*h buffer (those whose depth is not the
+ * cleared 1.0): "N pixels depth hXXXXXXXX colour hXXXXXXXX", FNV-1a hashes of each pixel's
+ * 24-bit depth and index, and of its RGBA bytes (glReadPixels; a 24-bit depth buffer). */
+void conf_report_covered(const char *key, int w, int h);
+
 /* Drain errors and report them if any are pending (sanity: programs should be error-free). */
 void conf_check_errors(const char *where);
 

@@ -17,36 +17,9 @@
 #define S 96
 
 static unsigned rng = 777u;
-static float uniform(float lo, float hi)
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 17;
-    rng ^= rng << 5;
-    return lo + (hi - lo) * (float)(rng >> 8) / 16777216.0f;
-}
+static float uniform(float lo, float hi) { return conf_uniform(&rng, lo, hi); }
 
-static void fnv(unsigned *h, unsigned v)
-{
-    for (int k = 0; k < 4; k++) *h = (*h ^ ((v >> (8 * k)) & 0xff)) * 16777619u;
-}
-
-static void triangle_report(const char *key)
-{
-    static GLuint depth[S * S];
-    static GLubyte color[S * S * 4];
-    glReadPixels(0, 0, S, S, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
-    glReadPixels(0, 0, S, S, GL_RGBA, GL_UNSIGNED_BYTE, color);
-    unsigned hd = 2166136261u, hc = 2166136261u, n = 0;
-    for (int i = 0; i < S * S; i++) {
-        if (depth[i] == 0xffffffffu) continue;
-        n++;
-        fnv(&hd, depth[i] >> 8);
-        fnv(&hd, (unsigned)i);
-        fnv(&hc, (unsigned)color[4 * i] | (unsigned)color[4 * i + 1] << 8 | (unsigned)color[4 * i + 2] << 16 |
-                     (unsigned)color[4 * i + 3] << 24);
-    }
-    report(key, "%u pixels depth h%08x colour h%08x", n, hd, hc);
-}
+static void triangle_report(const char *key) { conf_report_covered(key, S, S); }
 
 static void plane_report(const char *key, GLenum plane)
 {

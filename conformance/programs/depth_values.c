@@ -12,13 +12,7 @@
 #define S 96
 
 static unsigned rng = 2463534242u;
-static float uniform(float lo, float hi)
-{
-    rng ^= rng << 13;
-    rng ^= rng >> 17;
-    rng ^= rng << 5;
-    return lo + (hi - lo) * (float)(rng >> 8) / 16777216.0f;
-}
+static float uniform(float lo, float hi) { return conf_uniform(&rng, lo, hi); }
 
 static void depth_report(const char *key)
 {

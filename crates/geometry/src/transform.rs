@@ -1,6 +1,7 @@
 //! Vertex and normal transformation (§2.11.1, §2.11.3).
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
+use glimmer_state::mesa_matrix::TrackedMatrix;
 
 /// Object → eye (modelview) and object → clip coordinates for a batch.
 ///
@@ -23,29 +24,6 @@ pub fn transform_positions(
     }
 }
 
-/// The inverse of a matrix as Mesa computes it for the fixed-function pipeline: when Mesa
-/// finds the matrix singular it keeps the identity as its inverse (math/m_matrix.c), so we
-/// do too rather than produce infinities. Mesa's test depends on the matrix class; we use
-/// its two common ones: an affine matrix with a 3×3 part is singular when det² < 1e-25
-/// (invert_matrix_3d), a general one when the determinant is 0.
-#[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN determinant is singular too
-pub fn mesa_inverse(m: &Mat4) -> Mat4 {
-    let affine = m.x_axis.w == 0.0 && m.y_axis.w == 0.0 && m.z_axis.w == 0.0 && m.w_axis.w == 1.0;
-    if affine {
-        let det = Mat3::from_mat4(*m).determinant();
-        if !(det * det >= 1e-25) {
-            return Mat4::IDENTITY;
-        }
-    } else {
-        let det = m.determinant();
-        if det == 0.0 || !det.is_finite() {
-            return Mat4::IDENTITY;
-        }
-    }
-    let inv = m.inverse();
-    if inv.is_finite() { inv } else { Mat4::IDENTITY }
-}
-
 /// How eye-space normals are made from object normals (§2.11.3): n' = n·M⁻¹ (the inverse
 /// transpose of the modelview's upper 3×3), then RESCALE_NORMAL's factor and/or NORMALIZE.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,8 +34,12 @@ pub struct NormalTransform {
 }
 
 impl NormalTransform {
+    /// For a modelview known only by its values (as after glLoadMatrix): its inverse is the one
+    /// Mesa's matrix analysis makes of such a matrix (the identity when singular).
     pub fn new(modelview: &Mat4, normalize: bool, rescale: bool) -> Self {
-        Self::from_inverse(&mesa_inverse(modelview), normalize, rescale)
+        let mut m = TrackedMatrix::IDENTITY;
+        m.load(*modelview);
+        Self::from_inverse(&m.analysed_inverse(), normalize, rescale)
     }
 
     /// As [`NormalTransform::new`], from the modelview's inverse `inv` (Mesa takes the one its

@@ -210,8 +210,8 @@ impl MaterialFlush {
     /// parameters take `color`, then the pending glMaterial values come back over them.
     pub fn latch(&mut self, lighting: &mut LightingState, color: Vec4) {
         let cm = lighting.color_material;
-        cm.apply(color, &mut self.base[0], true);
-        cm.apply(color, &mut self.base[1], false);
+        let [front, back] = &mut self.base;
+        cm.apply_both(color, front, back);
         self.settle(lighting, color);
     }
 
@@ -225,8 +225,7 @@ impl MaterialFlush {
             return false;
         }
         let cm = lighting.color_material;
-        cm.apply(color, &mut lighting.front, true);
-        cm.apply(color, &mut lighting.back, false);
+        cm.apply_both(color, &mut lighting.front, &mut lighting.back);
         true
     }
 
@@ -252,10 +251,8 @@ impl MaterialFlush {
                 }
             }
         }
-        if self.color_given && color != self.copied_color {
-            cm.apply(color, &mut lighting.front, true);
-            cm.apply(color, &mut lighting.back, false);
-        }
+        // A colour that differs from the last copied one latches over everything tracked.
+        self.settle_new_color(lighting, color);
     }
 }
 

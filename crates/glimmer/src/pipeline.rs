@@ -287,7 +287,7 @@ mod tests {
         let modelview = *ctx.modelview.top();
         let (_, _, _, _, normals) = ctx.cache.normals.as_ref().expect("a lit draw builds the normal transform");
         let rotation = glam::Mat3::from_mat4(modelview);
-        let generic = glimmer_geometry::NormalTransform::new(&modelview, false, false);
+        let generic = glimmer_geometry::NormalTransform::from_inverse(&modelview.inverse(), false, false);
         let mut generic_differs = false;
         for n in [Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(0.3, -0.7, 0.2)] {
             assert_eq!(normals.apply(n).to_array().map(f32::to_bits), (rotation * n).to_array().map(f32::to_bits), "normal {n}");
