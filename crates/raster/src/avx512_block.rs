@@ -4,22 +4,24 @@
 //! Where the CPU has AVX-512 (F, VL, DQ, BW), the boxes of up to 16 pixels across that the
 //! AVX2 kernel ([`crate::small_block`]) covers in 4×2 blocks — small triangles from their
 //! outline, pieces of larger triangles and lines from their 64-bit planes — are drawn here in
-//! blocks of 4 columns by 4 rows: lane l is column l mod 4 of row l / 4. On spheres_8lights' triangles (about 5
-//! pixels each) that is 1.78 blocks with pixels per triangle instead of 2.34, and 3.1 blocks
-//! tested instead of 5.2 (counted on its frames). The fragments are shaded in the block loop
+//! blocks of 4 columns by 4 rows from the box's first column and row (not from the aligned
+//! quad the AVX2 kernel starts at): lane l is column l mod 4 of row l / 4. On
+//! spheres_8lights' triangles (boxes of about 5×5 pixels) that is 1.78 blocks with pixels
+//! per kernel call instead of 2.34, and 2.59 blocks tested instead of 5.2 (3.1 with blocks
+//! from the aligned quad; counted on its frames). The fragments are shaded in the block loop
 //! itself (its state fits the 32 vector registers), lane masks carry coverage and the depth
 //! test, and masked stores write the pixels: where the colour mask lets every channel
 //! through, the stored colours are not read.
 //!
 //! The fragments are those of [`crate::avx512_fragment`] (identical to every other
-//! kernel's). What it does not handle (what the fragment stage declines, a quad reaching past
+//! kernel's). What it does not handle (what the fragment stage declines, a block reaching past
 //! the framebuffer's right edge) it declines, and the caller takes the AVX2 kernel.
 
 use core::arch::x86_64::*;
 
 use crate::avx512_fragment::{WideDepth, WideShader, shade_lanes};
 use crate::fixed::Rect;
-use crate::small_block::{EdgeLanes, quads_fit};
+use crate::small_block::EdgeLanes;
 use crate::span::{BandTarget, PrimShader};
 
 /// Column (within the block) and row of each lane.
@@ -38,7 +40,9 @@ const DEPTH_LEQUAL: u8 = 2;
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
 pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &EdgeLanes, s: &PrimShader) -> bool {
     let Some(w) = WideShader::new(s) else { return false };
-    if !quads_fit(t, r) {
+    // Blocks start at the box's first column (see `blocks`): the last one must end within
+    // the framebuffer's width.
+    if (r.x0 + 4 * (((r.x1 - r.x0) >> 2) + 1)) as usize > t.width {
         return false;
     }
     match w.depth {
@@ -95,7 +99,7 @@ unsafe fn store_rows(p: [*mut i32; 4], v: __m512i, k: __mmask16) {
 }
 
 /// The block loop of the `N` edges `edges`, compiled per depth variant (`DEPTH`): every
-/// 4×4 block from the box's first aligned quad and first row, its covered lanes shaded.
+/// 4×4 block from the box's first column and first row, its covered lanes shaded.
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
 fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &EdgeLanes, w: &WideShader) {
     let depth = match DEPTH {
@@ -103,7 +107,13 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
         DEPTH_LEQUAL => Some(WideDepth::LEQUAL),
         _ => w.depth,
     };
-    let xq = r.x0 & !3;
+    // Blocks of 4 columns from the box's first column, not from the aligned quad holding it
+    // (the edges' origin): a box up to 4 pixels wide is one block across, where aligned
+    // quads took 1.5 on average for 3 pixels and 1.75 for 4 (spheres_8lights 0.96× the
+    // time). Unaligned loads cost nothing more here: the rows are loaded and stored 16 bytes
+    // at a time either way.
+    let shift = r.x0 & 3;
+    let xq = r.x0;
     let quads = ((r.x1 - xq) >> 2) + 1;
     // SAFETY: 16 readable i32 each.
     let (col, row) = unsafe { (_mm512_loadu_epi32(LANE_COL.as_ptr()), _mm512_loadu_epi32(LANE_ROW.as_ptr())) };
@@ -116,13 +126,14 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
     for e in 0..N {
         let (dcdx, dcdy) = (lane_of(edges.dcdx, e), lane_of(edges.dcdy, e));
         let off = _mm512_sub_epi32(_mm512_mullo_epi32(dcdx, col), _mm512_mullo_epi32(dcdy, row));
-        d_row[e] = _mm512_sub_epi32(off, lane_of(edges.at_origin, e));
+        // At `shift` columns right of the aligned origin, d grows by shift·dcdx.
+        let at = _mm512_sub_epi32(lane_of(edges.at_origin, e), _mm512_mullo_epi32(dcdx, _mm512_set1_epi32(shift)));
+        d_row[e] = _mm512_sub_epi32(off, at);
         step_x[e] = _mm512_slli_epi32::<2>(dcdx);
         step_y[e] = _mm512_slli_epi32::<2>(dcdy);
     }
     let (colf, rowf) = (_mm512_cvtepi32_ps(col), _mm512_cvtepi32_ps(row));
-    // The box's columns in the first and the last quad, as lane bits of one row.
-    let first = (0xfu32 << (r.x0 - xq)) & 0xf;
+    // The box's columns in the last block across, as lane bits of one row.
     let last = 0xfu32 >> (3 - ((r.x1 - xq) & 3));
     let width = t.width;
     let mut y = r.y0;
@@ -144,7 +155,7 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
                 d[e] = _mm512_add_epi32(d[e], step_x[e]);
             }
             let inside = _mm512_movepi32_mask(neg);
-            let cols = (if q == 0 { first } else { 0xf }) & (if q == quads - 1 { last } else { 0xf });
+            let cols = if q == quads - 1 { last } else { 0xf };
             let live = inside & rows_bits & (cols * 0x1111) as u16;
             if live == 0 {
                 continue;
@@ -155,7 +166,7 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
             // Row k of the block at i − back[k] of either slice.
             let rows_of = |base: *mut i32| back.map(|b| base.wrapping_add(i - b));
             // SAFETY: rows y..y + rows of the box are in the band, row k at i − k·width (the
-            // others repeat row y), and the block's quad ends within the framebuffer's width
+            // others repeat row y), and the block ends within the framebuffer's width
             // (`draw_blocks` checked): 16 bytes from each row's pointer are inside the depth
             // and colour slices; only the lanes of a store's mask are written.
             unsafe {
