@@ -58,6 +58,9 @@ SCENES=(
     "mid_colors mid_spheres colors"
     "mid_readback mid_spheres readback"
     "teapots teapots -"
+    "redbook_light redbook light"
+    "redbook_material redbook material"
+    "redbook_scene redbook scene"
 )
 
 # ---- build once ----
@@ -110,8 +113,15 @@ ms_or_reason() {
     if [ "$RC" != 0 ]; then
         case $RC in 124) echo "timeout" ;; *) if [ "$RC" -gt 128 ]; then echo "crash (sig $((RC - 128)))"; else echo "exit $RC"; fi ;; esac
     elif [ -z "$LINE" ]; then echo "no output"
-    else awk -v m="$(field "$LINE" median_ms)" 'BEGIN { printf "%.1f", m }'
+    else awk -v m="$(field "$LINE" median_ms)" 'BEGIN { printf "%.3f", m }'
     fi
+}
+
+# ms for the tables: two decimals below 10 ms (the small scenes' frames are under a
+# millisecond), one above; reasons as they are
+ms_shown() {
+    is_number "$1" || { echo "$1"; return; }
+    awk -v m="$1" 'BEGIN { printf (m < 10 ? "%.2f" : "%.1f"), m }'
 }
 
 mb() { # kB -> "12.3 MB"
@@ -123,7 +133,7 @@ is_number() { [[ $1 =~ ^[0-9]+(\.[0-9]+)?$ ]]; }
 # median / minimum of the numbers given as arguments (a non-number, e.g. a failure reason, wins)
 median_of() {
     for v in "$@"; do is_number "$v" || { echo "$v"; return; }; done
-    printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { printf "%.1f", (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
+    printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { printf "%.3f", (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'
 }
 min_of() { printf '%s\n' "$@" | grep -E '^[0-9]+(\.[0-9]+)?$' | sort -g | head -1; }
 # "median× (q1–q3)" of the ratios given as arguments (lower and upper quartile by rank)
@@ -209,9 +219,9 @@ for s in "${SCENES[@]}"; do
         min_ratio=$(awk -v a="$lp_min" -v b="$gl_min" 'BEGIN { if (b > 0) printf "%.2f×", a / b; else print "-" }')
     fi
     MINTABLE+="
-| $name | $(awk -v m="${lp_min:-0}" 'BEGIN { printf "%.1f", m }') | $( [ -n "$gl_min" ] && awk -v m="$gl_min" 'BEGIN { printf "%.1f", m }' || echo -) | $min_ratio | $(quartiles_of "${paired[@]}") |"
+| $name | $(ms_shown "${lp_min:-0}") | $( [ -n "$gl_min" ] && ms_shown "$gl_min" || echo -) | $min_ratio | $(quartiles_of "${paired[@]}") |"
     TABLE+="
-| $name | ${size:--} | $lp | $lp1 | $sp | $gl | $ratio | $(mb "$rss_lp") | $(mb "$rss_gl") | $match |"
+| $name | ${size:--} | $(ms_shown "$lp") | $(ms_shown "$lp1") | $(ms_shown "$sp") | $(ms_shown "$gl") | $ratio | $(mb "$rss_lp") | $(mb "$rss_gl") | $match |"
 done
 
 # ---- whole-process time of the glimmer CLI (default scene) ----
