@@ -6,8 +6,7 @@
 
 use std::fmt::Write as _;
 
-use glimmer::state::Mat3;
-use glimmer::{Face, FrontFace, Vec3, Vec4};
+use glimmer::{Face, FrontFace, Vec4};
 
 use crate::render::{DrawRecord, Frame, Prepared};
 
@@ -124,13 +123,6 @@ pub fn find_hit(p: &Prepared, frame: &Frame, x: u32, y: u32) -> Option<Hit> {
     best
 }
 
-/// The eye-space normal GL lights with: the inverse transpose of the modelview's upper 3×3,
-/// normalised when GL_NORMALIZE is on (§2.11.3).
-fn eye_normal(modelview: &glimmer::Mat4, n: Vec3, normalize: bool) -> Vec3 {
-    let m = Mat3::from_mat4(*modelview).inverse().transpose();
-    let e = m * n;
-    if normalize { e.normalize_or_zero() } else { e }
-}
 
 /// Float colour to RGBA8 as the rasterizer converts it (Mesa llvmpipe: round to nearest, ties to even).
 fn to_u8(c: f64) -> u8 {
@@ -192,7 +184,9 @@ pub fn explain_pixel(p: &Prepared, frame: &Frame, x: u32, y: u32) -> PixelExplan
         let _ = writeln!(t, "\n--- vertex {k} (index {vi}) ---");
         let _ = writeln!(t, "object {}  eye {}", fmt_v(&obj.to_array()), fmt_v(&eye.to_array()));
         let (primary, secondary) = if rec.lit {
-            let n = eye_normal(&rec.modelview, part.normals[vi as usize], rec.normalize);
+            // §2.11.3: the inverse transpose of the modelview's upper 3×3, normalised with
+            // GL_NORMALIZE; the renderer's own transform, so the same bits.
+            let n = rec.normals.apply(part.normals[vi as usize]);
             let ex = glimmer::lighting::explain(&rec.lighting, eye, n, rec.color);
             let _ = write!(t, "{ex}");
             let c = ex.colors;

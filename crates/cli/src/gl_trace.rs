@@ -182,6 +182,9 @@ impl Gl {
     pub fn projection_matrix(&self) -> Mat4 {
         self.ctx.projection_matrix()
     }
+    pub fn modelview_inverse(&mut self) -> Mat4 {
+        self.ctx.modelview_inverse()
+    }
     pub fn lighting_state(&self) -> &glimmer::state::LightingState {
         self.ctx.lighting_state()
     }

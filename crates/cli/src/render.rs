@@ -115,6 +115,9 @@ pub struct DrawRecord {
     pub object: usize,
     pub part: usize,
     pub modelview: Mat4,
+    /// How the renderer made eye normals for this draw (from the modelview's inverse as the
+    /// context analysed it, see `Context::modelview_inverse`).
+    pub normals: glimmer::geometry::NormalTransform,
     pub projection: Mat4,
     pub lighting: glimmer::state::LightingState,
     pub lit: bool,
@@ -367,6 +370,7 @@ pub fn render_frame_traced(p: &Prepared, t: f32, size: Option<(u32, u32)>, trace
                 object: oi,
                 part: pi,
                 modelview: ctx.modelview_matrix(),
+                normals: glimmer::geometry::NormalTransform::from_inverse(&ctx.modelview_inverse(), scene.normalize, false),
                 projection: ctx.projection_matrix(),
                 lighting: *ctx.lighting_state(),
                 lit: o.lit,

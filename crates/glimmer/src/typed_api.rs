@@ -283,6 +283,13 @@ impl Context {
     pub fn projection_matrix(&self) -> Mat4 {
         *self.projection.top()
     }
+    /// The inverse of the top of the modelview stack that eye normals are made with (§2.11.3):
+    /// Mesa's, whose routine depends on how the matrix was built (a rotation's is its
+    /// transpose, a general matrix's is Gauss–Jordan elimination), so not always the bits of
+    /// a general inverse of [`Context::modelview_matrix`].
+    pub fn modelview_inverse(&mut self) -> Mat4 {
+        self.modelview.analysed_inverse()
+    }
     pub fn current_matrix_mode(&self) -> MatrixMode {
         self.state.transform.matrix_mode
     }
