@@ -46,7 +46,7 @@ pub enum Command {
     /// Render an animation: APNG (.png), GIF (.gif) or numbered PNGs (a directory, ending in /).
     Animate {
         scene: PathBuf,
-        /// Number of frames (default: the scene's [animation] frames).
+        /// Number of frames (default: the scene's `[animation]` frames).
         #[arg(long)]
         frames: Option<u32>,
         /// Frames per second (default: the scene's, else 25). Frame i is at time i/fps.

@@ -32,10 +32,10 @@ pub const EDGE_ALL: u8 = EDGE_0 | EDGE_1 | EDGE_2;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Assembled {
     Point(usize),
-    /// v[1] is the provoking vertex.
+    /// `v[1]` is the provoking vertex.
     Line([usize; 2]),
-    /// v[2] is the provoking vertex; `edges` says which edges belong to the original
-    /// polygon's boundary (bit k = edge from v[k] to v[k+1]).
+    /// `v[2]` is the provoking vertex; `edges` says which edges belong to the original
+    /// polygon's boundary (bit k = edge from `v[k]` to `v[k+1]`).
     Triangle {
         v: [usize; 3],
         edges: u8,

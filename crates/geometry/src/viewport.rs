@@ -21,7 +21,7 @@ pub struct Viewport {
 
 impl Viewport {
     /// A viewport covering a whole `width`×`height` framebuffer with the default depth
-    /// range [0,1].
+    /// range `[0, 1]`.
     pub fn new(width: i32, height: i32) -> Self {
         Viewport {
             x: 0,

@@ -9,7 +9,7 @@ use glimmer_state::{gl, MAX_CLIP_PLANES, MAX_LIGHTS};
 /// llvmpipe does not dither 8-bit buffers, AUTO_NORMAL only affects evaluators (not exported),
 /// and without any texture image the 2D texture is incomplete, so texturing acts as disabled.
 ///
-/// The [`INERT`] capabilities are valid GL enables whose feature glimmer does not implement.
+/// The `INERT` capabilities are valid GL enables whose feature glimmer does not implement.
 /// They are stored and queried like the others. With the entry points glimmer exports they
 /// keep their initial parameters (alpha func ALWAYS, no stencil buffer,
 /// offset 0, stipple all ones, no texture images, no evaluators),
@@ -34,7 +34,7 @@ pub enum Capability {
     ScissorTest,
     /// GL_CLIP_PLANE0 + i (§2.12), i < MAX_CLIP_PLANES.
     ClipPlane(u8),
-    /// One of [`INERT`], by its index there.
+    /// One of the `INERT` capabilities, by its index there.
     Inert(u8),
 }
 

@@ -22,7 +22,7 @@ pub enum StateValue {
     Enums(Vec<u32>),
     /// Floating-point values that glGetIntegerv rounds to the nearest integer.
     Floats(Vec<f64>),
-    /// Colours, normals and [0,1] values that glGetIntegerv maps linearly to the integer range.
+    /// Colours, normals and `[0, 1]` values that glGetIntegerv maps linearly to the integer range.
     Normalized(Vec<f64>),
 }
 

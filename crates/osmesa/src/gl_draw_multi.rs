@@ -65,7 +65,7 @@ fn check_counts(counts: &[GLsizei]) -> GlResult {
     if counts.iter().any(|&c| c < 0) { Err(GlError::InvalidValue) } else { Ok(()) }
 }
 
-/// glMultiDrawArrays: glDrawArrays(mode, first[i], count[i]) for each i (§2.8), each its own
+/// glMultiDrawArrays: glDrawArrays(mode, `first[i]`, `count[i]`) for each i (§2.8), each its own
 /// draw (quads and strips do not join across them). Mesa checks a negative primcount
 /// (INVALID_VALUE) before the mode, except in a list being compiled (mode first).
 #[unsafe(no_mangle)]
@@ -94,7 +94,7 @@ pub unsafe extern "C" fn glMultiDrawArrays(mode: GLenum, first: *const GLint, co
     )
 }
 
-/// glMultiDrawElements: glDrawElements(mode, count[i], type, indices[i]) for each i (§2.8).
+/// glMultiDrawElements: glDrawElements(mode, `count[i]`, type, `indices[i]`) for each i (§2.8).
 /// Mesa: a negative primcount is INVALID_VALUE, then mode and type (INVALID_ENUM), then the
 /// counts. In a list being compiled Mesa checks nothing itself and compiles a glDrawElements
 /// for each positive count, so negative counts and primcount are no error there, and a bad

@@ -1,5 +1,5 @@
 //! Immediate-mode vertex attributes (§2.7): glVertex, glNormal, glColor, glIndex, glEdgeFlag
-//! and glRect in every type, converted to the float calls of the glimmer [`Context`].
+//! and glRect in every type, converted to the float calls of the glimmer [`Context`](glimmer::Context).
 //!
 //! Pointer forms with a NULL pointer do nothing (Mesa would crash; we don't).
 

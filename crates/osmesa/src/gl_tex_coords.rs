@@ -1,4 +1,4 @@
-//! Texture coordinates (§2.7) and texture units (GL 1.3): glTexCoord{1,2,3,4}{s,i,f,d}[v],
+//! Texture coordinates (§2.7) and texture units (GL 1.3): glTexCoord{1,2,3,4}{s,i,f,d}\[v\],
 //! glMultiTexCoord* (and their ARB_multitexture names, which Mesa's gl.h declares and Mesa
 //! exports), glTexCoordPointer, glClientActiveTexture, glActiveTexture.
 //!

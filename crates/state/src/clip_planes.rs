@@ -52,7 +52,7 @@ impl UserClipPlanes {
     }
 }
 
-/// The row vector `plane` times `m`: component j is Σᵢ plane[i]·m(i, j), summed left to right
+/// The row vector `plane` times `m`: component j is Σᵢ `plane[i]`·m(i, j), summed left to right
 /// (the order of Mesa's `_mesa_transform_vector`).
 pub fn plane_times_matrix(plane: Vec4, m: &Mat4) -> Vec4 {
     let dot = |c: Vec4| plane.x * c.x + plane.y * c.y + plane.z * c.z + plane.w * c.w;

@@ -2,7 +2,7 @@
 //!
 //! Every GL parameter a scene leaves out keeps its GL default (Table 2.10), so
 //! `Option` means "not set, GL default". Colours take 3 (alpha 1) or 4 components.
-//! Nothing here touches the renderer: [`load`] parses and validates a file, the
+//! Nothing here touches the renderer: `load` parses and validates a file, the
 //! `render` module turns a scene into GL calls.
 
 mod color;
