@@ -213,8 +213,21 @@ fn draw_prepared_inline<S: PrimitiveSink>(
         scale,
         translate,
         modes: prim.effective_polygon_modes(),
+        pipeline: false,
     };
+    let unfilled = batch.modes != [PolygonMode::Fill; 2];
     let count = indices.map_or(n, <[u32]>::len);
+    // Whether a vertex Mesa fetches for primitives `start..start + len` of the draw is outside
+    // the view volume (for an indexed draw it fetches the whole index range [min, max]).
+    let fetches_clipped = |start: usize, len: usize| match indices {
+        None => batch.codes[start..(start + len).min(n)].iter().any(|&c| c != 0),
+        Some(ix) => {
+            let seg = &ix[start..start + len];
+            let lo = seg.iter().copied().min().unwrap_or(0) as usize;
+            let hi = (seg.iter().copied().max().unwrap_or(0) as usize).min(n.saturating_sub(1));
+            lo <= hi && batch.codes[lo..=hi].iter().any(|&c| c != 0)
+        }
+    };
     // Each primitive's step is inlined into the assembly loops (the closures are marked
     // `inline(always)`), so that it is compiled with the caller's target features and
     // sees that every array of the batch has `n` elements. Out of line, it was a call per
@@ -247,17 +260,8 @@ fn draw_prepared_inline<S: PrimitiveSink>(
         while start < count {
             // Whole primitives stay in a segment: 4096 is a multiple of 4 and of 2.
             let len = (count - start).min(SEGMENT);
-            let clipped = match indices {
-                None => batch.codes[start..start + len].iter().any(|&c| c != 0),
-                // Mesa fetches the whole index range [min, max] of the segment.
-                Some(ix) => {
-                    let seg = &ix[start..start + len];
-                    let lo = seg.iter().copied().min().unwrap_or(0) as usize;
-                    let hi =
-                        (seg.iter().copied().max().unwrap_or(0) as usize).min(n.saturating_sub(1));
-                    lo <= hi && batch.codes[lo..=hi].iter().any(|&c| c != 0)
-                }
-            };
+            let clipped = fetches_clipped(start, len);
+            let batch = Batch { pipeline: clipped, ..batch };
             match (clipped, mode) {
                 (true, _) => assemble(mode, len, #[inline(always)] |p| batch.primitive(p.offset(start), indices, sink)),
                 (false, PrimitiveMode::Quads) => {
@@ -270,11 +274,16 @@ fn draw_prepared_inline<S: PrimitiveSink>(
             start += len;
         }
     } else {
+        // (Mesa splits longer draws into segments of its own, each with its own path; taken
+        // here as one: only the face of slivers in long draws with clipped vertices depends
+        // on it.)
+        let batch = Batch { pipeline: unfilled || (prim.cull.is_some() && fetches_clipped(0, count)), ..batch };
         assemble(mode, count, #[inline(always)] |p| batch.primitive(p, indices, sink));
     }
 }
 
 /// Everything the per-primitive steps read.
+#[derive(Clone, Copy)]
 struct Batch<'a> {
     clip: &'a [Vec4],
     colors: &'a [VertexColors],
@@ -287,6 +296,11 @@ struct Batch<'a> {
     translate: [f32; 3],
     /// Polygon modes [front, back] after Mesa's culled-face simplification.
     modes: [PolygonMode; 2],
+    /// Whether Mesa sends these primitives through its draw module's pipeline (a polygon
+    /// mode other than FILL, or a vertex it fetches outside the view volume), whose cull
+    /// stage culls by the float area before llvmpipe's setup culls by the snapped one (see
+    /// `Batch::emit_triangle`).
+    pipeline: bool,
 }
 
 #[inline]
@@ -486,20 +500,65 @@ impl Batch<'_> {
                 ZeroArea::mode_face(self.prim.front_face),
             ),
         };
-        if is_culled(cull_face, self.prim.cull) {
+        let culled = is_culled(cull_face, self.prim.cull);
+        let mode = self.modes[if mode_face == Face::Front { 0 } else { 1 }];
+        if mode == PolygonMode::Fill {
+            if self.prim.cull.is_none() && !self.prim.two_sided {
+                // Neither culled nor coloured by its face (both faces' colours are equal).
+                sink.triangle([raster(window[0], colors[0], Face::Front), raster(window[1], colors[1], Face::Front), raster(window[2], colors[2], Face::Front)]);
+                return;
+            }
+            // A filled triangle reaches llvmpipe's setup, which takes its face, for culling
+            // and for two-sided lighting's colours, from the area of its snapped outline;
+            // Mesa's draw pipeline, when it runs, has culled by the float area before
+            // (measured with OSMesa on a sliver whose two areas disagree).
+            let Some(face) = self.snapped_face(window, area2) else { return };
+            if is_culled(face, self.prim.cull) || (self.pipeline && culled) {
+                return;
+            }
+            // §2.14.1: a back-facing polygon takes the back colours (equal to the front ones
+            // unless two-sided lighting computed them).
+            sink.triangle([raster(window[0], colors[0], face), raster(window[1], colors[1], face), raster(window[2], colors[2], face)]);
             return;
         }
-        // §2.14.1: a back-facing polygon takes the back colours (equal to the front ones
-        // unless two-sided lighting computed them).
+        if culled {
+            return;
+        }
+        // Edges and vertices: the draw pipeline's unfilled stage, by the float area.
         let r = [
             raster(window[0], colors[0], color_face),
             raster(window[1], colors[1], color_face),
             raster(window[2], colors[2], color_face),
         ];
-        let mode = self.modes[if mode_face == Face::Front { 0 } else { 1 }];
-        match mode {
-            PolygonMode::Fill => sink.triangle(r),
-            _ => self.emit_unfilled(mode, r, edges, sink),
+        self.emit_unfilled(mode, r, edges, sink);
+    }
+
+    /// The face of a filled triangle with window positions `window` and float doubled area
+    /// `area2` as llvmpipe's setup sees it, from the sign of its snapped area
+    /// ([`glimmer_raster::snapped_area2`]); None where that area is zero (setup draws
+    /// nothing).
+    ///
+    /// Snapping (p − ½ rounded, then to 1/256 pixel) moves each coordinate by at most
+    /// δ = 1/512 + ulp(max |p|)/2, so each edge component e.x, e.y, f.x, f.y by at most 2δ
+    /// and the area e.x·f.y − e.y·f.x by at most 2δ·S + 8δ², S the sum of the components'
+    /// magnitudes. Where the float area exceeds twice that plus its own rounding, its sign is
+    /// the snapped one, and the snapped area is not computed (most triangles).
+    #[inline(always)]
+    fn snapped_face(&self, window: [Vec4; 3], area2: f32) -> Option<Face> {
+        let (ex, ey) = (window[0].x - window[2].x, window[0].y - window[2].y);
+        let (fx, fy) = (window[1].x - window[2].x, window[1].y - window[2].y);
+        let m = window.iter().fold(0.0f32, |m, w| m.max(w.x.abs()).max(w.y.abs()));
+        let delta = 1.0 / 512.0 + m * (1.0 / 8_388_608.0);
+        let sum = ex.abs() + ey.abs() + fx.abs() + fy.abs();
+        let rounding = ((ex * fy).abs() + (ey * fx).abs()) * (1.0 / 1_048_576.0);
+        if area2.abs() > 4.0 * delta * sum + 16.0 * delta * delta + rounding {
+            return facing(area2, self.prim.front_face);
+        }
+        let p = window.map(|w| [w.x, w.y]);
+        match glimmer_raster::snapped_area2(p) {
+            Some(a) => facing(a as f32, self.prim.front_face),
+            // Beyond setup's range (setup drops it): the float face.
+            None => facing(area2, self.prim.front_face).or(Some(ZeroArea::COLOR_FACE)),
         }
     }
 
@@ -700,6 +759,7 @@ mod tests {
                     flat: variant == 3,
                     point_size: 2.0,
                     line_width: 1.5,
+                    two_sided: variant == 2,
                 };
                 let index = (k % 2 == 1).then_some(&indices[..]);
                 let (mut baseline, mut vector) = (Bits::default(), Bits::default());

@@ -17,6 +17,10 @@ pub struct PrimitiveState {
     pub point_size: f32,
     /// glLineWidth.
     pub line_width: f32,
+    /// Two-sided lighting is on (§2.14.1): back-facing polygons take other colours than
+    /// front-facing ones. (Without it, and without culling, a filled triangle's face changes
+    /// nothing, and is not worked out.)
+    pub two_sided: bool,
 }
 
 impl Default for PrimitiveState {
@@ -28,6 +32,7 @@ impl Default for PrimitiveState {
             flat: false,
             point_size: 1.0,
             line_width: 1.0,
+            two_sided: false,
         }
     }
 }

@@ -156,7 +156,7 @@ fn back_colours_are_interpolated_too() {
         &clip,
         &cols,
         None,
-        &PrimitiveState::default(),
+        &PrimitiveState { two_sided: true, ..PrimitiveState::default() },
     );
     let got: Vec<f32> = prims
         .iter()

@@ -29,11 +29,13 @@ fn zero_area() -> Vec<Vec4> {
     ]
 }
 
+/// The primitive state of these tests: two-sided lighting on (the faces' colours differ).
 fn state(front_face: FrontFace, cull: Option<Face>, modes: [PolygonMode; 2]) -> PrimitiveState {
     PrimitiveState {
         front_face,
         cull,
         polygon_mode: modes,
+        two_sided: true,
         ..PrimitiveState::default()
     }
 }
@@ -223,11 +225,51 @@ fn two_sided_colours_in_line_mode_follow_the_face() {
 
 #[test]
 fn zero_area_fill_draws_a_degenerate_triangle_or_nothing_visible() {
-    // Filled, a zero-area triangle covers no pixel; Mesa passes it on (it is not culled
-    // unless BACK is culled).
-    let p = tris(&zero_area(), &state(FrontFace::Ccw, None, FILL));
-    assert_eq!(p.len(), 1);
+    // Filled, a zero-area triangle covers no pixel. Where its face matters (two-sided
+    // lighting or culling), it is taken from the snapped outline, whose area is zero too: the
+    // triangle is dropped, as llvmpipe's setup drops it. Where it does not, it is passed on
+    // (and covers nothing).
+    assert!(tris(&zero_area(), &state(FrontFace::Ccw, None, FILL)).is_empty());
+    let one_sided = PrimitiveState { two_sided: false, ..state(FrontFace::Ccw, None, FILL) };
+    assert_eq!(tris(&zero_area(), &one_sided).len(), 1);
     assert!(tris(&zero_area(), &state(FrontFace::Ccw, Some(Face::Back), FILL)).is_empty());
+}
+
+/// A sliver of a lit sphere's silhouette (from the conformance program random_scenes,
+/// seed 25): its float area says clockwise, its snapped outline counter-clockwise.
+/// Measured with OSMesa (sliver_facing.c): llvmpipe culls a filled triangle, and picks its
+/// two-sided colours, by the snapped outline; when the draw also has a vertex outside the
+/// view volume (Mesa's draw pipeline runs), the pipeline has culled it by the float area
+/// first; drawn as lines, it is a back face throughout.
+#[test]
+fn slivers_take_the_face_of_their_snapped_outline_when_filled() {
+    // Window positions (rasterizer orientation) in a 96×96 viewport, as clip coordinates
+    // (x_w = 48·x + 48, y_w = 48 − 48·y with w = 1).
+    let window = [[32.70205f32, 39.5963], [32.61805, 39.972076], [31.836903, 43.46183]];
+    let clip = |x: f32, y: f32| Vec4::new(x / 48.0 - 1.0, 1.0 - y / 48.0, 0.0, 1.0);
+    let sliver: Vec<Vec4> = window.iter().map(|p| clip(p[0], p[1])).collect();
+    let run96 = |v: &[Vec4], s: &PrimitiveState| run_in(96, PrimitiveMode::Triangles, v, &id_colors(v.len()), None, s);
+    // The two areas disagree (positions within an ulp of these; the clip coordinates are
+    // not exact, the sign margin is 4·10⁻⁴ against products of 3).
+    let w = |p: [f32; 2]| Vec4::new(p[0], p[1], 0.0, 1.0);
+    assert!(glimmer_geometry::facing::signed_area2(w(window[0]), w(window[1]), w(window[2])) < 0.0);
+    assert!(glimmer_raster::snapped_area2(window).unwrap() > 0);
+    // Filled: front for culling and colours.
+    let front = run96(&sliver, &state(FrontFace::Ccw, None, FILL));
+    let Prim::Tri { v, .. } = &front[0] else { panic!("drawn") };
+    assert!(v.iter().all(|v| !is_back(v)), "front colours");
+    assert_eq!(run96(&sliver, &state(FrontFace::Ccw, Some(Face::Back), FILL)).len(), 1);
+    assert!(run96(&sliver, &state(FrontFace::Ccw, Some(Face::Front), FILL)).is_empty());
+    // With a vertex of the draw outside the view volume, culled under either face.
+    let mut with_clipped = sliver.clone();
+    with_clipped.extend([Vec4::new(10.0, 10.0, 0.0, 1.0), Vec4::new(10.5, 10.0, 0.0, 1.0), Vec4::new(10.0, 10.5, 0.0, 1.0)]);
+    for cull in [Face::Back, Face::Front] {
+        assert!(run96(&with_clipped, &state(FrontFace::Ccw, Some(cull), FILL)).is_empty(), "{cull:?}");
+    }
+    // Lines: the float face, back.
+    let lines = [PolygonMode::Line; 2];
+    assert!(run96(&sliver, &state(FrontFace::Ccw, Some(Face::Back), lines)).is_empty());
+    assert_eq!(run96(&sliver, &state(FrontFace::Ccw, Some(Face::Front), lines)).len(), 3);
 }
 
 #[test]

@@ -218,6 +218,7 @@ fn two_sided(mode: PolygonMode) -> Framebuffer {
     let colors = vec![c; clip.len()];
     let prim = PrimitiveState {
         polygon_mode: [mode; 2],
+        two_sided: true,
         ..smooth()
     };
     // Lighting on: colour sum is on (the secondary is black here).

@@ -248,6 +248,7 @@ impl Context {
             flat: s.lighting.shade_model == glimmer_state::ShadeModel::Flat,
             point_size: s.sizes.point_size,
             line_width: s.sizes.line_width,
+            two_sided: s.lighting.lighting.enabled && s.lighting.lighting.model.two_side,
         }
     }
 

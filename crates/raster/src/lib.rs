@@ -66,5 +66,6 @@ pub use fragment::{color_to_unorm8, depth_to_unorm};
 pub use fragment_state::{FragmentState, ScissorBox};
 pub use glimmer_framebuffer::Framebuffer;
 pub use scene::{Scene, SceneDraw};
+pub use setup_tri::snapped_area2;
 pub use band_pipeline::{BandPipeline, RowCopy};
 pub use vertex::RasterVertex;

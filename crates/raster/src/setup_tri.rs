@@ -37,6 +37,27 @@ fn wind_positively(x: &mut [i32; 3], y: &mut [i32; 3], p: &mut [[f32; 2]; 3]) ->
     Some(order)
 }
 
+/// Twice the signed area of a triangle as setup sees it: the doubled area of its snapped
+/// fixed-point outline (units of (1/256 pixel)²), from window positions `p` in rasterizer
+/// orientation; positive where [`triangle_frame`] keeps the vertex order, which is where
+/// the geometry's float area of the unsnapped positions is positive unless snapping flips a
+/// sliver. None for positions setup rejects (not finite, or beyond its fixed-point range).
+///
+/// Mesa llvmpipe takes a filled triangle's face from this area, not from the float one:
+/// for culling in its setup, and for two-sided lighting's choice of colours (measured with
+/// OSMesa on a sliver whose two areas disagree; see the geometry's `Batch::emit_triangle`).
+pub fn snapped_area2(p: [[f32; 2]; 3]) -> Option<i64> {
+    let mut ok = true;
+    for q in &p {
+        ok &= (q[0].abs() <= MAX_COORD) & (q[1].abs() <= MAX_COORD);
+    }
+    if !ok {
+        return None;
+    }
+    let (x, y) = (p.map(|q| snap(q[0] - 0.5) as i64), p.map(|q| snap(q[1] - 0.5) as i64));
+    Some((x[0] - x[1]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[0] - y[1]))
+}
+
 /// Snap, orient and bound a triangle of either winding in a `width`×`height` framebuffer
 /// (positions in rasterizer orientation, y down). None for triangles that cover no pixel
 /// (zero area after snapping, outside the framebuffer) or have non-finite / absurdly large
@@ -205,6 +226,22 @@ mod tests {
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(20_000))]
+        /// `snapped_area2`, which geometry takes filled triangles' faces from, is the area
+        /// setup orients the outline by: a triangle setup keeps has a non-zero snapped area,
+        /// its vertex order kept where that is positive and two vertices swapped where it is
+        /// negative. (Setup also drops triangles off the framebuffer or with z or w not
+        /// finite, whatever their area.)
+        #[test]
+        fn snapped_area_is_setups_orientation(v in [vertex(), vertex(), vertex()]) {
+            let p = v.map(|q| [q.position.x, q.position.y]);
+            if let Some(f) = triangle_frame(&v, 1 << 22, 1 << 22) {
+                let a = super::snapped_area2(p);
+                prop_assert!(a.is_some_and(|a| a != 0), "kept with snapped area {:?}", a);
+                let want = if a.unwrap() > 0 { [0, 1, 2] } else { [1, 0, 2] };
+                prop_assert_eq!(f.order, want);
+            }
+        }
+
         /// The SSE2 outline (one range compare per vertex, vector snaps, box from the extremes)
         /// is the scalar one: same rejection, order, snapped vertices and box, clipped to small
         /// and unclipped framebuffers alike.

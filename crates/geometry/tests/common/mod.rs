@@ -101,6 +101,18 @@ pub fn run(
     indices: Option<&[u32]>,
     prim: &PrimitiveState,
 ) -> Vec<Prim> {
+    run_in(100, mode, clip, colors, indices, prim)
+}
+
+/// [`run`] in a `size`×`size` viewport.
+pub fn run_in(
+    size: i32,
+    mode: PrimitiveMode,
+    clip: &[Vec4],
+    colors: &[VertexColors],
+    indices: Option<&[u32]>,
+    prim: &PrimitiveState,
+) -> Vec<Prim> {
     let mut rec = Recorder::default();
     draw(
         mode,
@@ -109,7 +121,7 @@ pub fn run(
         None,
         indices,
         prim,
-        &viewport(),
+        &Viewport::new(size, size),
         &FragmentState::default(),
         &mut rec,
     );
