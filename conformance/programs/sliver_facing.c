@@ -5,8 +5,9 @@
  * pipeline (here: a vertex of the same draw outside the view volume), the pipeline's cull stage has
  * culled it by the float winding first. Polygons drawn as lines take the float winding throughout.
  *   probe: one sliver of a lit sphere's silhouette (random_scenes seed 25, scene 29, whose one pixel
- *     differed) in both vertex orders, filled, filled with two-sided lighting (front colour white,
- *     back red) and as lines, under no culling, GL_BACK and GL_FRONT, on both paths (48 reports);
+ *     differed) in both vertex orders, filled and as lines, each with and without two-sided lighting
+ *     (front colour white, back red), under no culling, GL_BACK and GL_FRONT, on both paths
+ *     (48 reports; lines take the float face for their two-sided colours too);
  *   random: 160 slivers, a vertex 0.0005 to 0.004 pixel off the segment of the other two, each drawn
  *     alone with two-sided lighting under GL_BACK and under GL_FRONT culling, on both paths.
  * Each drawn alone on a cleared buffer with its covered pixels reported (count and hashes of depth
@@ -83,14 +84,14 @@ int main(int argc, char **argv)
     char key[160];
 
     const float probe[3][2] = {{32.70205f, 39.5963f}, {32.61805f, 39.972076f}, {31.836903f, 43.46183f}};
-    const char *modes[] = {"fill", "fill two-sided", "line"};
+    const char *modes[] = {"fill", "fill two-sided", "line", "line two-sided"};
     for (clipped_too = 0; clipped_too < 2; clipped_too++)
-        for (int m = 0; m < 3; m++)
+        for (int m = 0; m < 4; m++)
             for (int rev = 0; rev < 2; rev++)
                 for (int c = 0; c < 3; c++) {
                     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-                    lighting(m == 1);
-                    glPolygonMode(GL_FRONT_AND_BACK, m == 2 ? GL_LINE : GL_FILL);
+                    lighting(m == 1 || m == 3);
+                    glPolygonMode(GL_FRONT_AND_BACK, m >= 2 ? GL_LINE : GL_FILL);
                     cull(c);
                     sliver(probe, rev);
                     snprintf(key, sizeof key, "probe %s %s cull %s%s", modes[m], rev ? "reversed" : "as given",
