@@ -40,25 +40,23 @@ void scene_init(const char *mode)
     glEnable(GL_LIGHT0);
     glEnable(GL_DEPTH_TEST);
     glShadeModel(GL_SMOOTH);
+    /* glOrtho(-x, x, -y, y, -10, 10) as each program sets it for its window */
+    static const double extent[3][2] = {{1.5, 1.5}, {6, 4.5}, {2.5, 2.5}};
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
+    glOrtho(-extent[prog][0], extent[prog][0], -extent[prog][1], extent[prog][1], -10, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    /* LIGHT0 keeps its defaults (ambient black, diffuse and specular white), which material.c and
+     * scene.c also set explicitly; only its direction differs. */
     switch (prog) {
     case LIGHT:
-        glOrtho(-1.5, 1.5, -1.5, 1.5, -10, 10);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
         bench_light4(GL_LIGHT0, GL_POSITION, 1, 1, 1, 0);
         bench_material4(GL_FRONT, GL_SPECULAR, 1, 1, 1, 1);
         glMaterialf(GL_FRONT, GL_SHININESS, 50);
         break;
     case MATERIAL: {
         GLfloat lma[4] = {0.4f, 0.4f, 0.4f, 1};
-        glOrtho(-6, 6, -4.5, 4.5, -10, 10);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
-        bench_light4(GL_LIGHT0, GL_AMBIENT, 0, 0, 0, 1);
-        bench_light4(GL_LIGHT0, GL_DIFFUSE, 1, 1, 1, 1);
-        bench_light4(GL_LIGHT0, GL_SPECULAR, 1, 1, 1, 1);
         bench_light4(GL_LIGHT0, GL_POSITION, 0, 3, 2, 0);
         glLightModelfv(GL_LIGHT_MODEL_AMBIENT, lma);
         glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
@@ -66,12 +64,6 @@ void scene_init(const char *mode)
         break;
     }
     case SCENE:
-        glOrtho(-2.5, 2.5, -2.5, 2.5, -10, 10);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
-        bench_light4(GL_LIGHT0, GL_AMBIENT, 0, 0, 0, 1);
-        bench_light4(GL_LIGHT0, GL_DIFFUSE, 1, 1, 1, 1);
-        bench_light4(GL_LIGHT0, GL_SPECULAR, 1, 1, 1, 1);
         bench_light4(GL_LIGHT0, GL_POSITION, 1, 1, 1, 0);
         break;
     }

@@ -30,6 +30,20 @@ static void tile_view(int t)
     glRotatef(20.0f + 13.0f * t, 1, 1, 0);
 }
 
+/* Tile t's view, with line width (lines) or point size 1 + t/2, and its glGet value reported. */
+static void size_tile(int t, int lines)
+{
+    float v = 1.0f + 0.5f * t;
+    tile_view(t);
+    if (lines) glLineWidth(v);
+    else glPointSize(v);
+    GLfloat got;
+    glGetFloatv(lines ? GL_LINE_WIDTH : GL_POINT_SIZE, &got);
+    char key[64];
+    snprintf(key, sizeof key, "tile%d %s", t, lines ? "LINE_WIDTH" : "POINT_SIZE");
+    report(key, "%.6g", got);
+}
+
 int main(int argc, char **argv)
 {
     conf_begin(argc, argv, 256, 256);
@@ -40,14 +54,7 @@ int main(int argc, char **argv)
 
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (int t = 0; t < 16; t++) {
-        float w = 1.0f + 0.5f * t;
-        tile_view(t);
-        glLineWidth(w);
-        GLfloat got;
-        glGetFloatv(GL_LINE_WIDTH, &got);
-        char key[64];
-        snprintf(key, sizeof key, "tile%d LINE_WIDTH", t);
-        report(key, "%.6g", got);
+        size_tile(t, 1);
         glBegin(GL_LINE_STRIP);
         for (int i = 0; i < 25; i++) {
             float a = 0.5f * i;
@@ -71,14 +78,7 @@ int main(int argc, char **argv)
 
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     for (int t = 0; t < 16; t++) {
-        float s = 1.0f + 0.5f * t;
-        tile_view(t);
-        glPointSize(s);
-        GLfloat got;
-        glGetFloatv(GL_POINT_SIZE, &got);
-        char key[64];
-        snprintf(key, sizeof key, "tile%d POINT_SIZE", t);
-        report(key, "%.6g", got);
+        size_tile(t, 0);
         glBegin(GL_POINTS);
         for (int i = 0; i < 9; i++) {
             float a = 0.7f * i;

@@ -23,7 +23,7 @@ struct TriFrame {
 /// three made positively wound in place (see `TriFrame::order`), or None for a zero area.
 #[inline(always)]
 fn wind_positively(x: &mut [i32; 3], y: &mut [i32; 3], p: &mut [[f32; 2]; 3]) -> Option<[usize; 3]> {
-    let area = (x[0] - x[1]) as i64 * (y[2] - y[0]) as i64 - (x[2] - x[0]) as i64 * (y[0] - y[1]) as i64;
+    let area = doubled_area(x, y);
     if area == 0 {
         return None;
     }
@@ -35,6 +35,13 @@ fn wind_positively(x: &mut [i32; 3], y: &mut [i32; 3], p: &mut [[f32; 2]; 3]) ->
         order.swap(0, 1);
     }
     Some(order)
+}
+
+/// Twice the signed area of the outline with snapped vertices (`x`, `y`), positive where
+/// setup keeps the vertex order.
+#[inline(always)]
+fn doubled_area(x: &[i32; 3], y: &[i32; 3]) -> i64 {
+    (x[0] - x[1]) as i64 * (y[2] - y[0]) as i64 - (x[2] - x[0]) as i64 * (y[0] - y[1]) as i64
 }
 
 /// Twice the signed area of a triangle as setup sees it: the doubled area of its snapped
@@ -54,8 +61,7 @@ pub fn snapped_area2(p: [[f32; 2]; 3]) -> Option<i64> {
     if !ok {
         return None;
     }
-    let (x, y) = (p.map(|q| snap(q[0] - 0.5) as i64), p.map(|q| snap(q[1] - 0.5) as i64));
-    Some((x[0] - x[1]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[0] - y[1]))
+    Some(doubled_area(&p.map(|q| snap(q[0] - 0.5)), &p.map(|q| snap(q[1] - 0.5))))
 }
 
 /// Snap, orient and bound a triangle of either winding in a `width`×`height` framebuffer
