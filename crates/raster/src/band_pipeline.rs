@@ -24,7 +24,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard, OnceLock};
 
 use crate::Scene;
-use crate::bins::TILE_SIZE;
+use crate::bins::TILE_HEIGHT;
 use crate::scene::Geometry;
 use glimmer_framebuffer::Framebuffer;
 
@@ -184,7 +184,7 @@ impl BandPipeline {
     /// Draw the chunks submitted from now on into `fb` (none is attached).
     pub fn attach(&self, mut fb: Framebuffer) {
         let geom = Geometry::of(&fb);
-        let bands = (geom.height as usize).div_ceil(TILE_SIZE as usize);
+        let bands = (geom.height as usize).div_ceil(TILE_HEIGHT as usize);
         let (color, depth) = fb.color_and_depth_mut();
         let (color_len, depth_len) = (color.len(), depth.len());
         let (color, depth) = (color.as_mut_ptr(), depth.as_mut_ptr());
@@ -312,7 +312,7 @@ impl BandPipeline {
             (copy, (t.color, t.color_len, t.geom))
         };
         let (color_ptr, color_len, geom) = t;
-        let band_len = TILE_SIZE as usize * geom.width;
+        let band_len = TILE_HEIGHT as usize * geom.width;
         let end = color_len.saturating_sub(ty * band_len);
         let start = end.saturating_sub(band_len);
         // SAFETY: band `ty` is held by this thread alone and done drawing, its range lies
@@ -337,7 +337,7 @@ impl BandPipeline {
         };
         let Some(scene) = chunk.binned.get() else { return Drawn::NotReady };
         let (color_ptr, color_len, depth_ptr, depth_len, geom) = t;
-        let band_len = TILE_SIZE as usize * geom.width;
+        let band_len = TILE_HEIGHT as usize * geom.width;
         // Band `ty` counts from the end of the buffers (rasterizer row 0 is the last stored
         // row), as `Scene::execute` takes them with `rchunks`.
         let band = |len: usize| {

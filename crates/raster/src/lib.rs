@@ -8,10 +8,10 @@
 //! does; [`RasterVertex::from_gl_window`] converts GL window coordinates).
 //!
 //! Commands are recorded into a [`Scene`], set up once each (in chunks, as they arrive),
-//! binned into 64×64 tiles and rasterized by bands of tiles in parallel — on rayon's pool
-//! ([`Scene::render`]), or chunk after chunk by whichever threads are free
-//! ([`BandPipeline`]); every tile runs its commands in submission order, so the image does not
-//! depend on the thread count.
+//! binned into tiles (64 rows by up to 1024 columns) and rasterized by bands of tiles in
+//! parallel — on rayon's pool ([`Scene::render`]), or chunk after chunk by whichever threads
+//! are free ([`BandPipeline`]); every tile runs its commands in submission order, so the image
+//! does not depend on the thread count.
 //! On x86-64 with AVX2 and FMA the fragment stage runs 8 pixels at a time (avx2_fragment.rs),
 //! and 16 at a time with AVX-512 (avx512_fragment.rs, small triangles in avx512_block.rs), with
 //! the same arithmetic as the portable one.

@@ -1,6 +1,6 @@
 //! The recorded command list and its tiled, parallel execution.
 
-use crate::bins::{Bins, TILE_SIZE};
+use crate::bins::{Bins, TILE_HEIGHT, TILE_WIDTH_LOG2};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
 use crate::command::{Command, SetupVertex, triangle_flat_color, triangle_needs_secondary};
@@ -31,6 +31,17 @@ pub struct Scene {
     deferring: bool,
     /// Whether the CPU has AVX2 and FMA, for [`Scene::triangle`].
     avx2_fma: Avx2Fma,
+    /// Columns per tile, as a power of two ([`TILE_WIDTH_LOG2`]; tests bin into others).
+    tile_width_log2: TileWidthLog2,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct TileWidthLog2(u32);
+
+impl Default for TileWidthLog2 {
+    fn default() -> Self {
+        TileWidthLog2(TILE_WIDTH_LOG2)
+    }
 }
 
 /// Whether the CPU has AVX2 and FMA, detected when a scene is made: a field's test per
@@ -324,7 +335,7 @@ impl Scene {
     #[inline(always)]
     fn prepare_for_inline(&mut self, geom: &Geometry) {
         let (w, h) = (geom.width as i32, geom.height);
-        self.bins.reset(w, h);
+        self.bins.reset(w, h, self.tile_width_log2.0);
         self.shaders.clear();
         self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, geom.depth_bits)));
         let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
@@ -364,7 +375,7 @@ impl Scene {
     fn execute(&self, fb: &mut Framebuffer) {
         let geom = Geometry::of(fb);
         let (color, depth) = fb.color_and_depth_mut();
-        let band_len = TILE_SIZE as usize * geom.width;
+        let band_len = TILE_HEIGHT as usize * geom.width;
         // Rasterizer row 0 is the top (last stored) row, so bands are taken from the end.
         if depth.is_empty() {
             color
@@ -383,7 +394,7 @@ impl Scene {
     fn execute_serial(&self, fb: &mut Framebuffer) {
         let geom = Geometry::of(fb);
         let (color, depth) = fb.color_and_depth_mut();
-        let band_len = TILE_SIZE as usize * geom.width;
+        let band_len = TILE_HEIGHT as usize * geom.width;
         if depth.is_empty() {
             for (ty, c) in color.rchunks_mut(band_len).enumerate() {
                 self.run_band(&geom, ty, c, &mut []);
@@ -397,7 +408,7 @@ impl Scene {
 
     pub(crate) fn run_band(&self, geom: &Geometry, ty: usize, color: &mut [[u8; 4]], depth: &mut [u32]) {
         let rows = (color.len() / geom.width) as i32;
-        let y0 = ty as i32 * TILE_SIZE;
+        let y0 = ty as i32 * TILE_HEIGHT;
         let mut target = BandTarget {
             color,
             depth,
@@ -407,8 +418,9 @@ impl Scene {
             gl_row0: geom.height - y0 - rows,
         };
         for tx in 0..self.bins.tiles_x {
-            let x0 = tx as i32 * TILE_SIZE;
-            let rect = Rect { x0, y0, x1: (x0 + TILE_SIZE).min(geom.width as i32) - 1, y1: y0 + rows - 1 };
+            let tile_width = self.bins.tile_width();
+            let x0 = tx as i32 * tile_width;
+            let rect = Rect { x0, y0, x1: (x0 + tile_width).min(geom.width as i32) - 1, y1: y0 + rows - 1 };
             run_tile(&mut target, rect, &self.bins.lists[ty * self.bins.tiles_x + tx], &self.ops, &self.shaders);
         }
     }
@@ -541,6 +553,47 @@ mod tests {
             let baseline = draw(false, defer);
             assert!(baseline.color().iter().filter(|p| **p != baseline.color()[0]).count() > 10_000, "the scene draws something");
             assert!(draw(true, defer) == baseline, "deferred {defer}: the AVX2 setup's image differs");
+        }
+    }
+
+    /// The image does not depend on the tiles' width: a scene of small, mid-size and large
+    /// triangles (many crossing tile edges, and the 1024-column edge of the default tiles)
+    /// drawn in tiles of 32, 64, 1024 and 2048 columns gives the same pixels.
+    #[test]
+    fn tile_width_does_not_change_the_image() {
+        let mut rnd = xorshift(0x51ed_270b);
+        let (w, h) = (1300.0, 140.0);
+        let tris: Vec<[RasterVertex; 3]> = (0..3000)
+            .map(|i| {
+                let (cx, cy) = (rnd() * w, rnd() * h);
+                let size = [3.0, 12.0, 40.0, 500.0][i % 4] * (0.2 + rnd());
+                std::array::from_fn(|_| {
+                    let position = Vec4::new(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.3 + rnd() * 2.0);
+                    RasterVertex { position, primary: Vec4::new(rnd(), rnd(), rnd(), rnd()), secondary: Vec4::ZERO }
+                })
+            })
+            .collect();
+        let draw = |width_log2: u32| {
+            let mut s = Scene::new();
+            s.tile_width_log2 = TileWidthLog2(width_log2);
+            s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
+            for (i, v) in tris.iter().enumerate() {
+                let st = FragmentState {
+                    depth_test: i % 5 != 0,
+                    blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                    ..Default::default()
+                };
+                s.triangle(&st, *v);
+            }
+            let mut fb = Framebuffer::new(w as u32, h as u32, 24).unwrap();
+            s.render(&mut fb);
+            fb
+        };
+        let default = draw(TILE_WIDTH_LOG2);
+        assert_eq!(TILE_WIDTH_LOG2, 10);
+        assert!(default.color().iter().filter(|p| **p != default.color()[0]).count() > 100_000, "the scene draws something");
+        for width_log2 in [5, 6, 11] {
+            assert!(draw(width_log2) == default, "tiles of {} columns", 1 << width_log2);
         }
     }
 }
