@@ -15,12 +15,13 @@ use crate::Context;
 /// How many independent primitives of one draw call go to the scene at a time.
 const PRIMITIVES_PER_PART: usize = 8192;
 
-/// Stored scene commands after which the scene is handed to the raster thread. Smaller chunks
-/// shorten the start of a frame when only this thread works, and bound memory (with 3 chunks
-/// in flight, peak RSS on mid_lists: 4 Ki 17.7 MB, 2 Ki 14.6 MB, 1 Ki 12.5 MB); each chunk
-/// costs a pass over every tile's bin list (1 Ki: mid_immediate and teapots ~4 % slower than
-/// 2 Ki, mid_lists ~8 % faster).
-const CHUNK_COMMANDS: usize = 2048;
+/// Stored scene commands after which the scene is handed to the raster thread (the first
+/// chunk after the framebuffer was taken back is smaller, see `raster_thread.rs`). Chunks
+/// bound memory (with 3 chunks in flight, peak RSS on mid_lists: 4 Ki 17.7 MB, 2 Ki 14.6 MB,
+/// 1 Ki 12.5 MB); each costs a pass over every tile's bin list and a hand-over (1 Ki:
+/// mid_immediate and teapots ~4 % slower than 2 Ki, mid_lists ~8 % faster, with 64×64 tiles;
+/// with tiles of a band's width, spheres_8lights 1.02×).
+pub(crate) const CHUNK_COMMANDS: usize = 2048;
 
 /// Per-draw invariants, rebuilt only when the state they come from changes.
 #[derive(Default)]
@@ -215,7 +216,7 @@ impl Context {
         // Render in chunks (same image: tiles still run their commands in order): bounded
         // scene memory, and each full chunk is rasterized on the raster thread while this
         // thread goes on with the next one.
-        if self.scene.len() >= CHUNK_COMMANDS {
+        if self.scene.len() >= self.raster_thread.chunk_limit() {
             self.render_scene_in_background();
         }
     }

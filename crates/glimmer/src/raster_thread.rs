@@ -14,8 +14,8 @@
 //! [`Context::flush_scene`], which takes the framebuffer back first.
 //!
 //! The thread is started by the first chunk and lives as long as the context (a frame hands
-//! over a chunk every 2048 primitives: starting a thread for each would cost more than its
-//! setup saves).
+//! over a chunk every 2048 commands, the first ones after glFinish sooner: starting a thread
+//! for each would cost more than its setup saves).
 
 use std::sync::Arc;
 use std::thread::JoinHandle;
@@ -24,6 +24,7 @@ use glimmer_framebuffer::Framebuffer;
 use glimmer_raster::{BandPipeline, RowCopy, Scene};
 
 use crate::Context;
+use crate::pipeline::CHUNK_COMMANDS;
 
 /// Chunks handed over and not yet drawn, at most: while the threads draw one, the next ones
 /// wait, so that they go on to them without waiting for the application thread (which sets
@@ -31,7 +32,6 @@ use crate::Context;
 /// slower than 3 of 2 Ki.)
 const MAX_IN_FLIGHT: usize = 3;
 
-#[derive(Default)]
 pub(crate) struct RasterThread {
     pipeline: Arc<BandPipeline>,
     worker: Option<JoinHandle<()>>,
@@ -39,9 +39,37 @@ pub(crate) struct RasterThread {
     spare_scenes: Vec<Scene>,
     /// Stands in (1×1) for the framebuffer while the pipeline holds it.
     placeholder: Option<Framebuffer>,
+    /// Stored commands at which the scene is handed over next ([`RasterThread::chunk_limit`]).
+    next_chunk: usize,
+}
+
+/// Commands of the first chunk after the framebuffer was taken back (at glFinish, say):
+/// while this thread fills it, the raster thread has nothing to draw. Later chunks double
+/// up to [`CHUNK_COMMANDS`] (fewer hand-overs). Against first chunks of 2048 (session 12,
+/// paired rounds): the Red Book scenes 0.79–0.93× the time (a frame of a few hundred to
+/// three thousand large triangles had been one chunk, drawn after the application thread
+/// stored all of it), spheres_8lights 0.96×, the others 0.98–0.99×; 64 and 128 measured no
+/// better than 256.
+const FIRST_CHUNK: usize = 256;
+
+impl Default for RasterThread {
+    fn default() -> Self {
+        RasterThread {
+            pipeline: Arc::default(),
+            worker: None,
+            spare_scenes: Vec::new(),
+            placeholder: None,
+            next_chunk: FIRST_CHUNK,
+        }
+    }
 }
 
 impl RasterThread {
+    /// Stored scene commands at which the scene is handed to the raster thread: [`FIRST_CHUNK`]
+    /// after the framebuffer was taken back, doubling with each chunk up to [`CHUNK_COMMANDS`].
+    pub(crate) fn chunk_limit(&self) -> usize {
+        self.next_chunk
+    }
     /// Start the raster thread if it is not running; false if it cannot be started.
     fn ensure_worker(&mut self) -> bool {
         if self.worker.is_none() {
@@ -89,6 +117,7 @@ impl Context {
             // No thread: render here instead.
             return self.scene.render(&mut self.framebuffer);
         }
+        rt.next_chunk = (rt.next_chunk * 2).min(CHUNK_COMMANDS);
         let pending = rt.pipeline.wait_until_pending_at_most(MAX_IN_FLIGHT - 1);
         rt.keep_finished();
         if !self.submit_scene() {
@@ -174,7 +203,36 @@ impl Context {
         let rt = &mut self.raster_thread;
         if let Some(fb) = fb {
             rt.placeholder = Some(std::mem::replace(&mut self.framebuffer, fb));
+            rt.next_chunk = FIRST_CHUNK;
         }
         rt.keep_finished();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::Context;
+    use glimmer_state::gl;
+
+    /// The first chunk after the framebuffer comes back is `FIRST_CHUNK` commands, and each
+    /// chunk after it twice the one before, up to `CHUNK_COMMANDS`.
+    #[test]
+    fn chunks_start_small_after_the_framebuffer_comes_back() {
+        let mut ctx = Context::new(16, 16).unwrap();
+        let mut limits = vec![ctx.raster_thread.chunk_limit()];
+        for _ in 0..6000 {
+            ctx.gl_begin(gl::TRIANGLES);
+            for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
+                ctx.gl_vertex4f(x, y, 0.0, 1.0);
+            }
+            ctx.gl_end();
+            let limit = ctx.raster_thread.chunk_limit();
+            if limits.last() != Some(&limit) {
+                limits.push(limit);
+            }
+        }
+        assert_eq!(limits, [256, 512, 1024, 2048]);
+        ctx.finish();
+        assert_eq!(ctx.raster_thread.chunk_limit(), 256);
     }
 }
