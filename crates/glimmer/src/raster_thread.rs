@@ -17,6 +17,7 @@
 //! over a chunk every 2048 commands, the first ones after glFinish sooner: starting a thread
 //! for each would cost more than its setup saves).
 
+use std::collections::VecDeque;
 use std::sync::Arc;
 use std::thread::JoinHandle;
 
@@ -32,11 +33,24 @@ use crate::pipeline::CHUNK_COMMANDS;
 /// slower than 3 of 2 Ki.)
 const MAX_IN_FLIGHT: usize = 3;
 
+/// Drawn scenes kept for reuse, at most; the oldest is reused first.
+///
+/// A scene's records are written by this thread and read by the raster threads: storing
+/// into lines another core has read since costs each store a transfer of the line's
+/// ownership, which on this 2-core virtual machine ranged from a few ns to ~60 ns a 128-byte
+/// record (the application thread's stores backing up behind them; `bench/diag/
+/// cross_core_stores.c`). Reusing the scene drawn longest ago (instead of the one just
+/// drawn, still in the raster thread's cache) gives its lines the most time to leave that
+/// cache: spheres_8lights 0.94–0.97× the time with 6 spares (two runs of 30–40 paired rounds;
+/// 3 spares 0.98×, 9 0.97×), the other scenes 0.94–1.03×; peak RSS unchanged at 800×600
+/// (the spares beyond the chunks in flight are rarely all there).
+const SPARES: usize = 6;
+
 pub(crate) struct RasterThread {
     pipeline: Arc<BandPipeline>,
     worker: Option<JoinHandle<()>>,
-    /// Drawn (empty) scenes, kept for their allocations.
-    spare_scenes: Vec<Scene>,
+    /// Drawn (empty) scenes, kept for their allocations, the oldest first.
+    spare_scenes: VecDeque<Scene>,
     /// Stands in (1×1) for the framebuffer while the pipeline holds it.
     placeholder: Option<Framebuffer>,
     /// Stored commands at which the scene is handed over next ([`RasterThread::chunk_limit`]).
@@ -57,7 +71,7 @@ impl Default for RasterThread {
         RasterThread {
             pipeline: Arc::default(),
             worker: None,
-            spare_scenes: Vec::new(),
+            spare_scenes: VecDeque::new(),
             placeholder: None,
             next_chunk: FIRST_CHUNK,
         }
@@ -84,11 +98,10 @@ impl RasterThread {
 
     fn keep_finished(&mut self) {
         for scene in self.pipeline.take_finished() {
-            // As many spares as chunks in flight: no more scenes exist at once than with
-            // none kept, and no chunk's memory is freed and faulted in again (one spare:
+            // Enough spares that no chunk's memory is freed and faulted in again (one spare:
             // small_triangles took ~420 page faults per frame).
-            if self.spare_scenes.len() < MAX_IN_FLIGHT {
-                self.spare_scenes.push(scene);
+            if self.spare_scenes.len() < SPARES {
+                self.spare_scenes.push_back(scene);
             }
         }
     }
@@ -149,7 +162,7 @@ impl Context {
             };
             rt.pipeline.attach(std::mem::replace(&mut self.framebuffer, placeholder));
         }
-        let spare = rt.spare_scenes.pop().unwrap_or_default();
+        let spare = rt.spare_scenes.pop_front().unwrap_or_default();
         rt.pipeline.submit(std::mem::replace(&mut self.scene, spare));
         true
     }
