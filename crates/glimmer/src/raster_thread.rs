@@ -138,11 +138,9 @@ impl Context {
         }
         // If the raster thread had drawn every chunk before this one, this thread is the
         // bound: the next chunk's triangles' setup is left to the thread that bins it (see
-        // `Scene::defer_setup`). The records are stored as usual: written with non-temporal
-        // stores (`Scene::stream_stores`) in the same case they were 0.95× the time on
-        // spheres_8lights in session 5, but 1.00× in 90 paired rounds of session 7, and a
-        // profile taken in one of the machine's slow spells had the store buffer full behind
-        // them (a third of the triangle store's samples on the stack store after them).
+        // `Scene::defer_setup`). (Records written with non-temporal stores in the same case
+        // were 0.95× the time on spheres_8lights in session 5 but 1.00× in 90 paired rounds
+        // of session 7; they were dropped in session 12, see BENCHMARKS.md, history 19.)
         let app_bound = pending == 0;
         self.scene.defer_setup(app_bound);
     }

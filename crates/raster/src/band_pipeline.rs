@@ -199,7 +199,6 @@ impl BandPipeline {
 
     /// Queue `scene` after the chunks before (a framebuffer is attached).
     pub fn submit(&self, scene: Scene) {
-        scene.publish();
         let mut state = self.lock();
         assert!(state.target.is_some(), "a framebuffer is attached");
         let bands = state.bands.len();

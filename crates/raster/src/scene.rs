@@ -25,8 +25,6 @@ pub struct Scene {
     bins: Bins,
     /// Reused across renders: per fragment state, what the tiles need of it.
     shaders: Vec<StateShader>,
-    /// Store operations with non-temporal stores ([`Scene::stream_stores`]).
-    streaming: bool,
     /// Store plain triangles before setup ([`Scene::defer_setup`]).
     deferring: bool,
     /// Whether the CPU has AVX2 and FMA, for [`Scene::triangle`].
@@ -83,32 +81,6 @@ impl SceneDraw<'_> {
     pub fn point(&mut self, v: RasterVertex, size: f32) {
         self.scene.push(Command::point(&self.state, self.index, &v, size), None);
     }
-}
-
-/// Store `op` at the end of `ops`; with `streaming`, within its capacity, with non-temporal
-/// stores (see [`Scene::stream_stores`]). Whoever reads the scene on another thread does so
-/// after [`Scene::publish`].
-#[inline(always)]
-fn push_op(ops: &mut Vec<Op>, op: Op, streaming: bool) {
-    #[cfg(target_arch = "x86_64")]
-    if streaming && ops.len() < ops.capacity() {
-        use core::arch::x86_64::{__m128i, _mm_load_si128, _mm_stream_si128};
-        const WORDS: usize = size_of::<Op>() / 16;
-        let src = (&op as *const Op).cast::<__m128i>();
-        // SAFETY: the slot at `len` is inside the allocation (below the capacity) and aligned
-        // like `Op` (64 bytes), as `op` is: aligned 16-byte loads and stores of its bytes, after
-        // which the slot holds a valid `Op` and the length may cover it.
-        unsafe {
-            let dst = ops.as_mut_ptr().add(ops.len()).cast::<__m128i>();
-            for i in 0..WORDS {
-                _mm_stream_si128(dst.add(i), _mm_load_si128(src.add(i)));
-            }
-            ops.set_len(ops.len() + 1);
-        }
-        return;
-    }
-    let _ = streaming;
-    ops.push(op);
 }
 
 /// Setup's framebuffer size: beyond every coordinate setup accepts (`MAX_COORD`), so bounding
@@ -177,12 +149,12 @@ impl Scene {
             let v = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1]), SetupVertex::from(&v[2])];
             if self.deferring {
                 let op = Op::Deferred(DeferredTriangle { state: index, color, v });
-                push_op(&mut self.ops, op, self.streaming);
+                self.ops.push(op);
                 return;
             }
             // A triangle that covers nothing stores nothing (nothing reads its place).
             if let Some(prim) = setup_plain_triangle(&v, &self.states, index, color) {
-                push_op(&mut self.ops, Op::Prim(prim), self.streaming);
+                self.ops.push(Op::Prim(prim));
             }
             return;
         }
@@ -200,31 +172,15 @@ impl Scene {
     #[inline]
     fn push(&mut self, cmd: Command, secondary: Option<Command>) {
         let op = setup_one(&cmd, None, &self.states);
-        push_op(&mut self.ops, op, self.streaming);
+        self.ops.push(op);
         if let Some(s) = secondary {
             let op = setup_one(&s, Some(&cmd), &self.states);
-            push_op(&mut self.ops, op, self.streaming);
+            self.ops.push(op);
         }
     }
 
     pub fn is_empty(&self) -> bool {
         self.ops.is_empty()
-    }
-
-    /// Store the operations that follow with non-temporal stores (`on`) or ordinary ones.
-    ///
-    /// A scene's storage is reused chunk after chunk and was last read by the raster threads,
-    /// on another core: an ordinary store of a 128-byte record waits for its two lines to come
-    /// back, and the stores behind it back up into setup. Non-temporal stores write the lines
-    /// without reading them, but the raster threads then read the records from memory instead
-    /// of from the other core's cache. Measured (A/B): with the application thread the bound,
-    /// teapots 0.78× and spheres_8lights 0.90× the time; with the raster threads the bound,
-    /// mid_arrays 1.05–1.12×. The context turned them on for a chunk only when the raster
-    /// thread kept up with the previous one, until setup moved to the binning thread in that
-    /// case (`Scene::defer_setup`): since then they measured 1.00×, and the context leaves
-    /// them off (BENCHMARKS.md, history 14).
-    pub fn stream_stores(&mut self, on: bool) {
-        self.streaming = on;
     }
 
     /// Store the plain triangles that follow (those without secondary-colour planes) as
@@ -239,18 +195,6 @@ impl Scene {
     /// setup runs on the same values, in submission order.
     pub fn defer_setup(&mut self, on: bool) {
         self.deferring = on;
-    }
-
-    /// Make the stored operations visible to other threads in order with what follows (the
-    /// non-temporal stores of [`Scene::stream_stores`] are not ordered with later stores, such as the
-    /// hand-over of the scene, without a store fence). Called before the scene is handed to
-    /// other threads ([`crate::BandPipeline::submit`], [`Scene::render`]).
-    pub fn publish(&self) {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: a store fence has no operands.
-        unsafe {
-            core::arch::x86_64::_mm_sfence()
-        };
     }
 
     /// Number of stored commands (clears and primitives).
@@ -274,7 +218,6 @@ impl Scene {
     /// Execute every command on `fb` in submission order (tiles in parallel on rayon's
     /// global pool), then empty the scene.
     pub fn render(&mut self, fb: &mut Framebuffer) {
-        self.publish();
         self.prepare(fb);
         self.execute(fb);
         self.finish();
@@ -283,8 +226,6 @@ impl Scene {
     /// As [`Scene::render`], on a dedicated pool of `threads` threads (at least 1).
     /// The image is identical for every thread count.
     pub fn render_with_threads(&mut self, fb: &mut Framebuffer, threads: usize) {
-        // (On this thread, which stored the operations: `render` runs on the pool's.)
-        self.publish();
         match rayon::ThreadPoolBuilder::new().num_threads(threads.max(1)).build() {
             Ok(pool) => pool.install(|| self.render(fb)),
             // Could not spawn threads: run on the current one.

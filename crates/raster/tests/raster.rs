@@ -705,43 +705,6 @@ fn random_triangles(seed: u32, count: usize, min_size: f32, size_span: f32) -> V
         .collect()
 }
 
-/// Operations stored with non-temporal stores (`Scene::stream_stores`) draw what ordinary
-/// stores draw: in a new scene (whose storage grows, so only part of the stores stream), in a
-/// reused one (every store within the kept capacity streams), and rendered on other threads.
-#[test]
-fn streamed_operations_draw_what_stored_ones_draw() {
-    let tris = random_triangles(0x5eed_1234, 3000, 2.0, 30.0);
-    let record = |s: &mut GlScene| {
-        s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
-        for (i, v) in tris.iter().enumerate() {
-            let st = FragmentState {
-                depth_test: i % 5 != 0,
-                blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
-                ..Default::default()
-            };
-            s.triangle(&st, *v);
-        }
-    };
-    let mut expected = Framebuffer::new(200, 150, 24).unwrap();
-    let mut plain = GlScene::new(150);
-    record(&mut plain);
-    plain.render(&mut expected);
-    assert!(expected.color().iter().filter(|p| **p != expected.color()[0]).count() > 10_000, "the scene draws something");
-    let mut streamed = GlScene::new(150);
-    streamed.scene.stream_stores(true);
-    for round in 0..3 {
-        // Round 0: a new scene; 1 and 2: the same scene reused (its storage kept).
-        let mut fb = Framebuffer::new(200, 150, 24).unwrap();
-        record(&mut streamed);
-        if round == 2 {
-            streamed.render_with_threads(&mut fb, 2);
-        } else {
-            streamed.render(&mut fb);
-        }
-        assert!(fb == expected, "round {round}: the streamed scene's image differs");
-    }
-}
-
 /// A triangle that covers no pixel (zero area after snapping, beyond the coordinate range,
 /// NaN) stores nothing; one that covers pixels stores one operation, and the scene's image is
 /// that triangle's alone.
@@ -769,8 +732,8 @@ fn triangles_that_cover_nothing_store_nothing() {
 
 /// Triangles stored before setup (`Scene::defer_setup`) and set up when binned draw what
 /// triangles set up as they arrive draw: mixed with lines, points, clears and flat, blended
-/// and depth-tested triangles, with deferral switched on and off in mid-scene, streamed or
-/// not, in a new and a reused scene, and rendered on one thread or a pool.
+/// and depth-tested triangles, with deferral switched on and off in mid-scene, in a new and
+/// a reused scene, and rendered on one thread or a pool.
 #[test]
 fn deferred_setup_draws_what_immediate_setup_draws() {
     let tris = random_triangles(0xdefe_44ed, 2500, 1.0, 25.0);
@@ -801,8 +764,7 @@ fn deferred_setup_draws_what_immediate_setup_draws() {
     let mut deferred = GlScene::new(150);
     let patterns: [&dyn Fn(usize) -> bool; 2] = [&|_| true, &|i| (i / 300) % 2 == 0];
     for (round, defer) in patterns.iter().cycle().take(4).enumerate() {
-        // Rounds 0, 1: a new scene, then reused; streamed from round 2 on.
-        deferred.scene.stream_stores(round >= 2);
+        // Round 0: a new scene; then the same scene reused (its storage kept).
         let mut fb = Framebuffer::new(200, 150, 24).unwrap();
         record(&mut deferred, defer);
         if round == 3 {
