@@ -46,7 +46,7 @@ fn doubled_area(x: &[i32; 3], y: &[i32; 3]) -> i64 {
 
 /// Twice the signed area of a triangle as setup sees it: the doubled area of its snapped
 /// fixed-point outline (units of (1/256 pixel)²), from window positions `p` in rasterizer
-/// orientation; positive where [`triangle_frame`] keeps the vertex order, which is where
+/// orientation; positive where setup (`triangle_frame`) keeps the vertex order, which is where
 /// the geometry's float area of the unsnapped positions is positive unless snapping flips a
 /// sliver. None for positions setup rejects (not finite, or beyond its fixed-point range).
 ///
