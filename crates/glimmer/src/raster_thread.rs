@@ -84,6 +84,7 @@ impl RasterThread {
     pub(crate) fn chunk_limit(&self) -> usize {
         self.next_chunk
     }
+
     /// Start the raster thread if it is not running; false if it cannot be started.
     fn ensure_worker(&mut self) -> bool {
         if self.worker.is_none() {

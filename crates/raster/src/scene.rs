@@ -33,6 +33,7 @@ pub struct Scene {
     tile_width_log2: TileWidthLog2,
 }
 
+/// log2 of the tiles' width in columns; [`TILE_WIDTH_LOG2`] unless a test sets another.
 #[derive(Debug, Clone, Copy)]
 struct TileWidthLog2(u32);
 
