@@ -42,7 +42,7 @@ pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &E
     let Some(w) = WideShader::new(s) else { return false };
     // Blocks start at the box's first column (see `blocks`): the last one must end within
     // the framebuffer's width.
-    if (r.x0 + 4 * (((r.x1 - r.x0) >> 2) + 1)) as usize > t.width {
+    if (r.x0 + 4 * blocks_across(r)) as usize > t.width {
         return false;
     }
     match w.depth {
@@ -51,6 +51,12 @@ pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &E
         _ => blocks::<N, DEPTH_ANY>(t, r, edges, &w),
     }
     true
+}
+
+/// The 4-column blocks across box `r`, from its first column.
+#[inline]
+fn blocks_across(r: Rect) -> i32 {
+    ((r.x1 - r.x0) >> 2) + 1
 }
 
 /// Lane `e` of `v` in all 16 lanes.
@@ -113,8 +119,7 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
     // time). Unaligned loads cost nothing more here: the rows are loaded and stored 16 bytes
     // at a time either way.
     let shift = r.x0 & 3;
-    let xq = r.x0;
-    let quads = ((r.x1 - xq) >> 2) + 1;
+    let quads = blocks_across(r);
     // SAFETY: 16 readable i32 each.
     let (col, row) = unsafe { (_mm512_loadu_epi32(LANE_COL.as_ptr()), _mm512_loadu_epi32(LANE_ROW.as_ptr())) };
     // Edge e at lane (i, j) of the block at column x, row y: inside where, for every edge,
@@ -134,7 +139,7 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
     }
     let (colf, rowf) = (_mm512_cvtepi32_ps(col), _mm512_cvtepi32_ps(row));
     // The box's columns in the last block across, as lane bits of one row.
-    let last = 0xfu32 >> (3 - ((r.x1 - xq) & 3));
+    let last = 0xfu32 >> (3 - ((r.x1 - r.x0) & 3));
     let width = t.width;
     let mut y = r.y0;
     while y <= r.y1 {
@@ -142,7 +147,7 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
         // repeat row y's (read, never written).
         let rows = (r.y1 - y + 1).min(4) as usize;
         let rows_bits = (0xffffu32 >> (16 - 4 * rows)) as u16;
-        let i_row = t.index(xq, y);
+        let i_row = t.index(r.x0, y);
         // Offsets of the block's rows from row y's (the next rasterizer row is the previous
         // stored one).
         let back = [0, 1, 2, 3].map(|k| if k < rows { k * width } else { 0 });
@@ -160,7 +165,7 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
             if live == 0 {
                 continue;
             }
-            let x = xq + 4 * q;
+            let x = r.x0 + 4 * q;
             let i = i_row + 4 * q as usize;
             let xs = _mm512_add_ps(_mm512_set1_ps(x as f32), colf);
             // Row k of the block at i − back[k] of either slice.

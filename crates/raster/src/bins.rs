@@ -18,21 +18,25 @@ pub(crate) const TILE_HEIGHT: i32 = 64;
 pub(crate) const TILE_WIDTH_LOG2: u32 = 10;
 
 /// Per-tile lists of operation indices, in submission order. Kept across renders for reuse.
-#[derive(Default, Debug)]
+#[derive(Debug)]
 pub(crate) struct Bins {
-    /// Columns per tile: 2^`width_log2`.
+    /// Columns per tile: 2^`width_log2` ([`TILE_WIDTH_LOG2`]; tests bin into others).
     pub width_log2: u32,
     pub tiles_x: usize,
     pub tiles_y: usize,
     pub lists: Vec<Vec<u32>>,
 }
 
+impl Default for Bins {
+    fn default() -> Self {
+        Bins { width_log2: TILE_WIDTH_LOG2, tiles_x: 0, tiles_y: 0, lists: Vec::new() }
+    }
+}
+
 impl Bins {
-    /// Empty all lists and size the grid for a `width`×`height` framebuffer, in tiles of
-    /// 2^`width_log2` columns.
-    pub(crate) fn reset(&mut self, width: i32, height: i32, width_log2: u32) {
-        self.width_log2 = width_log2;
-        self.tiles_x = ((width + self.tile_width() - 1) >> width_log2) as usize;
+    /// Empty all lists and size the grid for a `width`×`height` framebuffer.
+    pub(crate) fn reset(&mut self, width: i32, height: i32) {
+        self.tiles_x = ((width + self.tile_width() - 1) >> self.width_log2) as usize;
         self.tiles_y = ((height + TILE_HEIGHT - 1) / TILE_HEIGHT) as usize;
         let n = self.tiles_x * self.tiles_y;
         self.lists.resize_with(n.max(self.lists.len()), Vec::new);

@@ -1,6 +1,6 @@
 //! The recorded command list and its tiled, parallel execution.
 
-use crate::bins::{Bins, TILE_HEIGHT, TILE_WIDTH_LOG2};
+use crate::bins::{Bins, TILE_HEIGHT};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
 use crate::command::{Command, SetupVertex, triangle_flat_color, triangle_needs_secondary};
@@ -29,18 +29,6 @@ pub struct Scene {
     deferring: bool,
     /// Whether the CPU has AVX2 and FMA, for [`Scene::triangle`].
     avx2_fma: Avx2Fma,
-    /// Columns per tile, as a power of two ([`TILE_WIDTH_LOG2`]; tests bin into others).
-    tile_width_log2: TileWidthLog2,
-}
-
-/// log2 of the tiles' width in columns; [`TILE_WIDTH_LOG2`] unless a test sets another.
-#[derive(Debug, Clone, Copy)]
-struct TileWidthLog2(u32);
-
-impl Default for TileWidthLog2 {
-    fn default() -> Self {
-        TileWidthLog2(TILE_WIDTH_LOG2)
-    }
 }
 
 /// Whether the CPU has AVX2 and FMA, detected when a scene is made: a field's test per
@@ -277,7 +265,7 @@ impl Scene {
     #[inline(always)]
     fn prepare_for_inline(&mut self, geom: &Geometry) {
         let (w, h) = (geom.width as i32, geom.height);
-        self.bins.reset(w, h, self.tile_width_log2.0);
+        self.bins.reset(w, h);
         self.shaders.clear();
         self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, geom.depth_bits)));
         let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
@@ -448,6 +436,7 @@ fn intersect(a: Rect, b: Rect) -> Option<Rect> {
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
+    use crate::bins::TILE_WIDTH_LOG2;
     use crate::test_rng::xorshift;
     use glam::Vec4;
     use glimmer_state::BlendFactor;
@@ -517,7 +506,7 @@ mod tests {
             .collect();
         let draw = |width_log2: u32| {
             let mut s = Scene::new();
-            s.tile_width_log2 = TileWidthLog2(width_log2);
+            s.bins.width_log2 = width_log2;
             s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
             for (i, v) in tris.iter().enumerate() {
                 let st = FragmentState {
