@@ -13,13 +13,19 @@
 //! test, and masked stores write the pixels: where the colour mask lets every channel
 //! through, the stored colours are not read.
 //!
+//! Pairs of small triangles (the scene pairs each with the next one drawn with the same
+//! state when their boxes together are at most 16 pixels wide: the two halves of a strip's
+//! quad) are drawn in one pass over their joint box, [`draw_pair_blocks`]: each block's
+//! lanes are shaded once for both triangles, each lane with its own triangle's planes, where
+//! drawn one by one most blocks were shaded twice, half of their lanes each time.
+//!
 //! The fragments are those of [`crate::avx512_fragment`] (identical to every other
 //! kernel's). What it does not handle (what the fragment stage declines, a block reaching past
 //! the framebuffer's right edge) it declines, and the caller takes the AVX2 kernel.
 
 use core::arch::x86_64::*;
 
-use crate::avx512_fragment::{WideDepth, WideShader, shade_lanes};
+use crate::avx512_fragment::{OnePrimitive, TwoPrimitives, WideDepth, WideShader, shade_lanes};
 use crate::fixed::Rect;
 use crate::small_block::EdgeLanes;
 use crate::span::{BandTarget, PrimShader};
@@ -46,9 +52,30 @@ pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &E
         return false;
     }
     match w.depth {
-        Some(WideDepth::LESS) => blocks::<N, DEPTH_LESS>(t, r, edges, &w),
-        Some(WideDepth::LEQUAL) => blocks::<N, DEPTH_LEQUAL>(t, r, edges, &w),
-        _ => blocks::<N, DEPTH_ANY>(t, r, edges, &w),
+        Some(WideDepth::LESS) => blocks::<N, DEPTH_LESS, false>(t, r, [edges, edges], [&w, &w]),
+        Some(WideDepth::LEQUAL) => blocks::<N, DEPTH_LEQUAL, false>(t, r, [edges, edges], [&w, &w]),
+        _ => blocks::<N, DEPTH_ANY, false>(t, r, [edges, edges], [&w, &w]),
+    }
+    true
+}
+
+/// [`draw_blocks`] for a pair of triangles drawn one after the other with one fragment
+/// state (see [`crate::Scene`]'s pairing): `r` holds both (the tile ∩ both boxes' union ∩ the
+/// state's clip), `edges[i]` and `s[i]` are triangle i's. A block where the two cover
+/// different pixels (the usual case, two halves of a quad) is shaded once, each lane with
+/// its triangle's planes; one where they overlap, the first's lanes and then the second's.
+/// False, drawing nothing, for what [`draw_blocks`] declines or triangles that do not shade
+/// alike.
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
+pub(crate) fn draw_pair_blocks(t: &mut BandTarget, r: Rect, edges: [&EdgeLanes; 2], s: [&PrimShader; 2]) -> bool {
+    let (Some(first), Some(second)) = (WideShader::new(s[0]), WideShader::new(s[1])) else { return false };
+    if !first.shades_like(&second) || (r.x0 + 4 * blocks_across(r)) as usize > t.width {
+        return false;
+    }
+    match first.depth {
+        Some(WideDepth::LESS) => blocks::<3, DEPTH_LESS, true>(t, r, edges, [&first, &second]),
+        Some(WideDepth::LEQUAL) => blocks::<3, DEPTH_LEQUAL, true>(t, r, edges, [&first, &second]),
+        _ => blocks::<3, DEPTH_ANY, true>(t, r, edges, [&first, &second]),
     }
     true
 }
@@ -104,14 +131,16 @@ unsafe fn store_rows(p: [*mut i32; 4], v: __m512i, k: __mmask16) {
     }
 }
 
-/// The block loop of the `N` edges `edges`, compiled per depth variant (`DEPTH`): every
-/// 4×4 block from the box's first column and first row, its covered lanes shaded.
+/// The block loop of the `N` edges `edges[0]` (and with `PAIR`, of the second triangle's
+/// `edges[1]`), compiled per depth variant (`DEPTH`): every 4×4 block from the box's first
+/// column and first row, its covered lanes shaded (`w[i]`: triangle i's shader; without
+/// `PAIR` both entries are the one triangle's).
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &EdgeLanes, w: &WideShader) {
+fn blocks<const N: usize, const DEPTH: u8, const PAIR: bool>(t: &mut BandTarget, r: Rect, edges: [&EdgeLanes; 2], w: [&WideShader; 2]) {
     let depth = match DEPTH {
         DEPTH_LESS => Some(WideDepth::LESS),
         DEPTH_LEQUAL => Some(WideDepth::LEQUAL),
-        _ => w.depth,
+        _ => w[0].depth,
     };
     // Blocks of 4 columns from the box's first column, not from the aligned quad holding it
     // (the edges' origin): a box up to 4 pixels wide is one block across, where aligned
@@ -125,17 +154,20 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
     // Edge e at lane (i, j) of the block at column x, row y: inside where, for every edge,
     // d = dcdx·i − dcdy·j − row_e(y, x) < 0 (`small_block`'s form); d is stepped by 4·dcdx
     // per block to the right and by −4·dcdy per block down (i32 wrapping arithmetic).
-    let mut d_row = [_mm512_setzero_si512(); N];
-    let mut step_x = [_mm512_setzero_si512(); N];
-    let mut step_y = [_mm512_setzero_si512(); N];
-    for e in 0..N {
-        let (dcdx, dcdy) = (lane_of(edges.dcdx, e), lane_of(edges.dcdy, e));
-        let off = _mm512_sub_epi32(_mm512_mullo_epi32(dcdx, col), _mm512_mullo_epi32(dcdy, row));
-        // At `shift` columns right of the aligned origin, d grows by shift·dcdx.
-        let at = _mm512_sub_epi32(lane_of(edges.at_origin, e), _mm512_mullo_epi32(dcdx, _mm512_set1_epi32(shift)));
-        d_row[e] = _mm512_sub_epi32(off, at);
-        step_x[e] = _mm512_slli_epi32::<2>(dcdx);
-        step_y[e] = _mm512_slli_epi32::<2>(dcdy);
+    // (Index [i][e]: triangle i's edge e; only i = 0 without `PAIR`.)
+    let mut d_row = [[_mm512_setzero_si512(); N]; 2];
+    let mut step_x = [[_mm512_setzero_si512(); N]; 2];
+    let mut step_y = [[_mm512_setzero_si512(); N]; 2];
+    for i in 0..1 + PAIR as usize {
+        for e in 0..N {
+            let (dcdx, dcdy) = (lane_of(edges[i].dcdx, e), lane_of(edges[i].dcdy, e));
+            let off = _mm512_sub_epi32(_mm512_mullo_epi32(dcdx, col), _mm512_mullo_epi32(dcdy, row));
+            // At `shift` columns right of the aligned origin, d grows by shift·dcdx.
+            let at = _mm512_sub_epi32(lane_of(edges[i].at_origin, e), _mm512_mullo_epi32(dcdx, _mm512_set1_epi32(shift)));
+            d_row[i][e] = _mm512_sub_epi32(off, at);
+            step_x[i][e] = _mm512_slli_epi32::<2>(dcdx);
+            step_y[i][e] = _mm512_slli_epi32::<2>(dcdy);
+        }
     }
     let (colf, rowf) = (_mm512_cvtepi32_ps(col), _mm512_cvtepi32_ps(row));
     // The box's columns in the last block across, as lane bits of one row.
@@ -154,14 +186,19 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
         let ys = _mm512_add_ps(_mm512_set1_ps(y as f32), rowf);
         let mut d = d_row;
         for q in 0..quads {
-            let mut neg = _mm512_set1_epi32(-1);
-            for e in 0..N {
-                neg = _mm512_and_si512(neg, d[e]);
-                d[e] = _mm512_add_epi32(d[e], step_x[e]);
+            let mut inside = [0; 2];
+            for i in 0..1 + PAIR as usize {
+                let mut neg = _mm512_set1_epi32(-1);
+                for e in 0..N {
+                    neg = _mm512_and_si512(neg, d[i][e]);
+                    d[i][e] = _mm512_add_epi32(d[i][e], step_x[i][e]);
+                }
+                inside[i] = _mm512_movepi32_mask(neg);
             }
-            let inside = _mm512_movepi32_mask(neg);
             let cols = if q == quads - 1 { last } else { 0xf };
-            let live = inside & rows_bits & (cols * 0x1111) as u16;
+            let in_box = rows_bits & (cols * 0x1111) as u16;
+            let (first, second) = (inside[0] & in_box, inside[1] & in_box);
+            let live = if PAIR { first | second } else { first };
             if live == 0 {
                 continue;
             }
@@ -175,20 +212,31 @@ fn blocks<const N: usize, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &
             // (`draw_blocks` checked): 16 bytes from each row's pointer are inside the depth
             // and colour slices; only the lanes of a store's mask are written.
             unsafe {
-                shade_lanes(
-                    t,
-                    w,
-                    depth,
-                    xs,
-                    ys,
-                    live,
-                    |base, _| load_rows(rows_of(base).map(|p| p.cast_const())),
-                    |base, v, k| store_rows(rows_of(base), v, k),
-                )
-            };
+                let load = |base: *mut i32, _| load_rows(rows_of(base).map(|p| p.cast_const()));
+                let store = |base: *mut i32, v, k| store_rows(rows_of(base), v, k);
+                if !PAIR {
+                    shade_lanes(t, w[0], &OnePrimitive(w[0].s.ip), depth, xs, ys, live, load, store);
+                } else if first & second == 0 {
+                    // Each pixel is one triangle's (or neither's): shaded at once, each lane with
+                    // its own triangle's planes.
+                    let lanes = TwoPrimitives {
+                        first: w[0].s.ip,
+                        second: w[1].s.ip,
+                        constants: (w[0].constant_color(), w[1].constant_color()),
+                        second_lanes: second,
+                    };
+                    shade_lanes(t, w[0], &lanes, depth, xs, ys, live, load, store);
+                } else {
+                    // Both cover some pixel: the first triangle, then the second over it.
+                    shade_lanes(t, w[0], &OnePrimitive(w[0].s.ip), depth, xs, ys, first, load, store);
+                    shade_lanes(t, w[1], &OnePrimitive(w[1].s.ip), depth, xs, ys, second, load, store);
+                }
+            }
         }
-        for e in 0..N {
-            d_row[e] = _mm512_sub_epi32(d_row[e], step_y[e]);
+        for i in 0..1 + PAIR as usize {
+            for e in 0..N {
+                d_row[i][e] = _mm512_sub_epi32(d_row[i][e], step_y[i][e]);
+            }
         }
         y += 4;
     }

@@ -12,7 +12,7 @@
 
 use core::arch::x86_64::*;
 
-use crate::interp::{COLOR, W, Z};
+use crate::interp::{COLOR, Interp, W, Z};
 use crate::span::{BandTarget, PrimShader, SpanColor, Sum};
 use glimmer_state::DepthFunc;
 
@@ -69,14 +69,86 @@ impl<'s> WideShader<'s> {
         };
         Some(WideShader { s, color, depth })
     }
+
+    /// The packed constant colour (flat shading, points), or 0 for smooth colours.
+    #[inline]
+    pub(crate) fn constant_color(&self) -> u32 {
+        match self.color {
+            WideColor::Constant(c) => c,
+            WideColor::Perspective(_) => 0,
+        }
+    }
+
+    /// Whether `other` (a primitive drawn with the same fragment state) shades as this one
+    /// does but for its planes and constant colour: the lanes of both can be shaded together
+    /// (see [`TwoPrimitives`]).
+    #[inline]
+    pub(crate) fn shades_like(&self, other: &WideShader) -> bool {
+        let same_color = match (self.color, other.color) {
+            (WideColor::Constant(_), WideColor::Constant(_)) => true,
+            (WideColor::Perspective(a), WideColor::Perspective(b)) => a.map(f32::to_bits) == b.map(f32::to_bits),
+            _ => false,
+        };
+        same_color && self.depth == other.depth && self.s.mask == other.s.mask
+    }
 }
 
-/// Attribute plane `k` of `s` at the lanes' pixel centres: `fma(dady, y, fma(dadx, x, a0))`.
-#[inline]
-#[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-fn plane(s: &PrimShader, k: usize, xs: __m512, ys: __m512) -> __m512 {
-    let ip = s.ip;
-    _mm512_fmadd_ps(_mm512_set1_ps(ip.dady[k]), ys, _mm512_fmadd_ps(_mm512_set1_ps(ip.dadx[k]), xs, _mm512_set1_ps(ip.a0[k])))
+/// Where the lanes being shaded take their attribute planes and constant colour from: one
+/// primitive ([`OnePrimitive`]), or each lane from one of a pair ([`TwoPrimitives`]).
+///
+/// The methods are unsafe only in that the CPU must have the features the callers are
+/// compiled for (AVX-512 F, VL, DQ, BW, AVX2 and FMA); they are always inlined into them.
+pub(crate) trait LanePlanes {
+    /// Attribute plane `k` at the lanes' pixel centres: `fma(dady, y, fma(dadx, x, a0))`.
+    fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512;
+    /// The packed constant colour of the lanes, `c` that of the shader they are shaded with.
+    fn constant(&self, c: u32) -> __m512i;
+}
+
+/// Every lane's planes are one primitive's.
+pub(crate) struct OnePrimitive<'p>(pub &'p Interp);
+
+impl LanePlanes for OnePrimitive<'_> {
+    #[inline(always)]
+    fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512 {
+        let ip = self.0;
+        // SAFETY: only inlined into code compiled with AVX-512 F (see the trait).
+        unsafe { _mm512_fmadd_ps(_mm512_set1_ps(ip.dady[k]), ys, _mm512_fmadd_ps(_mm512_set1_ps(ip.dadx[k]), xs, _mm512_set1_ps(ip.a0[k]))) }
+    }
+
+    #[inline(always)]
+    fn constant(&self, c: u32) -> __m512i {
+        // SAFETY: as above.
+        unsafe { _mm512_set1_epi32(c as i32) }
+    }
+}
+
+/// The lanes of `second_lanes` take the planes (and constant colour) of the second primitive
+/// of a pair, the others the first's: each lane's value is what its primitive alone gives
+/// there.
+pub(crate) struct TwoPrimitives<'p> {
+    pub first: &'p Interp,
+    pub second: &'p Interp,
+    pub constants: (u32, u32),
+    pub second_lanes: __mmask16,
+}
+
+impl LanePlanes for TwoPrimitives<'_> {
+    #[inline(always)]
+    fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512 {
+        // Both planes, then each lane's (selecting the coefficients instead took three
+        // blends of two broadcasts each, where the fused multiply-adds take their broadcast
+        // operands from memory).
+        let (a, b) = (OnePrimitive(self.first).plane(k, xs, ys), OnePrimitive(self.second).plane(k, xs, ys));
+        // SAFETY: only inlined into code compiled with AVX-512 F (see the trait).
+        unsafe { _mm512_mask_blend_ps(self.second_lanes, a, b) }
+    }
+
+    #[inline(always)]
+    fn constant(&self, _: u32) -> __m512i {
+        // SAFETY: as above.
+        unsafe { _mm512_mask_blend_epi32(self.second_lanes, _mm512_set1_epi32(self.constants.0 as i32), _mm512_set1_epi32(self.constants.1 as i32)) }
+    }
 }
 
 /// `avx2_fragment`'s `color_to_unorm8` in 16 lanes: clamp (NaN → 0), `x·(255/256) + 2^15`,
@@ -122,26 +194,26 @@ fn depth_pass(func: DepthFunc, live: __mmask16, z: __m512i, old: __m512i) -> __m
     }
 }
 
-/// The depth test of the lanes `live` at the lanes' pixel centres against the stored depths
-/// `old`: the lanes that pass, and the depths to store there.
+/// The depth test of the lanes `live`, their depth plane's values `z`, against the stored
+/// depths `old`: the lanes that pass, and the depths to store there.
 #[inline]
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-fn depth_stage(w: &WideShader, d: WideDepth, xs: __m512, ys: __m512, old: __m512i, live: __mmask16) -> (__mmask16, __m512i) {
-    let z = depth_to_unorm(plane(w.s, Z, xs, ys), d.z24);
+fn depth_stage(d: WideDepth, z: __m512, old: __m512i, live: __mmask16) -> (__mmask16, __m512i) {
+    let z = depth_to_unorm(z, d.z24);
     (depth_pass(d.func, live, z, old), z)
 }
 
-/// The packed colours (RGBA8) of the fragments at the lanes' pixel centres: per channel the
-/// perspective-correct plane value times `1/w`, plus the colour-sum bias times `1/w`.
+/// The packed colours (RGBA8) of the fragments at the lanes' pixel centres, from the lanes'
+/// planes (`lanes`): per channel the perspective-correct plane value times `1/w`, plus the
+/// colour-sum bias times `1/w`; or the constant colour.
 #[inline]
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
-fn colors(w: &WideShader, xs: __m512, ys: __m512) -> __m512i {
+fn colors(w: &WideShader, lanes: &impl LanePlanes, xs: __m512, ys: __m512) -> __m512i {
     match w.color {
-        WideColor::Constant(c) => _mm512_set1_epi32(c as i32),
+        WideColor::Constant(c) => lanes.constant(c),
         WideColor::Perspective(bias) => {
-            let s = w.s;
-            let oow = _mm512_div_ps(_mm512_set1_ps(1.0), plane(s, W, xs, ys));
-            let mut c = [0, 1, 2, 3].map(|ch| _mm512_mul_ps(plane(s, COLOR + ch, xs, ys), oow));
+            let oow = _mm512_div_ps(_mm512_set1_ps(1.0), lanes.plane(W, xs, ys));
+            let mut c = [0, 1, 2, 3].map(|ch| _mm512_mul_ps(lanes.plane(COLOR + ch, xs, ys), oow));
             if let Some(bias) = bias {
                 let term = _mm512_mul_ps(_mm512_set1_ps(bias), oow);
                 for v in &mut c[..3] {
@@ -169,8 +241,9 @@ fn masked_color(w: &WideShader, src: __m512i, old: impl FnOnce() -> __m512i) -> 
     _mm512_or_si512(_mm512_and_si512(src, mask), _mm512_andnot_si512(mask, old()))
 }
 
-/// The fragment stage of the lanes `live` at pixel centres `xs`, `ys`: the depth test and
-/// depth write as `depth` says, then the colours through the colour mask. The lanes' pixels
+/// The fragment stage of the lanes `live` at pixel centres `xs`, `ys`, their attribute planes
+/// and constant colour from `lanes`: the depth test and depth write as `depth` says, then
+/// the colours through the colour mask. The lanes' pixels
 /// are read by `load` and written by `store` (only the lanes of their mask), given the base
 /// pointer of the band's depth values or of its colours (both slices have the same layout).
 ///
@@ -183,6 +256,7 @@ fn masked_color(w: &WideShader, src: __m512i, old: impl FnOnce() -> __m512i) -> 
 pub(crate) unsafe fn shade_lanes(
     t: &mut BandTarget,
     w: &WideShader,
+    lanes: &impl LanePlanes,
     depth: Option<WideDepth>,
     xs: __m512,
     ys: __m512,
@@ -192,7 +266,7 @@ pub(crate) unsafe fn shade_lanes(
 ) {
     if let Some(d) = depth {
         let base = t.depth.as_mut_ptr().cast::<i32>();
-        let (passed, z) = depth_stage(w, d, xs, ys, load(base, live), live);
+        let (passed, z) = depth_stage(d, lanes.plane(Z, xs, ys), load(base, live), live);
         live = passed;
         if d.write {
             store(base, z, live);
@@ -202,7 +276,7 @@ pub(crate) unsafe fn shade_lanes(
         }
     }
     let base = t.color.as_mut_ptr().cast::<i32>();
-    let new = masked_color(w, colors(w, xs, ys), || load(base, live));
+    let new = masked_color(w, colors(w, lanes, xs, ys), || load(base, live));
     store(base, new, live);
 }
 
@@ -226,6 +300,7 @@ pub(crate) unsafe fn shade_row16(t: &mut BandTarget, w: &WideShader, i: usize, x
         shade_lanes(
             t,
             w,
+            &OnePrimitive(w.s.ip),
             w.depth,
             xs,
             ys,

@@ -82,6 +82,23 @@ impl Shape {
     }
 }
 
+/// Whether a triangle is drawn together with its neighbour in the scene (see
+/// [`crate::Scene`]'s pairing of small triangles): the first of a pair carries both boxes'
+/// union and is binned for both, the second is not binned.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum PairRole {
+    Alone,
+    /// The next operation is the second triangle of the pair.
+    First,
+    Second,
+}
+
+/// Widest union of two boxes (pixels) whose triangles are paired.
+#[cfg(target_arch = "x86_64")]
+const PAIR_WIDTH: i32 = crate::small_block::BLOCK_WIDTH;
+#[cfg(not(target_arch = "x86_64"))]
+const PAIR_WIDTH: i32 = 0;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum ColorKind {
     Constant,
@@ -107,6 +124,7 @@ enum ColorKind {
 pub(crate) struct Prim {
     pub shape: Shape,
     color_kind: ColorKind,
+    pub pair: PairRole,
     /// Index into the scene's deduplicated fragment states.
     pub state: u32,
     /// Covered pixels lie inside this box (clipped at the left and top; the tiles clip it to
@@ -127,7 +145,37 @@ impl Prim {
             PrimColor::Smooth(SumTerm::Zero { bias }) => (ColorKind::SmoothZeroSum, bias.to_bits()),
             PrimColor::Smooth(SumTerm::Planes) => (ColorKind::SmoothPlanesSum, 0),
         };
-        Prim { shape, color_kind, state, bbox, color_bits, xy, interp }
+        Prim { shape, color_kind, pair: PairRole::Alone, state, bbox, color_bits, xy, interp }
+    }
+
+    /// Whether triangle `next` (set up right after this one) may be drawn with it as a pair:
+    /// both triangles drawn alone, with one fragment state and the same colour source but
+    /// for a constant colour's value (no secondary-colour planes follow either), their boxes
+    /// together at most [`crate::small_block::BLOCK_WIDTH`] pixels wide.
+    #[inline(always)]
+    pub(crate) fn pairs_with(&self, next: &Prim) -> bool {
+        let same_color = match (self.color_kind, next.color_kind) {
+            (ColorKind::Constant, ColorKind::Constant) | (ColorKind::SmoothNoSum, ColorKind::SmoothNoSum) => true,
+            (ColorKind::SmoothZeroSum, ColorKind::SmoothZeroSum) => self.color_bits == next.color_bits,
+            _ => false,
+        };
+        let (x0, x1) = (self.bbox.x0.min(next.bbox.x0), self.bbox.x1.max(next.bbox.x1));
+        (self.shape == Shape::Triangle)
+            & (next.shape == Shape::Triangle)
+            & (self.pair == PairRole::Alone)
+            & (self.state == next.state)
+            & same_color
+            & (x1 - x0 < PAIR_WIDTH)
+    }
+
+    /// Make this triangle the first of a pair with the next one, whose box is `next` (see
+    /// [`Prim::pairs_with`]; the next one's role is then [`PairRole::Second`]): its box
+    /// becomes both boxes' union.
+    #[inline(always)]
+    pub(crate) fn pair_first(&mut self, next: Rect) {
+        let a = self.bbox;
+        self.bbox = Rect { x0: a.x0.min(next.x0), y0: a.y0.min(next.y0), x1: a.x1.max(next.x1), y1: a.y1.max(next.y1) };
+        self.pair = PairRole::First;
     }
 
     #[inline(always)]
@@ -199,4 +247,43 @@ pub(crate) enum Op {
     Deferred(DeferredTriangle),
     /// A command that draws nothing.
     Nothing,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn triangle(x0: i32, x1: i32, state: u32, color: PrimColor) -> Prim {
+        let bbox = Rect { x0, y0: 5, x1, y1: 9 };
+        Prim::new(Shape::Triangle, [[0; 2]; 3], bbox, Interp::constant([0.0; 6]), state, color)
+    }
+
+    /// Two triangles pair when drawn alone with one state and one colour source (constant
+    /// colours of any value; a colour-sum bias only if equal), their boxes' union at most
+    /// 16 pixels wide; the first then carries the union.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn pairing_rules() {
+        let smooth = PrimColor::Smooth(SumTerm::None);
+        let a = triangle(10, 17, 2, smooth);
+        assert!(a.pairs_with(&triangle(14, 25, 2, smooth)), "union 16 wide");
+        assert!(!a.pairs_with(&triangle(14, 26, 2, smooth)), "union 17 wide");
+        assert!(!a.pairs_with(&triangle(10, 17, 3, smooth)), "another state");
+        assert!(!a.pairs_with(&triangle(10, 17, 2, PrimColor::Constant(7))), "another colour source");
+        assert!(triangle(10, 17, 2, PrimColor::Constant(5)).pairs_with(&triangle(10, 17, 2, PrimColor::Constant(7))));
+        let bias = |b: f32| PrimColor::Smooth(SumTerm::Zero { bias: b });
+        assert!(triangle(10, 17, 2, bias(0.0)).pairs_with(&triangle(10, 17, 2, bias(0.0))));
+        assert!(!triangle(10, 17, 2, bias(0.0)).pairs_with(&triangle(10, 17, 2, bias(f32::NAN))));
+        assert!(!a.pairs_with(&triangle(10, 17, 2, PrimColor::Smooth(SumTerm::Planes))), "secondary planes follow");
+        let mut line = triangle(10, 17, 2, smooth);
+        line.shape = Shape::LineXMajor;
+        assert!(!a.pairs_with(&line) && !line.pairs_with(&a), "lines");
+
+        let (mut first, mut second) = (a, triangle(12, 20, 2, smooth));
+        second.bbox.y1 = 30;
+        first.pair_first(second.bbox);
+        assert_eq!((first.pair, first.bbox), (PairRole::First, Rect { x0: 10, y0: 5, x1: 20, y1: 30 }));
+        second.pair = PairRole::Second;
+        assert!(!first.pairs_with(&a) && !second.pairs_with(&a), "each triangle is in one pair at most");
+    }
 }

@@ -4,7 +4,7 @@ use crate::bins::{Bins, TILE_HEIGHT};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
 use crate::command::{Command, SetupVertex, triangle_flat_color, triangle_needs_secondary};
-use crate::prim::{ClearOp, DeferredTriangle, Op, Prim};
+use crate::prim::{ClearOp, DeferredTriangle, Op, PairRole, Prim};
 use crate::span::{BandTarget, StateShader, run_tile};
 use crate::{FragmentState, RasterVertex, ScissorBox};
 use glimmer_framebuffer::Framebuffer;
@@ -29,6 +29,23 @@ pub struct Scene {
     deferring: bool,
     /// Whether the CPU has AVX2 and FMA, for [`Scene::triangle`].
     avx2_fma: Avx2Fma,
+    /// Whether small triangles set up one after the other are paired (see [`Pairing`]).
+    pairing: Pairing,
+}
+
+/// Whether the scene pairs each small triangle with the one set up after it, when both are
+/// drawn with one fragment state and fit one box at most 16 pixels wide (`Prim::pairs_with`):
+/// the pair is binned once, visits each tile it touches once, and the AVX-512 block kernel
+/// shades each of its 4×4 blocks once for both (the two halves of a quad of a strip fill
+/// the same blocks). Only where the CPU has AVX-512 (elsewhere the two would be drawn one
+/// after the other, the first within the pair's box).
+#[derive(Debug, Clone, Copy)]
+struct Pairing(bool);
+
+impl Default for Pairing {
+    fn default() -> Self {
+        Pairing(crate::span::avx512_kernels_detected())
+    }
 }
 
 /// Whether the CPU has AVX2 and FMA, detected when a scene is made: a field's test per
@@ -144,6 +161,9 @@ impl Scene {
             // A triangle that covers nothing stores nothing (nothing reads its place).
             if let Some(prim) = setup_plain_triangle(&v, &self.states, index, color) {
                 self.ops.push(Op::Prim(prim));
+                if self.pairing.0 {
+                    pair_last_two(&mut self.ops);
+                }
             }
             return;
         }
@@ -269,8 +289,39 @@ impl Scene {
         self.shaders.clear();
         self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, geom.depth_bits)));
         let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
-        for (index, op) in self.ops.iter_mut().enumerate() {
-            match op {
+        let pairing = self.pairing.0;
+        let (ops, bins, shaders, states) = (&mut self.ops, &mut self.bins, &self.shaders[..], &self.states[..]);
+        // A deferred triangle just set up and not binned yet, which the next one may pair
+        // with (as triangles set up as they arrive pair, see `Pairing`).
+        let mut held: Option<usize> = None;
+        for index in 0..ops.len() {
+            if let Op::Deferred(d) = ops[index] {
+                let Some(p) = setup_plain_triangle(&d.v, states, d.state, d.color) else {
+                    ops[index] = Op::Nothing;
+                    if let Some(h) = held.take() {
+                        bin_op(bins, shaders, h, &ops[h]);
+                    }
+                    continue;
+                };
+                ops[index] = Op::Prim(p);
+                match held.take() {
+                    Some(h) => {
+                        if pairing {
+                            pair_last_two(&mut ops[..=index]);
+                        }
+                        bin_op(bins, shaders, h, &ops[h]);
+                        if !matches!(&ops[index], Op::Prim(p) if p.pair == PairRole::Second) {
+                            held = Some(index);
+                        }
+                    }
+                    None => held = Some(index),
+                }
+                continue;
+            }
+            if let Some(h) = held.take() {
+                bin_op(bins, shaders, h, &ops[h]);
+            }
+            match &mut ops[index] {
                 Op::Clear(c) => {
                     let rect = match c.scissor {
                         None => Some(full),
@@ -278,20 +329,14 @@ impl Scene {
                     };
                     if let Some(rect) = rect {
                         c.rect = rect;
-                        self.bins.add(index as u32, rect);
+                        bins.add(index as u32, rect);
                     }
                 }
-                // Only binned: the tiles clip the box again (the op stays unwritten).
-                Op::Prim(p) => bin_prim(&mut self.bins, &self.shaders, index, p),
-                Op::Deferred(d) => match setup_plain_triangle(&d.v, &self.states, d.state, d.color) {
-                    Some(p) => {
-                        *op = Op::Prim(p);
-                        bin_prim(&mut self.bins, &self.shaders, index, &p);
-                    }
-                    None => *op = Op::Nothing,
-                },
-                Op::Secondary(_) | Op::Nothing => {}
+                op => bin_op(bins, shaders, index, op),
             }
+        }
+        if let Some(h) = held {
+            bin_op(bins, shaders, h, &ops[h]);
         }
     }
 
@@ -360,6 +405,32 @@ impl Scene {
 #[cfg(test)]
 pub(crate) fn setup_command(commands: &[Command], i: usize, states: &[FragmentState]) -> Op {
     setup_one(&commands[i], i.checked_sub(1).map(|j| &commands[j]), states)
+}
+
+/// Pair the last two operations of `ops` if both are triangles [`Prim::pairs_with`] says
+/// may be drawn as a pair (see [`Pairing`]).
+///
+/// (On the stored records: deciding before the second is stored made setup build it on the
+/// stack and copy it, the copy's wide loads waiting on the narrow stores that built it.)
+#[inline(always)]
+fn pair_last_two(ops: &mut [Op]) {
+    if let [.., Op::Prim(first), Op::Prim(second)] = ops
+        && first.pairs_with(second)
+    {
+        first.pair_first(second.bbox);
+        second.pair = PairRole::Second;
+    }
+}
+
+/// Bin operation `index`, `op`, a primitive (or nothing to bin; clears are binned by the
+/// caller). The tiles clip the box again (the op stays unwritten); the second triangle of a
+/// pair is drawn with the first, which is binned for both.
+#[inline(always)]
+fn bin_op(bins: &mut Bins, shaders: &[StateShader], index: usize, op: &Op) {
+    match op {
+        Op::Prim(p) if p.pair != PairRole::Second => bin_prim(bins, shaders, index, p),
+        _ => {}
+    }
 }
 
 /// Bin primitive `p`, operation `index`, in the tiles its box covers within its state's
@@ -439,7 +510,8 @@ mod tests {
     use crate::bins::TILE_WIDTH_LOG2;
     use crate::test_rng::xorshift;
     use glam::Vec4;
-    use glimmer_state::BlendFactor;
+    use crate::ScissorBox;
+    use glimmer_state::{BlendFactor, DepthFunc};
 
     /// The AVX2 builds of setup (`triangle_avx2`, and `prepare_for_avx2` for deferred
     /// triangles) draw what the baseline builds draw: random triangles from under a pixel to
@@ -484,6 +556,91 @@ mod tests {
             let baseline = draw(false, defer);
             assert!(baseline.color().iter().filter(|p| **p != baseline.color()[0]).count() > 10_000, "the scene draws something");
             assert!(draw(true, defer) == baseline, "deferred {defer}: the AVX2 setup's image differs");
+        }
+    }
+
+    /// Triangles drawn in pairs (see `Pairing`) give the pixels they give drawn one by one:
+    /// strips of small quads (two triangles sharing an edge, the usual pair), triangles
+    /// drawn twice and bow-ties (pairs whose triangles overlap), quads across tile edges,
+    /// at the framebuffer's right edge and through a scissor box, flat (different constant
+    /// colours) and smooth, with colour sum of zero secondary colours, depth functions
+    /// compiled on their own and not, depth writes off, colour masks and blending (the
+    /// kernel declines, the pair is drawn one triangle after the other), set up as they
+    /// arrive and when binned.
+    #[test]
+    fn pairs_draw_what_single_triangles_draw() {
+        let mut rnd = xorshift(0x9a17_e5c3);
+        let (w, h) = (150, 140);
+        let vertex = |rnd: &mut dyn FnMut() -> f32, x: f32, y: f32| RasterVertex {
+            position: Vec4::new(x, y, rnd(), 0.5 + rnd()),
+            primary: Vec4::new(rnd(), rnd(), rnd(), rnd()),
+            secondary: Vec4::ZERO,
+        };
+        let mut tris: Vec<[RasterVertex; 3]> = Vec::new();
+        for k in 0..2500 {
+            // A quad of 2–12 pixels somewhere (some at the right edge, some across the tile
+            // edge at x = 32 and y = 64), split along a diagonal as a quad strip's is.
+            let size = 2.0 + 10.0 * rnd();
+            let (x, y) = match k % 10 {
+                0 => (w as f32 - size * rnd(), rnd() * h as f32),
+                1 => (32.0 - size * rnd(), 64.0 - size * rnd()),
+                _ => (rnd() * w as f32, rnd() * h as f32),
+            };
+            let mut corner = |dx: f32, dy: f32| {
+                let (jx, jy) = (rnd() - 0.5, rnd() - 0.5);
+                vertex(&mut rnd, x + dx * size + jx, y + dy * size + jy)
+            };
+            let (a, b, c, d) = (corner(0.0, 0.0), corner(1.0, 0.0), corner(0.0, 1.0), corner(1.0, 1.0));
+            match k % 7 {
+                // The same triangle twice, and a bow-tie: the pair's triangles overlap.
+                0 => tris.extend([[a, b, d], [a, b, d]]),
+                1 => tris.extend([[a, b, c], [a, d, b]]),
+                _ => tris.extend([[a, b, d], [a, d, c]]),
+            }
+        }
+        let states: Vec<FragmentState> = (0..8)
+            .map(|i| FragmentState {
+                depth_test: i != 3,
+                depth_func: [DepthFunc::Less, DepthFunc::Lequal, DepthFunc::Gequal, DepthFunc::Less][i % 4],
+                depth_write: i != 5,
+                blend: (i == 6).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                color_mask: if i == 4 { [true, false, true, true] } else { [true; 4] },
+                color_sum: i == 2,
+                flat: i == 1 || i == 7,
+                scissor: (i == 7).then_some(ScissorBox { x: 10, y: 20, width: 100, height: 90 }),
+            })
+            .collect();
+        let draw = |pairing: bool, defer: bool| {
+            let mut s = Scene::new();
+            s.pairing = Pairing(pairing);
+            s.clear(Some([0.1, 0.2, 0.3, 0.4]), Some(1.0), [true; 4], None);
+            for (i, v) in tris.iter().enumerate() {
+                // Runs of one state (pairs form within a run), deferred or not by turns.
+                if i % 200 == 0 {
+                    s.defer_setup(defer && (i / 200) % 2 == 0);
+                }
+                s.triangle(&states[(i / 50) % states.len()], *v);
+            }
+            let mut fb = Framebuffer::new(w, h, 24).unwrap();
+            s.prepare(&fb);
+            let pairs = s.ops.iter().filter(|op| matches!(op, Op::Prim(p) if p.pair == PairRole::Second)).count();
+            s.execute(&mut fb);
+            s.finish();
+            (fb, pairs)
+        };
+        let mut counts = Vec::new();
+        for defer in [false, true] {
+            let (single, none) = draw(false, defer);
+            assert_eq!(none, 0);
+            assert!(single.color().iter().filter(|p| **p != single.color()[0]).count() > 10_000, "the scene draws something");
+            let (paired, pairs) = draw(true, defer);
+            assert!(paired == single, "deferred {defer}: pairs draw other pixels");
+            counts.push(pairs);
+        }
+        // (Of the 5,000 triangles, those whose quad is at most 16 pixels wide pair, set up
+        // as they arrive or when binned alike.)
+        if crate::span::avx512_kernels_detected() {
+            assert!(counts[0] > 1500 && counts[1] == counts[0], "pairs {counts:?}");
         }
     }
 

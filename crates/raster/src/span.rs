@@ -12,7 +12,7 @@ use crate::FragmentState;
 use crate::fixed::{Plane, Rect, floor_div_by};
 use crate::fragment::{clear_depth_to_unorm, color_to_unorm8_bits, depth_to_unorm};
 use crate::interp::{COLOR, HardFma, Interp, MulAdd, Planes, SecondaryPlanes, SoftFma, W, Z};
-use crate::prim::{ClearOp, Op, Prim, PrimColor, Shape, SumTerm};
+use crate::prim::{ClearOp, Op, PairRole, Prim, PrimColor, Shape, SumTerm};
 use glimmer_state::{BlendFactor, DepthFunc};
 use multiversion::multiversion;
 use multiversion::target::target_cfg_f;
@@ -175,6 +175,14 @@ fn avx512_detected() -> bool {
         && std::arch::is_x86_feature_detected!("avx512bw")
 }
 
+/// Whether [`Kernels::fastest`] are the AVX-512 ones.
+pub(crate) fn avx512_kernels_detected() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    return matches!(Kernels::fastest(), Kernels::Avx512(..));
+    #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
 /// Whether the CPU has AVX2 and FMA, what every AVX2 build in this crate needs (the standard
 /// library caches the test).
 #[inline]
@@ -199,6 +207,13 @@ fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &
             Op::Prim(p) => {
                 let sh = &shaders[p.state as usize];
                 let Some(r) = intersect(rect, p.bbox).and_then(|r| intersect(r, sh.clip)) else { continue };
+                debug_assert!(p.pair != PairRole::Second, "the second of a pair is not binned");
+                if p.pair == PairRole::First
+                    && let Some(Op::Prim(q)) = ops.get(i + 1)
+                {
+                    draw_pair::<A>(t, rect, r, [p, q], sh, kernels);
+                    continue;
+                }
                 let secondary = match (p.color(), ops.get(i + 1)) {
                     (PrimColor::Smooth(SumTerm::Planes), Some(Op::Secondary(s))) => Some(s),
                     _ => None,
@@ -284,6 +299,43 @@ pub(crate) struct PrimShader<'p> {
 /// Widest box (in pixels) drawn by [`draw_small`].
 const SMALL_WIDTH: i32 = 8;
 
+/// The span shader of `prim` drawn with `sh` into `t`.
+#[inline(always)]
+fn prim_shader<'p>(t: &BandTarget, prim: &'p Prim, sh: &StateShader, secondary: Option<&'p SecondaryPlanes>) -> PrimShader<'p> {
+    let color = match prim.color() {
+        PrimColor::Constant(c) => SpanColor::Constant(c),
+        PrimColor::Smooth(SumTerm::None) => SpanColor::Perspective(Sum::None),
+        PrimColor::Smooth(SumTerm::Zero { bias }) => SpanColor::Perspective(Sum::Bias(bias)),
+        PrimColor::Smooth(SumTerm::Planes) => SpanColor::Perspective(secondary.map_or(Sum::None, Sum::Planes)),
+    };
+    let depth = sh.depth.filter(|_| !t.depth.is_empty());
+    PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, blend: sh.blend, mask: sh.mask }
+}
+
+/// Rasterize a pair of triangles (`pair[0]` the first, whose box is both boxes' union; see
+/// [`crate::Scene`]'s pairing) within `r` (the tile `tile` ∩ that box ∩ the state's clip):
+/// together by the AVX-512 pair kernel where it applies, else one after the other.
+#[inline(always)]
+fn draw_pair<A: MulAdd>(t: &mut BandTarget, tile: Rect, r: Rect, pair: [&Prim; 2], sh: &StateShader, kernels: Kernels) {
+    #[cfg(target_arch = "x86_64")]
+    if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
+        // SAFETY: both tokens exist only where the CPU has AVX2, FMA and AVX-512 F, VL, DQ
+        // and BW.
+        && let Some(first) = unsafe { crate::small_block::small_triangle_edges(r, &pair[0].xy) }
+        && let Some(second) = unsafe { crate::small_block::small_triangle_edges(r, &pair[1].xy) }
+        && unsafe {
+            crate::avx512_block::draw_pair_blocks(t, r, [&first, &second], [&prim_shader(t, pair[0], sh, None), &prim_shader(t, pair[1], sh, None)])
+        }
+    {
+        return;
+    }
+    // The first within the union (its own pixels all lie there), the second within its box.
+    draw_prim::<A>(t, r, pair[0], sh, None, kernels);
+    if let Some(r) = intersect(tile, pair[1].bbox).and_then(|r| intersect(r, sh.clip)) {
+        draw_prim::<A>(t, r, pair[1], sh, None, kernels);
+    }
+}
+
 /// Rasterize `prim` within `r` (the tile ∩ its box ∩ the state's clip rectangle).
 #[inline(always)]
 fn draw_prim<A: MulAdd>(
@@ -294,14 +346,7 @@ fn draw_prim<A: MulAdd>(
     secondary: Option<&SecondaryPlanes>,
     kernels: Kernels,
 ) {
-    let color = match prim.color() {
-        PrimColor::Constant(c) => SpanColor::Constant(c),
-        PrimColor::Smooth(SumTerm::None) => SpanColor::Perspective(Sum::None),
-        PrimColor::Smooth(SumTerm::Zero { bias }) => SpanColor::Perspective(Sum::Bias(bias)),
-        PrimColor::Smooth(SumTerm::Planes) => SpanColor::Perspective(secondary.map_or(Sum::None, Sum::Planes)),
-    };
-    let depth = sh.depth.filter(|_| !t.depth.is_empty());
-    let shader = PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, blend: sh.blend, mask: sh.mask };
+    let shader = prim_shader(t, prim, sh, secondary);
     // Triangles have 3 edges, lines 4, points none (their box is the coverage): a fixed
     // count keeps the edges in registers.
     match prim.shape {
