@@ -27,6 +27,8 @@ pub struct Scene {
     shaders: Vec<StateShader>,
     /// Store plain triangles before setup ([`Scene::defer_setup`]).
     deferring: bool,
+    /// The triangles stored before setup, in the order of their [`Op::Deferred`].
+    deferred: Vec<DeferredTriangle>,
     /// Whether the CPU has AVX2 and FMA, for [`Scene::triangle`].
     avx2_fma: Avx2Fma,
     /// Whether small triangles set up one after the other are paired (see [`Pairing`]).
@@ -152,12 +154,16 @@ impl Scene {
             // field, read back in 16-byte loads that cannot be forwarded from those stores),
             // and with a `Command` built first, setup waited on its stores to the stack.
             let color = triangle_flat_color(state, v);
-            let v = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1]), SetupVertex::from(&v[2])];
             if self.deferring {
-                let op = Op::Deferred(DeferredTriangle { state: index, color, v });
-                self.ops.push(op);
+                let v = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1]), SetupVertex::from(&v[2])];
+                // (Kept apart from the operations: built as an `Op` variant, the record went
+                // through the stack, its copy's 32-byte loads waiting on the stores that
+                // built it.)
+                self.ops.push(Op::Deferred(self.deferred.len() as u32));
+                self.deferred.push(DeferredTriangle { state: index, color, v });
                 return;
             }
+            let v = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1]), SetupVertex::from(&v[2])];
             // A triangle that covers nothing stores nothing (nothing reads its place).
             if let Some(prim) = setup_plain_triangle(&v, &self.states, index, color) {
                 self.ops.push(Op::Prim(prim));
@@ -290,12 +296,13 @@ impl Scene {
         self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, geom.depth_bits)));
         let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
         let pairing = self.pairing.0;
-        let (ops, bins, shaders, states) = (&mut self.ops, &mut self.bins, &self.shaders[..], &self.states[..]);
+        let (ops, bins, shaders, states, deferred) = (&mut self.ops, &mut self.bins, &self.shaders[..], &self.states[..], &self.deferred[..]);
         // A deferred triangle just set up and not binned yet, which the next one may pair
         // with (as triangles set up as they arrive pair, see `Pairing`).
         let mut held: Option<usize> = None;
         for index in 0..ops.len() {
-            if let Op::Deferred(d) = ops[index] {
+            if let Op::Deferred(k) = ops[index] {
+                let d = &deferred[k as usize];
                 let Some(p) = setup_plain_triangle(&d.v, states, d.state, d.color) else {
                     ops[index] = Op::Nothing;
                     if let Some(h) = held.take() {
@@ -343,6 +350,7 @@ impl Scene {
     pub(crate) fn finish(&mut self) {
         self.states.clear();
         self.ops.clear();
+        self.deferred.clear();
     }
 
     /// Rasterize: one task per band of 64 rasterizer rows (a row of tiles); within a band,
