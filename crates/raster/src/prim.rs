@@ -242,9 +242,9 @@ pub(crate) enum Op {
     Prim(Prim),
     /// The secondary-colour planes of the preceding primitive ([`SumTerm::Planes`]); not binned.
     Secondary(SecondaryPlanes),
-    /// A triangle not set up yet, the scene's deferred triangle of this index; binning
-    /// replaces it with its [`Op::Prim`] (or [`Op::Nothing`]), so the tiles never see one.
-    Deferred(u32),
+    /// A triangle not set up yet; binning replaces it with its [`Op::Prim`] (or
+    /// [`Op::Nothing`]), so the tiles never see one.
+    Deferred(DeferredTriangle),
     /// A command that draws nothing.
     Nothing,
 }

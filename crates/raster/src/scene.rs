@@ -27,8 +27,6 @@ pub struct Scene {
     shaders: Vec<StateShader>,
     /// Store plain triangles before setup ([`Scene::defer_setup`]).
     deferring: bool,
-    /// The triangles stored before setup, in the order of their [`Op::Deferred`].
-    deferred: Vec<DeferredTriangle>,
     /// Whether the CPU has AVX2 and FMA, for [`Scene::triangle`].
     avx2_fma: Avx2Fma,
     /// Whether small triangles set up one after the other are paired (see [`Pairing`]).
@@ -155,12 +153,10 @@ impl Scene {
             // and with a `Command` built first, setup waited on its stores to the stack.
             let color = triangle_flat_color(state, v);
             if self.deferring {
+                // (The vertices made on this path alone: made once for both paths, they went
+                // through the stack, and the record's copy from there waited on the stores.)
                 let v = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1]), SetupVertex::from(&v[2])];
-                // (Kept apart from the operations: built as an `Op` variant, the record went
-                // through the stack, its copy's 32-byte loads waiting on the stores that
-                // built it.)
-                self.ops.push(Op::Deferred(self.deferred.len() as u32));
-                self.deferred.push(DeferredTriangle { state: index, color, v });
+                self.ops.push(Op::Deferred(DeferredTriangle { state: index, color, v }));
                 return;
             }
             let v = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1]), SetupVertex::from(&v[2])];
@@ -296,13 +292,12 @@ impl Scene {
         self.shaders.extend(self.states.iter().map(|st| StateShader::new(st, w, h, geom.depth_bits)));
         let full = Rect { x0: 0, y0: 0, x1: w - 1, y1: h - 1 };
         let pairing = self.pairing.0;
-        let (ops, bins, shaders, states, deferred) = (&mut self.ops, &mut self.bins, &self.shaders[..], &self.states[..], &self.deferred[..]);
+        let (ops, bins, shaders, states) = (&mut self.ops, &mut self.bins, &self.shaders[..], &self.states[..]);
         // A deferred triangle just set up and not binned yet, which the next one may pair
         // with (as triangles set up as they arrive pair, see `Pairing`).
         let mut held: Option<usize> = None;
         for index in 0..ops.len() {
-            if let Op::Deferred(k) = ops[index] {
-                let d = &deferred[k as usize];
+            if let Op::Deferred(d) = ops[index] {
                 let Some(p) = setup_plain_triangle(&d.v, states, d.state, d.color) else {
                     ops[index] = Op::Nothing;
                     if let Some(h) = held.take() {
@@ -350,7 +345,6 @@ impl Scene {
     pub(crate) fn finish(&mut self) {
         self.states.clear();
         self.ops.clear();
-        self.deferred.clear();
     }
 
     /// Rasterize: one task per band of 64 rasterizer rows (a row of tiles); within a band,
