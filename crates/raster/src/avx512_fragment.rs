@@ -96,13 +96,22 @@ impl<'s> WideShader<'s> {
 /// Where the lanes being shaded take their attribute planes and constant colour from: one
 /// primitive ([`OnePrimitive`]), or each lane from one of a pair ([`TwoPrimitives`]).
 ///
-/// The methods are unsafe only in that the CPU must have the features the callers are
-/// compiled for (AVX-512 F, VL, DQ, BW, AVX2 and FMA); they are always inlined into them.
+/// The methods are always inlined into their callers, this module's functions compiled for
+/// AVX-512 (trait methods cannot carry the target features themselves).
+///
+/// # Safety
+/// The methods may be called only where the CPU has AVX-512 F, VL, DQ and BW, AVX2 and FMA.
 pub(crate) trait LanePlanes {
     /// Attribute plane `k` at the lanes' pixel centres: `fma(dady, y, fma(dadx, x, a0))`.
-    fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512;
+    ///
+    /// # Safety
+    /// See the trait.
+    unsafe fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512;
     /// The packed constant colour of the lanes, `c` that of the shader they are shaded with.
-    fn constant(&self, c: u32) -> __m512i;
+    ///
+    /// # Safety
+    /// See the trait.
+    unsafe fn constant(&self, c: u32) -> __m512i;
 }
 
 /// Every lane's planes are one primitive's.
@@ -110,14 +119,14 @@ pub(crate) struct OnePrimitive<'p>(pub &'p Interp);
 
 impl LanePlanes for OnePrimitive<'_> {
     #[inline(always)]
-    fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512 {
+    unsafe fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512 {
         let ip = self.0;
-        // SAFETY: only inlined into code compiled with AVX-512 F (see the trait).
+        // SAFETY: the CPU has AVX-512 F (the caller's promise).
         unsafe { _mm512_fmadd_ps(_mm512_set1_ps(ip.dady[k]), ys, _mm512_fmadd_ps(_mm512_set1_ps(ip.dadx[k]), xs, _mm512_set1_ps(ip.a0[k]))) }
     }
 
     #[inline(always)]
-    fn constant(&self, c: u32) -> __m512i {
+    unsafe fn constant(&self, c: u32) -> __m512i {
         // SAFETY: as above.
         unsafe { _mm512_set1_epi32(c as i32) }
     }
@@ -135,17 +144,19 @@ pub(crate) struct TwoPrimitives<'p> {
 
 impl LanePlanes for TwoPrimitives<'_> {
     #[inline(always)]
-    fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512 {
+    unsafe fn plane(&self, k: usize, xs: __m512, ys: __m512) -> __m512 {
         // Both planes, then each lane's (selecting the coefficients instead took three
         // blends of two broadcasts each, where the fused multiply-adds take their broadcast
         // operands from memory).
-        let (a, b) = (OnePrimitive(self.first).plane(k, xs, ys), OnePrimitive(self.second).plane(k, xs, ys));
-        // SAFETY: only inlined into code compiled with AVX-512 F (see the trait).
-        unsafe { _mm512_mask_blend_ps(self.second_lanes, a, b) }
+        // SAFETY: the CPU has AVX-512 F (the caller's promise).
+        unsafe {
+            let (a, b) = (OnePrimitive(self.first).plane(k, xs, ys), OnePrimitive(self.second).plane(k, xs, ys));
+            _mm512_mask_blend_ps(self.second_lanes, a, b)
+        }
     }
 
     #[inline(always)]
-    fn constant(&self, _: u32) -> __m512i {
+    unsafe fn constant(&self, _: u32) -> __m512i {
         // SAFETY: as above.
         unsafe { _mm512_mask_blend_epi32(self.second_lanes, _mm512_set1_epi32(self.constants.0 as i32), _mm512_set1_epi32(self.constants.1 as i32)) }
     }
@@ -210,10 +221,12 @@ fn depth_stage(d: WideDepth, z: __m512, old: __m512i, live: __mmask16) -> (__mma
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
 fn colors(w: &WideShader, lanes: &impl LanePlanes, xs: __m512, ys: __m512) -> __m512i {
     match w.color {
-        WideColor::Constant(c) => lanes.constant(c),
+        // SAFETY (the planes' and constant's): this function is compiled for the CPU features
+        // they need, and runs only where the CPU has them.
+        WideColor::Constant(c) => unsafe { lanes.constant(c) },
         WideColor::Perspective(bias) => {
-            let oow = _mm512_div_ps(_mm512_set1_ps(1.0), lanes.plane(W, xs, ys));
-            let mut c = [0, 1, 2, 3].map(|ch| _mm512_mul_ps(lanes.plane(COLOR + ch, xs, ys), oow));
+            let oow = _mm512_div_ps(_mm512_set1_ps(1.0), unsafe { lanes.plane(W, xs, ys) });
+            let mut c = [0, 1, 2, 3].map(|ch| _mm512_mul_ps(unsafe { lanes.plane(COLOR + ch, xs, ys) }, oow));
             if let Some(bias) = bias {
                 let term = _mm512_mul_ps(_mm512_set1_ps(bias), oow);
                 for v in &mut c[..3] {
@@ -266,7 +279,8 @@ pub(crate) unsafe fn shade_lanes(
 ) {
     if let Some(d) = depth {
         let base = t.depth.as_mut_ptr().cast::<i32>();
-        let (passed, z) = depth_stage(d, lanes.plane(Z, xs, ys), load(base, live), live);
+        // SAFETY: the CPU has the features (the caller's promise).
+        let (passed, z) = depth_stage(d, unsafe { lanes.plane(Z, xs, ys) }, load(base, live), live);
         live = passed;
         if d.write {
             store(base, z, live);
