@@ -74,7 +74,7 @@ impl Context {
         if self.begin_mode.is_some() {
             self.material_flush.vertex_given();
             let c = &self.state.current;
-            self.batch.push(v, c.normal, c.color, c.edge_flag);
+            self.batch.push(v, c.normal.into(), c.color, c.edge_flag);
         }
     }
 
@@ -108,7 +108,7 @@ impl Context {
     #[inline]
     pub(crate) fn set_current_normal(&mut self, n: Vec3) {
         self.material_flush.attrib_given(false);
-        self.state.current.normal = n;
+        self.state.current.normal = n.into();
     }
 
     fn execute_command(&mut self, cmd: Command) -> GlResult {
@@ -361,7 +361,7 @@ impl Context {
                 self.begin_mode = Some(PrimitiveMode::Quads);
                 self.batch.clear();
                 let c = &self.state.current;
-                let (n, col, e) = (c.normal, c.color, c.edge_flag);
+                let (n, col, e) = (c.normal.into(), c.color, c.edge_flag);
                 for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
                     self.batch.push(Vec4::new(x, y, 0.0, 1.0), n, col, e);
                 }
@@ -468,7 +468,7 @@ impl Context {
         let b = &mut self.batch;
         b.clear();
         b.object.extend_from_slice(&data.positions);
-        fill_attribute(&mut b.normals, data.normals.as_deref(), n, c.normal);
+        fill_attribute(&mut b.normals, data.normals.as_deref(), n, c.normal.into());
         fill_attribute(&mut b.colors, data.colors.as_deref(), n, c.color);
         fill_attribute(&mut b.edge_flags, data.edge_flags.as_deref(), n, c.edge_flag);
         if let Some(secondary) = secondary_colors

@@ -2,9 +2,9 @@
 //!
 //! Each group is a plain value, so glPushAttrib is a copy and glPopAttrib an assignment.
 
+use glam::Vec3A;
 use glimmer_state::{
-    BlendFactor, DepthFunc, Face, FrontFace, LightingState, MatrixMode, PolygonMode, ShadeModel, UserClipPlanes, Vec3,
-    Vec4,
+    BlendFactor, DepthFunc, Face, FrontFace, LightingState, MatrixMode, PolygonMode, ShadeModel, UserClipPlanes, Vec4,
 };
 
 /// CURRENT_BIT: the current vertex attributes (§2.7).
@@ -12,7 +12,11 @@ use glimmer_state::{
 pub struct CurrentAttribs {
     pub color: Vec4,
     pub secondary_color: Vec4,
-    pub normal: Vec3,
+    /// In a 16-byte vector: glNormal3f stores it in one store that glVertex's load of it
+    /// (an immediate-mode vertex takes the current normal) is forwarded from. As a plain Vec3,
+    /// glNormal3f stored x, y and z one by one and the vertex's 8-byte load of x and y could
+    /// not be forwarded from two stores (a stall per vertex: a third of glVertex's samples).
+    pub normal: Vec3A,
     pub index: f32,
     pub edge_flag: bool,
     /// The current texture coordinates of each unit (see `texture_units`).
@@ -25,7 +29,7 @@ impl Default for CurrentAttribs {
         CurrentAttribs {
             color: Vec4::ONE,
             secondary_color: Vec4::new(0.0, 0.0, 0.0, 1.0),
-            normal: Vec3::Z,
+            normal: Vec3A::Z,
             index: 1.0,
             edge_flag: true,
             tex_coords: [Vec4::W; crate::texture_units::MAX_TEXTURE_COORD_UNITS],

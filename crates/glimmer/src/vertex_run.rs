@@ -164,7 +164,7 @@ impl Context {
                 // primitive in call order.
                 Some(indices) if !fresh => {
                     for &i in indices.iter() {
-                        let (p, normal) = run.vertex(i as usize, c.normal);
+                        let (p, normal) = run.vertex(i as usize, c.normal.into());
                         b.object.push(p);
                         b.normals.push(normal);
                     }
@@ -172,7 +172,7 @@ impl Context {
                 }
                 _ => {
                     b.object.extend_from_slice(&run.positions);
-                    b.normals.extend(std::iter::repeat_n(c.normal, run.first_with_normal));
+                    b.normals.extend(std::iter::repeat_n(Vec3::from(c.normal), run.first_with_normal));
                     b.normals.extend_from_slice(&run.normals);
                     if fresh {
                         self.end_indices = run.indices.clone();
@@ -184,7 +184,7 @@ impl Context {
             b.edge_flags.extend(std::iter::repeat_n(c.edge_flag, n));
         }
         if let Some(n) = run.last_normal {
-            self.state.current.normal = n;
+            self.state.current.normal = n.into();
         }
         let _ = self.execute_recording_error(Command::End);
         self.end_indices = None;
