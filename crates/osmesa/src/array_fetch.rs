@@ -28,17 +28,22 @@ pub unsafe fn for_each_element(a: &ArrayPointer, first: usize, count: usize, rul
     let size = (a.size.clamp(1, 4)) as usize;
     let stride = a.byte_stride();
     let base = a.ptr as *const u8;
+    // One loop per component count: with the count a constant, each element is read in one
+    // load and its components stay in registers. (With the count a variable, each element
+    // was copied by a `memcpy` call into a buffer that was then read as one vector: a load
+    // that cannot be forwarded from the copy's narrower stores, half of this function's time
+    // on glDrawElements of 3-float positions and normals.)
     macro_rules! walk {
         ($t:ty, $conv:expr) => {{
             let conv = $conv;
-            let mut v = [0f32; 4];
-            for i in 0..count {
-                // SAFETY: the caller guarantees the element lies in the application's array.
-                let p = unsafe { base.add((first + i) * stride) } as *const $t;
-                for (c, out) in v[..size].iter_mut().enumerate() {
-                    *out = conv(unsafe { std::ptr::read_unaligned(p.add(c)) });
+            // SAFETY: the caller's promise.
+            unsafe {
+                match size {
+                    1 => walk_elements::<$t, 1>(base, stride, first, count, conv, &mut emit),
+                    2 => walk_elements::<$t, 2>(base, stride, first, count, conv, &mut emit),
+                    3 => walk_elements::<$t, 3>(base, stride, first, count, conv, &mut emit),
+                    _ => walk_elements::<$t, 4>(base, stride, first, count, conv, &mut emit),
                 }
-                emit(i, &v[..size]);
             }
         }};
     }
@@ -63,6 +68,31 @@ pub unsafe fn for_each_element(a: &ArrayPointer, first: usize, count: usize, rul
         (gl::UNSIGNED_INT, ArrayNormalized) => walk!(u32, convert::unorm32_fetch),
         (gl::UNSIGNED_INT, _) => walk!(u32, convert::uint_to_float),
         _ => {}
+    }
+}
+
+/// [`for_each_element`]'s loop for elements of `N` components of type `T` from `base`,
+/// `stride` bytes apart.
+///
+/// # Safety
+/// Elements `first..first + count` must be readable (`N` values of `T` each, unaligned).
+#[inline(always)]
+unsafe fn walk_elements<T: Copy, const N: usize>(
+    base: *const u8,
+    stride: usize,
+    first: usize,
+    count: usize,
+    conv: impl Fn(T) -> f32,
+    emit: &mut impl FnMut(usize, &[f32]),
+) {
+    for i in 0..count {
+        // SAFETY: the caller guarantees the element lies in the application's array.
+        let raw = unsafe { std::ptr::read_unaligned(base.add((first + i) * stride) as *const [T; N]) };
+        let mut v = [0f32; 4];
+        for (out, &x) in v.iter_mut().zip(raw.iter()) {
+            *out = conv(x);
+        }
+        emit(i, &v[..N]);
     }
 }
 
