@@ -69,6 +69,9 @@ pub(crate) fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: &E
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
 pub(crate) fn draw_pair_blocks(t: &mut BandTarget, r: Rect, edges: [&EdgeLanes; 2], s: [&PrimShader; 2]) -> bool {
     let (Some(first), Some(second)) = (WideShader::new(s[0]), WideShader::new(s[1])) else { return false };
+    // (The width test and the depth dispatch are `draw_blocks`'; one helper for both took
+    // spheres_8lights to 2× the time: LLVM then inlined the block loops into it and left the
+    // colour stage's per-channel closures out of line.)
     if !first.shades_like(&second) || (r.x0 + 4 * blocks_across(r)) as usize > t.width {
         return false;
     }

@@ -133,6 +133,12 @@ impl Rect {
         let r = Rect { x0: self.x0.max(0), y0: self.y0.max(0), x1: self.x1.min(w - 1), y1: self.y1.min(h - 1) };
         (r.x0 <= r.x1 && r.y0 <= r.y1).then_some(r)
     }
+
+    /// The smallest rectangle holding both.
+    #[inline(always)]
+    pub(crate) fn union(self, b: Rect) -> Rect {
+        Rect { x0: self.x0.min(b.x0), y0: self.y0.min(b.y0), x1: self.x1.max(b.x1), y1: self.y1.max(b.y1) }
+    }
 }
 
 /// [`floor_div_by`] with its own reciprocal.

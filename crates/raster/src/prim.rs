@@ -159,13 +159,13 @@ impl Prim {
             (ColorKind::SmoothZeroSum, ColorKind::SmoothZeroSum) => self.color_bits == next.color_bits,
             _ => false,
         };
-        let (x0, x1) = (self.bbox.x0.min(next.bbox.x0), self.bbox.x1.max(next.bbox.x1));
+        let both = self.bbox.union(next.bbox);
         (self.shape == Shape::Triangle)
             & (next.shape == Shape::Triangle)
             & (self.pair == PairRole::Alone)
             & (self.state == next.state)
             & same_color
-            & (x1 - x0 < PAIR_WIDTH)
+            & (both.x1 - both.x0 < PAIR_WIDTH)
     }
 
     /// Make this triangle the first of a pair with the next one, whose box is `next` (see
@@ -173,8 +173,7 @@ impl Prim {
     /// becomes both boxes' union.
     #[inline(always)]
     pub(crate) fn pair_first(&mut self, next: Rect) {
-        let a = self.bbox;
-        self.bbox = Rect { x0: a.x0.min(next.x0), y0: a.y0.min(next.y0), x1: a.x1.max(next.x1), y1: a.y1.max(next.y1) };
+        self.bbox = self.bbox.union(next);
         self.pair = PairRole::First;
     }
 
