@@ -92,7 +92,7 @@ impl Context {
             lists: DisplayLists::default(),
             framebuffer,
             format: FramebufferFormat { width, height, depth_bits },
-            scene: Scene::new(),
+            scene: Scene::with_capacity(crate::pipeline::SCENE_CAPACITY),
             cache: PipelineCache::default(),
             array_buffers: ArrayBuffers::default(),
             raster_thread: RasterThread::default(),

@@ -12,8 +12,12 @@ use crate::vertex_batch::VertexBatch;
 use crate::vertex_cache::VertexCache;
 use crate::Context;
 
-/// How many independent primitives of one draw call go to the scene at a time.
+/// How many independent primitives of one draw call go to the scene at a time, at most.
 const PRIMITIVES_PER_PART: usize = 8192;
+
+/// ... and at least (a part that fills a scene to its chunk limit may leave it short of it,
+/// when primitives are clipped away or add secondary-colour records).
+const MIN_PRIMITIVES_PER_PART: usize = 64;
 
 /// Stored scene commands after which the scene is handed to the raster thread (the first
 /// chunk after the framebuffer was taken back is smaller, see `raster_thread.rs`). Chunks
@@ -22,6 +26,12 @@ const PRIMITIVES_PER_PART: usize = 8192;
 /// mid_immediate and teapots ~4 % slower than 2 Ki, mid_lists ~8 % faster, with 64×64 tiles;
 /// with tiles of a band's width, spheres_8lights 1.02×).
 pub(crate) const CHUNK_COMMANDS: usize = 2048;
+
+/// Commands a scene has room for when made: a chunk, and what the part that reaches the
+/// chunk limit may add past it (up to [`MIN_PRIMITIVES_PER_PART`] primitives, each with its
+/// secondary-colour record or split by clipping), so that its records are not moved to a
+/// block twice the size (which left mid_readback's scenes 0.5 MB each, 1.1 MB more peak RSS).
+pub(crate) const SCENE_CAPACITY: usize = CHUNK_COMMANDS + 4 * MIN_PRIMITIVES_PER_PART;
 
 /// Per-draw invariants, rebuilt only when the state they come from changes.
 #[derive(Default)]
@@ -146,35 +156,41 @@ impl Context {
             }
             other => other,
         };
-        // A very large draw of independent primitives goes to the scene in parts, so that full
-        // chunks can be rasterized (in order, same image) while the rest is still being set up,
-        // and the scene's memory stays bounded. Modes whose primitives share vertices, and quads
-        // (whose split depends on Mesa's draw segments), are drawn whole.
-        let part = match mode {
+        // A draw of independent primitives goes to the scene in parts that fill it up to its
+        // chunk limit, so that full chunks are rasterized (in order, same image) while the
+        // rest is still being set up, and no scene grows past its chunk by most of a draw.
+        // Modes whose primitives share vertices, and quads (whose split depends on Mesa's draw
+        // segments), are drawn whole.
+        let per_primitive = match mode {
             PrimitiveMode::Points => 1,
             PrimitiveMode::Lines => 2,
             PrimitiveMode::Triangles => 3,
             _ => 0,
-        } * PRIMITIVES_PER_PART;
+        };
         let n = batch.len();
         match indices {
-            Some(idx) if part > 0 && idx.len() > part => {
-                // Every part indexes the whole batch: window positions computed once.
-                self.prepare_window_positions(&batch.clip);
-                for chunk in idx.chunks(part) {
-                    self.draw_part(mode, &batch, 0..n, Some(chunk));
-                }
-            }
-            None if part > 0 && n > part => {
-                for start in (0..n).step_by(part) {
-                    let range = start..(start + part).min(n);
-                    self.prepare_window_positions(&batch.clip[range.clone()]);
-                    self.draw_part(mode, &batch, range, None);
-                }
-            }
-            _ => {
+            _ if per_primitive == 0 => {
                 self.prepare_window_positions(&batch.clip);
                 self.draw_part(mode, &batch, 0..n, indices);
+            }
+            Some(idx) => {
+                // Every part indexes the whole batch: window positions computed once.
+                self.prepare_window_positions(&batch.clip);
+                let mut start = 0;
+                while start < idx.len() {
+                    let end = (start + per_primitive * self.part_primitives()).min(idx.len());
+                    self.draw_part(mode, &batch, 0..n, Some(&idx[start..end]));
+                    start = end;
+                }
+            }
+            None => {
+                let mut start = 0;
+                while start < n {
+                    let range = start..(start + per_primitive * self.part_primitives()).min(n);
+                    self.prepare_window_positions(&batch.clip[range.clone()]);
+                    self.draw_part(mode, &batch, range.clone(), None);
+                    start = range.end;
+                }
             }
         }
         self.cache.identity = identity;
@@ -191,6 +207,19 @@ impl Context {
     fn prepare_window_positions(&mut self, clip: &[Vec4]) {
         let (viewport, user_planes) = (self.viewport_state(), self.user_clip_planes());
         self.cache.draw.prepare_with_user_planes(clip, &viewport, &user_planes);
+    }
+
+    /// Independent primitives of a draw to send to the scene next: as many as its chunk
+    /// limit leaves room for (at least [`MIN_PRIMITIVES_PER_PART`], at most
+    /// [`PRIMITIVES_PER_PART`]). With culling, always [`PRIMITIVES_PER_PART`]: whether a part
+    /// goes through Mesa's draw pipeline, which decides the face of slivers, depends on all of
+    /// its vertices (see geometry's `draw_prepared`), so parts stay independent of the chunks.
+    pub(crate) fn part_primitives(&self) -> usize {
+        if self.state.polygon.cull_enabled {
+            return PRIMITIVES_PER_PART;
+        }
+        let room = self.raster_thread.chunk_limit().saturating_sub(self.scene.len());
+        room.clamp(MIN_PRIMITIVES_PER_PART, PRIMITIVES_PER_PART)
     }
 
     /// Hand vertices `range` of `batch` (with `indices` relative to the range's start; their

@@ -25,7 +25,7 @@ use glimmer_framebuffer::Framebuffer;
 use glimmer_raster::{BandPipeline, RowCopy, Scene};
 
 use crate::Context;
-use crate::pipeline::CHUNK_COMMANDS;
+use crate::pipeline::{CHUNK_COMMANDS, SCENE_CAPACITY};
 
 /// Chunks handed over and not yet drawn, at most: while the threads draw one, the next ones
 /// wait, so that they go on to them without waiting for the application thread (which sets
@@ -161,7 +161,7 @@ impl Context {
             };
             rt.pipeline.attach(std::mem::replace(&mut self.framebuffer, placeholder));
         }
-        let spare = rt.spare_scenes.pop_front().unwrap_or_default();
+        let spare = rt.spare_scenes.pop_front().unwrap_or_else(|| Scene::with_capacity(SCENE_CAPACITY));
         rt.pipeline.submit(std::mem::replace(&mut self.scene, spare));
         true
     }
@@ -247,4 +247,62 @@ mod tests {
         ctx.finish();
         assert_eq!(ctx.raster_thread.chunk_limit(), 256);
     }
+
+    /// Large draws go to the scene in parts that fill it up to its chunk limit, so no scene
+    /// grows past the room it was made with: sphere-sized immediate-mode draws (1,600
+    /// triangles, as mid_spheres sends them) and one draw of 20,000, in order and as
+    /// vertex arrays. (Drawn whole, two 1,600-triangle draws made a scene of 3,200 commands
+    /// and doubled its memory; the image is the same either way, see
+    /// `tests/chunked_raster.rs`.)
+    #[test]
+    fn draws_are_split_at_the_chunk_limit() {
+        use crate::pipeline::SCENE_CAPACITY;
+        let mut ctx = Context::new(64, 64).unwrap();
+        let triangle = |ctx: &mut Context, t: usize| {
+            let x = (t % 97) as f32 / 50.0 - 1.0;
+            for (dx, dy) in [(0.0, 0.0), (0.1, 0.0), (0.0, 0.1)] {
+                ctx.gl_vertex4f(x + dx, dy - 0.5, 0.0, 1.0);
+            }
+        };
+        let mut max_len = 0;
+        for draw in 0..12 {
+            ctx.gl_begin(gl::TRIANGLES);
+            for t in 0..(if draw == 11 { 20_000 } else { 1600 }) {
+                triangle(&mut ctx, t);
+            }
+            ctx.gl_end();
+            max_len = max_len.max(ctx.scene.len());
+            assert!(ctx.scene.len() < ctx.raster_thread.chunk_limit(), "draw {draw}: the full chunk was handed over");
+        }
+        ctx.finish();
+        let spares = &ctx.raster_thread.spare_scenes;
+        assert!(spares.len() >= 2, "chunks were handed over");
+        for scene in spares.iter().chain([&ctx.scene]) {
+            assert_eq!(scene.capacity(), SCENE_CAPACITY, "a scene grew");
+        }
+        // The lower bound on a part (64 triangles) applies only near the limit.
+        assert!(max_len > 1000);
+    }
+
+    /// With culling, a draw's parts are 8192 primitives whatever the chunk limit (whether a
+    /// part takes Mesa's draw pipeline, which decides slivers' faces, depends on all of its
+    /// vertices); without, as many as the scene has room for, 64 to 8192.
+    #[test]
+    fn parts_follow_the_chunk_limit_without_culling() {
+        let mut ctx = Context::new(16, 16).unwrap();
+        assert_eq!(ctx.part_primitives(), 256, "an empty scene: room for the first chunk");
+        ctx.gl_begin(gl::TRIANGLES);
+        for _ in 0..250 {
+            for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
+                ctx.gl_vertex4f(x, y, 0.0, 1.0);
+            }
+        }
+        ctx.gl_end();
+        assert_eq!(ctx.scene.len(), 250);
+        assert_eq!(ctx.part_primitives(), 64, "6 left, raised to the least part");
+        ctx.gl_enable(gl::CULL_FACE);
+        assert_eq!(ctx.part_primitives(), 8192);
+        ctx.finish();
+    }
 }
+

@@ -51,8 +51,8 @@ fn background_chunks_give_the_synchronous_image() {
 }
 
 /// The same blended, depth-tested triangles as one huge draw call (which the context hands to the
-/// scene in parts of 8192 triangles, rasterizing full chunks meanwhile) and as one draw call per
-/// triangle: identical images, for indexed and in-order draws.
+/// scene in parts that fill each chunk, rasterizing full chunks meanwhile) and as one draw call
+/// per triangle: identical images, for indexed and in-order draws.
 #[test]
 fn one_huge_draw_in_parts_gives_the_image_of_separate_draws() {
     use glimmer::{ArrayData, Vec4};

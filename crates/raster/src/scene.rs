@@ -98,6 +98,12 @@ impl Scene {
         Self::default()
     }
 
+    /// An empty scene with room for `commands` stored commands before its memory grows
+    /// (a scene that is rendered in chunks of a known size).
+    pub fn with_capacity(commands: usize) -> Self {
+        Scene { ops: Vec::with_capacity(commands), ..Self::default() }
+    }
+
     /// glClear: `color` (clamped to \[0, 1\]) through `color_mask`, and/or `depth` (clamped
     /// to \[0, 1\]), of the whole framebuffer or, with the scissor test enabled, of the part
     /// inside `scissor` (§4.2.3).
@@ -211,6 +217,11 @@ impl Scene {
     /// Number of stored commands (clears and primitives).
     pub fn len(&self) -> usize {
         self.ops.len()
+    }
+
+    /// Commands the scene has room for before its memory grows.
+    pub fn capacity(&self) -> usize {
+        self.ops.capacity()
     }
 
     /// Whether the caller should [`Scene::render`] now, before storing more: true once
