@@ -1,6 +1,7 @@
 //! Vertex and normal transformation (§2.11.1, §2.11.3).
 
-use glam::{Mat3, Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec3, Vec4};
+use glimmer_state::dp3;
 use glimmer_state::mesa_matrix::TrackedMatrix;
 
 /// Object → eye (modelview) and object → clip coordinates for a batch.
@@ -26,10 +27,16 @@ pub fn transform_positions(
 
 /// How eye-space normals are made from object normals (§2.11.3): n' = n·M⁻¹ (the inverse
 /// transpose of the modelview's upper 3×3), then RESCALE_NORMAL's factor and/or NORMALIZE.
+///
+/// Computed as Mesa llvmpipe's vertex program does: each component a DP3 of a row of (M⁻¹)ᵀ
+/// with n ([`dp3`]'s order), then the product with the rescale factor, or the normalisation
+/// n'·(1/√(n'·n')) (measured with OSMesa float buffers: `crates/lighting/tests/osmesa/t9.c`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NormalTransform {
-    /// (M⁻¹)ᵀ upper 3×3, times the rescale factor when RESCALE_NORMAL applies.
-    matrix: Mat3,
+    /// The rows of (M⁻¹)ᵀ's upper 3×3.
+    rows: [Vec3; 3],
+    /// RESCALE_NORMAL's factor, 1 without it.
+    scale: f32,
     normalize: bool,
 }
 
@@ -46,30 +53,33 @@ impl NormalTransform {
     /// matrix analysis made, whose routine depends on how the matrix was built).
     pub fn from_inverse(inv: &Mat4, normalize: bool, rescale: bool) -> Self {
         let inv = *inv;
-        let mut matrix = Mat3::from_mat4(inv).transpose();
+        // The rows of (M⁻¹)ᵀ are the columns of M⁻¹.
+        let rows = [inv.x_axis.truncate(), inv.y_axis.truncate(), inv.z_axis.truncate()];
         // §2.11.3: f = 1/sqrt(m31² + m32² + m33²) with m_ij of M⁻¹, i.e. its third row.
-        // Mesa (update_modelview_scale) uses inv[2], inv[6], inv[10] and treats a sum below
-        // 1e-12 as 1. NORMALIZE makes the rescale pointless, so it wins.
+        // Mesa (update_modelview_scale, on the CPU) uses inv[2], inv[6], inv[10] and treats a
+        // sum below 1e-12 as 1. NORMALIZE makes the rescale pointless, so it wins.
+        let mut scale = 1.0;
         if rescale && !normalize {
             let row3 = Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
             let sum = row3.length_squared();
-            let f = if sum < 1e-12 { 1.0 } else { 1.0 / sum.sqrt() };
-            matrix *= f;
+            scale = if sum < 1e-12 { 1.0 } else { 1.0 / sum.sqrt() };
         }
-        NormalTransform { matrix, normalize }
+        NormalTransform { rows, scale, normalize }
     }
 
     #[inline]
     pub fn apply(&self, n: Vec3) -> Vec3 {
-        let t = self.matrix * n;
+        let t = Vec3::new(dp3(self.rows[0], n), dp3(self.rows[1], n), dp3(self.rows[2], n));
         if self.normalize {
-            let len2 = t.length_squared();
+            let len2 = dp3(t, t);
             // A zero normal stays zero instead of becoming NaN (Mesa's tnl skips it too).
             if len2 > 1e-40 {
                 t * (1.0 / len2.sqrt())
             } else {
                 t
             }
+        } else if self.scale != 1.0 {
+            t * self.scale
         } else {
             t
         }

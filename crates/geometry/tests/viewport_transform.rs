@@ -144,3 +144,27 @@ fn singular_modelview_does_not_panic() {
     let t = NormalTransform::new(&Mat4::IDENTITY, true, false);
     assert_eq!(t.apply(Vec3::ZERO), Vec3::ZERO);
 }
+
+/// The eye-space normal as llvmpipe's vertex program makes it: each component the DP3 of a
+/// row of (M⁻¹)ᵀ with n, summed x + (y + z), then NORMALIZE's n'·(1/√(n'·n')). Measured with
+/// OSMesa float buffers (crates/lighting/tests/osmesa/t9.c section B): M = [[1,1,0],[1,0,1],
+/// [0,1,1]], whose inverse is exact, a directional light (p.x, p.y, 1, 0) and a white diffuse
+/// term, so the stored colour is n'·VP̂ (VP̂ normalised on the CPU, in C's order) — the
+/// vertex program's order gave it in 2,000 of 2,000 cases, glam's (x + y) + z in 1,165. Two
+/// cases where the orders differ, bit for bit.
+#[test]
+fn normals_transform_and_normalise_as_mesa_does() {
+    use glimmer_state::dp3;
+    let m = Mat4::from_cols_array(&[1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+    let t = NormalTransform::new(&m, true, false);
+    let f = f32::from_bits;
+    let cases = [
+        ([0xbdc3acb1, 0xbe3b66ac], [0xbe9d497d, 0x3fba44f5, 0x3fb0f0ed], 0x3f7f7b1d),
+        ([0x3e816c4a, 0xbe5b66c5], [0xbc2148d9, 0x3f6e1285, 0x3f6a5a1d], 0x3f73d2c9),
+    ];
+    for (p, n, mesa) in cases {
+        let vp = Vec3::new(f(p[0]), f(p[1]), 1.0).normalize_or_zero();
+        let n = Vec3::new(f(n[0]), f(n[1]), f(n[2]));
+        assert_eq!(dp3(t.apply(n), vp).to_bits(), mesa, "n {n}");
+    }
+}

@@ -298,7 +298,7 @@ impl Context {
 
 #[cfg(test)]
 mod tests {
-    use glimmer_state::{gl, Vec3};
+    use glimmer_state::{dp3, gl, Vec3};
 
     /// The normals of a draw go through the inverse Mesa's matrix analysis makes: for a
     /// modelview built by glRotate and glTranslate that is the transposed rotation, so the
@@ -320,9 +320,11 @@ mod tests {
         let rotation = glam::Mat3::from_mat4(modelview);
         let generic = glimmer_geometry::NormalTransform::from_inverse(&modelview.inverse(), false, false);
         let mut generic_differs = false;
+        // Each component the vertex program's DP3 of a row of the rotation with n.
+        let rotated = |n: Vec3| Vec3::new(dp3(rotation.row(0), n), dp3(rotation.row(1), n), dp3(rotation.row(2), n));
         for n in [Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(0.3, -0.7, 0.2)] {
-            assert_eq!(normals.apply(n).to_array().map(f32::to_bits), (rotation * n).to_array().map(f32::to_bits), "normal {n}");
-            generic_differs |= generic.apply(n) != rotation * n;
+            assert_eq!(normals.apply(n).to_array().map(f32::to_bits), rotated(n).to_array().map(f32::to_bits), "normal {n}");
+            generic_differs |= generic.apply(n) != rotated(n);
         }
         assert!(generic_differs, "the case shows the difference");
     }

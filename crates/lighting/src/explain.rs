@@ -7,7 +7,7 @@ use crate::clamp::clamp_lit4;
 use crate::color_material::material_for_vertex;
 use crate::specular::{shininess_is_zero, specular_factor};
 use crate::spot::{cos_cutoff, spot_factor};
-use glimmer_state::{
+use glimmer_state::{dp3, normalize_dp3, 
     ColorControl, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4, VertexColors,
 };
 use std::fmt;
@@ -133,8 +133,10 @@ fn light_geometry(
     if t.positional {
         let p = light.position.truncate() / light.position.w;
         let to_light = p - v;
-        let d = to_light.length();
-        t.vp = if d > 0.0 { to_light / d } else { Vec3::ZERO };
+        // Mesa llvmpipe's vertex program: d² = VP·VP, VP̂ = VP·(1/√d²) (not VP/d).
+        let d2 = dp3(to_light, to_light);
+        let d = d2.sqrt();
+        t.vp = if d > 0.0 { to_light * (1.0 / d) } else { Vec3::ZERO };
         t.distance = Some(d);
         let k = [
             light.constant_attenuation,
@@ -142,24 +144,30 @@ fn light_geometry(
             light.quadratic_attenuation,
         ];
         if !is_unattenuated(k) {
-            t.attenuation = distance_attenuation(k, d);
+            t.attenuation = distance_attenuation(k, d2);
         }
     } else {
         t.vp = light.position.truncate().normalize_or_zero();
     }
     if light.is_spot() {
         // x = P̂pliV · ŝdli, and P̂pliV = −VP̂pli. The spot factor applies to directional lights too.
-        let x = (-t.vp).dot(light.spot_direction.normalize_or_zero());
+        // (The spot direction is normalised on the CPU in Mesa, the product in its program.)
+        let x = dp3(-t.vp, light.spot_direction.normalize_or_zero());
         t.spot = spot_factor(x, cos_cutoff(light.spot_cutoff), light.spot_exponent);
     }
     if need_half {
         // eq. 2.3: the eye direction is VP̂e = normalize(−V) with a local viewer, else (0,0,1).
         let eye_dir = if local_viewer {
-            (-v).normalize_or_zero()
+            normalize_dp3(-v)
         } else {
             Vec3::Z
         };
-        t.half = Some((t.vp + eye_dir).normalize_or_zero());
+        t.half = Some(if t.positional || local_viewer {
+            normalize_dp3(t.vp + eye_dir)
+        } else {
+            // A directional light's half vector with an infinite viewer: made on the CPU.
+            (t.vp + eye_dir).normalize_or_zero()
+        });
     }
     t
 }
@@ -171,8 +179,8 @@ fn face_terms(
     n: Vec3,
     all_zero: bool,
 ) -> FaceLightTerms {
-    let n_dot_vp = n.dot(t.vp);
-    let n_dot_h = t.half.map_or(0.0, |h| n.dot(h));
+    let n_dot_vp = dp3(n, t.vp);
+    let n_dot_h = t.half.map_or(0.0, |h| dp3(n, h));
     let sf = specular_factor(n_dot_vp, n_dot_h, m.shininess, all_zero);
     let scale = t.attenuation * t.spot;
     let rgb = |c: Vec4| c.truncate();
@@ -198,15 +206,20 @@ fn face_sums(
     let scene_ambient = m.ambient.truncate() * state.model.ambient.truncate();
     let mut primary = emission + scene_ambient;
     let mut specular = Vec3::ZERO;
+    // Mesa llvmpipe's order: each light's ambient, diffuse and specular terms added to the
+    // running sum one after the other, the specular ones to a sum of their own only with
+    // SEPARATE_SPECULAR_COLOR.
     for t in terms {
         let ft = if front { &t.front } else { &t.back };
-        primary += ft.ambient + ft.diffuse;
-        specular += ft.specular;
+        primary += ft.ambient;
+        primary += ft.diffuse;
+        if separate {
+            specular += ft.specular;
+        } else {
+            primary += ft.specular;
+        }
     }
-    let secondary_sum = if separate { specular } else { Vec3::ZERO };
-    if !separate {
-        primary += specular;
-    }
+    let secondary_sum = specular;
     let alpha = m.diffuse.w;
     FaceExplanation {
         material: m,

@@ -3,7 +3,8 @@
 //! that the compiler vectorises (pow included, see [`pow_lanes`]).
 //!
 //! Every lane does exactly the f32 operations of the one-vertex formulation, in the same order
-//! (glam's `dot` is (x·x' + y·y') + z·z', `normalize_or_zero` multiplies by 1/length, …),
+//! (products as `glimmer_state::dp3` sums them, x·x' + (y·y' + z·z'), normalisations as
+//! `normalize_dp3` makes them, …),
 //! except for x^y (the scalar path uses `powf`, this one [`pow_lanes`]), and no multiply-add is
 //! fused (Rust never contracts a·b + c), so the result does not depend on the lane count or
 //! the instruction set.
@@ -38,11 +39,11 @@ fn splat3<const L: usize>(v: Vec3) -> Lanes3<L> {
     [splat(v.x), splat(v.y), splat(v.z)]
 }
 
-/// glam's `a.dot(b)` lane by lane.
+/// [`glimmer_state::dp3`] lane by lane.
 #[inline(always)]
 fn dot<const L: usize>(a: &Lanes3<L>, b: &Lanes3<L>, out: &mut Lanes<L>) {
     for j in 0..L {
-        out[j] = (a[0][j] * b[0][j]) + (a[1][j] * b[1][j]) + (a[2][j] * b[2][j]);
+        out[j] = (a[0][j] * b[0][j]) + ((a[1][j] * b[1][j]) + (a[2][j] * b[2][j]));
     }
 }
 
@@ -74,13 +75,13 @@ fn positive_finite(x: f32) -> u32 {
     mask((b > 0) & (b < 0x7f80_0000))
 }
 
-/// glam's `normalize_or_zero` lane by lane (`rcp.is_finite() && rcp > 0` as
+/// [`glimmer_state::normalize_dp3`] lane by lane (`rcp.is_finite() && rcp > 0` as
 /// [`positive_finite`]).
 #[inline(always)]
-fn normalize_or_zero<const L: usize>(v: &mut Lanes3<L>) {
+fn normalize_dp3<const L: usize>(v: &mut Lanes3<L>) {
     for j in 0..L {
         let (x, y, z) = (v[0][j], v[1][j], v[2][j]);
-        let rcp = 1.0 / ((x * x) + (y * y) + (z * z)).sqrt();
+        let rcp = 1.0 / ((x * x) + ((y * y) + (z * z))).sqrt();
         let ok = positive_finite(rcp);
         v[0][j] = keep(x * rcp, ok);
         v[1][j] = keep(y * rcp, ok);
@@ -224,10 +225,19 @@ fn accumulate<const L: usize, const TRACK: bool>(
             ),
             _ => (splat(p.ambient[c]), splat(p.diffuse[c]), splat(p.specular[c])),
         };
+        // Mesa llvmpipe's order (face_sums): ambient, diffuse, then specular added to the
+        // running sum, the specular to a sum of its own only with separate specular.
         for j in 0..L {
             let s = geo.scale[j];
-            sums.color[c][j] += pa[j] * s + pd[j] * (s * n_dot_vp[j].max(0.0));
-            sums.specular[c][j] += ps[j] * (s * sf[j]);
+            let color = sums.color[c][j] + pa[j] * s;
+            let color = color + pd[j] * (s * n_dot_vp[j].max(0.0));
+            let specular = ps[j] * (s * sf[j]);
+            if setup.separate_specular {
+                sums.color[c][j] = color;
+                sums.specular[c][j] += specular;
+            } else {
+                sums.color[c][j] = color + specular;
+            }
         }
     }
 }
@@ -237,11 +247,8 @@ fn accumulate<const L: usize, const TRACK: bool>(
 fn finish<const L: usize>(setup: &LightingSetup, sums: &Sums<L>, alpha: f32, j: usize) -> (Vec4, Vec4) {
     let c = Vec3::new(sums.color[0][j], sums.color[1][j], sums.color[2][j]);
     let s = Vec3::new(sums.specular[0][j], sums.specular[1][j], sums.specular[2][j]);
-    let (p, q) = if setup.separate_specular {
-        (c, s)
-    } else {
-        (c + s, Vec3::ZERO)
-    };
+    // (Without separate specular the specular terms are in the primary sum already.)
+    let (p, q) = if setup.separate_specular { (c, s) } else { (c, Vec3::ZERO) };
     (
         Vec4::new(clamp_lit(p.x), clamp_lit(p.y), clamp_lit(p.z), clamp_lit(alpha)),
         Vec4::new(clamp_lit(q.x), clamp_lit(q.y), clamp_lit(q.z), 1.0),
@@ -297,7 +304,7 @@ pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: boo
                 eye_dir[c][j] = -v[c][j];
             }
         }
-        normalize_or_zero(&mut eye_dir);
+        normalize_dp3(&mut eye_dir);
     }
 
     let count = setup.light_count;
@@ -319,29 +326,31 @@ pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: boo
                         geo.half[c][j] = geo.vp[c][j] + eye_dir[c][j];
                     }
                 }
-                normalize_or_zero(&mut geo.half);
+                normalize_dp3(&mut geo.half);
             } else {
                 geo.half = splat3(constant.half);
             }
         } else {
-            // Positional light: VP̂ = (P − V)/‖P − V‖, att, spot, ĥ (geometry.rs, per lane).
-            let mut d = [0.0; L];
+            // Positional light: VP̂ = (P − V)·(1/‖P − V‖), att, spot, ĥ (explain.rs, per lane).
+            let (mut d, mut d2, mut rcp) = ([0.0; L], [0.0; L], [0.0; L]);
             for j in 0..L {
                 let tx = light.position.x - v[0][j];
                 let ty = light.position.y - v[1][j];
                 let tz = light.position.z - v[2][j];
-                let len = ((tx * tx) + (ty * ty) + (tz * tz)).sqrt();
-                d[j] = len;
-                let ok = len > 0.0;
-                geo.vp[0][j] = if ok { tx / len } else { 0.0 };
-                geo.vp[1][j] = if ok { ty / len } else { 0.0 };
-                geo.vp[2][j] = if ok { tz / len } else { 0.0 };
+                d2[j] = (tx * tx) + ((ty * ty) + (tz * tz));
+                d[j] = d2[j].sqrt();
+                rcp[j] = 1.0 / d[j];
+                let ok = d[j] > 0.0;
+                geo.vp[0][j] = if ok { tx * rcp[j] } else { 0.0 };
+                geo.vp[1][j] = if ok { ty * rcp[j] } else { 0.0 };
+                geo.vp[2][j] = if ok { tz * rcp[j] } else { 0.0 };
             }
             let mut att: Lanes<L> = splat(1.0);
             if light.attenuated {
+                // distance_attenuation, lane by lane.
                 let [k0, k1, k2] = light.attenuation;
                 for j in 0..L {
-                    att[j] = 1.0 / (k0 + k1 * d[j] + k2 * d[j] * d[j]);
+                    att[j] = 1.0 / ((k0 * (rcp[j] * d[j])) + ((k1 * d[j]) + (k2 * d2[j])));
                 }
             }
             let mut spot: Lanes<L> = splat(1.0);
@@ -351,8 +360,8 @@ pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: boo
                 let mut x = [0.0; L];
                 for j in 0..L {
                     x[j] = ((-geo.vp[0][j]) * sd.x)
-                        + ((-geo.vp[1][j]) * sd.y)
-                        + ((-geo.vp[2][j]) * sd.z);
+                        + (((-geo.vp[1][j]) * sd.y)
+                        + ((-geo.vp[2][j]) * sd.z));
                 }
                 if light.spot_exponent != 0.0 {
                     let inside: Mask<L> = core::array::from_fn(|j| mask(x[j] > light.cos_cutoff));
@@ -373,7 +382,7 @@ pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: boo
                         geo.half[c][j] = geo.vp[c][j] + eye_dir[c][j];
                     }
                 }
-                normalize_or_zero(&mut geo.half);
+                normalize_dp3(&mut geo.half);
             } else {
                 geo.half = [[0.0; L]; 3];
             }

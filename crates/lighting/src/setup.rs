@@ -4,7 +4,7 @@ use crate::attenuation::is_unattenuated;
 use crate::color_material::tracked_mode;
 use crate::specular::shininess_is_zero;
 use crate::spot::{cos_cutoff, spot_factor};
-use glimmer_state::{
+use glimmer_state::{dp3, 
     ColorControl, ColorMaterialMode, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4,
 };
 
@@ -175,7 +175,8 @@ impl LightingSetup {
             g.vp = l.position;
             g.scale = if l.spot {
                 spot_factor(
-                    (-l.position).dot(l.spot_direction),
+                    // (A product of Mesa's vertex program, of directions made on the CPU.)
+                    dp3(-l.position, l.spot_direction),
                     l.cos_cutoff,
                     l.spot_exponent,
                 )

@@ -310,3 +310,106 @@ fn mesa_nan_lit_colours_clamp_to_one() {
     let c = lit(&s, v, Vec3::Z, Vec4::ONE);
     assert_eq!(c.front_primary, rgba(1.0, 0.5, 1.0, 1.0));
 }
+
+/// The f32 with these bits (the probe prints its inputs and Mesa's results exactly).
+fn f(bits: u32) -> f32 {
+    f32::from_bits(bits)
+}
+
+fn vec3_of(bits: [u32; 3]) -> Vec3 {
+    Vec3::new(f(bits[0]), f(bits[1]), f(bits[2]))
+}
+
+/// Lighting of the probe t9.c: white diffuse material and light 0 (otherwise dark), light 0
+/// at `p` (eye space), the vertex at `v` with normal `n`.
+fn white_diffuse(p: Vec4, v: Vec3, n: Vec3) -> (LightingState, Vec4, Vec3) {
+    let mut s = dark_state();
+    s.front.diffuse = Vec4::ONE;
+    s.lights[0].position = p;
+    (s, v.extend(1.0), n)
+}
+
+/// llvmpipe's vertex program sums a DP3's products from the last one down, x + (y + z), and
+/// scales VP by 1/‖VP‖ rather than dividing by it: the lit colour, stored exactly in an OSMesa
+/// float buffer, is n·VP̂ so computed in all 2,000 random cases of tests/osmesa/t9.c section A
+/// (glam's (x + y) + z with a division: 1,052). Two cases where the two differ, bit for bit.
+#[test]
+fn mesa_positional_light_direction_and_dot_products() {
+    let cases = [
+        ([0x41a6e7a9, 0x424efb16, 0x4083359e], [0x40ab9210, 0x424e52b7, 0x422233fb], [0xbdc4716d, 0xbdc605a3, 0x3f666666], 0x3f5dbbdf),
+        ([0x4190fae4, 0x428746c3, 0x409dfa20], [0x41c55d3d, 0x42811baa, 0x421fbcf3], [0xbca999fa, 0x3dbc384b, 0x3f666666], 0x3f5e9fb3),
+    ];
+    for (v, p, n, mesa) in cases {
+        let (s, eye, n) = white_diffuse(vec3_of(p).extend(1.0), vec3_of(v), vec3_of(n));
+        let c = lit(&s, eye, n, Vec4::ONE);
+        assert_eq!(c.front_primary.x.to_bits(), mesa, "{}", explain(&s, eye, n, Vec4::ONE));
+    }
+}
+
+/// Distance attenuation as llvmpipe evaluates it: 1/DP3((k0, k1, k2), (d·(1/d), d, d²)),
+/// times n·VP̂ (t9.c section C: 1,967 of 1,967 cases; 1/((k0 + k1·d) + k2·d·d): 1,383).
+#[test]
+fn mesa_distance_attenuation_arithmetic() {
+    let cases = [
+        (
+            [0x419ff5b2, 0x41d9fb57, 0x3fb2a18c],
+            [0x418ecc5f, 0x4172d44a, 0x41ad9c3f],
+            [0x3da972d0, 0xbc86a1ad, 0x3f666666],
+            [0x3f207ad6, 0x3d068109, 0x3a3f166f],
+            0x3ed97b1e,
+        ),
+        (
+            [0x41c389ca, 0x41b79732, 0xc02e7a8e],
+            [0x40b51fd0, 0x42261a5a, 0x423bf34c],
+            [0xbb7496cd, 0x3cc6bbed, 0x3f666666],
+            [0x3f2f8d23, 0x3cf6a0d3, 0x3a87d5d0],
+            0x3e115426,
+        ),
+    ];
+    for (v, p, n, k, mesa) in cases {
+        let (mut s, eye, n) = white_diffuse(vec3_of(p).extend(1.0), vec3_of(v), vec3_of(n));
+        let k = vec3_of(k);
+        (s.lights[0].constant_attenuation, s.lights[0].linear_attenuation, s.lights[0].quadratic_attenuation) = (k.x, k.y, k.z);
+        let c = lit(&s, eye, n, Vec4::ONE);
+        assert_eq!(c.front_primary.x.to_bits(), mesa, "{}", explain(&s, eye, n, Vec4::ONE));
+    }
+}
+
+/// The order of the sums: from ecm + acm·acs, each light's ambient, diffuse and specular
+/// terms are added one after the other to one running sum (t9.c section D, two lights with
+/// every colour set and shininess 0: 2,000 of 2,000 cases; each light's ambient + diffuse
+/// added as one term and the specular terms summed apart: 470).
+#[test]
+fn mesa_lighting_sum_order() {
+    let rgb = |b: [u32; 3]| vec3_of(b).extend(1.0);
+    let colours = [
+        [0x3e027e0e, 0x3d54fa0f, 0x3deb51ba],
+        [0x3e83eaf3, 0x3e897268, 0x3ec08287],
+        [0x3e9e337a, 0x3f388d59, 0x3eb8a663],
+        [0x3e2e3742, 0x3e79c65e, 0x3eb2ac4b],
+        [0x3d17a813, 0x3d057a7f, 0x3d951411],
+        [0x3d574fd3, 0x3db44832, 0x3e496367],
+        [0x3e4060e4, 0x3e9b9c28, 0x3e0f87d6],
+        [0x3e92cf50, 0x3e594eee, 0x3daf10d8],
+        [0x3da19708, 0x3dff8e02, 0x3e263e82],
+        [0x3e2a1f1a, 0x3e9102c0, 0x3e74052e],
+    ]
+    .map(rgb);
+    let mut s = dark_state();
+    s.model.ambient = colours[0];
+    (s.front.ambient, s.front.diffuse, s.front.specular, s.front.emission) = (colours[1], colours[2], colours[3], colours[4]);
+    s.front.shininess = 0.0;
+    let l0 = &mut s.lights[0];
+    l0.position = Vec4::new(f(0xbe17d1ec), f(0x3e59be73), 1.0, 0.0);
+    (l0.ambient, l0.diffuse, l0.specular) = (colours[5], colours[6], colours[7]);
+    let l1 = &mut s.lights[1];
+    l1.enabled = true;
+    l1.position = vec3_of([0x419fe1c8, 0x423268f6, 0x423f05ce]).extend(1.0);
+    (l1.ambient, l1.diffuse, l1.specular) = (colours[8], colours[9], rgba(0.0, 0.0, 0.0, 1.0));
+    l1.linear_attenuation = 0.02;
+    let eye = vec3_of([0x41ef4c46, 0x4246665c, 0x3fd5f160]).extend(1.0);
+    let n = vec3_of([0x3cc8ecba, 0xbcdc45e7, 0x3f666666]);
+    let c = lit(&s, eye, n, Vec4::ONE);
+    let mesa = [0x3e5cd69f, 0x3ed6c7b3, 0x3eaa970c];
+    assert_eq!(c.front_primary.truncate().to_array().map(f32::to_bits), mesa, "{}", explain(&s, eye, n, Vec4::ONE));
+}
