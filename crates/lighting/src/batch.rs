@@ -53,7 +53,8 @@ pub fn light_vertices(
 // Compiled twice: for AVX2 (8 f32 / 4 f64 lanes per instruction, 16 ymm registers) and for the
 // baseline (SSE2), chosen at run time; with AVX-512, [`run_wide`] instead. All do the same IEEE
 // operations (no FMA: Rust never fuses a·b + c), so the colours are bit-identical whichever runs.
-#[multiversion(targets("x86_64+avx+avx2"))]
+// (With FMA too, the pow's fused multiply-adds are instructions, not calls.)
+#[multiversion(targets("x86_64+avx+avx2+fma", "x86_64+avx+avx2"))]
 fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     setup: &LightingSetup,
     eye: &[Vec4],
@@ -63,6 +64,7 @@ fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
 ) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f")
+        && std::arch::is_x86_feature_detected!("fma")
         && std::arch::is_x86_feature_detected!("avx512vl")
         && std::arch::is_x86_feature_detected!("avx512dq")
         && std::arch::is_x86_feature_detected!("avx512bw")
@@ -79,9 +81,9 @@ fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
 /// lighting's share of spheres_8lights' samples from 16.6 % to 13–14 % (BENCHMARKS.md).
 ///
 /// # Safety
-/// The CPU must have AVX-512 F, VL, DQ and BW (and so AVX2).
+/// The CPU must have AVX-512 F, VL, DQ and BW (and so AVX2 and FMA).
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx,avx2,avx512f,avx512vl,avx512dq,avx512bw")]
+#[target_feature(enable = "avx,avx2,fma,avx512f,avx512vl,avx512dq,avx512bw")]
 unsafe fn run_wide<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     setup: &LightingSetup,
     eye: &[Vec4],

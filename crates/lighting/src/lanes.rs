@@ -5,9 +5,9 @@
 //! Every lane does exactly the f32 operations of the one-vertex formulation, in the same order
 //! (products as `glimmer_state::dp3` sums them, x·x' + (y·y' + z·z'), normalisations as
 //! `normalize_dp3` makes them, …),
-//! except for x^y (the scalar path uses `powf`, this one [`pow_lanes`]), and no multiply-add is
-//! fused (Rust never contracts a·b + c), so the result does not depend on the lane count or
-//! the instruction set.
+//! x^y included ([`crate::pow`]), and no multiply-add is fused (Rust never contracts a·b + c)
+//! but those of the pow where the CPU has FMA (as llvmpipe's), so the result does not depend
+//! on the lane count or the instruction set.
 
 // Index loops over fixed-size lane arrays are the form the vectoriser handles best, and
 // `!(x > 0.0)` is meant: it is true for NaN.
@@ -16,7 +16,7 @@
 use crate::clamp::clamp_lit;
 use crate::color_material::replace_tracked;
 use crate::explain::vertex_point;
-use crate::pow::{UNIT_MAX, pow_positive_lanes, pow_unit_lanes};
+use crate::pow::UNIT_MAX;
 use crate::setup::{FaceSetup, LightingSetup, PreparedLight};
 use glimmer_state::{Vec3, Vec4, VertexColors};
 
@@ -89,14 +89,12 @@ fn normalize_dp3<const L: usize>(v: &mut Lanes3<L>) {
     }
 }
 
-/// x^y in the lanes that are `wanted` and have x > 0, 0 in the others (x ≤ 0 or NaN
-/// included), for the whole block; when no lane is `wanted` with x > 0 (a light behind the
-/// whole block, a block outside a spot cone) no pow is computed.
-///
-/// The usual bases (unit n·ĥ, spot cosines) go to the f32 pow (within 9.1e-8 of the exact
-/// power); anything else to the f64 one (within an f32 rounding of powf).
+/// x^y ([`crate::pow::pow_llvmpipe`], fused as `fused` says) in the lanes that are `wanted`
+/// and have x > 0, 0 in the others (x ≤ 0 or NaN included), for the whole block; when no
+/// lane is `wanted` with x > 0 (a light behind the whole block, a block outside a spot cone)
+/// no pow is computed.
 #[inline(always)]
-fn pow_lanes<const L: usize>(x: &Lanes<L>, y: f32, wanted: &Mask<L>, out: &mut Lanes<L>) {
+fn pow_lanes<const L: usize>(x: &Lanes<L>, y: f32, wanted: &Mask<L>, fused: bool, out: &mut Lanes<L>) {
     let positive: Mask<L> = core::array::from_fn(|j| mask(x[j] > 0.0));
     let needed: Mask<L> = core::array::from_fn(|j| positive[j] & wanted[j]);
     if !any(&needed) {
@@ -105,16 +103,11 @@ fn pow_lanes<const L: usize>(x: &Lanes<L>, y: f32, wanted: &Mask<L>, out: &mut L
     }
     // Lanes<L> whose power is not needed get x = 1 (any value in the domain would do).
     let safe: Lanes<L> = core::array::from_fn(|j| if needed[j] != 0 { x[j] } else { 1.0 });
-    let outside: Mask<L> = core::array::from_fn(|j| {
-        mask(!((safe[j] >= f32::MIN_POSITIVE) & (safe[j] <= UNIT_MAX)))
-    });
     let mut p = [0.0; L];
-    if any(&outside) {
-        // n·ĥ > 1 (normals not of unit length) or a subnormal base: the f64 pow, within an
-        // f32 rounding of powf everywhere.
-        pow_positive_lanes(&safe, y, &mut p);
+    if fused {
+        crate::pow::pow_lanes::<L, true>(&safe, y, &mut p);
     } else {
-        pow_unit_lanes(&safe, y, &mut p);
+        crate::pow::pow_lanes::<L, false>(&safe, y, &mut p);
     }
     // Zero the other lanes with a bit mask: a select here would make the compiler move the
     // pow under a per-lane branch and give up vectorising it.
@@ -207,7 +200,7 @@ fn accumulate<const L: usize, const TRACK: bool>(
             let beyond: Mask<L> = core::array::from_fn(|j| lit[j] & mask(n_dot_h[j] > UNIT_MAX));
             any(&beyond)
         } {
-            pow_lanes(n_dot_h, face.shininess, &lit, &mut sf);
+            pow_lanes(n_dot_h, face.shininess, &lit, setup.pow_fused, &mut sf);
         }
     }
     for j in 0..L {
@@ -365,7 +358,7 @@ pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: boo
                 }
                 if light.spot_exponent != 0.0 {
                     let inside: Mask<L> = core::array::from_fn(|j| mask(x[j] > light.cos_cutoff));
-                    pow_lanes(&x, light.spot_exponent, &inside, &mut spot);
+                    pow_lanes(&x, light.spot_exponent, &inside, setup.pow_fused, &mut spot);
                 }
                 for j in 0..L {
                     if !(x[j] > light.cos_cutoff) {
@@ -452,42 +445,37 @@ mod tests {
 
     #[test]
     fn pow_lanes_zero_where_not_wanted_or_not_positive() {
-        let x = [0.5, 0.0, -0.5, f32::NAN, 0.5, 0.25, 0.5, 1.0];
-        let wanted: Mask = core::array::from_fn(|j| mask(j != 4));
-        let mut out = [9.0; LANES];
-        pow_lanes(&x, 2.0, &wanted, &mut out);
-        // 0.5² = 0.25, 0.25² = 1/16, 1² = 1: exact in the f32 pow.
-        assert_eq!(out, [0.25, 0.0, 0.0, 0.0, 0.0, 0.0625, 0.25, 1.0]);
-        // No lane wanted with x > 0: no pow, all 0.
-        let mut out = [9.0; LANES];
-        let x = [0.0, -1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0];
-        pow_lanes(&x, 2.0, &[0, 0, 0, 0, 0, 0, 0, u32::MAX], &mut out);
-        assert_eq!(out, ZERO);
+        for fused in [true, false] {
+            let x = [0.5, 0.0, -0.5, f32::NAN, 0.5, 0.25, 0.5, 1.0];
+            let wanted: Mask = core::array::from_fn(|j| mask(j != 4));
+            let mut out = [9.0; LANES];
+            pow_lanes(&x, 2.0, &wanted, fused, &mut out);
+            // 0.5² = 0.25, 0.25² = 1/16, 1² = 1: exact (a power of two's log2 is exact).
+            assert_eq!(out, [0.25, 0.0, 0.0, 0.0, 0.0, 0.0625, 0.25, 1.0]);
+            // No lane wanted with x > 0: no pow, all 0.
+            let mut out = [9.0; LANES];
+            let x = [0.0, -1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0];
+            pow_lanes(&x, 2.0, &[0, 0, 0, 0, 0, 0, 0, u32::MAX], fused, &mut out);
+            assert_eq!(out, ZERO);
+        }
     }
 
+    /// Every wanted lane, bases above one included (an unnormalised n·ĥ), is the scalar
+    /// llvmpipe pow of its base.
     #[test]
-    fn pow_lanes_bases_above_one_take_the_f64_pow() {
-        // One base of 3 (an unnormalised n·ĥ): the whole block goes to the f64 pow, within an f32
-        // rounding of powf.
+    fn pow_lanes_are_the_scalar_pow_lane_by_lane() {
         let x = [3.0, 0.9, 0.5, 0.99, 0.1, 0.7, 0.3, 0.999];
-        let mut out = ZERO;
-        pow_lanes(&x, 40.0, &ALL, &mut out);
-        for j in 0..LANES {
-            let libm = x[j].powf(40.0);
-            let ulps = (out[j].to_bits() as i64 - libm.to_bits() as i64).abs();
-            assert!(ulps <= 1, "{}^40: {} vs powf {}", x[j], out[j], libm);
-        }
-        // (The f32 pow alone is 11 f32 steps off powf for 3^40: its error is relative to t.)
-        let mut unit = ZERO;
-        crate::pow::pow_unit_lanes(&x, 40.0, &mut unit);
-        let libm = 3f32.powf(40.0);
-        assert!((unit[0].to_bits() as i64 - libm.to_bits() as i64).abs() > 1);
-        // Without it, the f32 pow: within 1e-7 of powf's value.
-        let mut x = x;
-        x[0] = 0.95;
-        pow_lanes(&x, 40.0, &ALL, &mut out);
-        for j in 0..LANES {
-            assert!((out[j] - x[j].powf(40.0)).abs() <= 1e-7);
+        for fused in [true, false] {
+            let mut out = ZERO;
+            pow_lanes(&x, 40.0, &ALL, fused, &mut out);
+            for j in 0..LANES {
+                let scalar = if fused {
+                    crate::pow::pow_llvmpipe::<true>(x[j], 40.0)
+                } else {
+                    crate::pow::pow_llvmpipe::<false>(x[j], 40.0)
+                };
+                assert_eq!(out[j].to_bits(), scalar.to_bits(), "{}^40", x[j]);
+            }
         }
     }
 }

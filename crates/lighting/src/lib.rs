@@ -27,8 +27,8 @@
 //!   computed in the same f32 operations (its DP3 sums x + (y + z), `glimmer_state::dp3`;
 //!   VP̂ = VP·(1/‖VP‖); attenuation as a DP3 with (d·(1/d), d, d²); ambient, diffuse and
 //!   specular added to one running sum light after light), what it computes on the CPU in
-//!   C's order, so that lit colours are bit-equal to llvmpipe's except where a pow is
-//!   involved (gallivm's pow approximation is not reproduced: ours is within 1e-7).
+//!   C's order, and x^y as gallivm's pow (its polynomials, fused where the CPU has FMA),
+//!   so that lit colours are bit-equal to llvmpipe's.
 //!
 //! Where Mesa 22.3.6 departs from the spec we follow the spec: the vertex w is divided out
 //! (Mesa ignores it), back-face COLOR_MATERIAL light products are computed in full (Mesa

@@ -145,6 +145,8 @@ pub struct LightingSetup {
     pub(crate) separate_specular: bool,
     pub(crate) local_viewer: bool,
     pub(crate) all_shininess_zero: bool,
+    /// Whether the powers fuse their multiply-adds, as llvmpipe's do on this CPU.
+    pub(crate) pow_fused: bool,
     /// Some light needs ĥ (i.e. not all shininess 0).
     pub(crate) need_half: bool,
     /// Some light needs the vertex position (positional light, or local viewer with a specular term).
@@ -201,6 +203,7 @@ impl LightingSetup {
             separate_specular: state.model.color_control == ColorControl::SeparateSpecularColor,
             local_viewer,
             all_shininess_zero,
+            pow_fused: crate::pow::pow_fuses(),
             need_half,
             needs_position: any_positional || (local_viewer && need_half && light_count > 0),
             constant_geometry,
