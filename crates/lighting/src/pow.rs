@@ -95,10 +95,15 @@ fn log2<const FUSED: bool>(x: f32) -> f32 {
 /// gallivm's 2^t.
 #[inline(always)]
 fn exp2<const FUSED: bool>(t: f32) -> f32 {
-    let t = t.min(128.0).max(-126.99999_f64 as f32);
+    // (Selects, not f32::min/max, whose NaN rules do not vectorise; t is never NaN here.)
+    let t = if t < 128.0 { t } else { 128.0 };
+    let t = if t > -126.99999_f64 as f32 { t } else { -126.99999_f64 as f32 };
     let whole = t.floor();
-    // 2^⌊t⌋ from its bits: ⌊t⌋ ∈ [−127, 128] gives +0 to +∞.
-    let scale = f32::from_bits(((whole as i32 + 127) as u32) << 23);
+    // 2^⌊t⌋ from its bits: ⌊t⌋ ∈ [−127, 128] gives +0 to +∞. The biased exponent ⌊t⌋ + 127
+    // ∈ [0, 255] is read from the low bits of 2^23 + ⌊t⌋ + 127 (exact), which vectorises
+    // where a float-to-integer cast (saturating in Rust) is done lane by lane.
+    let biased = (whole + (127.0 + 8_388_608.0)).to_bits() - 0x4b00_0000;
+    let scale = f32::from_bits(biased << 23);
     scale * polynomial6::<FUSED>(t - whole, &EXP2_POLY)
 }
 
