@@ -152,7 +152,7 @@ fn light_geometry(
     if light.is_spot() {
         // x = P̂pliV · ŝdli, and P̂pliV = −VP̂pli. The spot factor applies to directional lights too.
         // (The spot direction is normalised on the CPU in Mesa, the product in its program.)
-        let x = dp3(-t.vp, light.spot_direction.normalize_or_zero());
+        let x = dp3(-t.vp, crate::setup::mesa_spot_direction(light.spot_direction));
         t.spot = spot_factor(x, cos_cutoff(light.spot_cutoff), light.spot_exponent);
     }
     if need_half {

@@ -54,6 +54,7 @@ pub use color_index::light_vertex_index;
 pub use color_material::material_for_vertex;
 pub use equation::light_vertex;
 pub use explain::{Explanation, FaceExplanation, FaceLightTerms, LightTerms, explain};
+pub use pow::{pow as llvmpipe_pow, pow_fuses};
 pub use setup::LightingSetup;
 pub use specular::{shininess_is_zero, specular_factor};
 pub use spot::{cos_cutoff, spot_factor};

@@ -47,6 +47,13 @@ pub(crate) struct PreparedLight {
     pub specular: Vec3,
 }
 
+/// The unit spot direction as Mesa makes it on the CPU (compute_light_positions): normalised
+/// twice, in C's order (the second pass moves some components by an ulp; measured with OSMesa
+/// float buffers, `tests/osmesa/t11.c`: 3,000 of 3,000 spot cosines, one pass 1,999).
+pub(crate) fn mesa_spot_direction(d: Vec3) -> Vec3 {
+    d.normalize_or_zero().normalize_or_zero()
+}
+
 impl PreparedLight {
     fn new(l: &Light) -> Self {
         let positional = l.is_positional();
@@ -65,7 +72,7 @@ impl PreparedLight {
             attenuated: !is_unattenuated(attenuation),
             attenuation,
             spot: l.is_spot(),
-            spot_direction: l.spot_direction.normalize_or_zero(),
+            spot_direction: mesa_spot_direction(l.spot_direction),
             cos_cutoff: cos_cutoff(l.spot_cutoff),
             spot_exponent: l.spot_exponent,
             ambient: l.ambient.truncate(),

@@ -413,3 +413,41 @@ fn mesa_lighting_sum_order() {
     let mesa = [0x3e5cd69f, 0x3ed6c7b3, 0x3eaa970c];
     assert_eq!(c.front_primary.truncate().to_array().map(f32::to_bits), mesa, "{}", explain(&s, eye, n, Vec4::ONE));
 }
+
+/// The spot direction as Mesa prepares it on the CPU, normalised twice (in C's order): the
+/// spot cosine −VP̂·ŝ then matches llvmpipe's in all 3,000 random cases of tests/osmesa/t11.c
+/// (normalised once: 1,999). A positional spot light (cutoff 80°, random exponent), white
+/// diffuse: the stored colour is n·VP̂ · cos^e (gallivm's pow, fused on this CPU: the values
+/// were measured on one with FMA, so the test only runs where the pow fuses).
+#[test]
+fn mesa_spot_direction_is_normalised_twice() {
+    if !glimmer_lighting::pow_fuses() {
+        return;
+    }
+    let cases = [
+        (
+            [0x41a5f38e, 0x42671418, 0x40583b34],
+            [0x418f6b02, 0x423b9db4, 0x4224b14e],
+            [0xbd450483, 0xbaeee533, 0x3f666666],
+            [0x40b38da4, 0x4100ef26, 0xc2172d9b],
+            0x4123f22f,
+            0x3f52a89c,
+        ),
+        (
+            [0x4156c1aa, 0x428889f1, 0xc02c839d],
+            [0x417873ce, 0x429563c2, 0x4210c6a0],
+            [0x3d2b219a, 0x3d699cad, 0x3f666666],
+            [0x40006600, 0xc0bce9ed, 0xc21b8eda],
+            0x41cf805c,
+            0x3f472b97,
+        ),
+    ];
+    for (v, p, n, sd, e, mesa) in cases {
+        let (mut s, eye, n) = white_diffuse(vec3_of(p).extend(1.0), vec3_of(v), vec3_of(n));
+        s.lights[0].spot_direction = vec3_of(sd);
+        s.lights[0].spot_cutoff = 80.0;
+        s.lights[0].spot_exponent = f(e);
+        let c = lit(&s, eye, n, Vec4::ONE);
+        assert_eq!(c.front_primary.x.to_bits(), mesa, "{}", explain(&s, eye, n, Vec4::ONE));
+    }
+}
