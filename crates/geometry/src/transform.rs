@@ -33,8 +33,8 @@ pub fn transform_positions(
 /// n'·(1/√(n'·n')) (measured with OSMesa float buffers: `crates/lighting/tests/osmesa/t9.c`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NormalTransform {
-    /// The rows of (M⁻¹)ᵀ's upper 3×3.
-    rows: [Vec3; 3],
+    /// The rows of (M⁻¹)ᵀ's upper 3×3; None for normals used as given (object space).
+    rows: Option<[Vec3; 3]>,
     /// RESCALE_NORMAL's factor, 1 without it.
     scale: f32,
     normalize: bool,
@@ -64,12 +64,22 @@ impl NormalTransform {
             let sum = row3.length_squared();
             scale = if sum < 1e-12 { 1.0 } else { 1.0 / sum.sqrt() };
         }
-        NormalTransform { rows, scale, normalize }
+        NormalTransform { rows: Some(rows), scale, normalize }
+    }
+
+    /// Normals used as given, normalised with NORMALIZE: the object-space lighting Mesa does
+    /// under a length-preserving modelview (see `glimmer_lighting::LightingFrame`), where
+    /// RESCALE_NORMAL's factor is 1.
+    pub fn untransformed(normalize: bool) -> Self {
+        NormalTransform { rows: None, scale: 1.0, normalize }
     }
 
     #[inline]
     pub fn apply(&self, n: Vec3) -> Vec3 {
-        let t = Vec3::new(dp3(self.rows[0], n), dp3(self.rows[1], n), dp3(self.rows[2], n));
+        let t = match &self.rows {
+            Some(rows) => Vec3::new(dp3(rows[0], n), dp3(rows[1], n), dp3(rows[2], n)),
+            None => n,
+        };
         if self.normalize {
             let len2 = dp3(t, t);
             // A zero normal stays zero instead of becoming NaN (Mesa's tnl skips it too).

@@ -3,7 +3,7 @@
 use std::ops::Range;
 
 use glimmer_geometry::{DrawScratch, NormalTransform, PrimitiveState, Viewport};
-use glimmer_lighting::LightingSetup;
+use glimmer_lighting::{LightingFrame, LightingSetup};
 use glimmer_raster::FragmentState;
 use glimmer_state::{LightingState, Mat4, PrimitiveMode, Vec4, VertexColors};
 
@@ -36,8 +36,8 @@ pub(crate) const SCENE_CAPACITY: usize = CHUNK_COMMANDS + 4 * MIN_PRIMITIVES_PER
 /// Per-draw invariants, rebuilt only when the state they come from changes.
 #[derive(Default)]
 pub struct PipelineCache {
-    lighting: Option<(LightingState, LightingSetup)>,
-    normals: Option<(Mat4, Mat4, bool, bool, NormalTransform)>,
+    lighting: Option<(LightingState, LightingFrame, LightingSetup)>,
+    normals: Option<(Mat4, Mat4, bool, bool, LightingFrame, NormalTransform)>,
     /// Bumped whenever `lighting` or `normals` is rebuilt: what `recent`'s results were lit with.
     generation: u64,
     /// Geometry's reusable buffers, and identity indices for replaying display lists.
@@ -60,19 +60,34 @@ struct LitVertexState<'c> {
 impl PipelineCache {
     /// The lighting setup for `state` and the normal transform for `modelview`, rebuilt where
     /// they changed.
-    fn lit_vertex_state(&mut self, state: &LightingState, modelview: &Mat4, inverse: &Mat4, normalize: bool, rescale: bool) -> LitVertexState<'_> {
-        if !matches!(&self.lighting, Some((s, _)) if s == state) {
-            self.lighting = Some((*state, LightingSetup::new(state)));
+    /// `frame`: where Mesa lights (eye space, or object space for directional lights under a
+    /// rigid modelview), which decides both the setup's lights and the normals' transform.
+    #[allow(clippy::too_many_arguments)]
+    fn lit_vertex_state(
+        &mut self,
+        state: &LightingState,
+        frame: LightingFrame,
+        modelview: &Mat4,
+        inverse: &Mat4,
+        normalize: bool,
+        rescale: bool,
+    ) -> LitVertexState<'_> {
+        if !matches!(&self.lighting, Some((s, f, _)) if s == state && *f == frame) {
+            self.lighting = Some((*state, frame, LightingSetup::in_frame(state, frame)));
             self.generation += 1;
         }
-        let stale = !matches!(&self.normals, Some((m, i, n, r, _)) if m == modelview && i == inverse && *n == normalize && *r == rescale);
+        let stale = !matches!(&self.normals, Some((m, i, n, r, f, _)) if m == modelview && i == inverse && *n == normalize && *r == rescale && *f == frame);
         if stale {
-            self.normals = Some((*modelview, *inverse, normalize, rescale, NormalTransform::from_inverse(inverse, normalize, rescale)));
+            let transform = match frame {
+                LightingFrame::Eye => NormalTransform::from_inverse(inverse, normalize, rescale),
+                LightingFrame::Object { .. } => NormalTransform::untransformed(normalize),
+            };
+            self.normals = Some((*modelview, *inverse, normalize, rescale, frame, transform));
             self.generation += 1;
         }
         LitVertexState {
-            setup: &self.lighting.as_ref().expect("just built").1,
-            normals: &self.normals.as_ref().expect("just built").4,
+            setup: &self.lighting.as_ref().expect("just built").2,
+            normals: &self.normals.as_ref().expect("just built").5,
             generation: self.generation,
             recent: &mut self.recent,
         }
@@ -104,7 +119,8 @@ impl Context {
         let projection = self.projection.top();
         if lighting.enabled {
             let (normalize, rescale) = (self.state.transform.normalize, self.state.transform.rescale_normal);
-            let v = self.cache.lit_vertex_state(lighting, &modelview, &inverse, normalize, rescale);
+            let frame = LightingFrame::for_state(lighting, &modelview, &inverse, self.modelview.tracked().is_length_preserving());
+            let v = self.cache.lit_vertex_state(lighting, frame, &modelview, &inverse, normalize, rescale);
             if v.recent.wants(end - start) {
                 // Vertices a recent draw lit with this state take its results; the others are
                 // lit in the store.
@@ -310,13 +326,15 @@ mod tests {
         ctx.gl_translatef(0.5, -0.25, -3.0);
         ctx.gl_rotatef(33.0, 0.3, 1.0, 0.2);
         ctx.gl_enable(gl::LIGHTING);
+        // A local viewer, so that Mesa lights in eye space (see the next test).
+        ctx.gl_light_modeliv(gl::LIGHT_MODEL_LOCAL_VIEWER, &[1]);
         ctx.gl_begin(gl::TRIANGLES);
         for (x, y) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] {
             ctx.gl_vertex4f(x, y, 0.0, 1.0);
         }
         ctx.gl_end();
         let modelview = *ctx.modelview.top();
-        let (_, _, _, _, normals) = ctx.cache.normals.as_ref().expect("a lit draw builds the normal transform");
+        let (_, _, _, _, _, normals) = ctx.cache.normals.as_ref().expect("a lit draw builds the normal transform");
         let rotation = glam::Mat3::from_mat4(modelview);
         let generic = glimmer_geometry::NormalTransform::from_inverse(&modelview.inverse(), false, false);
         let mut generic_differs = false;
@@ -327,5 +345,45 @@ mod tests {
             generic_differs |= generic.apply(n) != rotated(n);
         }
         assert!(generic_differs, "the case shows the difference");
+    }
+
+    /// The pipeline lights where Mesa does (`LightingFrame`): in object space, with the
+    /// normals untransformed, for directional lights and an infinite viewer under rotations
+    /// and translations; in eye space as soon as the modelview scales, a light is positional
+    /// or the viewer local.
+    #[test]
+    fn lighting_frame_follows_mesa() {
+        use glimmer_lighting::LightingFrame;
+        let frame = |setup: &dyn Fn(&mut crate::Context)| {
+            let mut ctx = crate::Context::new(4, 4).unwrap();
+            ctx.gl_enable(gl::LIGHTING);
+            ctx.gl_translatef(0.5, -0.25, -3.0);
+            ctx.gl_rotatef(33.0, 0.3, 1.0, 0.2);
+            setup(&mut ctx);
+            ctx.gl_begin(gl::TRIANGLES);
+            for (x, y) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] {
+                ctx.gl_vertex4f(x, y, 0.0, 1.0);
+            }
+            ctx.gl_end();
+            let (_, frame, _) = ctx.cache.lighting.as_ref().expect("a lit draw builds the setup");
+            let (_, _, _, _, _, normals) = ctx.cache.normals.as_ref().expect("and the normal transform");
+            (*frame, normals.apply(Vec3::new(0.3, -0.7, 0.2)))
+        };
+        let (f, n) = frame(&|_| {});
+        assert!(matches!(f, LightingFrame::Object { .. }), "rotation and translation");
+        assert_eq!(n, Vec3::new(0.3, -0.7, 0.2), "object space: the normal as given");
+        assert_eq!(frame(&|c| c.gl_scalef(2.0, 1.0, 1.0)).0, LightingFrame::Eye, "a scale");
+        assert_eq!(frame(&|c| c.gl_light_modeliv(gl::LIGHT_MODEL_LOCAL_VIEWER, &[1])).0, LightingFrame::Eye);
+        let positional = |c: &mut crate::Context| {
+            c.gl_enable(gl::LIGHT1);
+            c.gl_lightfv(gl::LIGHT1, gl::POSITION, &[0.0, 0.0, 1.0, 1.0]);
+        };
+        assert_eq!(frame(&positional).0, LightingFrame::Eye, "a positional light");
+        // A loaded matrix is classified by its values: a rotation loaded by glLoadMatrix too.
+        let loaded = |c: &mut crate::Context| {
+            let m = *c.modelview.top();
+            c.gl_load_matrixf(&m.to_cols_array());
+        };
+        assert!(matches!(frame(&loaded).0, LightingFrame::Object { .. }));
     }
 }

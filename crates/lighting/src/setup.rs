@@ -3,6 +3,7 @@
 use crate::attenuation::is_unattenuated;
 use crate::color_material::tracked_mode;
 use crate::specular::shininess_is_zero;
+use crate::frame::LightingFrame;
 use crate::spot::{cos_cutoff, spot_factor};
 use glimmer_state::{dp3, 
     ColorControl, ColorMaterialMode, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4,
@@ -55,7 +56,9 @@ pub(crate) fn mesa_spot_direction(d: Vec3) -> Vec3 {
 }
 
 impl PreparedLight {
-    fn new(l: &Light) -> Self {
+    /// `l` prepared; `spot_twice`: its spot direction is normalised twice (eye space), else
+    /// once (already normalised before its move into object space, see [`LightingFrame`]).
+    fn new(l: &Light, spot_twice: bool) -> Self {
         let positional = l.is_positional();
         let attenuation = [
             l.constant_attenuation,
@@ -72,7 +75,7 @@ impl PreparedLight {
             attenuated: !is_unattenuated(attenuation),
             attenuation,
             spot: l.is_spot(),
-            spot_direction: mesa_spot_direction(l.spot_direction),
+            spot_direction: if spot_twice { mesa_spot_direction(l.spot_direction) } else { l.spot_direction.normalize_or_zero() },
             cos_cutoff: cos_cutoff(l.spot_cutoff),
             spot_exponent: l.spot_exponent,
             ambient: l.ambient.truncate(),
@@ -166,12 +169,19 @@ impl LightingSetup {
     /// Precompute everything about `state` that does not depend on the vertex.
     /// `state.enabled` is not consulted: lighting is assumed on.
     pub fn new(state: &LightingState) -> Self {
+        Self::in_frame(state, LightingFrame::Eye)
+    }
+
+    /// As [`LightingSetup::new`], with the lights in `frame` (the normals given to
+    /// [`crate::light_vertices`] then live there too).
+    pub fn in_frame(state: &LightingState, frame: LightingFrame) -> Self {
         let mut lights = [PreparedLight::default(); MAX_LIGHTS];
         let mut light_count = 0;
         for (_, l) in state.enabled_lights() {
-            lights[light_count] = PreparedLight::new(l);
+            lights[light_count] = PreparedLight::new(&frame.light(l), frame.normalizes_spot_twice());
             light_count += 1;
         }
+        let viewer = frame.viewer_direction();
         let all_shininess_zero = shininess_is_zero(state);
         let need_half = !all_shininess_zero;
         let local_viewer = state.model.local_viewer;
@@ -193,7 +203,7 @@ impl LightingSetup {
                 1.0
             };
             if need_half && !local_viewer {
-                g.half = (l.position + Vec3::Z).normalize_or_zero();
+                g.half = (l.position + viewer).normalize_or_zero();
             }
         }
         let any_positional = lights[..light_count].iter().any(|l| l.positional);

@@ -451,3 +451,75 @@ fn mesa_spot_direction_is_normalised_twice() {
         assert_eq!(c.front_primary.x.to_bits(), mesa, "{}", explain(&s, eye, n, Vec4::ONE));
     }
 }
+
+/// Mesa lights in object space when every light is directional, the viewer at infinity and
+/// the modelview only rotates and translates: the normal stays as given and the light moves
+/// into object space on the CPU (`LightingFrame`). tests/osmesa/t12.c: small_triangles' state
+/// (light (0.5, 0.8, 1, 0), white specular on 0.4 with shininess 20, modelview T·Rx(−35°)·
+/// Rz(20°)), 24 normals, colours as bits (measured on a CPU with FMA, so only run where the
+/// pow fuses). In eye space the same normals give other bits for most of them.
+#[test]
+fn mesa_lights_directional_lights_in_object_space() {
+    use glimmer_lighting::{LightingFrame, LightingSetup, light_vertices};
+    use glimmer_state::{MatrixStack, VertexColors};
+    if !glimmer_lighting::pow_fuses() {
+        return;
+    }
+    const MEASURED: [[u32; 6]; 24] = [
+        [0xbe66fa58, 0xbe779008, 0x3f579e6c, 0x3e7fd09f, 0x3ee32548, 0x3f12a6f7],
+        [0xbe2b8880, 0xbe0b0580, 0x3f5baab2, 0x3e8172c8, 0x3ee89ed6, 0x3f16b370],
+        [0xbef79b74, 0xbe24ae50, 0x3f72bf3c, 0x3e916aaf, 0x3ef496f2, 0x3f1b5a3a],
+        [0xbe6c5744, 0x3e5cbcfc, 0x3f504750, 0x3e5f08ca, 0x3eca7a0b, 0x3f038ee7],
+        [0xbe352784, 0xbec516c6, 0x3f582cf9, 0x3e974eca, 0x3efe9dfe, 0x3f21bebb],
+        [0x3e21f964, 0x3ebd70a0, 0x3f6d35d2, 0x3e90efa2, 0x3f0636b6, 0x3f2f60a3],
+        [0x3ee34108, 0xbd8321f0, 0x3f7a1bcc, 0x3f187228, 0x3f62a275, 0x3f800000],
+        [0xbe73f520, 0x3e81b6f2, 0x3f3d125d, 0x3e4a2575, 0x3eb5a92a, 0x3eeb62c9],
+        [0x3e0a06d8, 0xbefd93a6, 0x3f3a0dcd, 0x3e86d257, 0x3eefa863, 0x3f1ac635],
+        [0x3d57c6c0, 0x3e03a150, 0x3f32f1ac, 0x3e5f7c4d, 0x3ecafdaf, 0x3f03e95a],
+        [0x3c820140, 0xbdf74650, 0x3f653ff8, 0x3e9aaa9d, 0x3f07d7dd, 0x3f2ed990],
+        [0xbdb8ee38, 0xbe2cd0c4, 0x3f7db0f7, 0x3f0c1418, 0x3f4a4b1f, 0x3f73c522],
+        [0xbdb78db0, 0x3d4ec190, 0x3f78191a, 0x3e9ecdb6, 0x3f0b30fe, 0x3f330d14],
+        [0xbedc1b34, 0x3e78b228, 0x3f29d653, 0x3e23d5ff, 0x3e8f5b0e, 0x3eb8506b],
+        [0x3efd0e26, 0x3ed4ffa8, 0x3f72d799, 0x3ea595bf, 0x3f1a2527, 0x3f49b6aa],
+        [0xbed8fcc4, 0xbdd29e20, 0x3f743170, 0x3e903cce, 0x3ef694ae, 0x3f1d67a2],
+        [0x3e90ea6e, 0x3d944068, 0x3f2bd45f, 0x3e707bb3, 0x3edbfb34, 0x3f0f3cb8],
+        [0xbe5f14b8, 0x3ec9cc1a, 0x3f6eb98c, 0x3e7c1933, 0x3ee73fda, 0x3f16b102],
+        [0x3ca62380, 0xbe3a345c, 0x3f7cfe3b, 0x3f20a694, 0x3f61851a, 0x3f800000],
+        [0xbe03dfb0, 0xbe5bf810, 0x3f3e0bcd, 0x3e6082f7, 0x3ecb3ef4, 0x3f03f3f7],
+        [0xbe9189cc, 0xbeae2416, 0x3f244a67, 0x3e382220, 0x3ea3883d, 0x3ed32d05],
+        [0x3eab38f8, 0x3dd7a9c8, 0x3f46d39c, 0x3e885f63, 0x3efbecbe, 0x3f247ad2],
+        [0xbe8b8a42, 0x3b8f0000, 0x3f6b571c, 0x3e8313e4, 0x3eeb8883, 0x3f1895cd],
+        [0x3d2d7060, 0x3d9e3c58, 0x3f72802e, 0x3e9c2c61, 0x3f0ba5c0, 0x3f34b01f],
+    ];
+    let mut s = LightingState { enabled: true, ..Default::default() };
+    s.lights[0].enabled = true;
+    s.lights[0].position = Vec4::new(0.5, 0.8, 1.0, 0.0);
+    s.lights[0].diffuse = rgba(0.9, 0.9, 0.8, 1.0);
+    s.front.diffuse = rgba(0.3, 0.6, 0.9, 1.0);
+    s.front.specular = rgba(0.4, 0.4, 0.4, 1.0);
+    s.front.shininess = 20.0;
+    let mut mv = MatrixStack::new(32);
+    mv.translate(0.0, 0.0, -2.6);
+    mv.rotate(-35.0, 1.0, 0.0, 0.0);
+    mv.rotate(20.0, 0.0, 0.0, 1.0);
+    let inverse = mv.analysed_inverse();
+    let modelview = *mv.top();
+    let frame = LightingFrame::for_state(&s, &modelview, &inverse, mv.tracked().is_length_preserving());
+    assert!(matches!(frame, LightingFrame::Object { .. }));
+    let object = LightingSetup::in_frame(&s, frame);
+    let eye = LightingSetup::new(&s);
+    let mut eye_differs = 0;
+    for [nx, ny, nz, r, g, b] in MEASURED {
+        let n = vec3_of([nx, ny, nz]);
+        let mut out = [VertexColors::default()];
+        light_vertices(&object, &[Vec4::W], &[n], &[Vec4::ONE], &mut out);
+        let rgb = out[0].front_primary.truncate().to_array().map(f32::to_bits);
+        assert_eq!(rgb, [r, g, b], "normal {n}");
+        // The same normal taken to eye space (rows of the rotation, the vertex program's DP3).
+        let m3 = glimmer_state::Mat3::from_mat4(modelview);
+        let n_eye = Vec3::new(glimmer_state::dp3(m3.row(0), n), glimmer_state::dp3(m3.row(1), n), glimmer_state::dp3(m3.row(2), n));
+        light_vertices(&eye, &[Vec4::W], &[n_eye], &[Vec4::ONE], &mut out);
+        eye_differs += (out[0].front_primary.truncate().to_array().map(f32::to_bits) != [r, g, b]) as u32;
+    }
+    assert!(eye_differs > 6, "eye space differs in {eye_differs} of 24");
+}

@@ -172,6 +172,12 @@ impl TrackedMatrix {
         self.inverse()
     }
 
+    /// Mesa's `_math_matrix_is_length_preserving`: the flags hold only rotations and
+    /// translations (meaningful once analysed: a loaded matrix's flags come from its values).
+    pub fn is_length_preserving(&self) -> bool {
+        self.only_flags(FLAG_ROTATION | FLAG_TRANSLATION)
+    }
+
     /// Every geometry flag set is among `allowed`.
     fn only_flags(&self, allowed: u32) -> bool {
         GEOMETRY & !allowed & self.flags == 0
