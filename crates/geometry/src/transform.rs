@@ -29,7 +29,7 @@ pub fn transform_positions(
 /// transpose of the modelview's upper 3×3), then RESCALE_NORMAL's factor and/or NORMALIZE.
 ///
 /// Computed as Mesa llvmpipe's vertex program does: each component a DP3 of a row of (M⁻¹)ᵀ
-/// with n ([`dp3`]'s order), then the product with the rescale factor, or the normalisation
+/// with n ([`dp3()`]'s order), then the product with the rescale factor, or the normalisation
 /// n'·(1/√(n'·n')) (measured with OSMesa float buffers: `crates/lighting/tests/osmesa/t9.c`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NormalTransform {

@@ -114,7 +114,8 @@ pub fn pow_llvmpipe<const FUSED: bool>(x: f32, y: f32) -> f32 {
     if x == 0.0 { 0.0 } else { p }
 }
 
-/// [`pow_llvmpipe`] with this CPU's fusing ([`pow_fuses`]).
+/// x^y for x ≥ 0 and finite y as llvmpipe computes it on this CPU: gallivm's pow, fused as
+/// [`pow_fuses`] says (0 for x = 0).
 pub fn pow(x: f32, y: f32) -> f32 {
     if pow_fuses() { pow_llvmpipe::<true>(x, y) } else { pow_llvmpipe::<false>(x, y) }
 }

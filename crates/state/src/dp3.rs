@@ -3,7 +3,7 @@
 //! Mesa builds fixed-function lighting as a vertex program whose DP3s llvmpipe evaluates one
 //! component at a time, summing the products from the last one down: x + (y + z), where
 //! glam (and C code) sum (x + y) + z. Quantities Mesa computes in its vertex program (the
-//! eye-space normal, n·VP, n·ĥ, ‖VP‖, the spot cosine, the normalisations) use [`dp3`];
+//! eye-space normal, n·VP, n·ĥ, ‖VP‖, the spot cosine, the normalisations) use [`dp3()`];
 //! those it computes on the CPU when the state changes (a directional light's direction and
 //! half vector, the spot direction) keep C's order. (Measured with OSMesa on float colour
 //! buffers, where the lit colour of a flat-shaded triangle is stored exactly: see
