@@ -350,13 +350,14 @@ mod tests {
     /// The pipeline lights where Mesa does (`LightingFrame`): in object space, with the
     /// normals untransformed, for directional lights and an infinite viewer under rotations
     /// and translations; in eye space as soon as the modelview scales, a light is positional
-    /// or the viewer local.
+    /// or a spotlight, or the viewer local.
     #[test]
     fn lighting_frame_follows_mesa() {
         use glimmer_lighting::LightingFrame;
         let frame = |setup: &dyn Fn(&mut crate::Context)| {
             let mut ctx = crate::Context::new(4, 4).unwrap();
             ctx.gl_enable(gl::LIGHTING);
+            ctx.gl_enable(gl::LIGHT0);
             ctx.gl_translatef(0.5, -0.25, -3.0);
             ctx.gl_rotatef(33.0, 0.3, 1.0, 0.2);
             setup(&mut ctx);
@@ -379,6 +380,8 @@ mod tests {
             c.gl_lightfv(gl::LIGHT1, gl::POSITION, &[0.0, 0.0, 1.0, 1.0]);
         };
         assert_eq!(frame(&positional).0, LightingFrame::Eye, "a positional light");
+        let spot = |c: &mut crate::Context| c.gl_lightfv(gl::LIGHT0, gl::SPOT_CUTOFF, &[45.0]);
+        assert_eq!(frame(&spot).0, LightingFrame::Eye, "a spotlight");
         // A loaded matrix is classified by its values: a rotation loaded by glLoadMatrix too.
         let loaded = |c: &mut crate::Context| {
             let m = *c.modelview.top();

@@ -1,13 +1,14 @@
 //! The coordinate space the lighting is computed in.
 //!
 //! §2.14 lights in eye coordinates. Mesa lights in object coordinates instead whenever it can
-//! (its `_NeedEyeCoords` false): when every enabled light is directional, the viewer is at
-//! infinity and the modelview preserves lengths (only rotations and translations). It then
-//! leaves the normals untransformed and moves the lights into object space on the CPU
-//! (`compute_light_positions`): a light's direction through the inverse modelview, the spot
-//! direction through the modelview's transpose, and the viewer's direction (0, 0, 1) with
-//! it. The result is the same up to rounding; matching it bit for bit needs the same steps
-//! (measured with OSMesa float buffers: `tests/osmesa/t12.c`).
+//! (its `_NeedEyeCoords` false): when every enabled light is directional and not a spotlight,
+//! the viewer is at infinity and the modelview preserves lengths (only rotations and
+//! translations). It then leaves the normals untransformed and moves the lights into object
+//! space on the CPU (`compute_light_positions`): a light's direction through the inverse
+//! modelview, and the viewer's direction (0, 0, 1) through the modelview's transpose. The
+//! result is the same up to rounding; matching it bit for bit needs the same steps (measured
+//! with OSMesa float buffers: `tests/osmesa/t12.c`; a spotlight keeps everything in eye space,
+//! 2,000 of 2,000 cases there against at most 485 in object space).
 
 use glimmer_state::{Light, LightingState, Mat4, Vec3, Vec4};
 
@@ -26,7 +27,7 @@ impl LightingFrame {
     /// The frame Mesa lights `state` in under a modelview with this inverse, `length_preserving`
     /// saying whether the modelview's flags are only rotations and translations.
     pub fn for_state(state: &LightingState, modelview: &Mat4, inverse: &Mat4, length_preserving: bool) -> Self {
-        let all_directional = state.enabled_lights().all(|(_, l)| !l.is_positional());
+        let all_directional = state.enabled_lights().all(|(_, l)| !l.is_positional() && !l.is_spot());
         if all_directional && !state.model.local_viewer && length_preserving {
             LightingFrame::Object { modelview: *modelview, inverse: *inverse }
         } else {
@@ -34,17 +35,12 @@ impl LightingFrame {
         }
     }
 
-    /// `light` as the setup sees it in this frame: its position, and its spot direction
-    /// normalised once and transformed (object space; the setup normalises it once more).
+    /// `light` as the setup sees it in this frame: its position moved into object space (a
+    /// light there is directional and no spotlight).
     pub(crate) fn light(&self, light: &Light) -> Light {
         match self {
             LightingFrame::Eye => *light,
-            LightingFrame::Object { modelview, inverse } => {
-                let mut l = *light;
-                l.position = transform_point(inverse, light.position);
-                l.spot_direction = transform_normal(modelview, light.spot_direction.normalize_or_zero());
-                l
-            }
+            LightingFrame::Object { inverse, .. } => Light { position: transform_point(inverse, light.position), ..*light },
         }
     }
 
@@ -57,11 +53,6 @@ impl LightingFrame {
         }
     }
 
-    /// Whether the spot direction is normalised twice (eye space: Mesa normalises it, then
-    /// once more) rather than once after [`LightingFrame::light`]'s transform.
-    pub(crate) fn normalizes_spot_twice(&self) -> bool {
-        matches!(self, LightingFrame::Eye)
-    }
 }
 
 /// m·p as Mesa's TRANSFORM_POINT computes it in C: ((m0·x + m4·y) + m8·z) + m12·w per row.
@@ -98,6 +89,8 @@ mod tests {
         assert_eq!(LightingFrame::for_state(&s, &m, &inv, true), LightingFrame::Eye, "a positional light");
         s.lights[1].enabled = false;
         assert!(matches!(LightingFrame::for_state(&s, &m, &inv, true), LightingFrame::Object { .. }));
+        s.lights[0].spot_cutoff = 45.0;
+        assert_eq!(LightingFrame::for_state(&s, &m, &inv, true), LightingFrame::Eye, "a spotlight");
     }
 
     /// Hand-computed with a quarter turn about z (exact in f32): M maps x → y, so the inverse
@@ -109,11 +102,13 @@ mod tests {
         let frame = LightingFrame::Object { modelview: m, inverse: inv };
         let mut l = Light::initial_set()[0];
         l.position = Vec4::new(0.0, 1.0, 0.0, 0.0);
-        l.spot_direction = Vec3::new(0.0, 2.0, 0.0);
         let moved = frame.light(&l);
         assert_eq!(moved.position, Vec4::new(1.0, 0.0, 0.0, 0.0));
-        assert_eq!(moved.spot_direction, Vec3::new(1.0, 0.0, 0.0), "normalised, then through Mᵀ");
-        assert_eq!(frame.viewer_direction(), Vec3::Z);
+        assert_eq!(frame.viewer_direction(), Vec3::Z, "a turn about z keeps +z");
+        // A quarter turn about x maps object +y to eye +z: the viewer's +z is object +y.
+        let rx = Mat4::from_cols_array(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+        let frame = LightingFrame::Object { modelview: rx, inverse: rx.transpose() };
+        assert_eq!(frame.viewer_direction(), Vec3::Y);
         assert_eq!(LightingFrame::Eye.light(&l), l);
     }
 }

@@ -56,9 +56,7 @@ pub(crate) fn mesa_spot_direction(d: Vec3) -> Vec3 {
 }
 
 impl PreparedLight {
-    /// `l` prepared; `spot_twice`: its spot direction is normalised twice (eye space), else
-    /// once (already normalised before its move into object space, see [`LightingFrame`]).
-    fn new(l: &Light, spot_twice: bool) -> Self {
+    fn new(l: &Light) -> Self {
         let positional = l.is_positional();
         let attenuation = [
             l.constant_attenuation,
@@ -75,7 +73,7 @@ impl PreparedLight {
             attenuated: !is_unattenuated(attenuation),
             attenuation,
             spot: l.is_spot(),
-            spot_direction: if spot_twice { mesa_spot_direction(l.spot_direction) } else { l.spot_direction.normalize_or_zero() },
+            spot_direction: mesa_spot_direction(l.spot_direction),
             cos_cutoff: cos_cutoff(l.spot_cutoff),
             spot_exponent: l.spot_exponent,
             ambient: l.ambient.truncate(),
@@ -178,7 +176,7 @@ impl LightingSetup {
         let mut lights = [PreparedLight::default(); MAX_LIGHTS];
         let mut light_count = 0;
         for (_, l) in state.enabled_lights() {
-            lights[light_count] = PreparedLight::new(&frame.light(l), frame.normalizes_spot_twice());
+            lights[light_count] = PreparedLight::new(&frame.light(l));
             light_count += 1;
         }
         let viewer = frame.viewer_direction();

@@ -523,3 +523,41 @@ fn mesa_lights_directional_lights_in_object_space() {
     }
     assert!(eye_differs > 6, "eye space differs in {eye_differs} of 24");
 }
+
+/// A spotlight keeps Mesa's lighting in eye space even when every light is directional under a
+/// rigid modelview (tests/osmesa/t12.c, second part: 2,000 of 2,000 cases in eye space). A
+/// directional spotlight (cutoff 60°), modelview Rx(−35°)·Rz(20°), white diffuse, normal
+/// (0.1, −0.2, 0.95); bits of (p.x, p.y), (ŝ.x, ŝ.y) with ŝ.z = −1, the exponent and the colour.
+#[test]
+fn mesa_keeps_spotlights_in_eye_space() {
+    use glimmer_lighting::{LightingFrame, LightingSetup, light_vertices};
+    use glimmer_state::{MatrixStack, VertexColors};
+    if !glimmer_lighting::pow_fuses() {
+        return;
+    }
+    let cases = [
+        ([0xbdf573d3, 0xbe08666a], [0x3e3d4a2d, 0x3e8b93e0], 0x3e44c570, 0x3f46f281),
+        ([0x3e3b104d, 0x3d92faba], [0xbd86ecda, 0xbe008dd8], 0x40cc9750, 0x3f5d02c6),
+    ];
+    let mut mv = MatrixStack::new(32);
+    mv.rotate(-35.0, 1.0, 0.0, 0.0);
+    mv.rotate(20.0, 0.0, 0.0, 1.0);
+    let inverse = mv.analysed_inverse();
+    let modelview = *mv.top();
+    let m3 = glimmer_state::Mat3::from_mat4(modelview);
+    let n = v3(0.1, -0.2, 0.95);
+    let n_eye = Vec3::new(glimmer_state::dp3(m3.row(0), n), glimmer_state::dp3(m3.row(1), n), glimmer_state::dp3(m3.row(2), n));
+    for (p, sd, e, mesa) in cases {
+        let mut s = dark_state();
+        s.front.diffuse = Vec4::ONE;
+        s.lights[0].position = Vec4::new(f(p[0]), f(p[1]), 1.0, 0.0);
+        s.lights[0].spot_direction = Vec3::new(f(sd[0]), f(sd[1]), -1.0);
+        s.lights[0].spot_cutoff = 60.0;
+        s.lights[0].spot_exponent = f(e);
+        let frame = LightingFrame::for_state(&s, &modelview, &inverse, mv.tracked().is_length_preserving());
+        assert_eq!(frame, LightingFrame::Eye);
+        let mut out = [VertexColors::default()];
+        light_vertices(&LightingSetup::new(&s), &[Vec4::W], &[n_eye], &[Vec4::ONE], &mut out);
+        assert_eq!(out[0].front_primary.x.to_bits(), mesa);
+    }
+}

@@ -2,10 +2,34 @@
  * rotations and a translation (small_triangles' state): Mesa's _NeedEyeCoords is false, so it
  * lights in object space, with the light moved there on the CPU. Prints the lit colours of 24
  * normals (the provoking vertex of a flat triangle each, into a GL_FLOAT buffer) as bits:
- * normal x y z, colour r g b, for tests/mesa_choices.rs.
+ * normal x y z, colour r g b, for tests/mesa_choices.rs. Then the same with the light a spotlight
+ * (cutoff 60°, random exponents, the spot direction near −VP): it counts the cases reproduced
+ * by eye-space lighting (the spotlight makes Mesa light in eye space) and prints two of them.
  * Build and run: gcc -O1 -ffp-contract=off -mfma t12.c -o /tmp/t12 -lOSMesa -lm && /tmp/t12 */
 #include "h.h"
 static unsigned seed = 99;
+static float dp3(const float*a,const float*b){ volatile float t=a[0]*b[0], u=a[1]*b[1], w=a[2]*b[2]; volatile float x=u+w; return t+x; }
+static void normalize_c(const float *v, float *o){ volatile float l2 = (v[0]*v[0] + v[1]*v[1]) + v[2]*v[2]; volatile float r = 1.0f/sqrtf(l2); for (int c=0;c<3;c++) o[c] = v[c]*r; }
+static const double LOG2_POLY[5] = {2.88539009343309178325, 0.961791550404184197881, 0.577440339438736392009,
+                                    0.403343858251329912514, 0.406718052498846252698};
+static const double EXP2_POLY[6] = {1.0, 0.693153073200168932794, 0.240153617044375388211, 0.0558263180532956664775,
+                                    0.00898934009049466391101, 0.00187757667519147912699};
+static float poly(float x, const double *c, int n){
+  float x2 = x*x, even = 0, odd = 0; int he = 0, ho = 0;
+  for (int i = n; i--; ) { float ci = (float)c[i];
+    if (i % 2 == 0) { even = he ? fmaf(x2, even, ci) : ci; he = 1; } else { odd = ho ? fmaf(x2, odd, ci) : ci; ho = 1; } }
+  return fmaf(odd, x, even);
+}
+static float pow_gallivm(float x, float y){
+  unsigned b; memcpy(&b, &x, 4);
+  float e = (float)((int)((b & 0x7f800000u) >> 23) - 127);
+  unsigned mb = (b & 0x007fffffu) | 0x3f800000u; float m; memcpy(&m, &mb, 4);
+  volatile float q = (m - 1.0f)/(m + 1.0f);
+  float t = fmaf(q, poly(q*q, LOG2_POLY, 5), e) * y;
+  if (t > 128) t = 128; if (t < -126.99999f) t = -126.99999f;
+  float w = floorf(t); unsigned sb = (unsigned)((int)w + 127) << 23; float sc; memcpy(&sc, &sb, 4);
+  return sc * poly(t - w, EXP2_POLY, 6);
+}
 static float rnd(void){ seed = seed*1664525u + 1013904223u; return (float)(seed>>8)/(float)(1u<<24); }
 int main(void){
   init();
@@ -32,5 +56,37 @@ int main(void){
     unsigned b[6]; memcpy(b, vals, sizeof b);
     printf("[0x%08x, 0x%08x, 0x%08x, 0x%08x, 0x%08x, 0x%08x],\n", b[0], b[1], b[2], b[3], b[4], b[5]);
   }
+  /* the spotlight: diffuse only, n·VP̂ · pow(−VP̂·ŝ, e) in eye space */
+  int n = 0, eye_ok = 0, shown = 0; float Z4[4] = {0,0,0,1}, ONE[4] = {1,1,1,1};
+  for (int k = 0; k < 2000; k++) {
+    reset(); glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, Z4);
+    glMaterialfv(GL_FRONT, GL_AMBIENT, Z4); glMaterialfv(GL_FRONT, GL_SPECULAR, Z4); glMaterialfv(GL_FRONT, GL_DIFFUSE, ONE);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, Z4); glLightfv(GL_LIGHT0, GL_DIFFUSE, ONE); glLightfv(GL_LIGHT0, GL_SPECULAR, Z4);
+    float p[4] = {0.4f*(rnd()-0.5f), 0.4f*(rnd()-0.5f), 1, 0};
+    float sd[3] = {-p[0] + 0.3f*(rnd()-0.5f), -p[1] + 0.3f*(rnd()-0.5f), -1};
+    float e = 20*rnd();
+    glLightfv(GL_LIGHT0, GL_POSITION, p); glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, sd);
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 60); glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, e);
+    glRotatef(-35.0f, 1, 0, 0); glRotatef(20.0f, 0, 0, 1);
+    float M[16]; glGetFloatv(GL_MODELVIEW_MATRIX, M);
+    float eye[3][3] = {{-90,-90,0},{90,-90,0},{12.5f,10,0}}, obj[3][3];
+    for (int a = 0; a < 3; a++) for (int c = 0; c < 3; c++) obj[a][c] = M[c*4+0]*eye[a][0] + M[c*4+1]*eye[a][1] + M[c*4+2]*eye[a][2];
+    float nn[3] = {0.1f, -0.2f, 0.95f};
+    glBegin(GL_TRIANGLES); glNormal3f(0,0,1); glVertex3fv(obj[0]); glVertex3fv(obj[1]);
+    glNormal3fv(nn); glVertex3fv(obj[2]); glEnd(); glFinish();
+    float got = buf[(2*W+4)*4];
+    float ne[3], vp[3], s1[3], s2[3];
+    for (int r = 0; r < 3; r++) { float row[3] = {M[r], M[4+r], M[8+r]}; ne[r] = dp3(row, nn); }
+    normalize_c(p, vp); normalize_c(sd, s1); normalize_c(s1, s2);
+    float mvp[3] = {-vp[0], -vp[1], -vp[2]}, x = dp3(mvp, s2);
+    volatile float o = dp3(ne, vp) * (x > 0.5f ? pow_gallivm(x, e) : 0.0f);
+    n++; eye_ok += o == got;
+    if (shown++ < 2) {
+      float vals[7] = {p[0], p[1], sd[0], sd[1], e, got, 0}; unsigned b[7]; memcpy(b, vals, sizeof b);
+      printf("spot p 0x%08x 0x%08x s 0x%08x 0x%08x e 0x%08x -> 0x%08x\n", b[0], b[1], b[2], b[3], b[4], b[5]);
+    }
+  }
+  printf("spotlight: eye space %d of %d\n", eye_ok, n);
   return 0;
 }
