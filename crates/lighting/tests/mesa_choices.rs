@@ -561,3 +561,54 @@ fn mesa_keeps_spotlights_in_eye_space() {
         assert_eq!(out[0].front_primary.x.to_bits(), mesa);
     }
 }
+
+/// Two-sided lighting's back colours, and COLOR_MATERIAL (AMBIENT_AND_DIFFUSE on both faces),
+/// bit for bit (tests/osmesa/t13.c: a directional and an attenuated positional light, random
+/// materials; the back face seen through a clockwise triangle, lit with −n and the back
+/// material). Rows: vertex, light 0 (x, y), light 1, normal, current colour, the stored colour,
+/// then the front and back materials and shininesses, as bits; two cases without and two with
+/// COLOR_MATERIAL. (Measured on an FMA CPU: run only where the pow fuses.)
+#[test]
+fn mesa_back_colours_and_color_material() {
+    use glimmer_lighting::{LightingSetup, light_vertices};
+    use glimmer_state::VertexColors;
+    if !glimmer_lighting::pow_fuses() {
+        return;
+    }
+    const PLAIN: [[u32; 39]; 2] = [
+        [0x41357bce, 0x420c6e26, 0x3fed30b0, 0xbddb9373, 0xbd1efe93, 0x4094eaa8, 0x41b3e1cc, 0x423abf32, 0x3df704d8, 0xbcac840d, 0x3f666666, 0x3e48ea94, 0x3e95347a, 0x3f00a29d, 0x3d11cdef, 0x3bb648a4, 0x3d0af598, 0x3df00e30, 0x3e07a410, 0x3e14a0b7, 0x3f052e70, 0x3ee5fe00, 0x3f3ef182, 0x3f333333, 0x3ee39f3a, 0x3ee7b847, 0x3e6762dc, 0x3e36416a, 0x3ce3dacd, 0x3e2db2fe, 0x3f1f7176, 0x3de1b968, 0x3dca16d8, 0x3ecccccd, 0x3e8cf8a5, 0x3e9c559c, 0x3e97b036, 0x420f846e, 0x40cf6ce4],
+        [0x41cd4312, 0x42888f68, 0xbe50db40, 0xbda57e8a, 0xbc56eecd, 0x42330b2d, 0x4255c514, 0x4218135c, 0xbdc9ca19, 0xbd974b2f, 0x3f666666, 0x3dfba780, 0x3f64896f, 0x3eecfc36, 0x3d106826, 0x3c81ab5d, 0x3d232d3b, 0x3e4e2d72, 0x3e0c1a55, 0x3d31e992, 0x3eaa235a, 0x3f12ff0c, 0x3f172b04, 0x3f333333, 0x3e6af496, 0x3e1d3aba, 0x3d0a1888, 0x3e34822f, 0x3da21634, 0x3e4bf889, 0x3f61960c, 0x3f2967e9, 0x3c66c700, 0x3ecccccd, 0x3ccdf6f0, 0x3ed6eeaf, 0x3e4cb8dc, 0x412a1db2, 0x4138dc91],
+    ];
+    const TRACKED: [[u32; 39]; 2] = [
+        [0x41357bce, 0x420c6e26, 0x3fed30b0, 0xbddb9373, 0xbd1efe93, 0x4094eaa8, 0x41b3e1cc, 0x423abf32, 0x3df704d8, 0xbcac840d, 0x3f666666, 0x3e48ea94, 0x3e95347a, 0x3f00a29d, 0x3d20bbaa, 0x3d6eba5d, 0x3dcdd0fb, 0x3df00e30, 0x3e07a410, 0x3e14a0b7, 0x3f052e70, 0x3ee5fe00, 0x3f3ef182, 0x3f333333, 0x3ee39f3a, 0x3ee7b847, 0x3e6762dc, 0x3e36416a, 0x3ce3dacd, 0x3e2db2fe, 0x3f1f7176, 0x3de1b968, 0x3dca16d8, 0x3ecccccd, 0x3e8cf8a5, 0x3e9c559c, 0x3e97b036, 0x420f846e, 0x40cf6ce4],
+        [0x41cd4312, 0x42888f68, 0xbe50db40, 0xbda57e8a, 0xbc56eecd, 0x42330b2d, 0x4255c514, 0x4218135c, 0xbdc9ca19, 0xbd974b2f, 0x3f666666, 0x3dfba780, 0x3f64896f, 0x3eecfc36, 0x3cc952cd, 0x3e36d459, 0x3dbd9692, 0x3e4e2d72, 0x3e0c1a55, 0x3d31e992, 0x3eaa235a, 0x3f12ff0c, 0x3f172b04, 0x3f333333, 0x3e6af496, 0x3e1d3aba, 0x3d0a1888, 0x3e34822f, 0x3da21634, 0x3e4bf889, 0x3f61960c, 0x3f2967e9, 0x3c66c700, 0x3ecccccd, 0x3ccdf6f0, 0x3ed6eeaf, 0x3e4cb8dc, 0x412a1db2, 0x4138dc91],
+    ];
+    for (row, tracked) in PLAIN.iter().map(|r| (r, false)).chain(TRACKED.iter().map(|r| (r, true))) {
+        let g = |i: usize| f(row[i]);
+        let m = |i: usize| f(row[17 + i]);
+        let mut s = LightingState { enabled: true, ..Default::default() };
+        s.model.two_side = true;
+        s.lights[0].enabled = true;
+        s.lights[0].position = Vec4::new(g(3), g(4), 1.0, 0.0);
+        let l1 = &mut s.lights[1];
+        l1.enabled = true;
+        l1.position = Vec4::new(g(5), g(6), g(7), 1.0);
+        (l1.diffuse, l1.specular) = (rgba(0.6, 0.5, 0.4, 1.0), rgba(0.6, 0.5, 0.4, 1.0));
+        l1.linear_attenuation = 0.01;
+        (s.front.ambient, s.front.diffuse, s.front.specular) =
+            (rgba(m(0), m(1), m(2), 1.0), rgba(m(3), m(4), m(5), m(6)), rgba(m(7), m(8), m(9), 1.0));
+        (s.back.ambient, s.back.diffuse, s.back.specular) =
+            (rgba(m(10), m(11), m(12), 1.0), rgba(m(13), m(14), m(15), m(16)), rgba(m(17), m(18), m(19), 1.0));
+        (s.front.shininess, s.back.shininess) = (m(20), m(21));
+        if tracked {
+            s.color_material.enabled = true;
+            s.color_material.face = Face::FrontAndBack;
+            s.color_material.mode = ColorMaterialMode::AmbientAndDiffuse;
+        }
+        let eye = Vec4::new(g(0), g(1), g(2), 1.0);
+        let (n, colour) = (vec3_of([row[8], row[9], row[10]]), Vec4::new(g(11), g(12), g(13), 1.0));
+        let mut out = [VertexColors::default()];
+        light_vertices(&LightingSetup::new(&s), &[eye], &[n], &[colour], &mut out);
+        assert_eq!(out[0].back_primary.truncate().to_array().map(f32::to_bits), [row[14], row[15], row[16]], "tracked {tracked}");
+    }
+}
