@@ -14,8 +14,14 @@
 #[inline]
 pub fn distance_attenuation(k: [f32; 3], d2: f32) -> f32 {
     let d = d2.sqrt();
-    let unit = (1.0 / d) * d;
-    1.0 / ((k[0] * unit) + ((k[1] * d) + (k[2] * d2)))
+    attenuation_of(k, d2, d, 1.0 / d)
+}
+
+/// [`distance_attenuation`] from d² = `d2`, d = `d` and 1/d = `rcp` (which the lighting's
+/// VP̂ = VP·(1/d) has made already).
+#[inline(always)]
+pub(crate) fn attenuation_of(k: [f32; 3], d2: f32, d: f32, rcp: f32) -> f32 {
+    1.0 / ((k[0] * (rcp * d)) + ((k[1] * d) + (k[2] * d2)))
 }
 
 /// k = (1, 0, 0): attenuation is identically 1 and can be skipped (Mesa keys on the same test).

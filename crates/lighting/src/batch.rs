@@ -52,8 +52,9 @@ pub fn light_vertices(
 
 // Compiled twice: for AVX2 (8 f32 / 4 f64 lanes per instruction, 16 ymm registers) and for the
 // baseline (SSE2), chosen at run time; with AVX-512, [`run_wide`] instead. All do the same IEEE
-// operations (no FMA: Rust never fuses a·b + c), so the colours are bit-identical whichever runs.
-// (With FMA too, the pow's fused multiply-adds are instructions, not calls.)
+// operations (Rust never fuses a·b + c; the pow's multiply-adds are fused or not as the
+// LightingSetup says, whatever the build), so the colours are bit-identical whichever runs.
+// (The AVX2 build with FMA makes the pow's fused multiply-adds instructions, not calls.)
 #[multiversion(targets("x86_64+avx+avx2+fma", "x86_64+avx+avx2"))]
 fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     setup: &LightingSetup,

@@ -7,8 +7,8 @@ use crate::clamp::clamp_lit4;
 use crate::color_material::material_for_vertex;
 use crate::specular::{shininess_is_zero, specular_factor};
 use crate::spot::{cos_cutoff, spot_factor};
-use glimmer_state::{dp3, normalize_dp3, 
-    ColorControl, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4, VertexColors,
+use glimmer_state::{
+    ColorControl, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4, VertexColors, dp3, normalize_dp3,
 };
 use std::fmt;
 

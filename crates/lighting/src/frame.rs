@@ -52,7 +52,6 @@ impl LightingFrame {
             LightingFrame::Object { modelview, .. } => transform_normal(modelview, Vec3::Z),
         }
     }
-
 }
 
 /// m·p as Mesa's TRANSFORM_POINT computes it in C: ((m0·x + m4·y) + m8·z) + m12·w per row.

@@ -16,6 +16,7 @@
 use crate::clamp::clamp_lit;
 use crate::color_material::replace_tracked;
 use crate::explain::vertex_point;
+use crate::attenuation::attenuation_of;
 use crate::pow::UNIT_MAX;
 use crate::setup::{FaceSetup, LightingSetup, PreparedLight};
 use glimmer_state::{Vec3, Vec4, VertexColors};
@@ -340,10 +341,8 @@ pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: boo
             }
             let mut att: Lanes<L> = splat(1.0);
             if light.attenuated {
-                // distance_attenuation, lane by lane.
-                let [k0, k1, k2] = light.attenuation;
                 for j in 0..L {
-                    att[j] = 1.0 / ((k0 * (rcp[j] * d[j])) + ((k1 * d[j]) + (k2 * d2[j])));
+                    att[j] = attenuation_of(light.attenuation, d2[j], d[j], rcp[j]);
                 }
             }
             let mut spot: Lanes<L> = splat(1.0);

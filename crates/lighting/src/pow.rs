@@ -107,11 +107,16 @@ fn exp2<const FUSED: bool>(t: f32) -> f32 {
     scale * polynomial6::<FUSED>(t - whole, &EXP2_POLY)
 }
 
+/// 2^(y·log2 x) for positive finite x: gallivm's pow without its zero-base select.
+#[inline(always)]
+fn pow_positive<const FUSED: bool>(x: f32, y: f32) -> f32 {
+    exp2::<FUSED>(log2::<FUSED>(x) * y)
+}
+
 /// x^y for x ≥ 0 and finite y, as llvmpipe computes it (0 for x = 0).
 #[inline(always)]
 pub fn pow_llvmpipe<const FUSED: bool>(x: f32, y: f32) -> f32 {
-    let p = exp2::<FUSED>(log2::<FUSED>(x) * y);
-    if x == 0.0 { 0.0 } else { p }
+    if x == 0.0 { 0.0 } else { pow_positive::<FUSED>(x, y) }
 }
 
 /// x^y for x ≥ 0 and finite y as llvmpipe computes it on this CPU: gallivm's pow, fused as
@@ -124,7 +129,7 @@ pub fn pow(x: f32, y: f32) -> f32 {
 #[inline(always)]
 pub(crate) fn pow_lanes<const N: usize, const FUSED: bool>(x: &[f32; N], y: f32, out: &mut [f32; N]) {
     for j in 0..N {
-        out[j] = exp2::<FUSED>(log2::<FUSED>(x[j]) * y);
+        out[j] = pow_positive::<FUSED>(x[j], y);
     }
 }
 

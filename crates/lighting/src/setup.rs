@@ -2,11 +2,11 @@
 
 use crate::attenuation::is_unattenuated;
 use crate::color_material::tracked_mode;
-use crate::specular::shininess_is_zero;
 use crate::frame::LightingFrame;
+use crate::specular::shininess_is_zero;
 use crate::spot::{cos_cutoff, spot_factor};
-use glimmer_state::{dp3, 
-    ColorControl, ColorMaterialMode, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4,
+use glimmer_state::{
+    ColorControl, ColorMaterialMode, Light, LightingState, MAX_LIGHTS, Material, Vec3, Vec4, dp3,
 };
 
 /// Light colour × material colour, per term (Mesa's "light products").

@@ -17,8 +17,9 @@ pub fn shininess_is_zero(state: &LightingState) -> bool {
 ///   we reproduce both (verified with OSMesa, see tests/mesa_choices.rs):
 ///   - if [`shininess_is_zero`] holds for the state (`all_shininess_zero`), the factor is 1
 ///     whenever n·VP > 0, whatever n·ĥ is;
-///   - otherwise it is pow(max(n·ĥ, 0), srm) ([`crate::pow::pow`], llvmpipe's) with pow(0, y) = 0 for every y (gallivm's pow
-///     returns 0 for a zero base), so a face with srm = 0 gets 0 where n·ĥ ≤ 0 and 1 elsewhere.
+///   - otherwise it is pow(max(n·ĥ, 0), srm) (llvmpipe's pow, [`crate::pow::pow`]) with
+///     pow(0, y) = 0 for every y (gallivm's pow returns 0 for a zero base), so a face with
+///     srm = 0 gets 0 where n·ĥ ≤ 0 and 1 elsewhere.
 #[inline]
 pub fn specular_factor(
     n_dot_vp: f32,

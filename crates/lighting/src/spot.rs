@@ -15,8 +15,8 @@ pub fn cos_cutoff(cutoff_degrees: f32) -> f32 {
 /// §2.14.1 says x ≥ cos(crli) ⇒ x^srli. Mesa llvmpipe tests strictly (`cos < x`, an SLT in
 /// ffvertex_prog.c), so a vertex exactly on the cone (e.g. cutoff 0 with the vertex on the
 /// axis, or cutoff 90 with the vertex beside the light) gets 0. We do the same.
-/// The power is llvmpipe's ([`crate::pow::pow`]). Since cos(crli) ≥ 0 here, x > 0 whenever the power is taken, so the spec's clamped dot
-/// (⊙) makes no difference and 0^0 never arises.
+/// The power is llvmpipe's ([`crate::pow::pow`]). Since cos(crli) ≥ 0 here, x > 0 whenever
+/// the power is taken, so the spec's clamped dot (⊙) makes no difference and 0^0 never arises.
 #[inline]
 pub fn spot_factor(x: f32, cos_cutoff: f32, exponent: f32) -> f32 {
     if x > cos_cutoff {

@@ -515,10 +515,8 @@ fn mesa_lights_directional_lights_in_object_space() {
         light_vertices(&object, &[Vec4::W], &[n], &[Vec4::ONE], &mut out);
         let rgb = out[0].front_primary.truncate().to_array().map(f32::to_bits);
         assert_eq!(rgb, [r, g, b], "normal {n}");
-        // The same normal taken to eye space (rows of the rotation, the vertex program's DP3).
-        let m3 = glimmer_state::Mat3::from_mat4(modelview);
-        let n_eye = Vec3::new(glimmer_state::dp3(m3.row(0), n), glimmer_state::dp3(m3.row(1), n), glimmer_state::dp3(m3.row(2), n));
-        light_vertices(&eye, &[Vec4::W], &[n_eye], &[Vec4::ONE], &mut out);
+        // The same normal taken to eye space.
+        light_vertices(&eye, &[Vec4::W], &[rotated_normal(&modelview, n)], &[Vec4::ONE], &mut out);
         eye_differs += (out[0].front_primary.truncate().to_array().map(f32::to_bits) != [r, g, b]) as u32;
     }
     assert!(eye_differs > 6, "eye space differs in {eye_differs} of 24");
@@ -544,9 +542,7 @@ fn mesa_keeps_spotlights_in_eye_space() {
     mv.rotate(20.0, 0.0, 0.0, 1.0);
     let inverse = mv.analysed_inverse();
     let modelview = *mv.top();
-    let m3 = glimmer_state::Mat3::from_mat4(modelview);
-    let n = v3(0.1, -0.2, 0.95);
-    let n_eye = Vec3::new(glimmer_state::dp3(m3.row(0), n), glimmer_state::dp3(m3.row(1), n), glimmer_state::dp3(m3.row(2), n));
+    let n_eye = rotated_normal(&modelview, v3(0.1, -0.2, 0.95));
     for (p, sd, e, mesa) in cases {
         let mut s = dark_state();
         s.front.diffuse = Vec4::ONE;
@@ -611,4 +607,12 @@ fn mesa_back_colours_and_color_material() {
         light_vertices(&LightingSetup::new(&s), &[eye], &[n], &[colour], &mut out);
         assert_eq!(out[0].back_primary.truncate().to_array().map(f32::to_bits), [row[14], row[15], row[16]], "tracked {tracked}");
     }
+}
+
+/// A normal in eye space under a rotation (with any translation) `modelview`, as the vertex
+/// program makes it: each component the DP3 of a row of the rotation (its own inverse
+/// transpose) with n.
+fn rotated_normal(modelview: &glimmer_state::Mat4, n: Vec3) -> Vec3 {
+    let m3 = glimmer_state::Mat3::from_mat4(*modelview);
+    Vec3::new(glimmer_state::dp3(m3.row(0), n), glimmer_state::dp3(m3.row(1), n), glimmer_state::dp3(m3.row(2), n))
 }
