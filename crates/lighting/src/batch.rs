@@ -262,4 +262,44 @@ mod tests {
             }
         }
     }
+
+    /// Eye positions with w ∉ {0, 1} are lit as the points V/w (§2.14.1), scattered among
+    /// ordinary ones in blocks of both widths: the same bits as the batch of the divided
+    /// positions with w = 1 (and not those of V.xyz taken as is: the test is not vacuous).
+    #[test]
+    fn homogeneous_positions_are_lit_as_points() {
+        let s = state(1);
+        let setup = LightingSetup::new(&s);
+        assert!(setup.needs_position);
+        let n = 37;
+        let ws = [1.0, 2.0, 1.0, 0.5, 0.0, 1.0, -1.5, 1.0, 1.0, 4.0];
+        let eye: Vec<Vec4> = (0..n)
+            .map(|i| {
+                let f = i as f32;
+                let w = ws[i % ws.len()];
+                let p = Vec3::new(0.1 * f - 2.0, 1.0 - 0.05 * f, -6.0 - 0.1 * f);
+                // w = 0 (undefined) is taken as the point V.xyz.
+                if w == 0.0 { p.extend(0.0) } else { (p * w).extend(w) }
+            })
+            .collect();
+        let points: Vec<Vec4> = eye.iter().map(|e| if e.w == 0.0 { e.truncate().extend(1.0) } else { (e.truncate() / e.w).extend(1.0) }).collect();
+        let taken_as_is: Vec<Vec4> = eye.iter().map(|e| e.truncate().extend(1.0)).collect();
+        let normals: Vec<Vec3> = (0..n).map(|i| Vec3::new(0.3 - 0.02 * i as f32, 0.5, 0.8).normalize()).collect();
+        let colors = vec![Vec4::ONE; n];
+        let light = |eye: &[Vec4], l: usize| {
+            let mut out = vec![VertexColors::default(); n];
+            match l {
+                LANES => run_blocks::<LANES, true, false, false>(&setup, eye, &normals, &colors, &mut out),
+                _ => run_blocks::<WIDE_LANES, true, false, false>(&setup, eye, &normals, &colors, &mut out),
+            }
+            out
+        };
+        for l in [LANES, WIDE_LANES] {
+            let (got, want, wrong) = (light(&eye, l), light(&points, l), light(&taken_as_is, l));
+            for i in 0..n {
+                assert_eq!(bits(&got[i]), bits(&want[i]), "{l} lanes, vertex {i} (w = {})", eye[i].w);
+            }
+            assert!((0..n).any(|i| bits(&got[i]) != bits(&wrong[i])), "{l} lanes: w made no difference");
+        }
+    }
 }

@@ -236,19 +236,6 @@ fn accumulate<const L: usize, const TRACK: bool>(
     }
 }
 
-/// (primary, secondary) of one lane, clamped (§2.14.6).
-#[inline(always)]
-fn finish<const L: usize>(setup: &LightingSetup, sums: &Sums<L>, alpha: f32, j: usize) -> (Vec4, Vec4) {
-    let c = Vec3::new(sums.color[0][j], sums.color[1][j], sums.color[2][j]);
-    let s = Vec3::new(sums.specular[0][j], sums.specular[1][j], sums.specular[2][j]);
-    // (Without separate specular the specular terms are in the primary sum already.)
-    let (p, q) = if setup.separate_specular { (c, s) } else { (c, Vec3::ZERO) };
-    (
-        Vec4::new(clamp_lit(p.x), clamp_lit(p.y), clamp_lit(p.z), clamp_lit(alpha)),
-        Vec4::new(clamp_lit(q.x), clamp_lit(q.y), clamp_lit(q.z), 1.0),
-    )
-}
-
 /// Light `normals.len()` ≤ `L` vertices (the other lanes are padding).
 #[inline(always)]
 pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
@@ -266,11 +253,20 @@ pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: boo
         let nj = normals[j];
         (n[0][j], n[1][j], n[2][j]) = (nj.x, nj.y, nj.z);
         if POSITION {
-            let p = vertex_point(eye[j]);
-            (v[0][j], v[1][j], v[2][j]) = (p.x, p.y, p.z);
+            let e = eye[j];
+            (v[0][j], v[1][j], v[2][j]) = (e.x, e.y, e.z);
         }
         if TRACK {
             col[j] = colors[j];
+        }
+    }
+    // Positions with w ∉ {0, 1} (rare) as points, V/w: a loop of its own, behind one test
+    // per block (with the division in the loop above, the compiler made it for every vertex
+    // and selected the result: three scalar divisions a vertex, ~10 % of the block's time).
+    if POSITION && eye[..len].iter().any(|e| e.w != 0.0 && e.w != 1.0) {
+        for j in 0..len {
+            let p = vertex_point(eye[j]);
+            (v[0][j], v[1][j], v[2][j]) = (p.x, p.y, p.z);
         }
     }
     let [front, back] = &setup.faces;
@@ -413,24 +409,75 @@ pub(crate) fn light_block<const L: usize, const POSITION: bool, const TRACK: boo
         }
     }
 
-    let alpha = |face: &FaceSetup, lanes: &Option<FaceLanes<L>>, j: usize| match lanes {
-        Some(l) => l.alpha[j],
-        None => face.alpha,
-    };
-    for j in 0..len {
-        let (fp, fs) = finish(setup, &sums_f, alpha(front, &front_lanes, j), j);
-        out[j] = if TWO_SIDE {
-            let (bp, bs) = finish(setup, &sums_b, alpha(back, &back_lanes, j), j);
-            VertexColors {
+    let front_colors = finish::<L>(setup, &sums_f, front, &front_lanes);
+    if TWO_SIDE {
+        let back_colors = finish::<L>(setup, &sums_b, back, &back_lanes);
+        for j in 0..len {
+            let (fp, fs) = front_colors.lane(j);
+            let (bp, bs) = back_colors.lane(j);
+            out[j] = VertexColors {
                 front_primary: fp,
                 front_secondary: fs,
                 back_primary: bp,
                 back_secondary: bs,
-            }
-        } else {
-            VertexColors::both(fp, fs)
-        };
+            };
+        }
+    } else {
+        for j in 0..len {
+            let (fp, fs) = front_colors.lane(j);
+            out[j] = VertexColors::both(fp, fs);
+        }
     }
+}
+
+/// A face's clamped colours for the block (§2.14.6), channel by channel.
+struct FinishedLanes<const L: usize> {
+    primary: [Lanes<L>; 4],
+    /// The secondary RGB (alpha 1); None without separate specular: (0, 0, 0, 1).
+    secondary: Option<Lanes3<L>>,
+}
+
+impl<const L: usize> FinishedLanes<L> {
+    /// Lane `j`'s (primary, secondary).
+    #[inline(always)]
+    fn lane(&self, j: usize) -> (Vec4, Vec4) {
+        let p = &self.primary;
+        let primary = Vec4::new(p[0][j], p[1][j], p[2][j], p[3][j]);
+        let secondary = match &self.secondary {
+            Some(s) => Vec4::new(s[0][j], s[1][j], s[2][j], 1.0),
+            None => Vec4::new(0.0, 0.0, 0.0, 1.0),
+        };
+        (primary, secondary)
+    }
+}
+
+/// The face's sums clamped (a loop over the lanes per channel: lane by lane after the
+/// transposition, the clamps were a fifth of the block's time).
+#[inline(always)]
+fn finish<const L: usize>(setup: &LightingSetup, sums: &Sums<L>, face: &FaceSetup, lanes: &Option<FaceLanes<L>>) -> FinishedLanes<L> {
+    let mut primary = [[0.0; L]; 4];
+    for c in 0..3 {
+        for j in 0..L {
+            primary[c][j] = clamp_lit(sums.color[c][j]);
+        }
+    }
+    for j in 0..L {
+        primary[3][j] = clamp_lit(match lanes {
+            Some(l) => l.alpha[j],
+            None => face.alpha,
+        });
+    }
+    // (Without separate specular the specular terms are in the primary sum already.)
+    let secondary = setup.separate_specular.then(|| {
+        let mut s = [[0.0; L]; 3];
+        for c in 0..3 {
+            for j in 0..L {
+                s[c][j] = clamp_lit(sums.specular[c][j]);
+            }
+        }
+        s
+    });
+    FinishedLanes { primary, secondary }
 }
 
 #[cfg(test)]
