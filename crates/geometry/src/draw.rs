@@ -104,7 +104,27 @@ impl DrawScratch {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn prepare_avx2(&mut self, clip: &[Vec4], viewport: &Viewport, user: &UserClipPlanes) {
-        self.prepare_inline(clip, viewport, user);
+        if user.enabled != 0 {
+            return self.prepare_inline(clip, viewport, user);
+        }
+        let whole = clip.len() / 8 * 8;
+        self.window.clear();
+        self.window.resize(whole, Vec4::ZERO);
+        self.codes.clear();
+        self.codes.resize(whole, 0);
+        let (s, t) = viewport.scale_translate();
+        for ((c, w), k) in clip.chunks_exact(8).zip(self.window.chunks_exact_mut(8)).zip(self.codes.chunks_exact_mut(8)) {
+            // SAFETY: the CPU has AVX2 and FMA (the caller's promise); each chunk is 8 values.
+            unsafe { prepare_eight(c.try_into().unwrap(), w.try_into().unwrap(), k.try_into().unwrap(), s, t) };
+        }
+        let (scale, translate) = (Vec4::new(s[0], s[1], s[2], 0.0), Vec4::new(t[0], t[1], t[2], 0.0));
+        for &c in &clip[whole..] {
+            let oow = 1.0 / c.w;
+            let p = (c * oow).mul_add(scale, translate);
+            self.window.push(Vec4::new(p.x, p.y, p.z, oow));
+            self.codes.push(clip_code(c) as u16);
+        }
+        self.user_planes = user.planes;
     }
 
     #[inline(always)]
@@ -126,6 +146,59 @@ impl DrawScratch {
             self.codes.extend(clip.iter().map(|&c| clip_code(c) as u16 | user_clip_code(c, user)));
         }
         self.user_planes = user.planes;
+    }
+}
+
+/// Window positions and view-volume clip codes of 8 vertices (`DrawScratch::prepare`
+/// without user planes), 8 lanes at a time: the vertices transposed into x, y, z, w vectors,
+/// one division for the 8 1/w, the lane operations of `vertex_window_position` (x·oow, then
+/// one fused ·scale + translate) and of `clip_code_scalar` (`!(x <= w)` true for NaN: the
+/// unordered predicates), and transposed back. Per vertex the loop of `prepare_inline` took
+/// a scalar division and, for glam's `mul_add` without SSE's FMA, three scalar multiply-adds
+/// and the shuffles around them.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn prepare_eight(clip: &[Vec4; 8], window: &mut [Vec4; 8], codes: &mut [u16; 8], s: [f32; 3], t: [f32; 3]) {
+    use core::arch::x86_64::*;
+    // SAFETY: unaligned loads and stores of the 32 floats of `clip` and `window`, and of the
+    // 16 bytes of `codes`.
+    unsafe {
+        let src = clip.as_ptr().cast::<f32>();
+        let a = [0, 8, 16, 24].map(|i| _mm256_loadu_ps(src.add(i)));
+        // Lanes in vertex order 0, 2, 4, 6 | 1, 3, 5, 7.
+        let (t0, t1) = (_mm256_unpacklo_ps(a[0], a[1]), _mm256_unpackhi_ps(a[0], a[1]));
+        let (t2, t3) = (_mm256_unpacklo_ps(a[2], a[3]), _mm256_unpackhi_ps(a[2], a[3]));
+        let x = _mm256_shuffle_ps::<0x44>(t0, t2);
+        let y = _mm256_shuffle_ps::<0xee>(t0, t2);
+        let z = _mm256_shuffle_ps::<0x44>(t1, t3);
+        let w = _mm256_shuffle_ps::<0xee>(t1, t3);
+        let oow = _mm256_div_ps(_mm256_set1_ps(1.0), w);
+        let map = |v: __m256, k: usize| _mm256_fmadd_ps(_mm256_mul_ps(v, oow), _mm256_set1_ps(s[k]), _mm256_set1_ps(t[k]));
+        let (wx, wy, wz) = (map(x, 0), map(y, 1), map(z, 2));
+        let (u0, u1) = (_mm256_unpacklo_ps(wx, wy), _mm256_unpackhi_ps(wx, wy));
+        let (u2, u3) = (_mm256_unpacklo_ps(wz, oow), _mm256_unpackhi_ps(wz, oow));
+        let dst = window.as_mut_ptr().cast::<f32>();
+        _mm256_storeu_ps(dst, _mm256_shuffle_ps::<0x44>(u0, u2));
+        _mm256_storeu_ps(dst.add(8), _mm256_shuffle_ps::<0xee>(u0, u2));
+        _mm256_storeu_ps(dst.add(16), _mm256_shuffle_ps::<0x44>(u1, u3));
+        _mm256_storeu_ps(dst.add(24), _mm256_shuffle_ps::<0xee>(u1, u3));
+        // clip_code_scalar's bits: 0 x > w, 1 x + w < 0, 2 y > w, 3 y + w < 0, 4 z + w < 0,
+        // 5 z > w (each also set for NaN).
+        let zero = _mm256_setzero_ps();
+        let bit = |m: __m256, b: i32| _mm256_and_si256(_mm256_castps_si256(m), _mm256_set1_epi32(1 << b));
+        let beyond = |v: __m256| _mm256_cmp_ps::<_CMP_NLE_UQ>(v, w);
+        let behind = |v: __m256| _mm256_cmp_ps::<_CMP_NGE_UQ>(_mm256_add_ps(v, w), zero);
+        let code = _mm256_or_si256(
+            _mm256_or_si256(_mm256_or_si256(bit(beyond(x), 0), bit(behind(x), 1)), _mm256_or_si256(bit(beyond(y), 2), bit(behind(y), 3))),
+            _mm256_or_si256(bit(behind(z), 4), bit(beyond(z), 5)),
+        );
+        // Back to vertex order, then 16 bits each.
+        let code = _mm256_permutevar8x32_epi32(code, _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7));
+        let packed = _mm_packus_epi32(_mm256_castsi256_si128(code), _mm256_extracti128_si256::<1>(code));
+        _mm_storeu_si128(codes.as_mut_ptr().cast(), packed);
     }
 }
 
@@ -658,6 +731,40 @@ mod prepare_tests {
             let expected = vertex_window_position(*c, scale, translate);
             assert_eq!(w.to_array().map(f32::to_bits), expected.to_array().map(f32::to_bits), "clip {c}");
         }
+    }
+
+    /// The 8-lane form of `prepare` (AVX2 builds) gives `vertex_window_position`'s bits and
+    /// `clip_code_scalar`'s codes for every vertex, in whole eights and the tail alike: on
+    /// points inside, outside and exactly on each plane, with w = 0, negative w, infinities
+    /// and NaN in each component.
+    #[test]
+    fn prepare_in_eights_matches_the_scalar_forms() {
+        let viewport = Viewport { x: 0, y: 0, width: 640, height: 480, near: 0.0, far: 1.0, framebuffer_height: 480 };
+        let (scale, translate) = viewport.scale_translate();
+        let special = [0.0, -0.0, 1.0, -1.0, 2.0, -2.0, 0.5, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, 1e-30, 3.0e38];
+        let mut rnd = uniform(0x0bad_cafe);
+        let mut clip = Vec::new();
+        for i in 0..2000 {
+            let pick = |r: f32| special[(r * special.len() as f32) as usize % special.len()];
+            let w = if i % 3 == 0 { pick(rnd()) } else { rnd() * 4.0 - 1.0 };
+            let c = |r: f32, k: f32| if k < 0.3 { pick(r) } else if k < 0.5 { w } else if k < 0.6 { -w } else { r * 6.0 - 3.0 };
+            clip.push(Vec4::new(c(rnd(), rnd()), c(rnd(), rnd()), c(rnd(), rnd()), w));
+        }
+        for n in [2000, 1999, 7, 0] {
+            let mut scratch = DrawScratch::default();
+            scratch.prepare(&clip[..n], &viewport);
+            assert_eq!((scratch.window.len(), scratch.codes.len()), (n, n));
+            for (i, c) in clip[..n].iter().enumerate() {
+                let expected = vertex_window_position(*c, scale, translate);
+                assert_eq!(scratch.window[i].to_array().map(f32::to_bits), expected.to_array().map(f32::to_bits), "vertex {i}: clip {c}");
+                assert_eq!(scratch.codes[i], crate::clip::clip_code_scalar(*c) as u16, "vertex {i}: clip {c}");
+            }
+        }
+        // Not vacuous: every plane's bit is set somewhere, and some vertices are inside.
+        let mut scratch = DrawScratch::default();
+        scratch.prepare(&clip, &viewport);
+        assert_eq!(scratch.codes.iter().fold(0, |a, &c| a | c), 0x3f);
+        assert!(scratch.codes.contains(&0));
     }
 }
 
