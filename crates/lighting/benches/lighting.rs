@@ -166,6 +166,18 @@ fn mixed_8_local_viewer(bencher: Bencher) {
 /// `LightingSetup` and one `light_vertices` call per sphere (each has its own material).
 #[divan::bench]
 fn spheres_8lights(bencher: Bencher) {
+    spheres(bencher, usize::MAX);
+}
+
+/// [`spheres_8lights`] in calls of 49 vertices: what the immediate-mode path lights per
+/// strip, gluSphere's second row of each quad strip (its first row is the strip before's,
+/// reused from the lit-vertex cache).
+#[divan::bench]
+fn spheres_8lights_calls_of_49(bencher: Bencher) {
+    spheres(bencher, 49);
+}
+
+fn spheres(bencher: Bencher, call: usize) {
     const SLICES: usize = 48;
     const STACKS: usize = 24;
     let mut s = LightingState {
@@ -246,7 +258,9 @@ fn spheres_8lights(bencher: Bencher) {
         .bench_local(|| {
             for (state, eye, normals) in &spheres {
                 let setup = LightingSetup::new(black_box(state));
-                light_vertices(&setup, black_box(eye), black_box(normals), &[], &mut out);
+                for ((eye, normals), out) in eye.chunks(call).zip(normals.chunks(call)).zip(out.chunks_mut(call)) {
+                    light_vertices(&setup, black_box(eye), black_box(normals), &[], out);
+                }
                 black_box(&out);
             }
         });
