@@ -50,7 +50,9 @@ impl NormalTransform {
     }
 
     /// As [`NormalTransform::new`], from the modelview's inverse `inv` (Mesa takes the one its
-    /// matrix analysis made, whose routine depends on how the matrix was built).
+    /// matrix analysis made, whose routine depends on how the matrix was built). Mesa's
+    /// rescale factor is exactly 1 under a modelview its analysis finds length-preserving:
+    /// the caller, which knows that, passes `rescale` false there.
     pub fn from_inverse(inv: &Mat4, normalize: bool, rescale: bool) -> Self {
         let inv = *inv;
         // The rows of (M⁻¹)ᵀ are the columns of M⁻¹.

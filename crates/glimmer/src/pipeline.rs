@@ -118,8 +118,11 @@ impl Context {
         let inverse = if lighting.enabled { self.modelview.analysed_inverse() } else { Mat4::IDENTITY };
         let projection = self.projection.top();
         if lighting.enabled {
-            let (normalize, rescale) = (self.state.transform.normalize, self.state.transform.rescale_normal);
-            let frame = LightingFrame::for_state(lighting, &modelview, &inverse, self.modelview.tracked().is_length_preserving());
+            let length_preserving = self.modelview.tracked().is_length_preserving();
+            // Mesa's rescale factor is 1 under a length-preserving modelview
+            // (update_modelview_scale), where §2.11.3's is 1 ± an ulp: no rescale there.
+            let (normalize, rescale) = (self.state.transform.normalize, self.state.transform.rescale_normal && !length_preserving);
+            let frame = LightingFrame::for_state(lighting, &modelview, &inverse, length_preserving);
             let v = self.cache.lit_vertex_state(lighting, frame, &modelview, &inverse, normalize, rescale);
             if v.recent.wants(end - start) {
                 // Vertices a recent draw lit with this state take its results; the others are
@@ -345,6 +348,52 @@ mod tests {
             generic_differs |= generic.apply(n) != rotated(n);
         }
         assert!(generic_differs, "the case shows the difference");
+    }
+
+    /// Under a length-preserving modelview (glRotate about any axis) RESCALE_NORMAL changes
+    /// nothing, as in Mesa, whose factor is then exactly 1 (update_modelview_scale; measured:
+    /// `crates/lighting/tests/osmesa/t14.c`, 1,000 of 1,000 random rotations lit the same with
+    /// and without it, in eye space). The specification's factor 1/‖third row of M⁻¹‖ is
+    /// 1 ± an ulp there: the test checks that some of these rotations show it.
+    #[test]
+    fn rescale_normal_is_one_under_rotations() {
+        let mut rnd = {
+            let mut seed = 777u32;
+            move || {
+                seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                (seed >> 8) as f32 / (1u32 << 24) as f32
+            }
+        };
+        let mut spec_factor_not_one = 0;
+        for _ in 0..200 {
+            let (axis, angle) = (Vec3::new(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5), 360.0 * rnd());
+            let normal = Vec3::new(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
+            let eye_normal = |rescale: bool| {
+                let mut ctx = crate::Context::new(8, 8).unwrap();
+                ctx.gl_enable(gl::LIGHTING);
+                ctx.gl_enable(gl::LIGHT0);
+                // A positional light: Mesa lights in eye space, where the rescale applies.
+                ctx.gl_lightfv(gl::LIGHT0, gl::POSITION, &[30.0, 50.0, 80.0, 1.0]);
+                if rescale {
+                    ctx.gl_enable(gl::RESCALE_NORMAL);
+                }
+                ctx.gl_rotatef(angle, axis.x, axis.y, axis.z);
+                ctx.gl_normal3f(normal.x, normal.y, normal.z);
+                ctx.gl_begin(gl::TRIANGLES);
+                for (x, y) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] {
+                    ctx.gl_vertex4f(x, y, 0.0, 1.0);
+                }
+                ctx.gl_end();
+                let inverse = ctx.modelview.analysed_inverse();
+                let spec = glimmer_geometry::NormalTransform::from_inverse(&inverse, false, true);
+                let (_, _, _, _, _, normals) = ctx.cache.normals.as_ref().expect("a lit draw builds the normal transform");
+                (normals.apply(normal).to_array().map(f32::to_bits), spec.apply(normal).to_array().map(f32::to_bits))
+            };
+            let ((with, spec), (without, _)) = (eye_normal(true), eye_normal(false));
+            assert_eq!(with, without, "glRotatef({angle}, {axis}): RESCALE_NORMAL changed the eye normal");
+            spec_factor_not_one += (spec != without) as u32;
+        }
+        assert!(spec_factor_not_one > 0, "no rotation shows the difference");
     }
 
     /// The pipeline lights where Mesa does (`LightingFrame`): in object space, with the
