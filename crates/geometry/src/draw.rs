@@ -14,6 +14,8 @@ use crate::facing::{ZeroArea, facing, is_culled, signed_area2};
 use crate::primitive_state::PrimitiveState;
 use crate::sink::{DrawSink, PrimitiveSink};
 use crate::viewport::Viewport;
+#[cfg(target_arch = "x86_64")]
+use crate::viewport::vertex_window_position;
 
 /// Per-batch buffers (window positions and clip codes of every vertex), kept between draws
 /// to avoid reallocating, and the user clip planes (clip coordinates) the codes were made with.
@@ -117,13 +119,9 @@ impl DrawScratch {
             // SAFETY: the CPU has AVX2 and FMA (the caller's promise); each chunk is 8 values.
             unsafe { prepare_eight(c.try_into().unwrap(), w.try_into().unwrap(), k.try_into().unwrap(), s, t) };
         }
-        let (scale, translate) = (Vec4::new(s[0], s[1], s[2], 0.0), Vec4::new(t[0], t[1], t[2], 0.0));
-        for &c in &clip[whole..] {
-            let oow = 1.0 / c.w;
-            let p = (c * oow).mul_add(scale, translate);
-            self.window.push(Vec4::new(p.x, p.y, p.z, oow));
-            self.codes.push(clip_code(c) as u16);
-        }
+        // The last (fewer than 8) vertices one by one.
+        self.window.extend(clip[whole..].iter().map(|&c| vertex_window_position(c, s, t)));
+        self.codes.extend(clip[whole..].iter().map(|&c| clip_code(c) as u16));
         self.user_planes = user.planes;
     }
 

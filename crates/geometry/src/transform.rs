@@ -42,11 +42,12 @@ pub struct NormalTransform {
 
 impl NormalTransform {
     /// For a modelview known only by its values (as after glLoadMatrix): its inverse is the one
-    /// Mesa's matrix analysis makes of such a matrix (the identity when singular).
+    /// Mesa's matrix analysis makes of such a matrix (the identity when singular), and so is
+    /// its finding whether the matrix preserves lengths (then no rescale, see `from_inverse`).
     pub fn new(modelview: &Mat4, normalize: bool, rescale: bool) -> Self {
         let mut m = TrackedMatrix::IDENTITY;
         m.load(*modelview);
-        Self::from_inverse(&m.analysed_inverse(), normalize, rescale)
+        Self::from_inverse(&m.analysed_inverse(), normalize, rescale && !m.is_length_preserving())
     }
 
     /// As [`NormalTransform::new`], from the modelview's inverse `inv` (Mesa takes the one its
