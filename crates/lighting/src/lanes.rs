@@ -220,17 +220,26 @@ fn accumulate<const L: usize, const TRACK: bool>(
             _ => (splat(p.ambient[c]), splat(p.diffuse[c]), splat(p.specular[c])),
         };
         // Mesa llvmpipe's order (face_sums): ambient, diffuse, then specular added to the
-        // running sum, the specular to a sum of its own only with separate specular.
-        for j in 0..L {
+        // running sum, the specular to a sum of its own only with separate specular. (The
+        // test outside the lane loops: inside, the AVX2 build made the loop scalar.)
+        let term = |j: usize| {
             let s = geo.scale[j];
             let color = sums.color[c][j] + pa[j] * s;
             let color = color + pd[j] * (s * n_dot_vp[j].max(0.0));
-            let specular = ps[j] * (s * sf[j]);
-            if setup.separate_specular {
-                sums.color[c][j] = color;
-                sums.specular[c][j] += specular;
-            } else {
-                sums.color[c][j] = color + specular;
+            (color, ps[j] * (s * sf[j]))
+        };
+        let (mut color, mut specular) = ([0.0; L], [0.0; L]);
+        for j in 0..L {
+            (color[j], specular[j]) = term(j);
+        }
+        if setup.separate_specular {
+            for j in 0..L {
+                sums.color[c][j] = color[j];
+                sums.specular[c][j] += specular[j];
+            }
+        } else {
+            for j in 0..L {
+                sums.color[c][j] = color[j] + specular[j];
             }
         }
     }
