@@ -36,6 +36,19 @@ pub fn light_vertices(
         &colors[..n.min(colors.len())],
         &mut out[..n],
     );
+    #[cfg(target_arch = "x86_64")]
+    if !track && crate::lanes_avx2::preferred() {
+        // SAFETY: the CPU has AVX2 and FMA (`preferred` checked).
+        unsafe {
+            match (setup.needs_position, setup.two_side) {
+                (false, false) => crate::lanes_avx2::run::<false, false>(setup, eye, normals, out),
+                (false, true) => crate::lanes_avx2::run::<false, true>(setup, eye, normals, out),
+                (true, false) => crate::lanes_avx2::run::<true, false>(setup, eye, normals, out),
+                (true, true) => crate::lanes_avx2::run::<true, true>(setup, eye, normals, out),
+            }
+        }
+        return n;
+    }
     // Specialise the loop on the per-draw flags so the hot loop has no per-vertex mode tests.
     match (setup.needs_position, track, setup.two_side) {
         (false, false, false) => run::<false, false, false>(setup, eye, normals, colors, out),
@@ -105,28 +118,44 @@ fn run_blocks<const L: usize, const POSITION: bool, const TRACK: bool, const TWO
     out: &mut [VertexColors],
 ) {
     if !POSITION && !TRACK {
-        return run_distinct_normals::<L, TWO_SIDE>(setup, normals, out);
+        return run_distinct_normals::<L>(normals, out, |n, o| light_block::<L, false, false, TWO_SIDE>(setup, &[], n, &[], o));
     }
-    for (block, (n, o)) in normals
-        .chunks(L)
-        .zip(out.chunks_mut(L))
-        .enumerate()
-    {
-        let range = block * L..block * L + n.len();
+    // (The loop of `run_blocks_with` written out: through the closure, the multiversioned
+    // builds lit the COLOR_MATERIAL blocks 2× slower.)
+    for (index, (n, o)) in normals.chunks(L).zip(out.chunks_mut(L)).enumerate() {
+        let range = index * L..index * L + n.len();
         let eye = if POSITION { &eye[range.clone()] } else { &[] };
         let colors = if TRACK { &colors[range] } else { &[] };
         light_block::<L, POSITION, TRACK, TWO_SIDE>(setup, eye, n, colors, o);
     }
 }
 
+/// Blocks of `L` vertices given to `block` with their positions and colours (empty slices
+/// where the loop does not read them).
+#[inline(always)]
+pub(crate) fn run_blocks_with<const L: usize, const POSITION: bool, const TRACK: bool>(
+    eye: &[Vec4],
+    normals: &[Vec3],
+    colors: &[Vec4],
+    out: &mut [VertexColors],
+    mut block: impl FnMut(&[Vec4], &[Vec3], &[Vec4], &mut [VertexColors]),
+) {
+    for (index, (n, o)) in normals.chunks(L).zip(out.chunks_mut(L)).enumerate() {
+        let range = index * L..index * L + n.len();
+        let eye = if POSITION { &eye[range.clone()] } else { &[] };
+        let colors = if TRACK { &colors[range] } else { &[] };
+        block(eye, n, colors, o);
+    }
+}
+
 /// Without positions or tracked colours a vertex's colours depend on its normal alone, so a
 /// run of equal normals (flat faces, a constant current normal) is lit once (as Mesa does):
-/// the first normal of each run goes into a block, the result fills the run.
+/// the first normal of each run goes into a block `block` lights, the result fills the run.
 #[inline(always)]
-fn run_distinct_normals<const L: usize, const TWO_SIDE: bool>(
-    setup: &LightingSetup,
+pub(crate) fn run_distinct_normals<const L: usize>(
     normals: &[Vec3],
     out: &mut [VertexColors],
+    mut block: impl FnMut(&[Vec3], &mut [VertexColors]),
 ) {
     let n = normals.len().min(out.len());
     let mut i = 0;
@@ -146,7 +175,7 @@ fn run_distinct_normals<const L: usize, const TWO_SIDE: bool>(
             }
         }
         let mut lit = [VertexColors::default(); L];
-        light_block::<L, false, false, TWO_SIDE>(setup, &[], &distinct[..k], &[], &mut lit[..k]);
+        block(&distinct[..k], &mut lit[..k]);
         for r in 0..k {
             let end = if r + 1 < k { starts[r + 1] } else { j };
             out[starts[r]..end].fill(lit[r]);

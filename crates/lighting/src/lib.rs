@@ -44,6 +44,7 @@ mod equation;
 mod explain;
 mod frame;
 mod lanes;
+mod lanes_avx2;
 mod pow;
 mod setup;
 mod specular;

@@ -24,7 +24,7 @@
 /// log2 m ≈ y·P(y²), y = (m − 1)/(m + 1): gallivm's degree-4 coefficients (as published, digit
 /// for digit), rounded to f32 as its constants are.
 #[allow(clippy::excessive_precision)]
-const LOG2_POLY: [f32; 5] = [
+pub(crate) const LOG2_POLY: [f32; 5] = [
     2.885_390_093_433_091_783_25_f64 as f32,
     0.961_791_550_404_184_197_881_f64 as f32,
     0.577_440_339_438_736_392_009_f64 as f32,
@@ -34,7 +34,7 @@ const LOG2_POLY: [f32; 5] = [
 
 /// 2^f ≈ Q(f) on [0, 1): gallivm's degree-5 coefficients, rounded to f32.
 #[allow(clippy::excessive_precision)]
-const EXP2_POLY: [f32; 6] = [
+pub(crate) const EXP2_POLY: [f32; 6] = [
     1.0,
     0.693_153_073_200_168_932_794_f64 as f32,
     0.240_153_617_044_375_388_211_f64 as f32,
