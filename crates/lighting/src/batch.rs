@@ -37,14 +37,19 @@ pub fn light_vertices(
         &mut out[..n],
     );
     #[cfg(target_arch = "x86_64")]
-    if !track && crate::lanes_avx2::preferred() {
+    if crate::lanes_avx2::preferred() {
+        use crate::lanes_avx2::run as avx2;
         // SAFETY: the CPU has AVX2 and FMA (`preferred` checked).
         unsafe {
-            match (setup.needs_position, setup.two_side) {
-                (false, false) => crate::lanes_avx2::run::<false, false>(setup, eye, normals, out),
-                (false, true) => crate::lanes_avx2::run::<false, true>(setup, eye, normals, out),
-                (true, false) => crate::lanes_avx2::run::<true, false>(setup, eye, normals, out),
-                (true, true) => crate::lanes_avx2::run::<true, true>(setup, eye, normals, out),
+            match (setup.needs_position, track, setup.two_side) {
+                (false, false, false) => avx2::<false, false, false>(setup, eye, normals, colors, out),
+                (false, false, true) => avx2::<false, false, true>(setup, eye, normals, colors, out),
+                (false, true, false) => avx2::<false, true, false>(setup, eye, normals, colors, out),
+                (false, true, true) => avx2::<false, true, true>(setup, eye, normals, colors, out),
+                (true, false, false) => avx2::<true, false, false>(setup, eye, normals, colors, out),
+                (true, false, true) => avx2::<true, false, true>(setup, eye, normals, colors, out),
+                (true, true, false) => avx2::<true, true, false>(setup, eye, normals, colors, out),
+                (true, true, true) => avx2::<true, true, true>(setup, eye, normals, colors, out),
             }
         }
         return n;

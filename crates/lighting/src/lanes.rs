@@ -121,16 +121,16 @@ fn pow_lanes<const L: usize>(x: &Lanes<L>, y: f32, wanted: &Mask<L>, fused: bool
 
 /// One face's material-derived values for the block: constant (from the setup) or, under
 /// COLOR_MATERIAL, with the tracked parameter taken from each vertex's colour.
-struct FaceLanes<const L: usize> {
-    base: Lanes3<L>,
-    alpha: Lanes<L>,
-    ambient: Lanes3<L>,
-    diffuse: Lanes3<L>,
-    specular: Lanes3<L>,
+pub(crate) struct FaceLanes<const L: usize> {
+    pub(crate) base: Lanes3<L>,
+    pub(crate) alpha: Lanes<L>,
+    pub(crate) ambient: Lanes3<L>,
+    pub(crate) diffuse: Lanes3<L>,
+    pub(crate) specular: Lanes3<L>,
 }
 
 impl<const L: usize> FaceLanes<L> {
-    fn tracked(setup: &LightingSetup, face: &FaceSetup, colors: &[Vec4; L]) -> Self {
+    pub(crate) fn tracked(setup: &LightingSetup, face: &FaceSetup, colors: &[Vec4; L]) -> Self {
         let mut f = FaceLanes {
             base: [[0.0; L]; 3],
             alpha: [0.0; L],

@@ -1,5 +1,5 @@
 //! The batch kernel of [`crate::lanes`] written with explicit AVX2 vectors, for 8 vertices a
-//! block without COLOR_MATERIAL (the usual case), on CPUs with AVX2 and FMA but no AVX-512.
+//! block, on CPUs with AVX2 and FMA but no AVX-512.
 //!
 //! The portable kernel, compiled for AVX2, left parts of the block scalar or 4 lanes wide (the
 //! pow's masks built byte by byte, the accumulation lane by lane). This one does the same
@@ -152,18 +152,51 @@ struct Sums {
     specular: V3,
 }
 
-/// `lanes::accumulate` without COLOR_MATERIAL: one light's terms added to one face.
+/// One face's material under COLOR_MATERIAL, per lane (`lanes::FaceLanes` loaded).
+struct TrackedLanes {
+    base: [__m256; 3],
+    alpha: __m256,
+    ambient: [__m256; 3],
+    diffuse: [__m256; 3],
+    specular: [__m256; 3],
+}
+
+impl TrackedLanes {
+    /// The face's material with the tracked parameter replaced by each lane's colour (the
+    /// portable kernel's `FaceLanes::tracked`, then loaded).
+    #[inline]
+    #[target_feature(enable = "avx,avx2,fma")]
+    fn new(setup: &LightingSetup, face: &FaceSetup, colors: &[Vec4; LANES]) -> Self {
+        let f = crate::lanes::FaceLanes::<LANES>::tracked(setup, face, colors);
+        // SAFETY: each lane array is 32 readable bytes; unaligned loads.
+        let load = |a: &[f32; LANES]| unsafe { _mm256_loadu_ps(a.as_ptr()) };
+        let load3 = |a: &[[f32; LANES]; 3]| [load(&a[0]), load(&a[1]), load(&a[2])];
+        TrackedLanes { base: load3(&f.base), alpha: load(&f.alpha), ambient: load3(&f.ambient), diffuse: load3(&f.diffuse), specular: load3(&f.specular) }
+    }
+}
+
+/// `lanes::accumulate`: one light's terms added to one face.
 #[inline]
 #[target_feature(enable = "avx,avx2,fma")]
 #[allow(clippy::too_many_arguments)]
-fn accumulate(setup: &LightingSetup, face: &FaceSetup, light_index: usize, scale: __m256, n_dot_vp: __m256, n_dot_h: __m256, sums: &mut Sums) {
+fn accumulate(
+    setup: &LightingSetup,
+    face: &FaceSetup,
+    tracked: Option<&TrackedLanes>,
+    light_index: usize,
+    light: &PreparedLight,
+    scale: __m256,
+    n_dot_vp: __m256,
+    n_dot_h: __m256,
+    sums: &mut Sums,
+) {
     let zero = _mm256_setzero_ps();
     let lit = gt(n_dot_vp, zero);
     let sf = if setup.all_shininess_zero {
         _mm256_set1_ps(1.0)
     } else if face.shininess == 0.0 {
         keep(_mm256_set1_ps(1.0), gt(n_dot_h, zero))
-    } else if !face.specular_zero[light_index] || any(_mm256_and_ps(lit, gt(n_dot_h, _mm256_set1_ps(UNIT_MAX)))) {
+    } else if tracked.is_some() || !face.specular_zero[light_index] || any(_mm256_and_ps(lit, gt(n_dot_h, _mm256_set1_ps(UNIT_MAX)))) {
         pow_lanes(n_dot_h, face.shininess, lit, setup.pow_fused)
     } else {
         zero
@@ -172,14 +205,25 @@ fn accumulate(setup: &LightingSetup, face: &FaceSetup, light_index: usize, scale
     let p = &face.products[light_index];
     let diffuse_scale = _mm256_mul_ps(scale, _mm256_max_ps(n_dot_vp, zero));
     let specular_scale = _mm256_mul_ps(scale, sf);
-    let term = |sum: __m256, pa: f32, pd: f32, ps: f32| {
-        let color = _mm256_add_ps(sum, _mm256_mul_ps(_mm256_set1_ps(pa), scale));
-        let color = _mm256_add_ps(color, _mm256_mul_ps(_mm256_set1_ps(pd), diffuse_scale));
-        (color, _mm256_mul_ps(_mm256_set1_ps(ps), specular_scale))
+    let term = |sum: __m256, pa: __m256, pd: __m256, ps: __m256| {
+        let color = _mm256_add_ps(sum, _mm256_mul_ps(pa, scale));
+        let color = _mm256_add_ps(color, _mm256_mul_ps(pd, diffuse_scale));
+        (color, _mm256_mul_ps(ps, specular_scale))
     };
-    let (cx, sx) = term(sums.color.x, p.ambient.x, p.diffuse.x, p.specular.x);
-    let (cy, sy) = term(sums.color.y, p.ambient.y, p.diffuse.y, p.specular.y);
-    let (cz, sz) = term(sums.color.z, p.ambient.z, p.diffuse.z, p.specular.z);
+    // The light × material products: per lane under COLOR_MATERIAL (light colour times the
+    // lane's material), else the setup's.
+    let products = |c: usize| match tracked {
+        Some(t) => (
+            _mm256_mul_ps(_mm256_set1_ps(light.ambient[c]), t.ambient[c]),
+            _mm256_mul_ps(_mm256_set1_ps(light.diffuse[c]), t.diffuse[c]),
+            _mm256_mul_ps(_mm256_set1_ps(light.specular[c]), t.specular[c]),
+        ),
+        None => (_mm256_set1_ps(p.ambient[c]), _mm256_set1_ps(p.diffuse[c]), _mm256_set1_ps(p.specular[c])),
+    };
+    let ((ax, dx, spx), (ay, dy, spy), (az, dz, spz)) = (products(0), products(1), products(2));
+    let (cx, sx) = term(sums.color.x, ax, dx, spx);
+    let (cy, sy) = term(sums.color.y, ay, dy, spy);
+    let (cz, sz) = term(sums.color.z, az, dz, spz);
     if setup.separate_specular {
         sums.color = V3 { x: cx, y: cy, z: cz };
         let s = &mut sums.specular;
@@ -327,17 +371,34 @@ fn positional(light: &PreparedLight, v: &V3, fused: bool) -> (V3, __m256) {
     (vp, _mm256_mul_ps(att, spot))
 }
 
-/// Light `normals.len()` ≤ 8 vertices without COLOR_MATERIAL: `lanes::light_block` for
-/// `TRACK` = false, in explicit vectors.
+/// Light `normals.len()` ≤ 8 vertices: `lanes::light_block` in explicit vectors (`colors`:
+/// the vertices' colours, read only with `TRACK`, COLOR_MATERIAL).
 #[target_feature(enable = "avx,avx2,fma")]
-pub(crate) fn light_block<const POSITION: bool, const TWO_SIDE: bool>(setup: &LightingSetup, eye: &[Vec4], normals: &[Vec3], out: &mut [VertexColors]) {
+pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
+    setup: &LightingSetup,
+    eye: &[Vec4],
+    normals: &[Vec3],
+    colors: &[Vec4],
+    out: &mut [VertexColors],
+) {
     let len = normals.len().min(out.len()).min(LANES);
     let n = load_normals(&normals[..len]);
     let v = if POSITION { load_points(&eye[..len]) } else { splat3(Vec3::ZERO) };
     let [front, back] = &setup.faces;
+    let (front_tracked, back_tracked) = if TRACK {
+        let mut col = [Vec4::ZERO; LANES];
+        col[..len].copy_from_slice(&colors[..len]);
+        (Some(TrackedLanes::new(setup, front, &col)), TWO_SIDE.then(|| TrackedLanes::new(setup, back, &col)))
+    } else {
+        (None, None)
+    };
     let zero3 = splat3(Vec3::ZERO);
-    let mut sums_f = Sums { color: splat3(front.base), specular: zero3 };
-    let mut sums_b = Sums { color: splat3(back.base), specular: zero3 };
+    let base = |face: &FaceSetup, t: &Option<TrackedLanes>| match t {
+        Some(t) => V3 { x: t.base[0], y: t.base[1], z: t.base[2] },
+        None => splat3(face.base),
+    };
+    let mut sums_f = Sums { color: base(front, &front_tracked), specular: zero3 };
+    let mut sums_b = Sums { color: base(back, &back_tracked), specular: zero3 };
 
     // The direction to the eye: (0, 0, 1), or −V̂ for a local viewer when ĥ is needed.
     let local_eye = POSITION && setup.local_viewer && setup.need_half;
@@ -366,16 +427,21 @@ pub(crate) fn light_block<const POSITION: bool, const TWO_SIDE: bool>(setup: &Li
         };
         let n_dot_vp = dot(&n, &vp);
         let n_dot_h = dot(&n, &half);
-        accumulate(setup, front, i, scale, n_dot_vp, n_dot_h, &mut sums_f);
+        accumulate(setup, front, front_tracked.as_ref(), i, light, scale, n_dot_vp, n_dot_h, &mut sums_f);
         if TWO_SIDE {
             // §2.14.1: the back colour uses the back material and −n.
-            accumulate(setup, back, i, scale, _mm256_xor_ps(n_dot_vp, neg), _mm256_xor_ps(n_dot_h, neg), &mut sums_b);
+            let (nv, nh) = (_mm256_xor_ps(n_dot_vp, neg), _mm256_xor_ps(n_dot_h, neg));
+            accumulate(setup, back, back_tracked.as_ref(), i, light, scale, nv, nh, &mut sums_b);
         }
     }
 
-    let finish = |sums: &Sums, face: &FaceSetup| {
+    let finish = |sums: &Sums, face: &FaceSetup, t: &Option<TrackedLanes>| {
         let c = &sums.color;
-        let primary = transpose_out(clamp_lit(c.x), clamp_lit(c.y), clamp_lit(c.z), clamp_lit(_mm256_set1_ps(face.alpha)));
+        let alpha = match t {
+            Some(t) => t.alpha,
+            None => _mm256_set1_ps(face.alpha),
+        };
+        let primary = transpose_out(clamp_lit(c.x), clamp_lit(c.y), clamp_lit(c.z), clamp_lit(alpha));
         let secondary = if setup.separate_specular {
             let s = &sums.specular;
             transpose_out(clamp_lit(s.x), clamp_lit(s.y), clamp_lit(s.z), _mm256_set1_ps(1.0))
@@ -384,9 +450,9 @@ pub(crate) fn light_block<const POSITION: bool, const TWO_SIDE: bool>(setup: &Li
         };
         (primary, secondary)
     };
-    let (fp, fs) = finish(&sums_f, front);
+    let (fp, fs) = finish(&sums_f, front, &front_tracked);
     if TWO_SIDE {
-        let (bp, bs) = finish(&sums_b, back);
+        let (bp, bs) = finish(&sums_b, back, &back_tracked);
         for j in 0..len {
             out[j] = VertexColors { front_primary: fp[j], front_secondary: fs[j], back_primary: bp[j], back_secondary: bs[j] };
         }
@@ -408,17 +474,25 @@ pub(crate) fn preferred() -> bool {
             && is_x86_feature_detected!("avx512bw"))
 }
 
-/// `batch::run` without COLOR_MATERIAL in blocks of 8 lit by [`light_block`] (runs of equal
-/// normals lit once where the colours depend on the normal alone).
+/// `batch::run` in blocks of 8 lit by [`light_block`] (runs of equal normals lit once where
+/// the colours depend on the normal alone).
 ///
 /// # Safety
 /// The CPU must have AVX2 and FMA.
 #[target_feature(enable = "avx,avx2,fma")]
-pub(crate) unsafe fn run<const POSITION: bool, const TWO_SIDE: bool>(setup: &LightingSetup, eye: &[Vec4], normals: &[Vec3], out: &mut [VertexColors]) {
-    if POSITION {
-        crate::batch::run_blocks_with::<LANES, true, false>(eye, normals, &[], out, |e, n, _, o| light_block::<true, TWO_SIDE>(setup, e, n, o));
+pub(crate) unsafe fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
+    setup: &LightingSetup,
+    eye: &[Vec4],
+    normals: &[Vec3],
+    colors: &[Vec4],
+    out: &mut [VertexColors],
+) {
+    if POSITION || TRACK {
+        crate::batch::run_blocks_with::<LANES, POSITION, TRACK>(eye, normals, colors, out, |e, n, c, o| {
+            light_block::<POSITION, TRACK, TWO_SIDE>(setup, e, n, c, o)
+        });
     } else {
-        crate::batch::run_distinct_normals::<LANES>(normals, out, |n, o| light_block::<false, TWO_SIDE>(setup, &[], n, o));
+        crate::batch::run_distinct_normals::<LANES>(normals, out, |n, o| light_block::<false, false, TWO_SIDE>(setup, &[], n, &[], o));
     }
 }
 
@@ -426,7 +500,7 @@ pub(crate) unsafe fn run<const POSITION: bool, const TWO_SIDE: bool>(setup: &Lig
 mod tests {
     use super::{LANES, light_block};
     use crate::setup::LightingSetup;
-    use glimmer_state::{ColorControl, LightingState, Vec3, Vec4, VertexColors};
+    use glimmer_state::{ColorControl, ColorMaterialMode, Face, LightingState, Vec3, Vec4, VertexColors};
 
     fn bits(c: &VertexColors) -> [u32; 16] {
         let v = [c.front_primary, c.front_secondary, c.back_primary, c.back_secondary].map(|v| v.to_array());
@@ -434,7 +508,8 @@ mod tests {
     }
 
     /// Eight lights of every kind; `variant`'s bits: local viewer, two-sided, separate
-    /// specular, front shininess 0, every shininess 0, no attenuation anywhere.
+    /// specular, front shininess 0, every shininess 0, no attenuation anywhere, COLOR_MATERIAL
+    /// (its mode and face cycling with the variant).
     fn state(variant: u32) -> LightingState {
         let mut s = LightingState { enabled: true, ..Default::default() };
         for (i, l) in s.lights.iter_mut().enumerate() {
@@ -473,11 +548,23 @@ mod tests {
         if variant & 4 != 0 {
             s.model.color_control = ColorControl::SeparateSpecularColor;
         }
+        if variant & 64 != 0 {
+            s.color_material.enabled = true;
+            s.color_material.mode = [
+                ColorMaterialMode::AmbientAndDiffuse,
+                ColorMaterialMode::Emission,
+                ColorMaterialMode::Specular,
+                ColorMaterialMode::Ambient,
+                ColorMaterialMode::Diffuse,
+            ][variant as usize % 5];
+            s.color_material.face = [Face::FrontAndBack, Face::Front, Face::Back][variant as usize % 3];
+        }
         s
     }
 
     /// The explicit kernel gives the portable kernel's bits, lane for lane, in every block
-    /// length (1–8), both specialisations of each flag, fused and unfused pows, on normals
+    /// length (1–8), every specialisation (positions, COLOR_MATERIAL, two-sided), fused and
+    /// unfused pows, on normals
     /// that are NaN, infinite, zero, unnormalised (n·ĥ > 1, where even a black specular
     /// light's pow is made) or ordinary, and positions with w = 0, 1, 2, −1.5 and NaN.
     #[test]
@@ -512,32 +599,39 @@ mod tests {
                 if w == 0.0 || w.is_nan() { p.extend(w) } else { (p * w).extend(w) }
             })
             .collect();
-        let mut compared = 0;
-        for variant in 0..64 {
+        // Colours for COLOR_MATERIAL, some beyond [0, 1].
+        let colors: Vec<Vec4> = (0..n).map(|i| Vec4::new(rnd() * 1.2 - 0.1, rnd(), rnd(), if i % 4 == 0 { 0.5 } else { rnd() })).collect();
+        let (mut compared, mut tracked) = (0, 0);
+        for variant in 0..128 {
             for fused in [true, false] {
                 let mut setup = LightingSetup::new(&state(variant));
                 setup.pow_fused = fused;
-                assert!(!setup.needs_colors());
+                let track = setup.needs_colors();
+                // (COLOR_MATERIAL on the back face alone tracks nothing when one-sided.)
+                assert!(!track || variant & 64 != 0);
+                tracked += usize::from(track);
                 for len in 1..=LANES {
                     for start in (0..n - LANES).step_by(LANES + 1) {
-                        let (e, nm) = (&eye[start..start + len], &normals[start..start + len]);
+                        let (e, nm, c) = (&eye[start..start + len], &normals[start..start + len], &colors[start..start + len]);
                         for position in [true, false] {
                             let (mut want, mut got) = ([VertexColors::default(); LANES], [VertexColors::default(); LANES]);
                             let (p, two) = (position, setup.two_side);
-                            // SAFETY: the CPU has AVX2 and FMA (checked above).
-                            unsafe {
-                                match (p, two) {
-                                    (true, true) => light_block::<true, true>(&setup, e, nm, &mut got),
-                                    (true, false) => light_block::<true, false>(&setup, e, nm, &mut got),
-                                    (false, true) => light_block::<false, true>(&setup, e, nm, &mut got),
-                                    (false, false) => light_block::<false, false>(&setup, e, nm, &mut got),
-                                }
+                            macro_rules! both {
+                                ($p:literal, $t:literal, $two:literal) => {{
+                                    // SAFETY: the CPU has AVX2 and FMA (checked above).
+                                    unsafe { light_block::<$p, $t, $two>(&setup, e, nm, c, &mut got) };
+                                    crate::lanes::light_block::<LANES, $p, $t, $two>(&setup, e, nm, c, &mut want);
+                                }};
                             }
-                            match (p, two) {
-                                (true, true) => crate::lanes::light_block::<LANES, true, false, true>(&setup, e, nm, &[], &mut want),
-                                (true, false) => crate::lanes::light_block::<LANES, true, false, false>(&setup, e, nm, &[], &mut want),
-                                (false, true) => crate::lanes::light_block::<LANES, false, false, true>(&setup, e, nm, &[], &mut want),
-                                (false, false) => crate::lanes::light_block::<LANES, false, false, false>(&setup, e, nm, &[], &mut want),
+                            match (p, track, two) {
+                                (true, true, true) => both!(true, true, true),
+                                (true, true, false) => both!(true, true, false),
+                                (true, false, true) => both!(true, false, true),
+                                (true, false, false) => both!(true, false, false),
+                                (false, true, true) => both!(false, true, true),
+                                (false, true, false) => both!(false, true, false),
+                                (false, false, true) => both!(false, false, true),
+                                (false, false, false) => both!(false, false, false),
                             }
                             for j in 0..len {
                                 assert_eq!(
@@ -556,6 +650,6 @@ mod tests {
                 }
             }
         }
-        assert!(compared > 100_000, "{compared}");
+        assert!(compared > 200_000 && tracked > 40, "{compared} lanes, {tracked} tracked setups");
     }
 }
