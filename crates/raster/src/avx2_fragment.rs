@@ -351,7 +351,7 @@ macro_rules! color_stage {
     }};
 }
 
-/// Shade the lanes `bits` of the 4×2 block at column `x` (a multiple of 4), rows `y` and
+/// Shade the lanes `bits` of the 4×2 block at columns `x`..`x + 4`, rows `y` and
 /// `y + 1` (only `y` without `two_rows`): the span shader's depth test, depth write, colour,
 /// blending and colour mask (`BLEND`, `SECONDARY`: as [`LaneShader::variant`] says;
 /// `DEPTH`: as [`LaneShader::depth_variant`] says).

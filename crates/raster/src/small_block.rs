@@ -4,9 +4,10 @@
 //! The portable small-box path ([`crate::span`]'s `draw_small`) covers one row at a time and
 //! shades 4 pixels per step; written as plain loops over arrays, LLVM keeps part of its
 //! coverage in scalar registers and spills the rest. This kernel does the same arithmetic
-//! with explicit 256-bit vectors, 8 pixels per step: an aligned quad of 4 columns on two
-//! rows (lanes 0–3 on row y, 4–7 on row y + 1), shaded by [`crate::avx2_fragment`]. Both
-//! draw identical pixels (tested in span.rs against the span walk).
+//! with explicit 256-bit vectors, 8 pixels per step: 4 columns on two rows (lanes 0–3 on row
+//! y, 4–7 on row y + 1), in blocks from the box's first column and row, shaded by
+//! [`crate::avx2_fragment`]. Both draw identical pixels (tested in span.rs against the span
+//! walk).
 //!
 //! What it does not handle (the fragment stage's declines, a quad reaching past the
 //! framebuffer's right edge) it declines, and the caller takes the portable path.
@@ -113,13 +114,17 @@ pub(crate) struct EdgeLanes {
     pub(crate) dcdy: __m128i,
 }
 
-/// Whether the aligned quads of box `r` end within the framebuffer's width (the block
-/// kernels load whole quads; boxes whose last quad reaches past it are declined).
+/// The 4-column blocks across box `r`, from its first column.
+#[inline(always)]
+fn quads_across(r: Rect) -> i32 {
+    ((r.x1 - r.x0) >> 2) + 1
+}
+
+/// Whether the blocks of box `r` end within the framebuffer's width (the block kernel loads
+/// whole blocks; boxes whose last block reaches past it are declined).
 #[inline(always)]
 pub(crate) fn quads_fit(t: &BandTarget, r: Rect) -> bool {
-    let xq = r.x0 & !3;
-    let quads = ((r.x1 - xq) >> 2) + 1;
-    (xq + 4 * quads) as usize <= t.width
+    (r.x0 + 4 * quads_across(r)) as usize <= t.width
 }
 
 /// Shade the covered blocks of `r` (at most [`BLOCK_WIDTH`] wide; its first `N` edges
@@ -153,8 +158,13 @@ fn lane_of(v: __m128i, e: usize) -> __m256i {
 /// The block loop of [`draw_blocks`], compiled per fragment-stage variant.
 #[target_feature(enable = "avx2,fma")]
 fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool, const DEPTH: u8>(t: &mut BandTarget, r: Rect, edges: &EdgeLanes, shader: &LaneShader) {
-    let xq = r.x0 & !3;
-    let quads = ((r.x1 - xq) >> 2) + 1;
+    // Blocks of 4 columns from the box's first column, not from the aligned quad holding it
+    // (the edges' origin, `shift` columns left of it): a box up to 4 pixels wide is one
+    // block across, where aligned quads took 1.5 on average for 3 pixels and 1.75 for 4
+    // (as the AVX-512 kernel's blocks). The rows are loaded and stored 16 bytes at a time,
+    // unaligned, either way.
+    let shift = r.x0 & 3;
+    let quads = quads_across(r);
     // Edge e of lane (i, j) of the block at column x, row y: E = row_e(y) + dcdy·j − dcdx·i
     // with row_e(y) = c + dcdy·y − dcdx·x; inside where E > 0, i.e. where
     // d = off − row_e < 0 with off = dcdx·i − dcdy·j (the sign test of draw_small). d is kept
@@ -171,16 +181,17 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool, const DEPTH:
     for e in 0..N {
         let (dcdx, dcdy) = (lane_of(edges.dcdx, e), lane_of(edges.dcdy, e));
         let off = _mm256_sub_epi32(_mm256_mullo_epi32(dcdx, col), _mm256_and_si256(dcdy, row));
-        d_row[e] = _mm256_sub_epi32(off, lane_of(edges.at_origin, e));
+        // At `shift` columns right of the aligned origin, d grows by shift·dcdx.
+        let at = _mm256_sub_epi32(lane_of(edges.at_origin, e), _mm256_mullo_epi32(dcdx, _mm256_set1_epi32(shift)));
+        d_row[e] = _mm256_sub_epi32(off, at);
         step_x[e] = _mm256_slli_epi32::<2>(dcdx);
         step_y[e] = _mm256_slli_epi32::<1>(dcdy);
     }
-    // Lanes inside the box: bit i + 4j for column i of row j; all of them but in the first
-    // and the last quad.
-    let first = (0xfu32 << (r.x0 - xq)) & 0xf;
-    let last = 0xfu32 >> (3 - ((r.x1 - xq) & 3));
+    // Lanes inside the box: bit i + 4j for column i of row j; all of them but in the last
+    // block across.
+    let last = 0xfu32 >> (3 - ((r.x1 - r.x0) & 3));
     let cols = |q: i32| {
-        let m = (if q == 0 { first } else { 0xf }) & (if q == quads - 1 { last } else { 0xf });
+        let m = if q == quads - 1 { last } else { 0xf };
         m | m << 4
     };
     let mut y = r.y0;
@@ -198,7 +209,7 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool, const DEPTH:
             if bits != 0 {
                 // SAFETY: the box is inside the band (a tile's part) and its quads end within
                 // the framebuffer's width (`draw_blocks` checked).
-                unsafe { shade_block::<BLEND, SECONDARY, DEPTH>(t, shader, xq + 4 * q, y, bits, two_rows) };
+                unsafe { shade_block::<BLEND, SECONDARY, DEPTH>(t, shader, r.x0 + 4 * q, y, bits, two_rows) };
             }
         }
         for e in 0..N {
