@@ -123,16 +123,13 @@ fn run_blocks<const L: usize, const POSITION: bool, const TRACK: bool, const TWO
     out: &mut [VertexColors],
 ) {
     if !POSITION && !TRACK {
-        return run_distinct_normals::<L>(normals, out, |n, o| light_block::<L, false, false, TWO_SIDE>(setup, &[], n, &[], o));
+        return run_distinct_normals::<L>(normals, out, #[inline(always)] |n, o| light_block::<L, false, false, TWO_SIDE>(setup, &[], n, &[], o));
     }
-    // (The loop of `run_blocks_with` written out: through the closure, the multiversioned
-    // builds lit the COLOR_MATERIAL blocks 2× slower.)
-    for (index, (n, o)) in normals.chunks(L).zip(out.chunks_mut(L)).enumerate() {
-        let range = index * L..index * L + n.len();
-        let eye = if POSITION { &eye[range.clone()] } else { &[] };
-        let colors = if TRACK { &colors[range] } else { &[] };
-        light_block::<L, POSITION, TRACK, TWO_SIDE>(setup, eye, n, colors, o);
-    }
+    // (The closures always inlined: left to LLVM, the kernel inlined into a closure was
+    // compiled without the multiversioned build's features, 2× slower.)
+    run_blocks_with::<L, POSITION, TRACK>(eye, normals, colors, out, #[inline(always)] |e, n, c, o| {
+        light_block::<L, POSITION, TRACK, TWO_SIDE>(setup, e, n, c, o)
+    });
 }
 
 /// Blocks of `L` vertices given to `block` with their positions and colours (empty slices

@@ -488,11 +488,11 @@ pub(crate) unsafe fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE
     out: &mut [VertexColors],
 ) {
     if POSITION || TRACK {
-        crate::batch::run_blocks_with::<LANES, POSITION, TRACK>(eye, normals, colors, out, |e, n, c, o| {
+        crate::batch::run_blocks_with::<LANES, POSITION, TRACK>(eye, normals, colors, out, #[inline(always)] |e, n, c, o| {
             light_block::<POSITION, TRACK, TWO_SIDE>(setup, e, n, c, o)
         });
     } else {
-        crate::batch::run_distinct_normals::<LANES>(normals, out, |n, o| light_block::<false, false, TWO_SIDE>(setup, &[], n, &[], o));
+        crate::batch::run_distinct_normals::<LANES>(normals, out, #[inline(always)] |n, o| light_block::<false, false, TWO_SIDE>(setup, &[], n, &[], o));
     }
 }
 
