@@ -36,36 +36,40 @@ pub fn light_vertices(
         &colors[..n.min(colors.len())],
         &mut out[..n],
     );
+    // Specialise the loop on the per-draw flags so the hot loop has no per-vertex mode tests.
+    macro_rules! specialised {
+        ($f:ident) => {
+            match (setup.needs_position, track, setup.two_side) {
+                (false, false, false) => $f::<false, false, false>(setup, eye, normals, colors, out),
+                (false, false, true) => $f::<false, false, true>(setup, eye, normals, colors, out),
+                (false, true, false) => $f::<false, true, false>(setup, eye, normals, colors, out),
+                (false, true, true) => $f::<false, true, true>(setup, eye, normals, colors, out),
+                (true, false, false) => $f::<true, false, false>(setup, eye, normals, colors, out),
+                (true, false, true) => $f::<true, false, true>(setup, eye, normals, colors, out),
+                (true, true, false) => $f::<true, true, false>(setup, eye, normals, colors, out),
+                (true, true, true) => $f::<true, true, true>(setup, eye, normals, colors, out),
+            }
+        };
+    }
     #[cfg(target_arch = "x86_64")]
     if crate::lanes_avx2::preferred() {
         use crate::lanes_avx2::run as avx2;
         // SAFETY: the CPU has AVX2 and FMA (`preferred` checked).
-        unsafe {
-            match (setup.needs_position, track, setup.two_side) {
-                (false, false, false) => avx2::<false, false, false>(setup, eye, normals, colors, out),
-                (false, false, true) => avx2::<false, false, true>(setup, eye, normals, colors, out),
-                (false, true, false) => avx2::<false, true, false>(setup, eye, normals, colors, out),
-                (false, true, true) => avx2::<false, true, true>(setup, eye, normals, colors, out),
-                (true, false, false) => avx2::<true, false, false>(setup, eye, normals, colors, out),
-                (true, false, true) => avx2::<true, false, true>(setup, eye, normals, colors, out),
-                (true, true, false) => avx2::<true, true, false>(setup, eye, normals, colors, out),
-                (true, true, true) => avx2::<true, true, true>(setup, eye, normals, colors, out),
-            }
-        }
+        unsafe { specialised!(avx2) };
         return n;
     }
-    // Specialise the loop on the per-draw flags so the hot loop has no per-vertex mode tests.
-    match (setup.needs_position, track, setup.two_side) {
-        (false, false, false) => run::<false, false, false>(setup, eye, normals, colors, out),
-        (false, false, true) => run::<false, false, true>(setup, eye, normals, colors, out),
-        (false, true, false) => run::<false, true, false>(setup, eye, normals, colors, out),
-        (false, true, true) => run::<false, true, true>(setup, eye, normals, colors, out),
-        (true, false, false) => run::<true, false, false>(setup, eye, normals, colors, out),
-        (true, false, true) => run::<true, false, true>(setup, eye, normals, colors, out),
-        (true, true, false) => run::<true, true, false>(setup, eye, normals, colors, out),
-        (true, true, true) => run::<true, true, true>(setup, eye, normals, colors, out),
-    }
+    specialised!(run);
     n
+}
+
+/// Whether the CPU has what [`run_wide`] is compiled for: AVX-512 F, VL, DQ and BW (and FMA).
+#[cfg(target_arch = "x86_64")]
+pub(crate) fn avx512_detected() -> bool {
+    std::arch::is_x86_feature_detected!("avx512f")
+        && std::arch::is_x86_feature_detected!("fma")
+        && std::arch::is_x86_feature_detected!("avx512vl")
+        && std::arch::is_x86_feature_detected!("avx512dq")
+        && std::arch::is_x86_feature_detected!("avx512bw")
 }
 
 // Compiled twice: for AVX2 (8 f32 / 4 f64 lanes per instruction, 16 ymm registers) and for the
@@ -82,12 +86,7 @@ fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE: bool>(
     out: &mut [VertexColors],
 ) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f")
-        && std::arch::is_x86_feature_detected!("fma")
-        && std::arch::is_x86_feature_detected!("avx512vl")
-        && std::arch::is_x86_feature_detected!("avx512dq")
-        && std::arch::is_x86_feature_detected!("avx512bw")
-    {
+    if avx512_detected() {
         // SAFETY: the CPU has the features `run_wide` is compiled for (just detected).
         return unsafe { run_wide::<POSITION, TRACK, TWO_SIDE>(setup, eye, normals, colors, out) };
     }
@@ -189,6 +188,7 @@ pub(crate) fn run_distinct_normals<const L: usize>(
 #[cfg(test)]
 mod tests {
     use super::{light_vertices, run_blocks};
+    use crate::test_util::{bits, xorshift};
     use crate::lanes::{LANES, WIDE_LANES};
     use crate::setup::LightingSetup;
     use glimmer_state::{ColorControl, LightingState, Vec3, Vec4, VertexColors};
@@ -226,11 +226,6 @@ mod tests {
         s
     }
 
-    fn bits(c: &VertexColors) -> [u32; 16] {
-        let [a, b, d, e] = [c.front_primary, c.front_secondary, c.back_primary, c.back_secondary].map(|v| v.to_array());
-        core::array::from_fn(|k| [a, b, d, e][k / 4][k % 4].to_bits())
-    }
-
     /// The colours do not depend on the block width or on the instruction set: 8- and 16-lane
     /// blocks in the portable build, and `light_vertices` (the AVX-512 16-lane build where the
     /// CPU has it, else the AVX2 or baseline 8-lane one) give the same bits for 53 vertices
@@ -238,13 +233,7 @@ mod tests {
     /// lights each distinct normal once), in every specialisation of the loop.
     #[test]
     fn block_width_does_not_change_a_bit() {
-        let mut seed = 0x2545_f491u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed >> 8) as f32 / (1u32 << 24) as f32
-        };
+        let mut rnd = xorshift(0x2545_f491);
         let n = 53;
         let eye: Vec<Vec4> = (0..n).map(|_| Vec4::new(rnd() * 4.0 - 2.0, rnd() * 4.0 - 2.0, -6.0 - rnd() * 8.0, 1.0)).collect();
         let normals: Vec<Vec3> = (0..n)

@@ -1,8 +1,8 @@
 //! The batch kernel: the lighting equation for `L` vertices at a time ([`LANES`], or
 //! [`WIDE_LANES`] with AVX-512), structure of arrays, so that every step is a loop over lanes
 //! that the compiler vectorises (pow included, see [`pow_lanes`]). On CPUs with AVX2 and FMA
-//! but no AVX-512, blocks without COLOR_MATERIAL go to the same arithmetic in explicit vectors
-//! (`lanes_avx2`), which the compiler's AVX2 build of this one left partly scalar.
+//! but no AVX-512, the blocks go to the same arithmetic in explicit vectors (`lanes_avx2`),
+//! which the compiler's AVX2 build of this one left partly scalar.
 //!
 //! Every lane does exactly the f32 operations of the one-vertex formulation, in the same order
 //! (products as `glimmer_state::dp3` sums them, x·x' + (y·y' + z·z'), normalisations as

@@ -22,8 +22,8 @@ use crate::pow::UNIT_MAX;
 use crate::setup::{FaceSetup, LightingSetup, PreparedLight};
 use glimmer_state::{Vec3, Vec4, VertexColors};
 
-/// Vertices per block.
-pub(crate) const LANES: usize = 8;
+/// Vertices per block (as the portable kernel's baseline and AVX2 builds).
+pub(crate) use crate::lanes::LANES;
 
 /// Three coordinates of 8 lanes.
 #[derive(Clone, Copy)]
@@ -466,12 +466,7 @@ pub(crate) fn light_block<const POSITION: bool, const TRACK: bool, const TWO_SID
 /// Whether [`run`] is the kernel to use: AVX2 and FMA, and no AVX-512 (where the portable
 /// kernel's 16-lane build runs, `batch::run_wide`).
 pub(crate) fn preferred() -> bool {
-    is_x86_feature_detected!("avx2")
-        && is_x86_feature_detected!("fma")
-        && !(is_x86_feature_detected!("avx512f")
-            && is_x86_feature_detected!("avx512vl")
-            && is_x86_feature_detected!("avx512dq")
-            && is_x86_feature_detected!("avx512bw"))
+    is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") && !crate::batch::avx512_detected()
 }
 
 /// `batch::run` in blocks of 8 lit by [`light_block`] (runs of equal normals lit once where
@@ -499,13 +494,9 @@ pub(crate) unsafe fn run<const POSITION: bool, const TRACK: bool, const TWO_SIDE
 #[cfg(test)]
 mod tests {
     use super::{LANES, light_block};
+    use crate::test_util::{bits, xorshift};
     use crate::setup::LightingSetup;
     use glimmer_state::{ColorControl, ColorMaterialMode, Face, LightingState, Vec3, Vec4, VertexColors};
-
-    fn bits(c: &VertexColors) -> [u32; 16] {
-        let v = [c.front_primary, c.front_secondary, c.back_primary, c.back_secondary].map(|v| v.to_array());
-        core::array::from_fn(|k| v[k / 4][k % 4].to_bits())
-    }
 
     /// Eight lights of every kind; `variant`'s bits: local viewer, two-sided, separate
     /// specular, front shininess 0, every shininess 0, no attenuation anywhere, COLOR_MATERIAL
@@ -573,13 +564,7 @@ mod tests {
             eprintln!("skipped: this CPU has no AVX2 + FMA");
             return;
         }
-        let mut seed = 0x9e37_79b9u32;
-        let mut rnd = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed >> 8) as f32 / (1u32 << 24) as f32
-        };
+        let mut rnd = xorshift(0x9e37_79b9);
         let special = [
             Vec3::new(f32::NAN, 0.0, 1.0),
             Vec3::new(0.0, f32::INFINITY, 0.0),

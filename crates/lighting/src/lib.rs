@@ -49,6 +49,8 @@ mod pow;
 mod setup;
 mod specular;
 mod spot;
+#[cfg(test)]
+mod test_util;
 
 pub use attenuation::distance_attenuation;
 pub use batch::light_vertices;
