@@ -286,25 +286,21 @@ fn depth_stage(b: &LaneShader, func: DepthFunc, format: DepthFormat, xs: __m256,
     (live, _mm256_blendv_epi8(old, z, live))
 }
 
-/// Channel `ch` (0..4) of packed pixels, in 32-bit lanes.
-#[target_feature(enable = "avx2,fma")]
-fn channel_of(p: __m256i, ch: i32) -> __m256i {
-    _mm256_and_si256(_mm256_srlv_epi32(p, _mm256_set1_epi32(8 * ch)), _mm256_set1_epi32(0xff))
-}
-
-/// a·b/255 rounded to nearest for 8-bit a, b (`span`'s `mul_norm`): with t = a·b,
-/// (t + (t >> 8) + 0x80) >> 8.
+/// a·b/255 rounded to nearest for 8-bit a, b in 16-bit lanes (`span`'s `mul_norm`): with
+/// t = a·b, (t + (t >> 8) + 0x80) >> 8, which stays below 2^16 (t ≤ 65025: at most 65407).
 #[target_feature(enable = "avx2,fma")]
 fn mul_norm(a: __m256i, b: __m256i) -> __m256i {
-    let t = _mm256_mullo_epi32(a, b);
-    _mm256_srli_epi32::<8>(_mm256_add_epi32(_mm256_add_epi32(t, _mm256_srli_epi32::<8>(t)), _mm256_set1_epi32(0x80)))
+    let t = _mm256_mullo_epi16(a, b);
+    _mm256_srli_epi16::<8>(_mm256_add_epi16(_mm256_add_epi16(t, _mm256_srli_epi16::<8>(t)), _mm256_set1_epi16(0x80)))
 }
 
-/// The 8-bit blend factor `f` of channel `ch` (`span`'s `blend_factor`).
+/// The 8-bit blend factor `f` in 16-bit lanes (`span`'s `blend_factor`), for words `s` and
+/// `d` (source and destination channels), `sa` and `da` (each pixel's alphas in its four
+/// words) and `alpha` (all ones in the alpha words).
 #[target_feature(enable = "avx2,fma")]
-fn blend_factor(f: BlendFactor, s: __m256i, d: __m256i, sa: __m256i, da: __m256i, alpha: bool) -> __m256i {
-    let full = _mm256_set1_epi32(255);
-    let inv = |x: __m256i| _mm256_sub_epi32(full, x);
+fn blend_factor(f: BlendFactor, s: __m256i, d: __m256i, sa: __m256i, da: __m256i, alpha: __m256i) -> __m256i {
+    let full = _mm256_set1_epi16(255);
+    let inv = |x: __m256i| _mm256_sub_epi16(full, x);
     match f {
         BlendFactor::Zero => _mm256_setzero_si256(),
         BlendFactor::One => full,
@@ -317,25 +313,30 @@ fn blend_factor(f: BlendFactor, s: __m256i, d: __m256i, sa: __m256i, da: __m256i
         BlendFactor::DstAlpha => da,
         BlendFactor::OneMinusDstAlpha => inv(da),
         // §4.1.8: min(As, 1 − Ad) for RGB, 1 for alpha.
-        BlendFactor::SrcAlphaSaturate if alpha => full,
-        BlendFactor::SrcAlphaSaturate => _mm256_min_epu32(sa, inv(da)),
+        BlendFactor::SrcAlphaSaturate => _mm256_blendv_epi8(_mm256_min_epu16(sa, inv(da)), full, alpha),
     }
 }
 
 /// Source colours `src` blended with the stored `dst` (`span`'s `blend_span`: per channel
-/// `min(255, mul_norm(s, fs) + mul_norm(d, fd))`).
+/// `min(255, mul_norm(s, fs) + mul_norm(d, fd))`), every channel of 4 pixels at once in
+/// 16-bit lanes (twice the lanes, and no shift per channel, of one channel per 32-bit lane).
 #[target_feature(enable = "avx2,fma")]
 fn blend(src: __m256i, dst: __m256i, sf: BlendFactor, df: BlendFactor) -> __m256i {
-    let (sa, da) = (channel_of(src, 3), channel_of(dst, 3));
-    let mut out = _mm256_setzero_si256();
-    for ch in 0..4 {
-        let (s, d) = (channel_of(src, ch), channel_of(dst, ch));
-        let fs = blend_factor(sf, s, d, sa, da, ch == 3);
-        let fd = blend_factor(df, s, d, sa, da, ch == 3);
-        let v = _mm256_min_epu32(_mm256_add_epi32(mul_norm(s, fs), mul_norm(d, fd)), _mm256_set1_epi32(255));
-        out = _mm256_or_si256(out, _mm256_sllv_epi32(v, _mm256_set1_epi32(8 * ch)));
-    }
-    out
+    let full = _mm256_set1_epi16(255);
+    // Unpacked, each 64 bits hold one pixel's words r, g, b, a: word 3 is its alpha.
+    let alpha = _mm256_set1_epi64x(0xffff << 48);
+    let channels = |s: __m256i, d: __m256i| {
+        let sa = _mm256_shufflehi_epi16::<0xff>(_mm256_shufflelo_epi16::<0xff>(s));
+        let da = _mm256_shufflehi_epi16::<0xff>(_mm256_shufflelo_epi16::<0xff>(d));
+        let fs = blend_factor(sf, s, d, sa, da, alpha);
+        let fd = blend_factor(df, s, d, sa, da, alpha);
+        _mm256_min_epu16(_mm256_add_epi16(mul_norm(s, fs), mul_norm(d, fd)), full)
+    };
+    let zero = _mm256_setzero_si256();
+    let lo = channels(_mm256_unpacklo_epi8(src, zero), _mm256_unpacklo_epi8(dst, zero));
+    let hi = channels(_mm256_unpackhi_epi8(src, zero), _mm256_unpackhi_epi8(dst, zero));
+    // Every word ≤ 255: the saturating pack is exact, and undoes the unpacking's order.
+    _mm256_packus_epi16(lo, hi)
 }
 
 /// The colours to store over `old` where `live`: the fragments' (blended when enabled)
@@ -427,4 +428,90 @@ pub(crate) fn shade_row8<const BLEND: bool, const SECONDARY: bool>(t: &mut BandT
     let old = unsafe { _mm256_loadu_si256(row.as_ptr().cast()) };
     let new = color_stage!(b, xs, ys, old, live);
     unsafe { _mm256_storeu_si256(row.as_mut_ptr().cast(), new) };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::span::blend_span;
+
+    const FACTORS: [BlendFactor; 11] = [
+        BlendFactor::Zero,
+        BlendFactor::One,
+        BlendFactor::SrcColor,
+        BlendFactor::OneMinusSrcColor,
+        BlendFactor::DstColor,
+        BlendFactor::OneMinusDstColor,
+        BlendFactor::SrcAlpha,
+        BlendFactor::OneMinusSrcAlpha,
+        BlendFactor::DstAlpha,
+        BlendFactor::OneMinusDstAlpha,
+        BlendFactor::SrcAlphaSaturate,
+    ];
+
+    /// Pixels where the 8-lane `blend` differs from the portable `blend_span` for 8 source
+    /// and 8 destination pixels (packed RGBA8).
+    fn differing(src: [u32; 8], dst: [u32; 8], sf: BlendFactor, df: BlendFactor) -> usize {
+        let mut out = [0u32; 8];
+        // SAFETY: the callers test for AVX2 and FMA; 32-byte unaligned loads and stores of
+        // local arrays.
+        unsafe {
+            let (s, d) = (_mm256_loadu_si256(src.as_ptr().cast()), _mm256_loadu_si256(dst.as_ptr().cast()));
+            _mm256_storeu_si256(out.as_mut_ptr().cast(), blend(s, d, sf, df));
+        }
+        let expected = blend_span(&src, &dst, sf, df);
+        out.iter().zip(&expected).filter(|(a, b)| a != b).count()
+    }
+
+    fn avx2_fma() -> bool {
+        let present = is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma");
+        if !present {
+            eprintln!("skipped: this CPU has no AVX2 + FMA");
+        }
+        present
+    }
+
+    /// Every pair of factors, on random pixels with every byte value in each channel.
+    #[test]
+    fn blend_matches_the_portable_one_for_every_factor_pair() {
+        if !avx2_fma() {
+            return;
+        }
+        let mut rnd = crate::test_rng::xorshift(0x0b1e_0d5e);
+        let mut pixel = || (0..4).fold(0u32, |p, ch| p | (((rnd() * 256.0) as u32).min(255) << (8 * ch)));
+        let mut bad = 0;
+        for sf in FACTORS {
+            for df in FACTORS {
+                for _ in 0..2000 {
+                    let (src, dst) = (core::array::from_fn(|_| pixel()), core::array::from_fn(|_| pixel()));
+                    bad += differing(src, dst, sf, df);
+                }
+            }
+        }
+        assert_eq!(bad, 0, "pixels where the AVX2 blend differs from the portable one");
+    }
+
+    /// GL's usual transparency (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) for every source channel
+    /// value, source alpha and destination value (the 16-bit products' largest values).
+    #[test]
+    fn src_alpha_blend_matches_the_portable_one_exhaustively() {
+        if !avx2_fma() {
+            return;
+        }
+        let pixel = |r: u32, g: u32, b: u32, a: u32| r | g << 8 | b << 16 | a << 24;
+        let mut bad = 0;
+        for c in 0..256u32 {
+            for alpha in 0..256u32 {
+                for d0 in (0..256u32).step_by(8) {
+                    let src = core::array::from_fn(|j| pixel(c, 255 - c, c ^ 0x55, (alpha + 37 * j as u32) & 0xff));
+                    let dst = core::array::from_fn(|j| {
+                        let d = d0 + j as u32;
+                        pixel(d, 255 - d, d ^ 0xaa, (d + c) & 0xff)
+                    });
+                    bad += differing(src, dst, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+                }
+            }
+        }
+        assert_eq!(bad, 0, "pixels where the AVX2 blend differs from the portable one");
+    }
 }

@@ -877,7 +877,7 @@ fn mul_norm(a: u32, b: u32) -> u32 {
 /// Blend L packed source colours with `dst`: the 8-bit arithmetic of
 /// [`crate::fragment::blend`], one channel at a time.
 #[inline(always)]
-fn blend_span<const L: usize>(src: &[u32; L], dst: &[u32; L], sf: BlendFactor, df: BlendFactor) -> [u32; L] {
+pub(crate) fn blend_span<const L: usize>(src: &[u32; L], dst: &[u32; L], sf: BlendFactor, df: BlendFactor) -> [u32; L] {
     let (sa, da) = (channel(src, 3), channel(dst, 3));
     let mut out = [0u32; L];
     for ch in 0..4 {
