@@ -64,6 +64,11 @@ impl LineFrame {
 /// Set up a line drawn with fragment state `st` (index `state`); `flat_color`: its packed
 /// colour when flat-shaded. With `secondary_stored`, its secondary-colour planes are set up
 /// separately ([`setup_line_secondary`]).
+///
+/// Also compiled for AVX2 (chosen at run time): the same IEEE operations (setup fuses
+/// none), with `floor` and the roundings as instructions instead of libm calls (lit
+/// wireframes set up three lines a triangle on the application thread).
+#[multiversion::multiversion(targets("x86_64+avx2+fma"))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn setup_line(
     v: &[SetupVertex; 2],
