@@ -61,6 +61,11 @@ SCENES=(
     "redbook_light redbook light"
     "redbook_material redbook material"
     "redbook_scene redbook scene"
+    "wireframe paths wireframe"
+    "flat paths flat"
+    "two_sided paths two_sided"
+    "blended paths blended"
+    "strips paths strips"
 )
 
 # ---- build once ----
