@@ -252,6 +252,9 @@ fn read_pixels_into(src: &ReadSource, r: &ReadRequest, dst: &mut [u8]) {
             }
             continue;
         }
+        if r.type_ == gl::UNSIGNED_BYTE && byte_row(colors, r.comps, r.has_alpha, out) {
+            continue;
+        }
         let table = table.as_ref().expect("colour reads have a table");
         match r.type_bytes {
             1 => encode_row_of::<1>(colors, r, table, out),
@@ -259,6 +262,22 @@ fn read_pixels_into(src: &ReadSource, r: &ReadRequest, dst: &mut [u8]) {
             _ => encode_row_of::<4>(colors, r, table, out),
         }
     }
+}
+
+/// One row of GL_UNSIGNED_BYTE reads in the usual orders (RGB, BGR, BGRA), the stored bytes
+/// moved without the table (whose values for this type are the bytes themselves); false,
+/// writing nothing, for the other formats.
+fn byte_row(colors: &[[u8; 4]], comps: &[usize], has_alpha: bool, out: &mut [u8]) -> bool {
+    match *comps {
+        [0, 1, 2] => out.chunks_exact_mut(3).zip(colors).for_each(|(o, px)| o.copy_from_slice(&px[..3])),
+        [2, 1, 0] => out.chunks_exact_mut(3).zip(colors).for_each(|(o, px)| o.copy_from_slice(&[px[2], px[1], px[0]])),
+        [2, 1, 0, 3] => {
+            let alpha = |a: u8| if has_alpha { a } else { 255 };
+            out.chunks_exact_mut(4).zip(colors).for_each(|(o, px)| o.copy_from_slice(&[px[2], px[1], px[0], alpha(px[3])]));
+        }
+        _ => return false,
+    }
+    true
 }
 
 /// [`encode_row`] for the request's number of components.
