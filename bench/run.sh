@@ -57,6 +57,7 @@ SCENES=(
     "mid_lists mid_spheres lists"
     "mid_colors mid_spheres colors"
     "mid_readback mid_spheres readback"
+    "mid_readback_rgb mid_spheres readback_rgb"
     "teapots teapots -"
     "redbook_light redbook light"
     "redbook_material redbook material"

@@ -4,10 +4,12 @@
  *   lists      glCallList of a display list compiled once from the immediate-mode calls
  * 16 spheres (4 x 4) of 40 slices x 20 stacks (1,600 triangles each, 25,600 in all), two lights
  * (directional + positional with attenuation), 800x600. The three modes draw identical images.
- * Two more modes time what headless programs add to the immediate one:
+ * Three more modes time what headless programs add to the immediate one:
  *   colors     a glColor3fv per vertex (a colour from the normal) tracked by
  *              glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE)
- *   readback   glReadPixels(GL_RGBA, GL_UNSIGNED_BYTE) of the whole frame after drawing it */
+ *   readback   glReadPixels(GL_RGBA, GL_UNSIGNED_BYTE) of the whole frame after drawing it
+ *   readback_rgb  the same with glReadPixels(GL_RGB, GL_UNSIGNED_BYTE) and GL_PACK_ALIGNMENT 1, as
+ *              programs that write PPM files read their frames */
 #include "bench.h"
 
 #include <stdlib.h>
@@ -15,7 +17,7 @@
 
 static bench_mesh mesh;
 static GLuint list;
-static enum { IMMEDIATE, ARRAYS, LISTS, COLORS, READBACK } path;
+static enum { IMMEDIATE, ARRAYS, LISTS, COLORS, READBACK, READBACK_RGB } path;
 static float *colors;
 static unsigned char *pixels;
 
@@ -27,6 +29,7 @@ bench_scene scene_describe(const char *mode)
     if (mode && strcmp(mode, "lists") == 0) s.name = "mid_lists";
     if (mode && strcmp(mode, "colors") == 0) s.name = "mid_colors";
     if (mode && strcmp(mode, "readback") == 0) s.name = "mid_readback";
+    if (mode && strcmp(mode, "readback_rgb") == 0) s.name = "mid_readback_rgb";
     return s;
 }
 
@@ -36,6 +39,7 @@ void scene_init(const char *mode)
          : strcmp(mode, "arrays") == 0    ? ARRAYS
          : strcmp(mode, "colors") == 0    ? COLORS
          : strcmp(mode, "readback") == 0  ? READBACK
+         : strcmp(mode, "readback_rgb") == 0 ? READBACK_RGB
                                           : LISTS;
     mesh = bench_sphere_mesh(0.9f, 40, 20);
     if (path == COLORS) {
@@ -44,7 +48,8 @@ void scene_init(const char *mode)
         glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
         glEnable(GL_COLOR_MATERIAL);
     }
-    if (path == READBACK) pixels = malloc(800 * 600 * 4);
+    if (path == READBACK || path == READBACK_RGB) pixels = malloc(800 * 600 * 4);
+    if (path == READBACK_RGB) glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     gluPerspective(40.0, 800.0 / 600.0, 1.0, 50.0);
@@ -85,7 +90,7 @@ void scene_frame(void)
         glTranslatef(-3.3f + 2.2f * i, -2.4f + 1.6f * j, -10.0f);
         glRotatef(90.0f, 1, 0, 0);
         switch (path) {
-        case IMMEDIATE: case READBACK: bench_mesh_immediate(&mesh); break;
+        case IMMEDIATE: case READBACK: case READBACK_RGB: bench_mesh_immediate(&mesh); break;
         case COLORS:
             glBegin(GL_TRIANGLES);
             for (int v = 0; v < 3 * mesh.ntris; v++) {
@@ -102,4 +107,5 @@ void scene_frame(void)
         glPopMatrix();
     }
     if (path == READBACK) glReadPixels(0, 0, 800, 600, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    if (path == READBACK_RGB) glReadPixels(0, 0, 800, 600, GL_RGB, GL_UNSIGNED_BYTE, pixels);
 }
