@@ -44,6 +44,20 @@ pub(crate) fn triangle_needs_secondary(st: &FragmentState, v: &[RasterVertex; 3]
     st.color_sum && !st.flat && needs_secondary_planes(v)
 }
 
+/// Whether line `v` drawn with `st` needs secondary-colour planes (see
+/// [`triangle_needs_secondary`]).
+#[inline(always)]
+pub(crate) fn line_needs_secondary(st: &FragmentState, v: &[RasterVertex; 2]) -> bool {
+    st.color_sum && !st.flat && needs_secondary_planes(v)
+}
+
+/// The packed colour of line `v` drawn flat-shaded with `st` (else 0): its provoking
+/// vertex's, the second (GL's last-vertex convention).
+#[inline(always)]
+pub(crate) fn line_flat_color(st: &FragmentState, v: &[RasterVertex; 2]) -> u32 {
+    if st.flat { constant_color(&v[1], st.color_sum) } else { 0 }
+}
+
 /// The packed colour of triangle `v` drawn flat-shaded with `st` (else 0): its provoking
 /// vertex's, the last one (GL's default convention, as llvmpipe's flatshade_first = false).
 #[inline(always)]
@@ -96,9 +110,8 @@ impl Command {
     /// A line drawn with `st` (index `state`), and its secondary-colour command if needed.
     #[inline(always)]
     pub(crate) fn line(st: &FragmentState, state: u32, v: &[RasterVertex; 2], width: f32) -> (Command, Option<Command>) {
-        let secondary = st.color_sum && !st.flat && needs_secondary_planes(v);
-        // Provoking vertex of a line: the second (GL's last-vertex convention).
-        let color = if st.flat { constant_color(&v[1], st.color_sum) } else { 0 };
+        let secondary = line_needs_secondary(st, v);
+        let color = line_flat_color(st, v);
         let cmd = Command::Line { state, v: [(&v[0]).into(), (&v[1]).into()], width, color, secondary };
         (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(&v[0]), secondary_rgb(&v[1]), [0.0; 3]] }))
     }

@@ -3,7 +3,7 @@
 use crate::bins::{Bins, TILE_HEIGHT};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
-use crate::command::{Command, SetupVertex, triangle_flat_color, triangle_needs_secondary};
+use crate::command::{Command, SetupVertex, line_flat_color, line_needs_secondary, triangle_flat_color, triangle_needs_secondary};
 use crate::prim::{ClearOp, DeferredTriangle, Op, PairRole, Prim};
 use crate::span::{BandTarget, StateShader, run_tile};
 use crate::{FragmentState, RasterVertex, ScissorBox};
@@ -80,6 +80,17 @@ impl SceneDraw<'_> {
     }
 
     pub fn line(&mut self, v: [RasterVertex; 2], width: f32) {
+        if !line_needs_secondary(&self.state, &v) {
+            // The usual line, set up without a `Command` (as the usual triangle); one that
+            // covers nothing stores nothing.
+            let color = line_flat_color(&self.state, &v);
+            let sv = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1])];
+            let states = &self.scene.states;
+            if let Some(prim) = crate::setup_line::setup_line(&sv, width, &states[self.index as usize], UNCLIPPED, UNCLIPPED, self.index, color, false) {
+                self.scene.ops.push(Op::Prim(prim));
+            }
+            return;
+        }
         let (cmd, secondary) = Command::line(&self.state, self.index, &v, width);
         self.scene.push(cmd, secondary);
     }
