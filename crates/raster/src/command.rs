@@ -29,8 +29,6 @@ pub(crate) enum Command {
     /// [`Command::Secondary`] follows.
     Triangle { state: u32, v: [SetupVertex; 3], color: u32, secondary: bool },
     Line { state: u32, v: [SetupVertex; 2], width: f32, color: u32, secondary: bool },
-    /// `color`: the point's packed colour.
-    Point { state: u32, v: SetupVertex, size: f32, color: u32 },
     /// The secondary colour's RGB at the vertices of the primitive just before (a line
     /// uses the first two), for its secondary-colour planes.
     Secondary { s: [[f32; 3]; 3] },
@@ -114,13 +112,6 @@ impl Command {
         let color = line_flat_color(st, v);
         let cmd = Command::Line { state, v: [(&v[0]).into(), (&v[1]).into()], width, color, secondary };
         (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(&v[0]), secondary_rgb(&v[1]), [0.0; 3]] }))
-    }
-
-    /// A point drawn with `st` (index `state`): one colour for the whole point, see
-    /// [`point_color`].
-    #[inline(always)]
-    pub(crate) fn point(st: &FragmentState, state: u32, v: &RasterVertex, size: f32) -> Command {
-        Command::Point { state, v: v.into(), size, color: point_color(v, st.color_sum, st.flat) }
     }
 }
 

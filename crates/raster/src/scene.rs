@@ -3,7 +3,7 @@
 use crate::bins::{Bins, TILE_HEIGHT};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
-use crate::command::{Command, SetupVertex, line_flat_color, line_needs_secondary, triangle_flat_color, triangle_needs_secondary};
+use crate::command::{Command, SetupVertex, line_flat_color, line_needs_secondary, point_color, triangle_flat_color, triangle_needs_secondary};
 use crate::prim::{ClearOp, DeferredTriangle, Op, PairRole, Prim};
 use crate::span::{BandTarget, StateShader, run_tile};
 use crate::{FragmentState, RasterVertex, ScissorBox};
@@ -96,7 +96,12 @@ impl SceneDraw<'_> {
     }
 
     pub fn point(&mut self, v: RasterVertex, size: f32) {
-        self.scene.push(Command::point(&self.state, self.index, &v, size), None);
+        // Set up without a `Command` (as the usual triangle); one that covers nothing stores
+        // nothing.
+        let color = point_color(&v, self.state.color_sum, self.state.flat);
+        if let Some(prim) = crate::setup_point::setup_point(&SetupVertex::from(&v), size, color, UNCLIPPED, UNCLIPPED, self.index) {
+            self.scene.ops.push(Op::Prim(prim));
+        }
     }
 }
 
@@ -496,7 +501,6 @@ fn setup_one(cmd: &Command, before: Option<&Command>, states: &[FragmentState]) 
         Command::Line { state, v, width, color, secondary } => {
             crate::setup_line::setup_line(&v, width, &states[state as usize], w, h, state, color, secondary)
         }
-        Command::Point { state, v, size, color } => crate::setup_point::setup_point(&v, size, color, w, h, state),
         Command::Secondary { s } => {
             let planes = match before {
                 Some(Command::Triangle { v, .. }) => crate::setup_tri::setup_triangle_secondary(v, &s, w, h),
