@@ -132,6 +132,26 @@ void bench_material4(GLenum face, GLenum pname, float a, float b, float c, float
     glMaterialfv(face, pname, v);
 }
 
+void bench_mid_view_and_lights(void)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(40.0, 800.0 / 600.0, 1.0, 50.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    bench_light4(GL_LIGHT0, GL_POSITION, 0.3f, 0.6f, 1.0f, 0.0f);
+    bench_light4(GL_LIGHT0, GL_DIFFUSE, 0.7f, 0.7f, 0.7f, 1);
+    bench_light4(GL_LIGHT1, GL_POSITION, -3.0f, 2.0f, -6.0f, 1.0f);
+    bench_light4(GL_LIGHT1, GL_DIFFUSE, 0.5f, 0.4f, 0.3f, 1);
+    bench_light4(GL_LIGHT1, GL_SPECULAR, 0.6f, 0.6f, 0.6f, 1);
+    glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.1f);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
+    glEnable(GL_DEPTH_TEST);
+    glClearColor(0.1f, 0.1f, 0.1f, 1);
+}
+
 bench_mesh bench_sphere_mesh(float r, int slices, int stacks)
 {
     bench_mesh m;

@@ -35,6 +35,11 @@ void scene_frame(void);
 /* ---- helpers for scenes ---- */
 void bench_light4(GLenum light, GLenum pname, float a, float b, float c, float d);
 void bench_material4(GLenum face, GLenum pname, float a, float b, float c, float d);
+/* The mid-size scenes' view and lights (800x600): gluPerspective(40, 4/3, 1, 50), an identity
+ * modelview, LIGHT0 directional (0.3, 0.6, 1) diffuse 0.7, LIGHT1 positional (-3, 2, -6) diffuse
+ * (0.5, 0.4, 0.3), specular 0.6, linear attenuation 0.1; lighting, both lights and the depth test
+ * enabled, clear colour 0.1 grey. */
+void bench_mid_view_and_lights(void);
 
 /* A UV sphere as an indexed triangle mesh (the same topology as a lat-long gluSphere). */
 typedef struct {

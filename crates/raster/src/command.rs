@@ -34,33 +34,20 @@ pub(crate) enum Command {
     Secondary { s: [[f32; 3]; 3] },
 }
 
-/// Whether triangle `v` drawn with `st` needs its secondary-colour planes (a
-/// [`Command::Secondary`] after it): with colour sum, smooth shading and a secondary colour
-/// that is not zero at some vertex.
+/// Whether primitive `v` (a line's or a triangle's vertices) drawn with `st` needs its
+/// secondary-colour planes (a [`Command::Secondary`] after it): with colour sum, smooth
+/// shading and a secondary colour that is not zero at some vertex.
 #[inline(always)]
-pub(crate) fn triangle_needs_secondary(st: &FragmentState, v: &[RasterVertex; 3]) -> bool {
+pub(crate) fn needs_secondary<const N: usize>(st: &FragmentState, v: &[RasterVertex; N]) -> bool {
     st.color_sum && !st.flat && needs_secondary_planes(v)
 }
 
-/// Whether line `v` drawn with `st` needs secondary-colour planes (see
-/// [`triangle_needs_secondary`]).
+/// The packed colour of primitive `v` (a line's or a triangle's vertices) drawn flat-shaded
+/// with `st` (else 0): its provoking vertex's, the last one (GL's default convention, as
+/// llvmpipe's flatshade_first = false).
 #[inline(always)]
-pub(crate) fn line_needs_secondary(st: &FragmentState, v: &[RasterVertex; 2]) -> bool {
-    st.color_sum && !st.flat && needs_secondary_planes(v)
-}
-
-/// The packed colour of line `v` drawn flat-shaded with `st` (else 0): its provoking
-/// vertex's, the second (GL's last-vertex convention).
-#[inline(always)]
-pub(crate) fn line_flat_color(st: &FragmentState, v: &[RasterVertex; 2]) -> u32 {
-    if st.flat { constant_color(&v[1], st.color_sum) } else { 0 }
-}
-
-/// The packed colour of triangle `v` drawn flat-shaded with `st` (else 0): its provoking
-/// vertex's, the last one (GL's default convention, as llvmpipe's flatshade_first = false).
-#[inline(always)]
-pub(crate) fn triangle_flat_color(st: &FragmentState, v: &[RasterVertex; 3]) -> u32 {
-    if st.flat { constant_color(&v[2], st.color_sum) } else { 0 }
+pub(crate) fn flat_color<const N: usize>(st: &FragmentState, v: &[RasterVertex; N]) -> u32 {
+    if st.flat { constant_color(&v[N - 1], st.color_sum) } else { 0 }
 }
 
 /// The packed colour of point `v`. Flat-shaded, llvmpipe gives the colours constant
@@ -99,8 +86,8 @@ impl Command {
     /// after it, if it needs one.
     #[inline(always)]
     pub(crate) fn triangle(st: &FragmentState, state: u32, v: &[RasterVertex; 3]) -> (Command, Option<Command>) {
-        let secondary = triangle_needs_secondary(st, v);
-        let color = triangle_flat_color(st, v);
+        let secondary = needs_secondary(st, v);
+        let color = flat_color(st, v);
         let cmd = Command::Triangle { state, v: [(&v[0]).into(), (&v[1]).into(), (&v[2]).into()], color, secondary };
         (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(&v[0]), secondary_rgb(&v[1]), secondary_rgb(&v[2])] }))
     }
@@ -108,8 +95,8 @@ impl Command {
     /// A line drawn with `st` (index `state`), and its secondary-colour command if needed.
     #[inline(always)]
     pub(crate) fn line(st: &FragmentState, state: u32, v: &[RasterVertex; 2], width: f32) -> (Command, Option<Command>) {
-        let secondary = line_needs_secondary(st, v);
-        let color = line_flat_color(st, v);
+        let secondary = needs_secondary(st, v);
+        let color = flat_color(st, v);
         let cmd = Command::Line { state, v: [(&v[0]).into(), (&v[1]).into()], width, color, secondary };
         (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(&v[0]), secondary_rgb(&v[1]), [0.0; 3]] }))
     }

@@ -3,7 +3,7 @@
 use crate::bins::{Bins, TILE_HEIGHT};
 use crate::fixed::Rect;
 use crate::fragment::clear_color_to_unorm8;
-use crate::command::{Command, SetupVertex, line_flat_color, line_needs_secondary, point_color, triangle_flat_color, triangle_needs_secondary};
+use crate::command::{Command, SetupVertex, flat_color, needs_secondary, point_color};
 use crate::prim::{ClearOp, DeferredTriangle, Op, PairRole, Prim};
 use crate::span::{BandTarget, StateShader, run_tile};
 use crate::{FragmentState, RasterVertex, ScissorBox};
@@ -80,10 +80,10 @@ impl SceneDraw<'_> {
     }
 
     pub fn line(&mut self, v: [RasterVertex; 2], width: f32) {
-        if !line_needs_secondary(&self.state, &v) {
+        if !needs_secondary(&self.state, &v) {
             // The usual line, set up without a `Command` (as the usual triangle); one that
             // covers nothing stores nothing.
-            let color = line_flat_color(&self.state, &v);
+            let color = flat_color(&self.state, &v);
             let sv = [SetupVertex::from(&v[0]), SetupVertex::from(&v[1])];
             let states = &self.scene.states;
             if let Some(prim) = crate::setup_line::setup_line(&sv, width, &states[self.index as usize], UNCLIPPED, UNCLIPPED, self.index, color, false) {
@@ -168,12 +168,12 @@ impl Scene {
     /// Store triangle `v` drawn with `state` (index `index` of the scene's states).
     #[inline(always)]
     fn triangle_inline(&mut self, state: &FragmentState, index: u32, v: &[RasterVertex; 3]) {
-        if !triangle_needs_secondary(state, v) {
+        if !needs_secondary(state, v) {
             // The usual triangle, on a path of its own that builds no `Command`: merged with
             // the other commands' setup, its record went through the stack (written field by
             // field, read back in 16-byte loads that cannot be forwarded from those stores),
             // and with a `Command` built first, setup waited on its stores to the stack.
-            let color = triangle_flat_color(state, v);
+            let color = flat_color(state, v);
             if self.deferring {
                 // (The vertices made on this path alone: made once for both paths, they went
                 // through the stack, and the record's copy from there waited on the stores.)
