@@ -608,8 +608,51 @@ fn walk_rows<const N: usize>(
         }
         let (xa, xb) = (xa as i32, xb as i32);
         let start = t.index(xa, y);
-        span(t, start, xa, (xb - xa + 1) as usize, y);
+        let n = (xb - xa + 1) as usize;
+        if t.width >= PREFETCH_FROM_WIDTH
+            && let Some(next) = start.checked_sub(t.width)
+        {
+            // The next row (rasterizer y + 1) is the stored row below.
+            prefetch_span(t, next, n);
+        }
+        span(t, start, xa, n, y);
     }
+}
+
+/// Framebuffer width from which [`walk_rows`] fetches each span's next row ahead. A tile
+/// 1024 columns wide is 64 rows × 1024 × 8 bytes of colour and depth = 512 KB, all of a Zen 3
+/// core's L2: its rows come back from L3 when a large primitive reaches them, and the row
+/// shader waited on its first load of each row's depth. Fetched a row ahead: fill_large
+/// (1920×1080) 0.935× the time; in narrower framebuffers, whose tiles stay in L2, the same
+/// prefetches cost more than they saved (redbook_light 1.04×, BENCHMARKS.md history 23;
+/// mid_immediate 1.006× from 640 columns on, history 25).
+const PREFETCH_FROM_WIDTH: usize = 1024;
+
+/// Ask for the colour and depth lines of the `n` pixels from band index `start` (a span of
+/// the next row) to be brought into the cache.
+#[inline(always)]
+fn prefetch_span(t: &BandTarget, start: usize, n: usize) {
+    #[cfg(target_arch = "x86_64")]
+    if start + n <= t.color.len() {
+        use core::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        let c = t.color[start..].as_ptr() as *const i8;
+        let d = t.depth.get(start..).map(|d| d.as_ptr() as *const i8);
+        // One prefetch per 64-byte line (16 pixels) of each buffer.
+        let mut off = 0;
+        while off < 4 * n {
+            // SAFETY: the addresses lie within the band's rows (`start + n` is within them);
+            // a prefetch reads nothing and never faults.
+            unsafe {
+                _mm_prefetch::<_MM_HINT_T0>(c.add(off));
+                if let Some(d) = d {
+                    _mm_prefetch::<_MM_HINT_T0>(d.add(off));
+                }
+            }
+            off += 64;
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (t, start, n);
 }
 
 /// The lane mask of the first `n` lanes.

@@ -510,6 +510,48 @@ fn band_pipeline_draws_what_render_draws_chunk_after_chunk() {
     }
 }
 
+/// Large triangles draw the same pixels in a framebuffer 1100 pixels wide (two tiles across,
+/// each span's next row fetched ahead) as in one 1000 wide (one tile, no fetching ahead),
+/// where both have them: every row of the narrow image equals the first 1000 pixels of the
+/// wide one's, down to the band's last row (whose next row is in the band below).
+#[test]
+fn wide_framebuffers_draw_what_narrow_ones_draw() {
+    let mut rnd = xorshift(0x5eed_1100);
+    let tris: Vec<[RasterVertex; 3]> = (0..60)
+        .map(|_| {
+            let (cx, cy, size) = (rnd() * 900.0 + 50.0, rnd() * 200.0, 40.0 + rnd() * 400.0);
+            std::array::from_fn(|_| {
+                let x = (cx + (rnd() - 0.5) * size).clamp(0.0, 999.0);
+                vert(x, cy + (rnd() - 0.5) * size, rnd(), 0.5 + rnd() * 2.0, [rnd(), rnd(), rnd(), rnd()])
+            })
+        })
+        .collect();
+    for depth_bits in [24, 0] {
+        let draw = |width: u32| {
+            let mut fb = Framebuffer::new(width, 200, depth_bits).unwrap();
+            let mut s = GlScene::new(200);
+            s.clear(Some([0.2, 0.1, 0.3, 1.0]), Some(1.0), [true; 4], None);
+            for (i, v) in tris.iter().enumerate() {
+                let st = FragmentState {
+                    depth_test: i % 3 != 0,
+                    blend: (i % 4 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                    ..Default::default()
+                };
+                s.triangle(&st, *v);
+            }
+            s.render(&mut fb);
+            fb
+        };
+        let (wide, narrow) = (draw(1100), draw(1000));
+        assert!(narrow.color().iter().filter(|p| **p != narrow.color()[0]).count() > 50_000, "the triangles cover much");
+        for y in 0..200 {
+            let w = &wide.color()[y * 1100..y * 1100 + 1000];
+            let n = &narrow.color()[y * 1000..(y + 1) * 1000];
+            assert!(w == n, "{depth_bits}-bit depth: row {y} differs");
+        }
+    }
+}
+
 #[test]
 fn depth_test_without_depth_buffer_always_passes() {
     // GL: with no depth buffer the depth test passes unconditionally.
