@@ -45,6 +45,9 @@ fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
     }
     if mask & gl::POLYGON_BIT != 0 {
         state.polygon = saved.polygon;
+        // Table 6.12: the polygon group holds the offset enables too.
+        let bits = crate::capability::POLYGON_OFFSET_BITS;
+        state.misc_enables.inert = (state.misc_enables.inert & !bits) | (saved.misc_enables.inert & bits);
     }
     if mask & gl::LIGHTING_BIT != 0 {
         state.lighting = saved.lighting;

@@ -9,13 +9,14 @@ use glimmer_state::{gl, MAX_CLIP_PLANES, MAX_LIGHTS};
 /// llvmpipe does not dither 8-bit buffers, AUTO_NORMAL only affects evaluators (not exported),
 /// and without any texture image the 2D texture is incomplete, so texturing acts as disabled.
 ///
-/// The `INERT` capabilities are valid GL enables whose feature glimmer does not implement.
-/// They are stored and queried like the others. With the entry points glimmer exports they
-/// keep their initial parameters (alpha func ALWAYS, no stencil buffer,
-/// offset 0, stipple all ones, no texture images, no evaluators),
-/// under which enabling them changes nothing in Mesa either — except fog and the smooth
-/// (antialiasing) modes, for which the context prints a warning once. Any other value is
-/// INVALID_ENUM.
+/// The `INERT` capabilities are valid GL enables whose feature glimmer does not implement
+/// (but GL_POLYGON_OFFSET_FILL, stored among them and implemented: see
+/// [`POLYGON_OFFSET_FILL_BIT`]). They are stored and queried like the others. With the entry
+/// points glimmer exports they keep their initial parameters (alpha func ALWAYS, no stencil
+/// buffer, stipple all ones, no texture images, no evaluators), under which enabling them
+/// changes nothing in Mesa either — except fog, the smooth (antialiasing) modes and the
+/// polygon offset of unfilled polygons (GL_POLYGON_OFFSET_LINE, _POINT), for which the
+/// context prints a warning once. Any other value is INVALID_ENUM.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Capability {
     Lighting,
@@ -68,9 +69,18 @@ pub const INERT: [u32; 25] = [
 ];
 
 /// Inert capabilities that do change Mesa's image when enabled: glimmer warns about them.
+/// (GL_POLYGON_OFFSET_LINE and _POINT move the depths of polygons drawn in those modes.)
 pub fn has_visible_effect(cap: u32) -> bool {
-    matches!(cap, gl::FOG | gl::LINE_SMOOTH | gl::POINT_SMOOTH | gl::POLYGON_SMOOTH)
+    matches!(cap, gl::FOG | gl::LINE_SMOOTH | gl::POINT_SMOOTH | gl::POLYGON_SMOOTH | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_POINT)
 }
+
+/// GL_POLYGON_OFFSET_FILL's bit in `MiscEnables::inert`: stored as an inert capability, but
+/// implemented (the pipeline reads it, see `Context::fragment_state`).
+pub const POLYGON_OFFSET_FILL_BIT: u32 = 1 << inert_index(gl::POLYGON_OFFSET_FILL);
+
+/// The three polygon-offset enables' bits in `MiscEnables::inert` (saved with POLYGON_BIT too).
+pub const POLYGON_OFFSET_BITS: u32 =
+    POLYGON_OFFSET_FILL_BIT | 1 << inert_index(gl::POLYGON_OFFSET_LINE) | 1 << inert_index(gl::POLYGON_OFFSET_POINT);
 
 /// GL_MULTISAMPLE is the one inert capability that starts enabled (§3.2.1): its bit in
 /// `MiscEnables::inert`, found from its index in [`INERT`].

@@ -91,6 +91,7 @@ pub enum Command {
     Hint { target: u32, mode: u32 },
     PointSize(f32),
     LineWidth(f32),
+    PolygonOffset { factor: f32, units: f32 },
     PushAttrib(u32),
     PopAttrib,
     CallList(u32),

@@ -311,6 +311,11 @@ impl Context {
                 }
                 self.state.sizes.line_width = width;
             }
+            // §3.5.5: any values, no error.
+            Command::PolygonOffset { factor, units } => {
+                self.state.polygon.offset_factor = factor;
+                self.state.polygon.offset_units = units;
+            }
             Command::PushAttrib(mask) => {
                 self.mesa_flush(MesaFlush::Current);
                 // Mesa saves its own materials, without the pending glMaterial values.

@@ -207,6 +207,13 @@ impl Context {
     pub fn gl_point_size(&mut self, size: f32) {
         let _ = self.submit(Command::PointSize(size));
     }
+    /// glPolygonOffset (§3.5.5): filled polygons' depths moved by `factor` times their
+    /// largest depth slope plus `units` times the depth buffer's resolution, while
+    /// GL_POLYGON_OFFSET_FILL is enabled (GL_POLYGON_OFFSET_LINE and _POINT are accepted
+    /// but not implemented).
+    pub fn gl_polygon_offset(&mut self, factor: f32, units: f32) {
+        let _ = self.submit(Command::PolygonOffset { factor, units });
+    }
     pub fn gl_line_width(&mut self, width: f32) {
         let _ = self.submit(Command::LineWidth(width));
     }

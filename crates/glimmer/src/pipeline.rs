@@ -285,6 +285,10 @@ impl Context {
             flat: s.lighting.shade_model == glimmer_state::ShadeModel::Flat,
             // §4.1.2: fragments outside the scissor box are discarded.
             scissor: self.scissor_box(),
+            // §3.5.5, for the filled triangles of the draw.
+            polygon_offset: (s.misc_enables.inert & crate::capability::POLYGON_OFFSET_FILL_BIT != 0).then(|| {
+                [s.polygon.offset_factor, glimmer_raster::polygon_offset_units(s.polygon.offset_units, self.format.depth_bits)]
+            }),
         }
     }
 

@@ -58,11 +58,23 @@ pub struct PolygonGroup {
     pub front_face: FrontFace,
     /// Front and back polygon modes.
     pub mode: [PolygonMode; 2],
+    /// glPolygonOffset's factor and units (§3.5.5); the three offset enables are among the
+    /// inert capabilities' bits (`MiscEnables::inert`), GL_POLYGON_OFFSET_FILL read by the
+    /// pipeline.
+    pub offset_factor: f32,
+    pub offset_units: f32,
 }
 
 impl Default for PolygonGroup {
     fn default() -> Self {
-        PolygonGroup { cull_enabled: false, cull_face: Face::Back, front_face: FrontFace::Ccw, mode: [PolygonMode::Fill; 2] }
+        PolygonGroup {
+            cull_enabled: false,
+            cull_face: Face::Back,
+            front_face: FrontFace::Ccw,
+            mode: [PolygonMode::Fill; 2],
+            offset_factor: 0.0,
+            offset_units: 0.0,
+        }
     }
 }
 

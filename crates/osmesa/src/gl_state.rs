@@ -120,6 +120,10 @@ pub extern "C" fn glLineWidth(width: GLfloat) {
     with_gl(|gl| gl.gl_line_width(width));
 }
 #[unsafe(no_mangle)]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    with_gl(|gl| gl.gl_polygon_offset(factor, units));
+}
+#[unsafe(no_mangle)]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
     with_gl(|gl| gl.gl_hint(target, mode));
 }

@@ -281,7 +281,13 @@ fn colors<const SECONDARY: bool>(b: &LaneShader, xs: __m256, ys: __m256) -> __m2
 /// and the depths to store (the passing fragments' where `old` was).
 #[target_feature(enable = "avx2,fma")]
 fn depth_stage(b: &LaneShader, func: DepthFunc, format: DepthFormat, xs: __m256, ys: __m256, old: __m256i, live: __m256i) -> (__m256i, __m256i) {
-    let z = depth_to_unorm(plane(b, Z, xs, ys), format);
+    // The polygon offset after interpolation (see span.rs's `shade_span`), when there is one
+    // (a branch the primitives of a draw all take the same way).
+    let mut zf = plane(b, Z, xs, ys);
+    if b.s.z_offset != 0.0 {
+        zf = _mm256_add_ps(zf, _mm256_set1_ps(b.s.z_offset));
+    }
+    let z = depth_to_unorm(zf, format);
     let live = _mm256_and_si256(live, depth_pass(func, z, old));
     (live, _mm256_blendv_epi8(old, z, live))
 }

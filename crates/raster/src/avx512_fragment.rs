@@ -280,7 +280,13 @@ pub(crate) unsafe fn shade_lanes(
     if let Some(d) = depth {
         let base = t.depth.as_mut_ptr().cast::<i32>();
         // SAFETY: the CPU has the features (the caller's promise).
-        let (passed, z) = depth_stage(d, unsafe { lanes.plane(Z, xs, ys) }, load(base, live), live);
+        // The polygon offset after interpolation (see span.rs's `shade_span`; a pair's two
+        // triangles have the same, `Prim::pairs_with`).
+        let mut zf = unsafe { lanes.plane(Z, xs, ys) };
+        if w.s.z_offset != 0.0 {
+            zf = _mm512_add_ps(zf, _mm512_set1_ps(w.s.z_offset));
+        }
+        let (passed, z) = depth_stage(d, zf, load(base, live), live);
         live = passed;
         if d.write {
             store(base, z, live);

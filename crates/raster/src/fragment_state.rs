@@ -24,6 +24,20 @@ pub struct FragmentState {
     pub flat: bool,
     /// GL_SCISSOR_TEST with glScissor's box (§4.1.2); None when the test is disabled.
     pub scissor: Option<ScissorBox>,
+    /// GL_POLYGON_OFFSET_FILL (§3.5.5): glPolygonOffset's factor, and its units already
+    /// scaled to window depth (see [`polygon_offset_units`]), for filled triangles; None
+    /// when disabled.
+    pub polygon_offset: Option<[f32; 2]>,
+}
+
+/// glPolygonOffset's `units` in window depth for a depth buffer of `depth_bits` (16, 24 or
+/// 32), as Mesa llvmpipe scales them: twice the units times the buffer's resolution
+/// 1/(2^bits − 1), in double, rounded to float. Measured with OSMesa (16 and 24 bits): with
+/// 1/2^24 instead, 11 of 884,736 offset depths differed by one unit, with 5.96046·10⁻⁸ 488
+/// (see conformance/programs/polygon_offset.c); 32 bits follows by analogy, unmeasured.
+pub fn polygon_offset_units(units: f32, depth_bits: u32) -> f32 {
+    let resolution = 1.0 / ((1u64 << depth_bits.clamp(1, 32)) - 1) as f64;
+    (units as f64 * resolution * 2.0) as f32
 }
 
 impl Default for FragmentState {
@@ -37,6 +51,7 @@ impl Default for FragmentState {
             color_sum: false,
             flat: false,
             scissor: None,
+            polygon_offset: None,
         }
     }
 }

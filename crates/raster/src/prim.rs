@@ -110,8 +110,7 @@ enum ColorKind {
 /// A triangle, line or point, ready to rasterize, in 128 bytes (so that LLVM moves it with
 /// vector moves instead of memcpy calls, and a tile streams less memory per primitive).
 ///
-/// In C layout with `shape` first, aligned to a cache line (124 bytes of fields, 128 with the
-/// alignment): [`Op`] then keeps its variant in the values `shape` and `color_kind` do not
+/// In C layout with `shape` first, aligned to a cache line (128 bytes of fields): [`Op`] then keeps its variant in the values `shape` and `color_kind` do not
 /// use (a niche) instead of a tag before the primitive, and is aligned like it. With a tag, a
 /// primitive sat 4 bytes into its record and setup's result was moved there with 16-byte
 /// loads straddling the smaller stores that had just written it (a failed store forwarding,
@@ -135,6 +134,9 @@ pub(crate) struct Prim {
     /// Outline in fixed point (1/256 pixel), per `shape`.
     pub xy: [[i32; 2]; 3],
     pub interp: Interp,
+    /// Polygon offset (§3.5.5) added to the interpolated depth of each fragment (0 for
+    /// lines, points and triangles drawn without GL_POLYGON_OFFSET_FILL).
+    pub z_offset: f32,
 }
 
 impl Prim {
@@ -145,7 +147,7 @@ impl Prim {
             PrimColor::Smooth(SumTerm::Zero { bias }) => (ColorKind::SmoothZeroSum, bias.to_bits()),
             PrimColor::Smooth(SumTerm::Planes) => (ColorKind::SmoothPlanesSum, 0),
         };
-        Prim { shape, color_kind, pair: PairRole::Alone, state, bbox, color_bits, xy, interp }
+        Prim { shape, color_kind, pair: PairRole::Alone, state, bbox, color_bits, xy, interp, z_offset: 0.0 }
     }
 
     /// Whether triangle `next` (set up right after this one) may be drawn with it as a pair:
@@ -164,6 +166,7 @@ impl Prim {
             & (next.shape == Shape::Triangle)
             & (self.pair == PairRole::Alone)
             & (self.state == next.state)
+            & (self.z_offset.to_bits() == next.z_offset.to_bits())
             & same_color
             & (both.x1 - both.x0 < PAIR_WIDTH)
     }

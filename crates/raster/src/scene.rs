@@ -636,6 +636,7 @@ mod tests {
                 color_sum: i == 2,
                 flat: i == 1 || i == 7,
                 scissor: (i == 7).then_some(ScissorBox { x: 10, y: 20, width: 100, height: 90 }),
+                polygon_offset: (i == 0 || i == 5).then_some([1.5, 3.0e-6]),
             })
             .collect();
         let draw = |pairing: bool, defer: bool| {

@@ -172,7 +172,32 @@ pub(crate) fn setup_triangle(
     let basis = TriangleBasis::new(&f.p);
     let interp = Interp::triangle_of(&basis, f.order.map(|i| &v[i]));
     let color = PrimColor::for_state(st, flat_color, secondary_stored, || !basis.zero_planes_are_zero());
-    Some(Prim::new(Shape::Triangle, f.xy, f.bbox, interp, state, color))
+    let mut prim = Prim::new(Shape::Triangle, f.xy, f.bbox, interp, state, color);
+    if let Some(offset) = st.polygon_offset {
+        prim.z_offset = polygon_offset(&f.p, f.order.map(|i| v[i].position.z), offset);
+    }
+    Some(prim)
+}
+
+/// The polygon offset (§3.5.5) of a filled triangle with positions `p` and window depths `z`
+/// (in setup's vertex order), for glPolygonOffset's factor and scaled units `[factor, units]`:
+/// `units + m·factor`, m the larger of |∂z/∂x| and |∂z/∂y|, computed as Mesa llvmpipe's setup
+/// does (lp_do_offset_tri): the slopes from the cross product of the vertex differences
+/// times the reciprocal of the doubled area, in f32 without fused operations, and the
+/// first slope taken when the comparison is unordered (NaN). The fragment stage adds it to
+/// each fragment's interpolated depth. (Out of line: the usual triangle has none, and its
+/// setup stays short.)
+#[cold]
+#[inline(never)]
+pub(crate) fn polygon_offset(p: &[[f32; 2]; 3], z: [f32; 3], [factor, units]: [f32; 2]) -> f32 {
+    let (dx01, dy01, dz01) = (p[0][0] - p[1][0], p[0][1] - p[1][1], z[0] - z[1]);
+    let (dx20, dy20, dz20) = (p[2][0] - p[0][0], p[2][1] - p[0][1], z[2] - z[0]);
+    let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+    let dzdx = ((dy01 * dz20 - dz01 * dy20) * ooa).abs();
+    let dzdy = ((dz01 * dx20 - dx01 * dz20) * ooa).abs();
+    // llvmpipe's `UGT` comparison: the first where greater or unordered.
+    let slope = if dzdx > dzdy || dzdx.is_nan() || dzdy.is_nan() { dzdx } else { dzdy };
+    units + slope * factor
 }
 
 /// The secondary-colour planes (from RGB `s` at the vertices) of the triangle
@@ -228,6 +253,35 @@ mod tests {
             position: Vec4::new(x, y, z, w),
             primary: Vec4::ONE,
         })
+    }
+
+    /// A triangle rising 0.1 over 10 pixels in x and falling 0.4 over 20 in y: slopes 0.01 and
+    /// 0.02, so with factor 2 and (scaled) units 0.001 the offset is 0.001 + 0.02·2 = 0.041;
+    /// with the slopes exchanged the larger one is still taken, and a sign change of the
+    /// factor or of the slopes' direction gives −0.039 and 0.041.
+    #[test]
+    fn polygon_offset_is_units_plus_the_larger_slope_times_factor() {
+        let p = [[0.0, 0.0], [10.0, 0.0], [0.0, 20.0]];
+        let near = |a: f32, b: f32| (a - b).abs() < 1e-7;
+        let o = super::polygon_offset(&p, [0.5, 0.6, 0.1], [2.0, 0.001]);
+        assert!(near(o, 0.041), "{o}");
+        // x and y exchanged (the winding flips; setup's order is kept as given).
+        let q = [[0.0, 0.0], [0.0, 10.0], [20.0, 0.0]];
+        assert!(near(super::polygon_offset(&q, [0.5, 0.6, 0.1], [2.0, 0.001]), 0.041));
+        assert!(near(super::polygon_offset(&p, [0.5, 0.6, 0.1], [-2.0, 0.001]), -0.039));
+        assert!(near(super::polygon_offset(&p, [0.5, 0.4, 0.9], [2.0, 0.001]), 0.041));
+        // A flat triangle: units alone.
+        assert_eq!(super::polygon_offset(&p, [0.3; 3], [5.0, 0.25]), 0.25);
+    }
+
+    /// Units in window depth: 2/(2^bits − 1) each (1/65535 and 1/16777215 are the 16- and
+    /// 24-bit resolutions).
+    #[test]
+    fn polygon_offset_units_are_twice_the_resolution() {
+        assert_eq!(crate::polygon_offset_units(1.0, 24), (2.0f64 / 16777215.0) as f32);
+        assert_eq!(crate::polygon_offset_units(-3.0, 16), (-6.0f64 / 65535.0) as f32);
+        assert_eq!(crate::polygon_offset_units(1e5, 24), (2e5f64 / 16777215.0) as f32);
+        assert_eq!(crate::polygon_offset_units(1.0, 32), (2.0f64 / 4294967295.0) as f32);
     }
 
     proptest! {

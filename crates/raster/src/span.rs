@@ -294,6 +294,8 @@ pub(crate) struct PrimShader<'p> {
     pub blend: Option<(BlendFactor, BlendFactor)>,
     /// Packed-pixel bits the colour mask lets through.
     pub mask: u32,
+    /// Added to each fragment's interpolated depth (the primitive's polygon offset).
+    pub z_offset: f32,
 }
 
 /// Widest box (in pixels) drawn by [`draw_small`].
@@ -309,7 +311,7 @@ fn prim_shader<'p>(t: &BandTarget, prim: &'p Prim, sh: &StateShader, secondary: 
         PrimColor::Smooth(SumTerm::Planes) => SpanColor::Perspective(secondary.map_or(Sum::None, Sum::Planes)),
     };
     let depth = sh.depth.filter(|_| !t.depth.is_empty());
-    PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, blend: sh.blend, mask: sh.mask }
+    PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, blend: sh.blend, mask: sh.mask, z_offset: prim.z_offset }
 }
 
 /// Rasterize a pair of triangles (`pair[0]` the first, whose box is both boxes' union; see
@@ -797,7 +799,13 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
         let end = (start + L).min(t.depth.len());
         let stored = &mut t.depth[start..end];
         let old = load_lanes(stored);
-        let zf = plane::<A, L, 6>(s.ip, Z, &xs, fy);
+        let mut zf = plane::<A, L, 6>(s.ip, Z, &xs, fy);
+        // The polygon offset after interpolation, as llvmpipe's fragment shader adds it.
+        if s.z_offset != 0.0 {
+            for v in &mut zf {
+                *v += s.z_offset;
+            }
+        }
         let mut z = [0u32; L];
         // One loop per depth format and per function: no dispatch inside the pixel loop.
         match s.depth_bits {
@@ -1117,7 +1125,8 @@ mod tests {
         commands
     }
 
-    /// Fragment states for the kernel tests: depth functions, colour sum, blending, flat.
+    /// Fragment states for the kernel tests: depth functions, colour sum, blending, flat,
+    /// polygon offset.
     fn test_states() -> Vec<FragmentState> {
         vec![
             FragmentState { depth_test: true, depth_func: DepthFunc::Lequal, color_sum: true, ..Default::default() },
@@ -1132,6 +1141,7 @@ mod tests {
                 depth_func: DepthFunc::Less,
                 blend: Some((BlendFactor::One, BlendFactor::One)),
                 color_sum: true,
+                polygon_offset: Some([-1.5, 2.0e-5]),
                 ..Default::default()
             },
             // No depth test (a pixel drawn twice shows) and a scissor box cutting
@@ -1183,6 +1193,9 @@ mod tests {
         states.push(FragmentState { flat: true, ..depth(DepthFunc::Lequal, true) });
         states.push(FragmentState { color_mask: [true, false, true, false], ..depth(DepthFunc::Less, true) });
         states.push(FragmentState { color_mask: [false; 4], ..depth(DepthFunc::Less, true) });
+        // Polygon offsets (added to every depth after interpolation, by every kernel).
+        states.push(FragmentState { polygon_offset: Some([2.5, -3.0e-4]), ..depth(DepthFunc::Lequal, true) });
+        states.push(FragmentState { polygon_offset: Some([-40.0, 1.0e-3]), ..depth(DepthFunc::Greater, true) });
         // No depth test, no colour sum, a scissor box.
         states.push(FragmentState { scissor: Some(crate::ScissorBox { x: 3, y: 9, width: 41, height: 44 }), ..Default::default() });
         // Blending, every factor on one side or the other.
