@@ -7,8 +7,8 @@
  * defaults, after glPolygonOffset, after glPushAttrib(GL_POLYGON_BIT) / changes / glPopAttrib,
  * from a display list), then for eight (factor, units) pairs under glOrtho and glFrustum the
  * 24-bit depths of six random triangles each, as an FNV-1a hash per case (exact: a one-unit
- * difference of one depth changes it). Pins llvmpipe's offset arithmetic: the slopes from the
- * cross product of the vertex differences, units scaled by 2/(2^24 − 1), added to the
+ * difference of one depth changes it), and three each in a 16-bit depth buffer. Pins llvmpipe's offset arithmetic: the slopes from the
+ * cross product of the vertex differences, units scaled by 2/(2^bits − 1), added to the
  * interpolated depth.
  * polygon_offset.ppm: the decal and the hidden-line sphere. 96x96 RGBA, 24 depth bits. */
 #include "../common.h"
@@ -137,6 +137,39 @@ int main(int argc, char **argv)
     glPopMatrix();
 
     finish_and_write(conf_outdir, "polygon_offset");
+
+    /* The same depths in a 16-bit depth buffer (units scaled by 2/65535). */
+    OSMesaContext ctx16 = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    if (!ctx16) {
+        fprintf(stderr, "no 16-bit context\n");
+        return 1;
+    }
+    conf_make_current(ctx16, S, S);
+    glViewport(0, 0, S, S);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    for (int proj = 0; proj < 2; proj++)
+        for (int pi = 0; pi < 8; pi++) {
+            glMatrixMode(GL_PROJECTION);
+            glLoadIdentity();
+            if (proj == 0) glOrtho(-2, 2, -2, 2, -1, 9);
+            else glFrustum(-0.6, 0.7, -0.65, 0.55, 1.2, 9.5);
+            glMatrixMode(GL_MODELVIEW);
+            glLoadIdentity();
+            glTranslatef(0.1f, -0.2f, -4.5f);
+            glRotatef(37, 0.3f, 1, 0.2f);
+            glPolygonOffset(pairs[pi][0], pairs[pi][1]);
+            for (int t = 0; t < 3; t++) {
+                glClear(GL_DEPTH_BUFFER_BIT);
+                glBegin(GL_TRIANGLES);
+                for (int k = 0; k < 3; k++) glVertex3f(uniform(-1.3f, 1.3f), uniform(-1.3f, 1.3f), uniform(-1.3f, 1.3f));
+                glEnd();
+                char key[96];
+                snprintf(key, sizeof key, "16-bit %s factor %g units %g triangle %d", proj_name[proj], pairs[pi][0], pairs[pi][1], t);
+                depth_report(key);
+            }
+        }
     report_errors_drain("errors at end");
     report_close();
     return 0;
