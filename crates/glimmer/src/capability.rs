@@ -10,8 +10,8 @@ use glimmer_state::{gl, MAX_CLIP_PLANES, MAX_LIGHTS};
 /// and without any texture image the 2D texture is incomplete, so texturing acts as disabled.
 ///
 /// The `INERT` capabilities are valid GL enables whose feature glimmer does not implement
-/// (but GL_POLYGON_OFFSET_FILL, stored among them and implemented: see
-/// [`POLYGON_OFFSET_FILL_BIT`]). They are stored and queried like the others. With the entry
+/// (but GL_POLYGON_OFFSET_FILL, stored among them and implemented: the pipeline reads its
+/// bit). They are stored and queried like the others. With the entry
 /// points glimmer exports they keep their initial parameters (alpha func ALWAYS, no stencil
 /// buffer, stipple all ones, no texture images, no evaluators), under which enabling them
 /// changes nothing in Mesa either — except fog, the smooth (antialiasing) modes and the
