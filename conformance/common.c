@@ -317,6 +317,21 @@ static void fnv_word(unsigned *h, unsigned v)
     for (int k = 0; k < 4; k++) *h = (*h ^ ((v >> (8 * k)) & 0xff)) * 16777619u;
 }
 
+void conf_report_depths(const char *key, int w, int h)
+{
+    GLuint *depth = malloc(sizeof(GLuint) * (size_t)w * (size_t)h);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
+    unsigned hd = 2166136261u, n = 0;
+    for (int i = 0; i < w * h; i++) {
+        if (depth[i] == 0xffffffffu) continue;
+        n++;
+        fnv_word(&hd, depth[i] >> 8);
+        hd = (hd ^ (unsigned)i) * 16777619u;
+    }
+    report(key, "%u pixels h%08x", n, hd);
+    free(depth);
+}
+
 void conf_report_covered(const char *key, int w, int h)
 {
     GLuint *depth = malloc(sizeof(GLuint) * (size_t)w * (size_t)h);

@@ -86,6 +86,11 @@ float conf_uniform(unsigned *state, float lo, float hi);
  * 24-bit depth and index, and of its RGBA bytes (glReadPixels; a 24-bit depth buffer). */
 void conf_report_covered(const char *key, int w, int h);
 
+/* Report under `key` the drawn depths of the current w*h buffer (those not the cleared 1.0):
+ * "N pixels hXXXXXXXX", an FNV-1a hash of each one's 24-bit depth (its four bytes) and index
+ * (glReadPixels GL_DEPTH_COMPONENT / GL_UNSIGNED_INT; exact, not compared within 1e-6). */
+void conf_report_depths(const char *key, int w, int h);
+
 /* Drain errors and report them if any are pending (sanity: programs should be error-free). */
 void conf_check_errors(const char *where);
 

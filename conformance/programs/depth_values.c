@@ -14,21 +14,6 @@
 static unsigned rng = 2463534242u;
 static float uniform(float lo, float hi) { return conf_uniform(&rng, lo, hi); }
 
-static void depth_report(const char *key)
-{
-    static GLuint depth[S * S];
-    glReadPixels(0, 0, S, S, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
-    unsigned h = 2166136261u, n = 0;
-    for (int i = 0; i < S * S; i++) {
-        if (depth[i] == 0xffffffffu) continue;
-        unsigned d = depth[i] >> 8;
-        n++;
-        for (int k = 0; k < 4; k++) h = (h ^ ((d >> (8 * k)) & 0xff)) * 16777619u;
-        h = (h ^ (unsigned)i) * 16777619u;
-    }
-    report(key, "%u pixels h%08x", n, h);
-}
-
 int main(int argc, char **argv)
 {
     conf_begin(argc, argv, S, S);
@@ -61,7 +46,7 @@ int main(int argc, char **argv)
                     }
                     glEnd();
                     snprintf(key, sizeof key, "%s range %d viewport %d triangle %d", proj_name[proj], range, vp, t);
-                    depth_report(key);
+                    conf_report_depths(key, S, S);
                 }
                 /* points: each a vertex's window depth */
                 glClear(GL_DEPTH_BUFFER_BIT);
@@ -72,7 +57,7 @@ int main(int argc, char **argv)
                 }
                 glEnd();
                 snprintf(key, sizeof key, "%s range %d viewport %d points", proj_name[proj], range, vp);
-                depth_report(key);
+                conf_report_depths(key, S, S);
             }
     report_errors_drain("errors at end");
     report_close();

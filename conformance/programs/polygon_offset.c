@@ -18,19 +18,38 @@
 static unsigned rng = 2463534242u;
 static float uniform(float lo, float hi) { return conf_uniform(&rng, lo, hi); }
 
-static void depth_report(const char *key)
+/* glPolygonOffset's (factor, units) pairs of the depth cases, and their projections. */
+static const float pairs[8][2] = {{0, 1}, {1, 0}, {2.5f, -3}, {-1, 4}, {1000, 0}, {0.3f, 100}, {-7, -0.5f}, {1e-3f, 1e5f}};
+static const char *proj_name[2] = {"ortho", "frustum"};
+
+/* For each projection and pair, the depths of `triangles` random triangles with
+ * GL_POLYGON_OFFSET_FILL, reported under keys starting with `prefix`. */
+static void offset_depth_cases(const char *prefix, int triangles)
 {
-    static GLuint depth[S * S];
-    glReadPixels(0, 0, S, S, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);
-    unsigned h = 2166136261u, n = 0;
-    for (int i = 0; i < S * S; i++) {
-        if (depth[i] == 0xffffffffu) continue;
-        unsigned d = depth[i] >> 8;
-        n++;
-        for (int k = 0; k < 4; k++) h = (h ^ ((d >> (8 * k)) & 0xff)) * 16777619u;
-        h = (h ^ (unsigned)i) * 16777619u;
-    }
-    report(key, "%u pixels h%08x", n, h);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    for (int proj = 0; proj < 2; proj++)
+        for (int pi = 0; pi < 8; pi++) {
+            glMatrixMode(GL_PROJECTION);
+            glLoadIdentity();
+            if (proj == 0) glOrtho(-2, 2, -2, 2, -1, 9);
+            else glFrustum(-0.6, 0.7, -0.65, 0.55, 1.2, 9.5);
+            glMatrixMode(GL_MODELVIEW);
+            glLoadIdentity();
+            glTranslatef(0.1f, -0.2f, -4.5f);
+            glRotatef(37, 0.3f, 1, 0.2f);
+            glPolygonOffset(pairs[pi][0], pairs[pi][1]);
+            for (int t = 0; t < triangles; t++) {
+                glClear(GL_DEPTH_BUFFER_BIT);
+                glBegin(GL_TRIANGLES);
+                for (int k = 0; k < 3; k++) glVertex3f(uniform(-1.3f, 1.3f), uniform(-1.3f, 1.3f), uniform(-1.3f, 1.3f));
+                glEnd();
+                char key[96];
+                snprintf(key, sizeof key, "%s%s factor %g units %g triangle %d", prefix, proj_name[proj], pairs[pi][0], pairs[pi][1], t);
+                conf_report_depths(key, S, S);
+            }
+        }
 }
 
 static void state_report(const char *when)
@@ -68,32 +87,7 @@ int main(int argc, char **argv)
     state_report("after calling it");
 
     /* Depths of random triangles. */
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    const float pairs[8][2] = {{0, 1}, {1, 0}, {2.5f, -3}, {-1, 4}, {1000, 0}, {0.3f, 100}, {-7, -0.5f}, {1e-3f, 1e5f}};
-    const char *proj_name[2] = {"ortho", "frustum"};
-    for (int proj = 0; proj < 2; proj++)
-        for (int pi = 0; pi < 8; pi++) {
-            glMatrixMode(GL_PROJECTION);
-            glLoadIdentity();
-            if (proj == 0) glOrtho(-2, 2, -2, 2, -1, 9);
-            else glFrustum(-0.6, 0.7, -0.65, 0.55, 1.2, 9.5);
-            glMatrixMode(GL_MODELVIEW);
-            glLoadIdentity();
-            glTranslatef(0.1f, -0.2f, -4.5f);
-            glRotatef(37, 0.3f, 1, 0.2f);
-            glPolygonOffset(pairs[pi][0], pairs[pi][1]);
-            for (int t = 0; t < 6; t++) {
-                glClear(GL_DEPTH_BUFFER_BIT);
-                glBegin(GL_TRIANGLES);
-                for (int k = 0; k < 3; k++) glVertex3f(uniform(-1.3f, 1.3f), uniform(-1.3f, 1.3f), uniform(-1.3f, 1.3f));
-                glEnd();
-                char key[80];
-                snprintf(key, sizeof key, "%s factor %g units %g triangle %d", proj_name[proj], pairs[pi][0], pairs[pi][1], t);
-                depth_report(key);
-            }
-        }
+    offset_depth_cases("", 6);
 
     /* The image: a decal over a coplanar quad (left), a sphere with its wireframe (right). */
     glDepthFunc(GL_LESS);
@@ -146,30 +140,7 @@ int main(int argc, char **argv)
     }
     conf_make_current(ctx16, S, S);
     glViewport(0, 0, S, S);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    for (int proj = 0; proj < 2; proj++)
-        for (int pi = 0; pi < 8; pi++) {
-            glMatrixMode(GL_PROJECTION);
-            glLoadIdentity();
-            if (proj == 0) glOrtho(-2, 2, -2, 2, -1, 9);
-            else glFrustum(-0.6, 0.7, -0.65, 0.55, 1.2, 9.5);
-            glMatrixMode(GL_MODELVIEW);
-            glLoadIdentity();
-            glTranslatef(0.1f, -0.2f, -4.5f);
-            glRotatef(37, 0.3f, 1, 0.2f);
-            glPolygonOffset(pairs[pi][0], pairs[pi][1]);
-            for (int t = 0; t < 3; t++) {
-                glClear(GL_DEPTH_BUFFER_BIT);
-                glBegin(GL_TRIANGLES);
-                for (int k = 0; k < 3; k++) glVertex3f(uniform(-1.3f, 1.3f), uniform(-1.3f, 1.3f), uniform(-1.3f, 1.3f));
-                glEnd();
-                char key[96];
-                snprintf(key, sizeof key, "16-bit %s factor %g units %g triangle %d", proj_name[proj], pairs[pi][0], pairs[pi][1], t);
-                depth_report(key);
-            }
-        }
+    offset_depth_cases("16-bit ", 3);
     report_errors_drain("errors at end");
     report_close();
     return 0;

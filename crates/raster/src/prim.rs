@@ -110,10 +110,11 @@ enum ColorKind {
 /// A triangle, line or point, ready to rasterize, in 128 bytes (so that LLVM moves it with
 /// vector moves instead of memcpy calls, and a tile streams less memory per primitive).
 ///
-/// In C layout with `shape` first, aligned to a cache line (128 bytes of fields): [`Op`] then keeps its variant in the values `shape` and `color_kind` do not
-/// use (a niche) instead of a tag before the primitive, and is aligned like it. With a tag, a
-/// primitive sat 4 bytes into its record and setup's result was moved there with 16-byte
-/// loads straddling the smaller stores that had just written it (a failed store forwarding,
+/// In C layout with `shape` first, aligned to a cache line (128 bytes of fields): [`Op`]
+/// then keeps its variant in the values `shape` and `color_kind` do not use (a niche)
+/// instead of a tag before the primitive, and is aligned like it. With a tag, a primitive
+/// sat 4 bytes into its record and setup's result was moved there with 16-byte loads
+/// straddling the smaller stores that had just written it (a failed store forwarding,
 /// ~8 per triangle). With the alignment on the enum instead, rustc (1.95) gives up the niche
 /// once a variant as large as [`DeferredTriangle`] is added (a 192-byte record;
 /// `records_fit_128_bytes` checks). What binning reads (shape, state, box) comes first: it is
