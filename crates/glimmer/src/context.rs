@@ -66,6 +66,9 @@ pub struct Context {
     /// and some earlier colour: set by a settling glColor between Begin and End, cleared by
     /// every command (see [`Context::set_current_color`]).
     pub(crate) colors_settled: bool,
+    /// The colours the vertices being drawn carry themselves, while
+    /// [`Context::draw_like_mesa`] runs a draw (see `fragment_state`).
+    pub(crate) draw_colors: crate::material_flush::DrawColors,
     /// Inert capabilities (bits as in `MiscEnables::inert`) already warned about.
     pub(crate) warned_inert: u32,
 }
@@ -98,6 +101,7 @@ impl Context {
             raster_thread: RasterThread::default(),
             material_flush: MaterialFlush::default(),
             colors_settled: false,
+            draw_colors: crate::material_flush::DrawColors::PER_VERTEX,
             warned_inert: 0,
         })
     }

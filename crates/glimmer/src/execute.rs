@@ -9,7 +9,7 @@ use crate::color_buffers::check_color_buffer_name;
 use crate::command::{ArrayData, Command};
 use crate::vertex_run::ListItem;
 use crate::display_lists::MAX_LIST_NESTING;
-use crate::material_flush::{MesaFlush, TrackableParam};
+use crate::material_flush::{DrawColors, MesaFlush, TrackableParam};
 use crate::Context;
 
 /// GL_MAX_VIEWPORT_DIMS.
@@ -131,8 +131,8 @@ impl Context {
                 if self.batch.len() > 0 {
                     self.material_flush.primitive_ended();
                 }
-                let has_colors = self.material_flush.draw_has_colors();
-                self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(mode, indices.as_deref()));
+                let colors = self.material_flush.draw_colors();
+                self.draw_like_mesa(colors, |ctx| ctx.draw_batch(mode, indices.as_deref()));
             }
             Command::Vertex(v) => self.emit_vertex(v),
             Command::Normal(n) => self.set_current_normal(n),
@@ -146,7 +146,7 @@ impl Context {
                     self.light_like_mesa(has_colors, |ctx| ctx.light_pending());
                 }
                 // Mesa: a plain vertex attribute (not the colour COLOR_MATERIAL tracks).
-                self.material_flush.attrib_given(false);
+                self.material_flush.secondary_color_given();
                 self.state.current.secondary_color = c;
             }
             Command::TexCoord { unit, coords } => {
@@ -341,8 +341,8 @@ impl Context {
                 // Mesa's FLUSH_FOR_DRAW: a full flush if vertices are stored, else a copy.
                 let kind = if self.material_flush_stored() { MesaFlush::Vertices } else { MesaFlush::Current };
                 self.mesa_flush(kind);
-                let has_colors = data.colors.is_some();
-                self.light_like_mesa(has_colors, |ctx| {
+                let colors = DrawColors { primary: data.colors.is_some(), secondary: secondary_colors.is_some() };
+                self.draw_like_mesa(colors, |ctx| {
                     ctx.draw_array_data(mode, &data, secondary_colors.as_deref(), indices.as_deref().map(Vec::as_slice))
                 });
                 // Unless a display list holds them too, keep the buffers for the next draw.
@@ -371,8 +371,8 @@ impl Context {
                     self.batch.push(Vec4::new(x, y, 0.0, 1.0), n, col, e);
                 }
                 self.begin_mode = None;
-                let has_colors = self.material_flush.draw_has_colors();
-                self.light_like_mesa(has_colors, |ctx| ctx.draw_batch(PrimitiveMode::Quads, None));
+                let colors = self.material_flush.draw_colors();
+                self.draw_like_mesa(colors, |ctx| ctx.draw_batch(PrimitiveMode::Quads, None));
             }
         }
         Ok(())

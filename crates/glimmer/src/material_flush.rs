@@ -84,6 +84,22 @@ pub fn is_tracked(cm: &ColorMaterial, front: bool, param: TrackableParam) -> boo
     cm.enabled && face && TrackableParam::of_mode(cm.mode).contains(&param)
 }
 
+/// Which colours the vertices of a draw carry themselves: in Mesa, the attributes of the draw.
+/// A colour they do not carry is the current one, the same for the whole draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DrawColors {
+    /// Per-vertex primary colours (glColor between Begin and End, a colour array).
+    pub primary: bool,
+    /// Per-vertex secondary colours (glSecondaryColor between Begin and End, a secondary
+    /// colour array).
+    pub secondary: bool,
+}
+
+impl DrawColors {
+    /// Both per vertex: what any draw may assume (outside draws).
+    pub const PER_VERTEX: DrawColors = DrawColors { primary: true, secondary: true };
+}
+
 /// Mesa's pending immediate-mode attributes, as far as materials and COLOR_MATERIAL see them.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MaterialFlush {
@@ -91,6 +107,8 @@ pub struct MaterialFlush {
     pending: [[Option<Vec4>; 4]; 2],
     /// A glColor since the last full flush (the draws' vertices then carry a colour).
     color_given: bool,
+    /// A glSecondaryColor since the last full flush (likewise, the draws' secondary colours).
+    secondary_color_given: bool,
     /// Any attribute since the last full flush (Mesa's vertex size is not zero).
     attribs_given: bool,
     /// Attributes given since the last copy (Mesa's FLUSH_UPDATE_CURRENT).
@@ -110,6 +128,7 @@ impl Default for MaterialFlush {
         MaterialFlush {
             pending: [[None; 4]; 2],
             color_given: false,
+            secondary_color_given: false,
             attribs_given: false,
             uncopied: false,
             vertex_given: false,
@@ -148,6 +167,12 @@ impl MaterialFlush {
         self.color_given |= is_color;
     }
 
+    /// glSecondaryColor.
+    pub fn secondary_color_given(&mut self) {
+        self.attrib_given(false);
+        self.secondary_color_given = true;
+    }
+
     pub fn vertex_given(&mut self) {
         self.attrib_given(false);
         self.vertex_given = true;
@@ -166,6 +191,11 @@ impl MaterialFlush {
     /// state even while COLOR_MATERIAL is enabled.
     pub fn draw_has_colors(&self) -> bool {
         self.color_given
+    }
+
+    /// The colours the vertices of an immediate-mode draw carry (Mesa's vertex format).
+    pub fn draw_colors(&self) -> DrawColors {
+        DrawColors { primary: self.color_given, secondary: self.secondary_color_given }
     }
 
     /// Mesa's materials (what glPushAttrib saves).
@@ -311,6 +341,16 @@ impl Context {
         self.state.lighting.lighting.color_material.enabled = false;
         let result = f(self);
         self.state.lighting.lighting.color_material.enabled = enabled;
+        result
+    }
+
+    /// Run `f` (which draws vertices carrying `colors`) as Mesa would: lit as
+    /// [`Context::light_like_mesa`] lights them, and rasterized with a constant colour where
+    /// Mesa's is one (see `fragment_state`).
+    pub(crate) fn draw_like_mesa<R>(&mut self, colors: DrawColors, f: impl FnOnce(&mut Context) -> R) -> R {
+        self.draw_colors = colors;
+        let result = self.light_like_mesa(colors.primary, f);
+        self.draw_colors = DrawColors::PER_VERTEX;
         result
     }
 }

@@ -282,7 +282,7 @@ impl Context {
             color_mask: color.color_mask,
             // §3.9: while lighting is enabled the colour sum is always applied.
             color_sum: s.lighting.lighting.enabled || s.misc_enables.color_sum,
-            flat: s.lighting.shade_model == glimmer_state::ShadeModel::Flat,
+            flat: s.lighting.shade_model == glimmer_state::ShadeModel::Flat || self.draws_constant_color(),
             // §4.1.2: fragments outside the scissor box are discarded.
             scissor: self.scissor_box(),
             // §3.5.5, for the filled triangles of the draw.
@@ -290,6 +290,23 @@ impl Context {
                 [s.polygon.offset_factor, glimmer_raster::polygon_offset_units(s.polygon.offset_units, self.format.depth_bits)]
             }),
         }
+    }
+
+    /// The draw's fragments all take one colour, the current one: lighting is off and the
+    /// vertices carry no colour of their own (glColor before glBegin, arrays without a colour
+    /// array), nor a secondary colour while the colour sum is on. The spec's interpolation of
+    /// equal colours gives that colour up to rounding; Mesa gives it exactly, as its state
+    /// tracker reads a colour that is not a vertex attribute as a uniform (ffvertex_prog's
+    /// STATE_CURRENT_ATTRIB), which its link step then substitutes for the fragment shader's
+    /// input. Under a perspective projection, interpolation differs from it by one unit where
+    /// colour·255 is a rounding tie (0.5, 0.9). So such a draw is rasterized as if flat-shaded,
+    /// the provoking vertex's colour being the current one, clamped. Geometry still takes the
+    /// draw as smooth (its quads split as Mesa splits smooth ones). Measured: conformance
+    /// `uniform_color.c`. (A uniform primary colour with per-vertex secondary colours is
+    /// interpolated: Mesa sums a constant and an interpolated colour there.)
+    fn draws_constant_color(&self) -> bool {
+        let (s, colors) = (&self.state, self.draw_colors);
+        !s.lighting.lighting.enabled && !colors.primary && !(s.misc_enables.color_sum && colors.secondary)
     }
 
     pub(crate) fn primitive_state(&self) -> PrimitiveState {
