@@ -306,7 +306,8 @@ impl Context {
     /// interpolated: Mesa sums a constant and an interpolated colour there.)
     fn draws_constant_color(&self) -> bool {
         let (s, colors) = (&self.state, self.draw_colors);
-        !s.lighting.lighting.enabled && !colors.primary && !(s.misc_enables.color_sum && colors.secondary)
+        let secondary_varies = s.misc_enables.color_sum && colors.secondary;
+        !(s.lighting.lighting.enabled || colors.primary || secondary_varies)
     }
 
     pub(crate) fn primitive_state(&self) -> PrimitiveState {
