@@ -24,7 +24,7 @@ out=crates/state/src/gl.rs
   echo 'pub const NONE: u32 = 0;'
   echo
   echo '// Later core additions that OpenGL 1.x programs use through glext.h.'
-  grep -E '^#define GL_(COLOR_SUM|CLAMP_VERTEX_COLOR|CLAMP_FRAGMENT_COLOR|CLAMP_READ_COLOR|FIRST_VERTEX_CONVENTION|LAST_VERTEX_CONVENTION|PROVOKING_VERTEX|CURRENT_SECONDARY_COLOR|SECONDARY_COLOR_ARRAY)[[:space:]]+0x' /usr/include/GL/glext.h |
+  grep -E '^#define GL_(COLOR_SUM|CLAMP_VERTEX_COLOR|CLAMP_FRAGMENT_COLOR|CLAMP_READ_COLOR|FIRST_VERTEX_CONVENTION|LAST_VERTEX_CONVENTION|PROVOKING_VERTEX|CURRENT_SECONDARY_COLOR|SECONDARY_COLOR_ARRAY|BLEND_SRC_RGB|BLEND_DST_RGB|BLEND_SRC_ALPHA|BLEND_DST_ALPHA|BLEND_EQUATION_RGB|BLEND_EQUATION_ALPHA)[[:space:]]+0x' /usr/include/GL/glext.h |
     awk '{name=substr($2,4); printf "pub const %s: u32 = %s;\n", name, $3}'
 } > "$out.tmp"
 # A name like `2D` or `3D_COLOR` is not a Rust identifier: prefix those with an underscore.

@@ -388,7 +388,7 @@ fn self_overlapping_quad_strip_blends_in_mesa_order() {
         .map(|c| VertexColors::both(Vec4::from_array(*c), Vec4::new(0.0, 0.0, 0.0, 1.0)))
         .collect();
     let fragment = FragmentState {
-        blend: Some((
+        blend: Some(glimmer_raster::Blend::func(
             glimmer_state::BlendFactor::SrcAlpha,
             glimmer_state::BlendFactor::OneMinusSrcAlpha,
         )),

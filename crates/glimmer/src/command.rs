@@ -84,7 +84,11 @@ pub enum Command {
     ClearIndex(f32),
     DepthFunc(u32),
     DepthMask(bool),
-    BlendFunc { src: u32, dst: u32 },
+    /// glBlendFunc (both pairs the same) and glBlendFuncSeparate: [src, dst] factors.
+    BlendFunc { rgb: [u32; 2], alpha: [u32; 2] },
+    /// glBlendEquation (both the same) and glBlendEquationSeparate.
+    BlendEquation { rgb: u32, alpha: u32 },
+    BlendColor(Vec4),
     ColorMask([bool; 4]),
     DrawBuffer(u32),
     ReadBuffer(u32),

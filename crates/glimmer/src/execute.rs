@@ -1,7 +1,7 @@
 //! Executing one [`Command`]: the semantics of each GL call.
 
 use glimmer_state::{
-    gl, set_material_fv_except_tracked, set_material_iv_except_tracked, BlendFactor, DepthFunc, Face, FrontFace, GlError, GlResult,
+    gl, set_material_fv_except_tracked, set_material_iv_except_tracked, BlendEquation, BlendFactor, DepthFunc, Face, FrontFace, GlError, GlResult,
     MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec3, Vec4, MAX_LIGHTS,
 };
 
@@ -281,14 +281,20 @@ impl Context {
             Command::ClearIndex(i) => self.state.color_buffer.clear_index = i,
             Command::DepthFunc(f) => self.state.depth.func = DepthFunc::from_gl(f).ok_or(GlError::InvalidEnum)?,
             Command::DepthMask(on) => self.state.depth.write_mask = on,
-            Command::BlendFunc { src, dst } => {
-                let src = BlendFactor::from_gl(src).ok_or(GlError::InvalidEnum)?;
-                // GL 1.x makes SRC_ALPHA_SATURATE source-only; Mesa llvmpipe accepts it for the
-                // destination too, and so do we.
-                let dst = BlendFactor::from_gl(dst).ok_or(GlError::InvalidEnum)?;
-                self.state.color_buffer.blend_src = src;
-                self.state.color_buffer.blend_dst = dst;
+            Command::BlendFunc { rgb, alpha } => {
+                // Every factor is checked before any is set. GL 1.x makes SRC_ALPHA_SATURATE
+                // source-only; Mesa llvmpipe accepts it for the destination too, and so do we.
+                let factor = |f: u32| BlendFactor::from_gl(f).ok_or(GlError::InvalidEnum);
+                let (src, dst, src_alpha, dst_alpha) = (factor(rgb[0])?, factor(rgb[1])?, factor(alpha[0])?, factor(alpha[1])?);
+                let c = &mut self.state.color_buffer;
+                (c.blend_src, c.blend_dst, c.blend_src_alpha, c.blend_dst_alpha) = (src, dst, src_alpha, dst_alpha);
             }
+            Command::BlendEquation { rgb, alpha } => {
+                let equation = |e: u32| BlendEquation::from_gl(e).ok_or(GlError::InvalidEnum);
+                self.state.color_buffer.blend_equation = [equation(rgb)?, equation(alpha)?];
+            }
+            // GL 1.4 §4.1.8: each component clamped to [0, 1] when specified.
+            Command::BlendColor(c) => self.state.color_buffer.blend_color = c.clamp(Vec4::ZERO, Vec4::ONE),
             Command::ColorMask(mask) => self.state.color_buffer.set_write_mask(mask),
             Command::DrawBuffer(mode) => {
                 check_color_buffer_name(mode)?;

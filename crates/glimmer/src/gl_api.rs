@@ -184,7 +184,23 @@ impl Context {
         let _ = self.submit(Command::DepthMask(flag));
     }
     pub fn gl_blend_func(&mut self, src: u32, dst: u32) {
-        let _ = self.submit(Command::BlendFunc { src, dst });
+        let _ = self.submit(Command::BlendFunc { rgb: [src, dst], alpha: [src, dst] });
+    }
+    /// glBlendFuncSeparate (GL 1.4).
+    pub fn gl_blend_func_separate(&mut self, src_rgb: u32, dst_rgb: u32, src_alpha: u32, dst_alpha: u32) {
+        let _ = self.submit(Command::BlendFunc { rgb: [src_rgb, dst_rgb], alpha: [src_alpha, dst_alpha] });
+    }
+    /// glBlendEquation (GL 1.2 imaging subset, core in GL 1.4).
+    pub fn gl_blend_equation(&mut self, mode: u32) {
+        let _ = self.submit(Command::BlendEquation { rgb: mode, alpha: mode });
+    }
+    /// glBlendEquationSeparate (GL 2.0).
+    pub fn gl_blend_equation_separate(&mut self, rgb: u32, alpha: u32) {
+        let _ = self.submit(Command::BlendEquation { rgb, alpha });
+    }
+    /// glBlendColor (GL 1.2 imaging subset, core in GL 1.4).
+    pub fn gl_blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        let _ = self.submit(Command::BlendColor(Vec4::new(r, g, b, a)));
     }
     pub fn gl_color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
         let _ = self.submit(Command::ColorMask([r, g, b, a]));

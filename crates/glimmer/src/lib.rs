@@ -54,7 +54,7 @@ pub use typed_api::{ClearMask, Light, LightModel, Material, VertexArrays};
 
 pub use glimmer_framebuffer::{Framebuffer, FramebufferError};
 pub use glimmer_state::{
-    gl, BlendFactor, ColorControl, ColorMaterialMode, DepthFunc, Face, FrontFace, GlError, GlResult, Mat4,
+    gl, BlendEquation, BlendFactor, ColorControl, ColorMaterialMode, DepthFunc, Face, FrontFace, GlError, GlResult, Mat4,
     MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec3, Vec4,
 };
 

@@ -278,7 +278,19 @@ impl Context {
             depth_test: s.depth.test_enabled && self.format.depth_bits > 0,
             depth_func: s.depth.func,
             depth_write: s.depth.write_mask,
-            blend: color.blend_enabled.then_some((color.blend_src, color.blend_dst)),
+            blend: color.blend_enabled.then(|| {
+                let [equation_rgb, equation_alpha] = color.blend_equation;
+                let functions = glimmer_raster::Blend {
+                    src_rgb: color.blend_src,
+                    dst_rgb: color.blend_dst,
+                    src_alpha: color.blend_src_alpha,
+                    dst_alpha: color.blend_dst_alpha,
+                    equation_rgb,
+                    equation_alpha,
+                    color: [0; 4],
+                };
+                functions.with_color(color.blend_color.to_array())
+            }),
             color_mask: color.color_mask,
             // §3.9: while lighting is enabled the colour sum is always applied.
             color_sum: s.lighting.lighting.enabled || s.misc_enables.color_sum,

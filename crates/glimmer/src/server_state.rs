@@ -4,7 +4,7 @@
 
 use glam::Vec3A;
 use glimmer_state::{
-    BlendFactor, DepthFunc, Face, FrontFace, LightingState, MatrixMode, PolygonMode, ShadeModel, UserClipPlanes, Vec4,
+    BlendEquation, BlendFactor, DepthFunc, Face, FrontFace, LightingState, MatrixMode, PolygonMode, ShadeModel, UserClipPlanes, Vec4,
 };
 
 /// CURRENT_BIT: the current vertex attributes (§2.7).
@@ -130,8 +130,16 @@ impl Default for DepthGroup {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ColorBufferGroup {
     pub blend_enabled: bool,
+    /// glBlendFunc's factors for RGB (GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB) ...
     pub blend_src: BlendFactor,
     pub blend_dst: BlendFactor,
+    /// ... and for alpha (glBlendFuncSeparate sets them apart).
+    pub blend_src_alpha: BlendFactor,
+    pub blend_dst_alpha: BlendFactor,
+    /// glBlendEquationSeparate's [RGB, alpha] equations (initially FUNC_ADD).
+    pub blend_equation: [BlendEquation; 2],
+    /// glBlendColor, clamped to \[0, 1\] (as Mesa returns it; initially 0).
+    pub blend_color: Vec4,
     /// The colour write mask drawing and clearing apply: glColorMask's [`Self::write_mask`], or
     /// all false while the draw buffer is GL_NONE (§4.2.1: no colour buffer is written). Set
     /// both through [`Self::set_write_mask`] / [`Self::set_draw_buffer`].
@@ -151,6 +159,10 @@ impl Default for ColorBufferGroup {
             blend_enabled: false,
             blend_src: BlendFactor::One,
             blend_dst: BlendFactor::Zero,
+            blend_src_alpha: BlendFactor::One,
+            blend_dst_alpha: BlendFactor::Zero,
+            blend_equation: [BlendEquation::Add; 2],
+            blend_color: Vec4::ZERO,
             color_mask: [true; 4],
             write_mask: [true; 4],
             draw_buffer: glimmer_state::gl::FRONT,

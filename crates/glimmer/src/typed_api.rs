@@ -3,7 +3,7 @@
 //! the error as well as recording it for glGetError.
 
 use glimmer_state::{
-    gl, BlendFactor, ColorControl, ColorMaterialMode, DepthFunc, Face, FrontFace, GlResult, Mat4, MatrixMode,
+    gl, BlendEquation, BlendFactor, ColorControl, ColorMaterialMode, DepthFunc, Face, FrontFace, GlResult, Mat4, MatrixMode,
     PolygonMode, PrimitiveMode, ShadeModel, Vec3, Vec4,
 };
 
@@ -258,6 +258,22 @@ impl Context {
     }
     pub fn blend_func(&mut self, src: BlendFactor, dst: BlendFactor) {
         self.gl_blend_func(src.to_gl(), dst.to_gl());
+    }
+    /// glBlendFuncSeparate: `[src, dst]` factors for RGB and for alpha.
+    pub fn blend_func_separate(&mut self, rgb: [BlendFactor; 2], alpha: [BlendFactor; 2]) {
+        self.gl_blend_func_separate(rgb[0].to_gl(), rgb[1].to_gl(), alpha[0].to_gl(), alpha[1].to_gl());
+    }
+    /// glBlendEquation: the same equation for RGB and alpha.
+    pub fn blend_equation(&mut self, equation: BlendEquation) {
+        self.gl_blend_equation(equation.to_gl());
+    }
+    /// glBlendEquationSeparate.
+    pub fn blend_equation_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation) {
+        self.gl_blend_equation_separate(rgb.to_gl(), alpha.to_gl());
+    }
+    /// glBlendColor: the constant colour of the CONSTANT_* factors.
+    pub fn blend_color(&mut self, color: Vec4) {
+        self.gl_blend_color(color.x, color.y, color.z, color.w);
     }
 
     /// glDrawArrays over Rust slices.

@@ -305,6 +305,42 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
     with_gl(|gl| gl.gl_blend_func(sfactor, dfactor));
 }
+/// glBlendFuncSeparate (GL 1.4) and its EXT_blend_func_separate name.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFuncSeparate(src_rgb: GLenum, dst_rgb: GLenum, src_alpha: GLenum, dst_alpha: GLenum) {
+    with_gl(|gl| gl.gl_blend_func_separate(src_rgb, dst_rgb, src_alpha, dst_alpha));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFuncSeparateEXT(src_rgb: GLenum, dst_rgb: GLenum, src_alpha: GLenum, dst_alpha: GLenum) {
+    glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha);
+}
+/// glBlendEquation (GL 1.2 imaging subset, core in 1.4) and its EXT_blend_minmax name.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    with_gl(|gl| gl.gl_blend_equation(mode));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationEXT(mode: GLenum) {
+    glBlendEquation(mode);
+}
+/// glBlendEquationSeparate (GL 2.0) and its EXT_blend_equation_separate name.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationSeparate(mode_rgb: GLenum, mode_alpha: GLenum) {
+    with_gl(|gl| gl.gl_blend_equation_separate(mode_rgb, mode_alpha));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquationSeparateEXT(mode_rgb: GLenum, mode_alpha: GLenum) {
+    glBlendEquationSeparate(mode_rgb, mode_alpha);
+}
+/// glBlendColor (GL 1.2 imaging subset, core in 1.4) and its EXT_blend_color name.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    with_gl(|gl| gl.gl_blend_color(red, green, blue, alpha));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColorEXT(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    glBlendColor(red, green, blue, alpha);
+}
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
     with_gl(|gl| gl.gl_color_mask(red != 0, green != 0, blue != 0, alpha != 0));

@@ -77,7 +77,8 @@ proc_table! {
     glLoadTransposeMatrixf, glLoadTransposeMatrixd, glMultTransposeMatrixf, glMultTransposeMatrixd,
     glPushMatrix, glPopMatrix, glTranslatef, glTranslated, glRotatef, glRotated, glScalef, glScaled,
     glFrustum, glOrtho, glViewport, glScissor, glClipPlane, glGetClipPlane, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
-    glDepthFunc, glDepthMask, glBlendFunc, glColorMask, glDrawBuffer, glReadBuffer, glPushAttrib, glPopAttrib, glBegin, glEnd,
+    glDepthFunc, glDepthMask, glBlendFunc, glBlendFuncSeparate, glBlendFuncSeparateEXT, glBlendEquation, glBlendEquationEXT,
+    glBlendEquationSeparate, glBlendEquationSeparateEXT, glBlendColor, glBlendColorEXT, glColorMask, glDrawBuffer, glReadBuffer, glPushAttrib, glPopAttrib, glBegin, glEnd,
     glFinish, glFlush,
     // gl_tex_coords.rs
     glTexCoord1s, glTexCoord1sv, glTexCoord1i, glTexCoord1iv, glTexCoord1f, glTexCoord1fv,

@@ -22,7 +22,7 @@ fn vert(x: f32, y: f32, z: f32, c: [f32; 4]) -> RasterVertex {
 fn state(kind: &str) -> FragmentState {
     match kind {
         "depth" => FragmentState { depth_test: true, depth_func: DepthFunc::Lequal, ..Default::default() },
-        "blend" => FragmentState { blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)), ..Default::default() },
+        "blend" => FragmentState { blend: Some(glimmer_raster::Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)), ..Default::default() },
         _ => FragmentState::default(),
     }
 }

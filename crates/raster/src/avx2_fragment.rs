@@ -82,7 +82,12 @@ impl<'s> LaneShader<'s> {
         };
         let ip = s.ip;
         let coef = core::array::from_fn(|k| [_mm256_set1_ps(ip.a0[k]), _mm256_set1_ps(ip.dadx[k]), _mm256_set1_ps(ip.dady[k])]);
-        Some(LaneShader { s, coef, depth, depth_variant, color, blend: s.blend })
+        // Only glBlendFunc's blends under FUNC_ADD; the others go to the portable kernel.
+        let blend = match &s.blend {
+            None => None,
+            Some(b) => Some(b.as_func()?),
+        };
+        Some(LaneShader { s, coef, depth, depth_variant, color, blend })
     }
 
     /// Whether the primitive blends, and whether its colour sum has secondary-colour planes:
@@ -320,6 +325,10 @@ fn blend_factor(f: BlendFactor, s: __m256i, d: __m256i, sa: __m256i, da: __m256i
         BlendFactor::OneMinusDstAlpha => inv(da),
         // §4.1.8: min(As, 1 − Ad) for RGB, 1 for alpha.
         BlendFactor::SrcAlphaSaturate => _mm256_blendv_epi8(_mm256_min_epu16(sa, inv(da)), full, alpha),
+        BlendFactor::ConstantColor
+        | BlendFactor::OneMinusConstantColor
+        | BlendFactor::ConstantAlpha
+        | BlendFactor::OneMinusConstantAlpha => unreachable!("LaneShader::new declines the constant colour"),
     }
 }
 
@@ -465,7 +474,7 @@ mod tests {
             let (s, d) = (_mm256_loadu_si256(src.as_ptr().cast()), _mm256_loadu_si256(dst.as_ptr().cast()));
             _mm256_storeu_si256(out.as_mut_ptr().cast(), blend(s, d, sf, df));
         }
-        let expected = blend_span(&src, &dst, sf, df);
+        let expected = blend_span(&src, &dst, &crate::fragment_state::Blend::func(sf, df));
         out.iter().zip(&expected).filter(|(a, b)| a != b).count()
     }
 

@@ -1,7 +1,9 @@
 //! Per-fragment operations in llvmpipe's arithmetic: float → unorm conversions, the depth
 //! test on unorm integers, and blending in 8-bit fixed point.
 
-use glimmer_state::BlendFactor;
+use glimmer_state::{BlendEquation, BlendFactor};
+
+use crate::fragment_state::Blend;
 
 /// Float colour → unorm8 as llvmpipe converts fragment colours
 /// (lp_build_clamped_float_to_unsigned_norm): clamp to \[0, 1\], then
@@ -105,9 +107,10 @@ pub(crate) fn mul_norm8(a: u8, b: u8) -> u8 {
     ((t + (t >> 8) + 0x80) >> 8) as u8
 }
 
-/// One channel's blend factor (8-bit) for channel index `ch` (3 = alpha).
+/// One channel's blend factor (8-bit) for channel index `ch` (3 = alpha), with the constant
+/// colour `constant`.
 #[inline]
-fn factor(f: BlendFactor, src: [u8; 4], dst: [u8; 4], ch: usize) -> u8 {
+fn factor(f: BlendFactor, src: [u8; 4], dst: [u8; 4], constant: [u8; 4], ch: usize) -> u8 {
     match f {
         BlendFactor::Zero => 0,
         BlendFactor::One => 255,
@@ -127,19 +130,39 @@ fn factor(f: BlendFactor, src: [u8; 4], dst: [u8; 4], ch: usize) -> u8 {
                 src[3].min(255 - dst[3])
             }
         }
+        BlendFactor::ConstantColor => constant[ch],
+        BlendFactor::OneMinusConstantColor => 255 - constant[ch],
+        BlendFactor::ConstantAlpha => constant[3],
+        BlendFactor::OneMinusConstantAlpha => 255 - constant[3],
     }
 }
 
-/// FUNC_ADD blending of one unorm8 pixel (the reference for the span version in span.rs): `sat(src·sf + dst·df)` with each product rounded
-/// (llvmpipe blends RGBA8 render targets in 8-bit fixed point).
+/// The blend equation `eq` of one channel: the weighted source `s` and destination `d`
+/// (products already rounded), or the unweighted `src` and `dst` for MIN and MAX; the sums
+/// and differences saturate at 255 and 0, as llvmpipe's 8-bit adds and subtracts do.
+#[inline(always)]
+pub(crate) fn combine(eq: BlendEquation, s: u32, d: u32, src: u32, dst: u32) -> u32 {
+    match eq {
+        BlendEquation::Add => (s + d).min(255),
+        BlendEquation::Subtract => s.saturating_sub(d),
+        BlendEquation::ReverseSubtract => d.saturating_sub(s),
+        BlendEquation::Min => src.min(dst),
+        BlendEquation::Max => src.max(dst),
+    }
+}
+
+/// Blending of one unorm8 pixel (the reference for the span version in span.rs): per
+/// channel, the equation of the source and destination each times its factor, each product
+/// rounded (llvmpipe blends RGBA8 render targets in 8-bit fixed point).
 #[inline]
 #[allow(dead_code)]
-pub(crate) fn blend(src: [u8; 4], dst: [u8; 4], sf: BlendFactor, df: BlendFactor) -> [u8; 4] {
+pub(crate) fn blend(src: [u8; 4], dst: [u8; 4], b: &Blend) -> [u8; 4] {
     let mut out = [0u8; 4];
     for ch in 0..4 {
-        let s = mul_norm8(src[ch], factor(sf, src, dst, ch)) as u32;
-        let d = mul_norm8(dst[ch], factor(df, src, dst, ch)) as u32;
-        out[ch] = (s + d).min(255) as u8;
+        let (sf, df, eq) = if ch == 3 { (b.src_alpha, b.dst_alpha, b.equation_alpha) } else { (b.src_rgb, b.dst_rgb, b.equation_rgb) };
+        let s = mul_norm8(src[ch], factor(sf, src, dst, b.color, ch)) as u32;
+        let d = mul_norm8(dst[ch], factor(df, src, dst, b.color, ch)) as u32;
+        out[ch] = combine(eq, s, d, src[ch] as u32, dst[ch] as u32) as u8;
     }
     out
 }

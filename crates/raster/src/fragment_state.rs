@@ -1,6 +1,6 @@
 //! The per-fragment state a primitive is drawn with (§4.1).
 
-use glimmer_state::{BlendFactor, DepthFunc};
+use glimmer_state::{BlendEquation, BlendFactor, DepthFunc};
 
 use crate::fixed::Rect;
 
@@ -13,8 +13,8 @@ pub struct FragmentState {
     pub depth_func: DepthFunc,
     /// glDepthMask
     pub depth_write: bool,
-    /// GL_BLEND with (src, dst) factors.
-    pub blend: Option<(BlendFactor, BlendFactor)>,
+    /// GL_BLEND with its functions; None while blending is disabled.
+    pub blend: Option<Blend>,
     /// glColorMask (r, g, b, a).
     pub color_mask: [bool; 4],
     /// Add the secondary colour to the primary (§3.9). Always on while lighting is enabled.
@@ -28,6 +28,51 @@ pub struct FragmentState {
     /// scaled to window depth (see [`polygon_offset_units`]), for filled triangles; None
     /// when disabled.
     pub polygon_offset: Option<[f32; 2]>,
+}
+
+/// The blend functions (§4.1.8; glBlendFuncSeparate and glBlendEquationSeparate of GL 2.0):
+/// source and destination factors and the equation for RGB and for alpha, and the constant
+/// blend colour as the 8-bit blend stage reads it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Blend {
+    pub src_rgb: BlendFactor,
+    pub dst_rgb: BlendFactor,
+    pub src_alpha: BlendFactor,
+    pub dst_alpha: BlendFactor,
+    pub equation_rgb: BlendEquation,
+    pub equation_alpha: BlendEquation,
+    /// glBlendColor in unorm8, converted as llvmpipe converts it for RGBA8 targets (its
+    /// setup stores the colour with float_to_ubyte, the arithmetic of [`crate::color_to_unorm8`]).
+    pub color: [u8; 4],
+}
+
+impl Blend {
+    /// glBlendFunc(src, dst) with FUNC_ADD (the constant colour unused).
+    pub fn func(src: BlendFactor, dst: BlendFactor) -> Blend {
+        Blend {
+            src_rgb: src,
+            dst_rgb: dst,
+            src_alpha: src,
+            dst_alpha: dst,
+            equation_rgb: BlendEquation::Add,
+            equation_alpha: BlendEquation::Add,
+            color: [0; 4],
+        }
+    }
+
+    /// The functions with the constant colour `color` (glBlendColor's, clamped to \[0, 1\]).
+    pub fn with_color(self, color: [f32; 4]) -> Blend {
+        Blend { color: color.map(crate::color_to_unorm8), ..self }
+    }
+
+    /// `(src, dst)` when the functions are one glBlendFunc without the constant colour,
+    /// under FUNC_ADD: the blends the vector kernels do (the others go to the portable one).
+    pub fn as_func(&self) -> Option<(BlendFactor, BlendFactor)> {
+        let one_pair = self.src_rgb == self.src_alpha && self.dst_rgb == self.dst_alpha;
+        let add = self.equation_rgb == BlendEquation::Add && self.equation_alpha == BlendEquation::Add;
+        let constant = self.src_rgb.uses_constant() || self.dst_rgb.uses_constant();
+        (one_pair && add && !constant).then_some((self.src_rgb, self.dst_rgb))
+    }
 }
 
 /// glPolygonOffset's `units` in window depth for a depth buffer of `depth_bits` (16, 24 or

@@ -540,6 +540,7 @@ mod tests {
     use glam::Vec4;
     use crate::ScissorBox;
     use glimmer_state::{BlendFactor, DepthFunc};
+    use crate::fragment_state::Blend;
 
     /// The AVX2 builds of setup (`triangle_avx2`, and `prepare_for_avx2` for deferred
     /// triangles) draw what the baseline builds draw: random triangles from under a pixel to
@@ -570,7 +571,7 @@ mod tests {
                 s.defer_setup(defer && (i / 100) % 2 == 0);
                 let st = FragmentState {
                     depth_test: i % 5 != 0,
-                    blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                    blend: (i % 3 == 0).then_some(Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                     flat: i % 7 == 0,
                     ..Default::default()
                 };
@@ -631,7 +632,7 @@ mod tests {
                 depth_test: i != 3,
                 depth_func: [DepthFunc::Less, DepthFunc::Lequal, DepthFunc::Gequal, DepthFunc::Less][i % 4],
                 depth_write: i != 5,
-                blend: (i == 6).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                blend: (i == 6).then_some(Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                 color_mask: if i == 4 { [true, false, true, true] } else { [true; 4] },
                 color_sum: i == 2,
                 flat: i == 1 || i == 7,
@@ -697,7 +698,7 @@ mod tests {
             for (i, v) in tris.iter().enumerate() {
                 let st = FragmentState {
                     depth_test: i % 5 != 0,
-                    blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                    blend: (i % 3 == 0).then_some(Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                     ..Default::default()
                 };
                 s.triangle(&st, *v);

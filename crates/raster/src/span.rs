@@ -10,7 +10,8 @@
 
 use crate::FragmentState;
 use crate::fixed::{Plane, Rect, floor_div_by};
-use crate::fragment::{clear_depth_to_unorm, color_to_unorm8_bits, depth_to_unorm};
+use crate::fragment::{clear_depth_to_unorm, color_to_unorm8_bits, combine, depth_to_unorm};
+use crate::fragment_state::Blend;
 use crate::interp::{COLOR, HardFma, Interp, MulAdd, Planes, SecondaryPlanes, SoftFma, W, Z};
 use crate::prim::{ClearOp, Op, PairRole, Prim, PrimColor, Shape, SumTerm};
 use glimmer_state::{BlendFactor, DepthFunc};
@@ -51,7 +52,7 @@ pub(crate) struct StateShader {
     pub clip: Rect,
     /// Depth function and depth write, when the depth test runs.
     depth: Option<(DepthFunc, bool)>,
-    blend: Option<(BlendFactor, BlendFactor)>,
+    blend: Option<Blend>,
     /// Packed-pixel bits the colour mask lets through.
     mask: u32,
 }
@@ -291,7 +292,7 @@ pub(crate) struct PrimShader<'p> {
     pub depth: Option<(DepthFunc, bool)>,
     pub depth_bits: u32,
     pub color: SpanColor<'p>,
-    pub blend: Option<(BlendFactor, BlendFactor)>,
+    pub blend: Option<Blend>,
     /// Packed-pixel bits the colour mask lets through.
     pub mask: u32,
     /// Added to each fragment's interpolated depth (the primitive's polygon offset).
@@ -856,8 +857,8 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
     let end = (start + L).min(t.color.len());
     let dst = &mut t.color[start..end];
     let old = load_pixels(dst);
-    if let Some((sf, df)) = s.blend {
-        src = blend_span(&src, &old, sf, df);
+    if let Some(b) = &s.blend {
+        src = blend_span(&src, &old, b);
     }
     let mut out = [0u32; L];
     for i in 0..L {
@@ -928,22 +929,25 @@ fn mul_norm(a: u32, b: u32) -> u32 {
 /// Blend L packed source colours with `dst`: the 8-bit arithmetic of
 /// [`crate::fragment::blend`], one channel at a time.
 #[inline(always)]
-pub(crate) fn blend_span<const L: usize>(src: &[u32; L], dst: &[u32; L], sf: BlendFactor, df: BlendFactor) -> [u32; L] {
+pub(crate) fn blend_span<const L: usize>(src: &[u32; L], dst: &[u32; L], b: &Blend) -> [u32; L] {
     let (sa, da) = (channel(src, 3), channel(dst, 3));
     let mut out = [0u32; L];
     for ch in 0..4 {
+        let (sf, df, eq) = if ch == 3 { (b.src_alpha, b.dst_alpha, b.equation_alpha) } else { (b.src_rgb, b.dst_rgb, b.equation_rgb) };
         let (s, d) = (channel(src, ch), channel(dst, ch));
-        let fs = blend_factor(sf, &s, &d, &sa, &da, ch == 3);
-        let fd = blend_factor(df, &s, &d, &sa, &da, ch == 3);
+        let constants = (b.color[ch] as u32, b.color[3] as u32);
+        let fs = blend_factor(sf, &s, &d, &sa, &da, ch == 3, constants);
+        let fd = blend_factor(df, &s, &d, &sa, &da, ch == 3, constants);
         for i in 0..L {
-            let v = mul_norm(s[i], fs[i]) + mul_norm(d[i], fd[i]);
-            out[i] |= v.min(255) << (8 * ch);
+            let v = combine(eq, mul_norm(s[i], fs[i]), mul_norm(d[i], fd[i]), s[i], d[i]);
+            out[i] |= v << (8 * ch);
         }
     }
     out
 }
 
-/// The 8-bit blend factor of one channel for L pixels.
+/// The 8-bit blend factor of one channel for L pixels; `(constant, constant_alpha)`: the
+/// channel's and the alpha of the blend colour.
 #[inline(always)]
 fn blend_factor<const L: usize>(
     f: BlendFactor,
@@ -952,6 +956,7 @@ fn blend_factor<const L: usize>(
     sa: &[u32; L],
     da: &[u32; L],
     alpha: bool,
+    (constant, constant_alpha): (u32, u32),
 ) -> [u32; L] {
     let inv = |x: &[u32; L]| x.map(|v| 255 - v);
     match f {
@@ -974,6 +979,10 @@ fn blend_factor<const L: usize>(
             }
             out
         }
+        BlendFactor::ConstantColor => [constant; L],
+        BlendFactor::OneMinusConstantColor => [255 - constant; L],
+        BlendFactor::ConstantAlpha => [constant_alpha; L],
+        BlendFactor::OneMinusConstantAlpha => [255 - constant_alpha; L],
     }
 }
 
@@ -1132,14 +1141,14 @@ mod tests {
             FragmentState { depth_test: true, depth_func: DepthFunc::Lequal, color_sum: true, ..Default::default() },
             FragmentState {
                 depth_test: true,
-                blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                blend: Some(Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                 ..Default::default()
             },
             FragmentState { depth_test: true, depth_func: DepthFunc::Greater, color_sum: true, flat: true, ..Default::default() },
             FragmentState {
                 depth_test: true,
                 depth_func: DepthFunc::Less,
-                blend: Some((BlendFactor::One, BlendFactor::One)),
+                blend: Some(Blend::func(BlendFactor::One, BlendFactor::One)),
                 color_sum: true,
                 polygon_offset: Some([-1.5, 2.0e-5]),
                 ..Default::default()
@@ -1147,7 +1156,7 @@ mod tests {
             // No depth test (a pixel drawn twice shows) and a scissor box cutting
             // primitives (pixels outside it must stay untouched).
             FragmentState {
-                blend: Some((BlendFactor::One, BlendFactor::One)),
+                blend: Some(Blend::func(BlendFactor::One, BlendFactor::One)),
                 scissor: Some(crate::ScissorBox { x: 5, y: 7, width: 40, height: 50 }),
                 ..Default::default()
             },
@@ -1207,9 +1216,24 @@ mod tests {
             (BlendFactor::OneMinusDstAlpha, BlendFactor::DstAlpha),
             (BlendFactor::SrcColor, BlendFactor::OneMinusDstColor),
         ] {
-            states.push(FragmentState { blend: Some((sf, df)), ..depth(DepthFunc::Lequal, true) });
+            states.push(FragmentState { blend: Some(Blend::func(sf, df)), ..depth(DepthFunc::Lequal, true) });
         }
-        states.push(FragmentState { blend: Some((BlendFactor::One, BlendFactor::OneMinusSrcAlpha)), ..Default::default() });
+        states.push(FragmentState { blend: Some(Blend::func(BlendFactor::One, BlendFactor::OneMinusSrcAlpha)), ..Default::default() });
+        // The blends only the portable kernel does (the vector kernels decline them): other
+        // equations, separate factors, the constant colour.
+        use glimmer_state::BlendEquation;
+        let constant = Blend::func(BlendFactor::ConstantColor, BlendFactor::OneMinusConstantAlpha).with_color([0.2, 0.5, 0.9, 0.35]);
+        states.push(FragmentState { blend: Some(constant), ..depth(DepthFunc::Lequal, true) });
+        let separate = Blend {
+            src_alpha: BlendFactor::One,
+            dst_alpha: BlendFactor::DstAlpha,
+            equation_rgb: BlendEquation::ReverseSubtract,
+            equation_alpha: BlendEquation::Max,
+            ..Blend::func(BlendFactor::SrcAlpha, BlendFactor::One)
+        };
+        states.push(FragmentState { blend: Some(separate), ..depth(DepthFunc::Less, true) });
+        let min = Blend { equation_rgb: BlendEquation::Min, equation_alpha: BlendEquation::Subtract, ..constant };
+        states.push(FragmentState { blend: Some(min), ..Default::default() });
         states
     }
 

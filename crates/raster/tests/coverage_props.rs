@@ -17,7 +17,7 @@ fn vert(x: f32, y: f32, c: f32) -> RasterVertex {
 
 /// Additive blending of 1/255 per triangle: the red channel counts how often a pixel was drawn.
 fn counting_state() -> FragmentState {
-    FragmentState { blend: Some((BlendFactor::One, BlendFactor::One)), ..Default::default() }
+    FragmentState { blend: Some(glimmer_raster::Blend::func(BlendFactor::One, BlendFactor::One)), ..Default::default() }
 }
 
 /// Twice the signed area of (a, b, p) in exact integer arithmetic on the 1/256 grid.

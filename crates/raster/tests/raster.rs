@@ -244,7 +244,7 @@ fn blend_factors_in_8_bit() {
         let mut f = fb(4, 4);
         let mut s = GlScene::new(4);
         s.clear(Some([0.2, 0.6, 1.0, 1.0]), None, [true; 4], None);
-        let st = FragmentState { blend: Some((sf, df)), ..Default::default() };
+        let st = FragmentState { blend: Some(glimmer_raster::Blend::func(sf, df)), ..Default::default() };
         quad(&mut s, &st, 4.0, 4.0, 0.5, [0.8, 0.4, 0.2, 0.5]);
         s.render(&mut f);
         assert_eq!(f.pixel(1, 2), want, "{sf:?} {df:?}");
@@ -272,7 +272,7 @@ fn shared_diagonal_covers_square_once() {
     // corners only... plus pixel centres (k+½, k+½). Each of the 16 pixels is drawn once.
     let mut f = fb(8, 8);
     let mut s = GlScene::new(8);
-    let st = FragmentState { blend: Some((BlendFactor::One, BlendFactor::One)), ..Default::default() };
+    let st = FragmentState { blend: Some(glimmer_raster::Blend::func(BlendFactor::One, BlendFactor::One)), ..Default::default() };
     let c = [1.0 / 255.0, 0.0, 0.0, 0.0];
     let (a, b, cc, d) = (vert(2.0, 2.0, 0.5, 1.0, c), vert(6.0, 2.0, 0.5, 1.0, c), vert(6.0, 6.0, 0.5, 1.0, c), vert(2.0, 6.0, 0.5, 1.0, c));
     s.triangle(&st, [a, b, cc]);
@@ -399,7 +399,7 @@ fn thread_count_does_not_change_the_image() {
         for (i, v) in scene_data.iter().enumerate() {
             let st = FragmentState {
                 depth_test: i % 3 == 0,
-                blend: (i % 2 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                blend: (i % 2 == 0).then_some(glimmer_raster::Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                 ..Default::default()
             };
             s.triangle(&st, *v);
@@ -442,7 +442,7 @@ fn band_pipeline_draws_what_render_draws_chunk_after_chunk() {
         for (i, v) in tris.iter().enumerate().skip(c * 60).take(60 + 60 * (c % 7)) {
             let st = FragmentState {
                 depth_test: i % 4 != 0,
-                blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                blend: (i % 3 == 0).then_some(glimmer_raster::Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                 ..Default::default()
             };
             s.triangle(&st, *v);
@@ -534,7 +534,7 @@ fn wide_framebuffers_draw_what_narrow_ones_draw() {
             for (i, v) in tris.iter().enumerate() {
                 let st = FragmentState {
                     depth_test: i % 3 != 0,
-                    blend: (i % 4 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                    blend: (i % 4 == 0).then_some(glimmer_raster::Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                     ..Default::default()
                 };
                 s.triangle(&st, *v);
@@ -587,7 +587,7 @@ fn sixteen_bit_depth() {
 fn chunked_rendering_matches_one_render() {
     let (w, h) = (96u32, 80u32);
     let depth = FragmentState { depth_test: true, depth_func: DepthFunc::Lequal, ..Default::default() };
-    let blend = FragmentState { blend: Some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)), ..depth };
+    let blend = FragmentState { blend: Some(glimmer_raster::Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)), ..depth };
     let n = Scene::RENDER_THRESHOLD * 2 + 123;
     let tri = |i: usize| {
         // Deterministic pseudo-random triangles of a few pixels up to the whole frame.
@@ -785,7 +785,7 @@ fn deferred_setup_draws_what_immediate_setup_draws() {
             s.scene.defer_setup(defer(i));
             let st = FragmentState {
                 depth_test: i % 5 != 0,
-                blend: (i % 3 == 0).then_some((BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
+                blend: (i % 3 == 0).then_some(glimmer_raster::Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha)),
                 flat: i % 7 == 0,
                 ..Default::default()
             };

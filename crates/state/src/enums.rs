@@ -118,6 +118,36 @@ gl_enum!(
         DstAlpha = gl::DST_ALPHA,
         OneMinusDstAlpha = gl::ONE_MINUS_DST_ALPHA,
         SrcAlphaSaturate = gl::SRC_ALPHA_SATURATE,
+        /// The constant blend colour (glBlendColor; GL 1.2 imaging subset, core in GL 1.4).
+        ConstantColor = gl::CONSTANT_COLOR,
+        OneMinusConstantColor = gl::ONE_MINUS_CONSTANT_COLOR,
+        ConstantAlpha = gl::CONSTANT_ALPHA,
+        OneMinusConstantAlpha = gl::ONE_MINUS_CONSTANT_ALPHA,
+    }
+);
+
+impl BlendFactor {
+    /// Whether the factor reads the constant blend colour.
+    pub fn uses_constant(self) -> bool {
+        matches!(
+            self,
+            BlendFactor::ConstantColor
+                | BlendFactor::OneMinusConstantColor
+                | BlendFactor::ConstantAlpha
+                | BlendFactor::OneMinusConstantAlpha
+        )
+    }
+}
+
+gl_enum!(
+    /// glBlendEquation modes (GL 1.2 imaging subset, core in GL 1.4; §4.1.8 of GL 2.0): how
+    /// the weighted source and destination combine. MIN and MAX take no factors.
+    BlendEquation {
+        Add = gl::FUNC_ADD,
+        Subtract = gl::FUNC_SUBTRACT,
+        ReverseSubtract = gl::FUNC_REVERSE_SUBTRACT,
+        Min = gl::MIN,
+        Max = gl::MAX,
     }
 );
 

@@ -743,9 +743,15 @@ pub const ZERO: u32 = 0;
 pub const ONE: u32 = 1;
 pub const NONE: u32 = 0;
 // Later core additions that OpenGL 1.x programs use through glext.h.
+pub const BLEND_DST_RGB: u32 = 0x80C8;
+pub const BLEND_SRC_RGB: u32 = 0x80C9;
+pub const BLEND_DST_ALPHA: u32 = 0x80CA;
+pub const BLEND_SRC_ALPHA: u32 = 0x80CB;
 pub const COLOR_SUM: u32 = 0x8458;
 pub const CURRENT_SECONDARY_COLOR: u32 = 0x8459;
 pub const SECONDARY_COLOR_ARRAY: u32 = 0x845E;
+pub const BLEND_EQUATION_RGB: u32 = 0x8009;
+pub const BLEND_EQUATION_ALPHA: u32 = 0x883D;
 pub const CLAMP_READ_COLOR: u32 = 0x891C;
 pub const CLAMP_VERTEX_COLOR: u32 = 0x891A;
 pub const CLAMP_FRAGMENT_COLOR: u32 = 0x891B;

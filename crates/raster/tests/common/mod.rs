@@ -175,7 +175,7 @@ pub fn run_ours(script: &str, threads: Option<usize>) -> Vec<Frame> {
             "B" => {
                 let s: u32 = next().parse().unwrap();
                 let d: u32 = next().parse().unwrap();
-                st.blend = if s == 0 && d == 0 { None } else { Some((blend_factor(s), blend_factor(d))) };
+                st.blend = if s == 0 && d == 0 { None } else { Some(glimmer_raster::Blend::func(blend_factor(s), blend_factor(d))) };
             }
             "Z" => {
                 let func: u32 = next().parse().unwrap();
