@@ -285,6 +285,7 @@ fn draw_prepared_inline<S: PrimitiveSink>(
         translate,
         modes: prim.effective_polygon_modes(),
         pipeline: false,
+        fog: fragment.fog.is_some(),
     };
     let unfilled = batch.modes != [PolygonMode::Fill; 2];
     let count = indices.map_or(n, <[u32]>::len);
@@ -372,6 +373,9 @@ struct Batch<'a> {
     /// stage culls by the float area before llvmpipe's setup culls by the snapped one (see
     /// `Batch::emit_triangle`).
     pipeline: bool,
+    /// Fog is on: the secondary colours' w are the vertices' fog coordinates, which flat
+    /// shading must not copy (see `Batch::flat_colors`).
+    fog: bool,
 }
 
 #[inline]
@@ -456,7 +460,7 @@ impl Batch<'_> {
         // §2.14.7: a flat line takes its second vertex's colours (before clipping).
         let colors = |i: usize| {
             if self.prim.flat {
-                self.colors[v[1]]
+                self.flat_colors(v[1], i)
             } else {
                 self.colors[i]
             }
@@ -482,12 +486,18 @@ impl Batch<'_> {
         );
     }
 
-    /// Where triangle `v`'s vertices take their colours from: §2.14.7, flat shading copies the
-    /// provoking (last) vertex's colours before clipping, so vertices made by clipping carry
-    /// them too.
+    /// The colours of vertex `i` of a flat-shaded primitive whose provoking vertex is
+    /// `provoking`: §2.14.7, the provoking vertex's colours, copied before clipping (so that
+    /// vertices made by clipping carry them too); but `i`'s own fog coordinate (the secondary
+    /// colours' w, see the raster's `RasterVertex`), which flat shading does not touch.
     #[inline(always)]
-    fn triangle_colors(&self, v: [usize; 3]) -> [usize; 3] {
-        if self.prim.flat { [v[2]; 3] } else { v }
+    fn flat_colors(&self, provoking: usize, i: usize) -> VertexColors {
+        let mut c = self.colors[provoking];
+        if self.fog {
+            c.front_secondary.w = self.colors[i].front_secondary.w;
+            c.back_secondary.w = self.colors[i].back_secondary.w;
+        }
+        c
     }
 
     /// A triangle: inside the view volume (most of them) here, else clipped out of line.
@@ -513,9 +523,15 @@ impl Batch<'_> {
         if mask == 0 {
             // Inside the view volume (most triangles): straight from the batch's arrays.
             let window = [self.window[v[0]], self.window[v[1]], self.window[v[2]]];
-            let c = self.triangle_colors(v);
-            let colors = [&self.colors[c[0]], &self.colors[c[1]], &self.colors[c[2]]];
-            self.emit_triangle(window, colors, flags, sink);
+            if self.prim.flat && self.fog {
+                let c = [self.flat_colors(v[2], v[0]), self.flat_colors(v[2], v[1]), self.flat_colors(v[2], v[2])];
+                self.emit_triangle(window, [&c[0], &c[1], &c[2]], flags, sink);
+            } else if self.prim.flat {
+                let c = &self.colors[v[2]];
+                self.emit_triangle(window, [c, c, c], flags, sink);
+            } else {
+                self.emit_triangle(window, [&self.colors[v[0]], &self.colors[v[1]], &self.colors[v[2]]], flags, sink);
+            }
             return;
         }
         self.triangle_clipped(v, flags, mask, sink);
@@ -525,12 +541,8 @@ impl Batch<'_> {
     /// volume and the user planes, then drawn as a fan.
     #[inline(never)]
     fn triangle_clipped<D: DrawSink>(&self, v: [usize; 3], flags: [bool; 3], mask: u16, sink: &mut D) {
-        let c = self.triangle_colors(v);
-        let verts = [
-            self.vertex(v[0], self.colors[c[0]]),
-            self.vertex(v[1], self.colors[c[1]]),
-            self.vertex(v[2], self.colors[c[2]]),
-        ];
+        let colors = |i: usize| if self.prim.flat { self.flat_colors(v[2], i) } else { self.colors[i] };
+        let verts = [self.vertex(v[0], colors(v[0])), self.vertex(v[1], colors(v[1])), self.vertex(v[2], colors(v[2]))];
         let mut poly = ClippedPolygon::default();
         if !clip_triangle_with_user_planes(verts, flags, mask, self.user_planes, self.scale, self.translate, &mut poly) {
             return;

@@ -49,6 +49,12 @@ fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
         let bits = crate::capability::POLYGON_OFFSET_BITS;
         state.misc_enables.inert = (state.misc_enables.inert & !bits) | (saved.misc_enables.inert & bits);
     }
+    if mask & gl::FOG_BIT != 0 {
+        state.fog = saved.fog;
+        // Table 6.9: the fog group holds GL_FOG's enable too.
+        let bit = crate::capability::FOG_BIT;
+        state.misc_enables.inert = (state.misc_enables.inert & !bit) | (saved.misc_enables.inert & bit);
+    }
     if mask & gl::LIGHTING_BIT != 0 {
         state.lighting = saved.lighting;
     }

@@ -10,11 +10,11 @@ use glimmer_state::{gl, MAX_CLIP_PLANES, MAX_LIGHTS};
 /// and without any texture image the 2D texture is incomplete, so texturing acts as disabled.
 ///
 /// The `INERT` capabilities are valid GL enables whose feature glimmer does not implement
-/// (but GL_POLYGON_OFFSET_FILL, stored among them and implemented: the pipeline reads its
-/// bit). They are stored and queried like the others. With the entry
+/// (but GL_FOG and GL_POLYGON_OFFSET_FILL, stored among them and implemented: the pipeline
+/// reads their bits). They are stored and queried like the others. With the entry
 /// points glimmer exports they keep their initial parameters (alpha func ALWAYS, no stencil
 /// buffer, stipple all ones, no texture images, no evaluators), under which enabling them
-/// changes nothing in Mesa either — except fog, the smooth (antialiasing) modes and the
+/// changes nothing in Mesa either — except the smooth (antialiasing) modes and the
 /// polygon offset of unfilled polygons (GL_POLYGON_OFFSET_LINE, _POINT), for which the
 /// context prints a warning once. Any other value is INVALID_ENUM.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -71,8 +71,12 @@ pub const INERT: [u32; 25] = [
 /// Inert capabilities that do change Mesa's image when enabled: glimmer warns about them.
 /// (GL_POLYGON_OFFSET_LINE and _POINT move the depths of polygons drawn in those modes.)
 pub fn has_visible_effect(cap: u32) -> bool {
-    matches!(cap, gl::FOG | gl::LINE_SMOOTH | gl::POINT_SMOOTH | gl::POLYGON_SMOOTH | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_POINT)
+    matches!(cap, gl::LINE_SMOOTH | gl::POINT_SMOOTH | gl::POLYGON_SMOOTH | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_POINT)
 }
+
+/// GL_FOG's bit in `MiscEnables::inert`: stored as an inert capability, but implemented
+/// (the pipeline reads it, see `Context::fragment_state`; FOG_BIT saves it with the group).
+pub const FOG_BIT: u32 = 1 << inert_index(gl::FOG);
 
 /// GL_POLYGON_OFFSET_FILL's bit in `MiscEnables::inert`: stored as an inert capability, but
 /// implemented (the pipeline reads it, see `Context::fragment_state`).
@@ -99,6 +103,9 @@ const fn inert_index(cap: u32) -> u32 {
 }
 
 impl Capability {
+    /// GL_FOG (§3.10).
+    pub const FOG: Capability = Capability::Inert(inert_index(gl::FOG) as u8);
+
     pub fn from_gl(cap: u32) -> Option<Self> {
         if (gl::LIGHT0..gl::LIGHT0 + MAX_LIGHTS as u32).contains(&cap) {
             return Some(Capability::Light((cap - gl::LIGHT0) as u8));

@@ -293,6 +293,8 @@ impl Context {
                 let equation = |e: u32| BlendEquation::from_gl(e).ok_or(GlError::InvalidEnum);
                 self.state.color_buffer.blend_equation = [equation(rgb)?, equation(alpha)?];
             }
+            Command::Fogfv { pname, params } => self.state.fog.set_fv(pname, &params.values)?,
+            Command::Fogiv { pname, params } => self.state.fog.set_iv(pname, &params.values)?,
             // GL 1.4 §4.1.8: each component clamped to [0, 1] when specified.
             Command::BlendColor(c) => self.state.color_buffer.blend_color = c.clamp(Vec4::ZERO, Vec4::ONE),
             Command::ColorMask(mask) => self.state.color_buffer.set_write_mask(mask),

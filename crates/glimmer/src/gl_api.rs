@@ -198,6 +198,19 @@ impl Context {
     pub fn gl_blend_equation_separate(&mut self, rgb: u32, alpha: u32) {
         let _ = self.submit(Command::BlendEquation { rgb, alpha });
     }
+    /// glFogf (glFogf(GL_FOG_COLOR, r) sets (r, 0, 0, 0), as in Mesa).
+    pub fn gl_fogf(&mut self, pname: u32, param: f32) {
+        self.gl_fogfv(pname, &[param]);
+    }
+    pub fn gl_fogfv(&mut self, pname: u32, params: &[f32]) {
+        let _ = self.submit(Command::Fogfv { pname, params: Params::from_slice(params) });
+    }
+    pub fn gl_fogi(&mut self, pname: u32, param: i32) {
+        self.gl_fogiv(pname, &[param]);
+    }
+    pub fn gl_fogiv(&mut self, pname: u32, params: &[i32]) {
+        let _ = self.submit(Command::Fogiv { pname, params: Params::from_slice(params) });
+    }
     /// glBlendColor (GL 1.2 imaging subset, core in GL 1.4).
     pub fn gl_blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
         let _ = self.submit(Command::BlendColor(Vec4::new(r, g, b, a)));

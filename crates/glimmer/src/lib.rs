@@ -33,6 +33,7 @@ mod context;
 mod display_lists;
 mod enables;
 mod execute;
+mod fog_state;
 mod get;
 mod gl_api;
 mod material_flush;
@@ -49,12 +50,13 @@ mod vertex_cache;
 pub use capability::Capability;
 pub use command::ArrayData;
 pub use context::Context;
+pub use fog_state::fog_param_count;
 pub use get::StateValue;
-pub use typed_api::{ClearMask, Light, LightModel, Material, VertexArrays};
+pub use typed_api::{ClearMask, Fog, Light, LightModel, Material, VertexArrays};
 
 pub use glimmer_framebuffer::{Framebuffer, FramebufferError};
 pub use glimmer_state::{
-    gl, BlendEquation, BlendFactor, ColorControl, ColorMaterialMode, DepthFunc, Face, FrontFace, GlError, GlResult, Mat4,
+    gl, BlendEquation, BlendFactor, ColorControl, ColorMaterialMode, DepthFunc, FogMode, Face, FrontFace, GlError, GlResult, Mat4,
     MatrixMode, PolygonMode, PrimitiveMode, ShadeModel, Vec3, Vec4,
 };
 

@@ -151,6 +151,32 @@ impl Context {
                 *out = VertexColors::both(color.clamp(Vec4::ZERO, Vec4::ONE), secondary);
             }
         }
+        if self.fog_enabled() {
+            self.set_fog_coordinates(start..end);
+        }
+    }
+
+    /// GL_FOG is enabled.
+    pub(crate) fn fog_enabled(&self) -> bool {
+        self.state.misc_enables.inert & crate::capability::FOG_BIT != 0
+    }
+
+    /// The fog coordinates of vertices `range` (§3.10), carried to the rasterizer in the
+    /// secondary colours' w (which the colour sum does not read): as Mesa's vertex program
+    /// makes them (ffvertex_prog's default GL_EYE_PLANE_ABSOLUTE_NV distance), |z_e|, the eye
+    /// z a DP4 of the object position with the modelview's third row, summed from the last
+    /// product down as llvmpipe sums its dot products. With GL_FOG_COORD_SRC = GL_FOG_COORD,
+    /// the current fog coordinate: always 0 here, as glFogCoord is not implemented.
+    fn set_fog_coordinates(&mut self, range: Range<usize>) {
+        let m = self.modelview.top();
+        let row = Vec4::new(m.x_axis.z, m.y_axis.z, m.z_axis.z, m.w_axis.z);
+        let from_depth = self.state.fog.coord_src == glimmer_state::gl::FRAGMENT_DEPTH;
+        let batch = &mut self.batch;
+        for (out, p) in batch.lit[range.clone()].iter_mut().zip(&batch.object[range]) {
+            let c = if from_depth { (p.x * row.x + (p.y * row.y + (p.z * row.z + p.w * row.w))).abs() } else { 0.0 };
+            out.front_secondary.w = c;
+            out.back_secondary.w = c;
+        }
     }
 
     /// Draw the whole batch as `mode` (with `indices` into it, or in order), then empty it.
@@ -298,6 +324,11 @@ impl Context {
             // §4.1.2: fragments outside the scissor box are discarded.
             scissor: self.scissor_box(),
             // §3.5.5, for the filled triangles of the draw.
+            // §3.10, with the fog coordinate light_pending gives the vertices.
+            fog: self.fog_enabled().then(|| {
+                let f = &s.fog;
+                glimmer_raster::Fog::new(f.mode, f.density, f.start, f.end, [f.color.x, f.color.y, f.color.z])
+            }),
             polygon_offset: (s.misc_enables.inert & crate::capability::POLYGON_OFFSET_FILL_BIT != 0).then(|| {
                 [s.polygon.offset_factor, glimmer_raster::polygon_offset_units(s.polygon.offset_units, self.format.depth_bits)]
             }),

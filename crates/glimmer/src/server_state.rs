@@ -294,6 +294,7 @@ pub struct ServerState {
     pub misc_enables: MiscEnables,
     pub sizes: RasterSizes,
     pub hints: Hints,
+    pub fog: crate::fog_state::FogGroup,
 }
 
 impl ServerState {
@@ -312,6 +313,7 @@ impl ServerState {
             misc_enables: MiscEnables::default(),
             sizes: RasterSizes::default(),
             hints: Hints::default(),
+            fog: crate::fog_state::FogGroup::default(),
         }
     }
 }

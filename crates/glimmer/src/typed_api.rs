@@ -3,7 +3,7 @@
 //! the error as well as recording it for glGetError.
 
 use glimmer_state::{
-    gl, BlendEquation, BlendFactor, ColorControl, ColorMaterialMode, DepthFunc, Face, FrontFace, GlResult, Mat4, MatrixMode,
+    gl, BlendEquation, BlendFactor, ColorControl, ColorMaterialMode, DepthFunc, FogMode, Face, FrontFace, GlResult, Mat4, MatrixMode,
     PolygonMode, PrimitiveMode, ShadeModel, Vec3, Vec4,
 };
 
@@ -97,6 +97,18 @@ pub enum LightModel {
     ColorControl(ColorControl),
 }
 
+/// One glFog parameter with its value (§3.10).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Fog {
+    Mode(FogMode),
+    /// GL_EXP / GL_EXP2 density (≥ 0).
+    Density(f32),
+    /// GL_LINEAR's start and end distances.
+    Start(f32),
+    End(f32),
+    Color(Vec4),
+}
+
 /// Which buffers glClear clears.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ClearMask {
@@ -163,6 +175,18 @@ impl Context {
             LightModel::ColorControl(c) => (gl::LIGHT_MODEL_COLOR_CONTROL, Params::from_slice(&[c.to_gl() as f32])),
         };
         self.submit(Command::LightModelfv { pname, params })
+    }
+
+    /// glFog. Fog is enabled with `enable(Capability::FOG)`.
+    pub fn fog(&mut self, param: Fog) -> GlResult {
+        let (pname, params) = match param {
+            Fog::Mode(m) => (gl::FOG_MODE, Params::from_slice(&[m.to_gl() as f32])),
+            Fog::Density(d) => (gl::FOG_DENSITY, Params::from_slice(&[d])),
+            Fog::Start(d) => (gl::FOG_START, Params::from_slice(&[d])),
+            Fog::End(d) => (gl::FOG_END, Params::from_slice(&[d])),
+            Fog::Color(c) => (gl::FOG_COLOR, Params::from_slice(&c.to_array())),
+        };
+        self.submit(Command::Fogfv { pname, params })
     }
 
     pub fn color_material(&mut self, face: Face, mode: ColorMaterialMode) {

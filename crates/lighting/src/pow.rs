@@ -21,6 +21,14 @@
 // Index loops over fixed-size lane arrays are the form the vectoriser handles best.
 #![allow(clippy::needless_range_loop)]
 
+pub(crate) use glimmer_state::gallivm::EXP2_POLY;
+use glimmer_state::gallivm::{exp2, mad};
+
+/// Whether llvmpipe fuses the multiply-adds of its pow on this CPU (see [`glimmer_state::gallivm::fuses`]).
+pub fn pow_fuses() -> bool {
+    glimmer_state::gallivm::fuses()
+}
+
 /// log2 m ≈ y·P(y²), y = (m − 1)/(m + 1): gallivm's degree-4 coefficients (as published, digit
 /// for digit), rounded to f32 as its constants are.
 #[allow(clippy::excessive_precision)]
@@ -32,37 +40,9 @@ pub(crate) const LOG2_POLY: [f32; 5] = [
     0.406_718_052_498_846_252_698_f64 as f32,
 ];
 
-/// 2^f ≈ Q(f) on [0, 1): gallivm's degree-5 coefficients, rounded to f32.
-#[allow(clippy::excessive_precision)]
-pub(crate) const EXP2_POLY: [f32; 6] = [
-    1.0,
-    0.693_153_073_200_168_932_794_f64 as f32,
-    0.240_153_617_044_375_388_211_f64 as f32,
-    0.055_826_318_053_295_666_477_5_f64 as f32,
-    0.008_989_340_090_494_663_911_01_f64 as f32,
-    0.001_877_576_675_191_479_126_99_f64 as f32,
-];
-
 /// Largest base of a unit n·ĥ or spot cosine (plus room for the rounding of the dot product
 /// that made it): up to it, x^y ≤ 2^(0.0015·y) is finite for every exponent GL allows (≤ 128).
 pub const UNIT_MAX: f32 = 1.0 + 1.0 / 1024.0;
-
-/// Whether llvmpipe fuses the multiply-adds of its pow on this CPU: it compiles for the host,
-/// and LLVM fuses them where the CPU has FMA (x86-64 with FMA, every AArch64).
-pub fn pow_fuses() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("fma");
-    #[cfg(target_arch = "aarch64")]
-    return true;
-    #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
-    false
-}
-
-/// a·b + c, fused or with two roundings.
-#[inline(always)]
-fn mad<const FUSED: bool>(a: f32, b: f32, c: f32) -> f32 {
-    if FUSED { a.mul_add(b, c) } else { a * b + c }
-}
 
 /// c0 + c1·x + … + c4·x⁴ as (c0 + x²(c2 + x²c4)) + x·(c1 + x²c3).
 #[inline(always)]
@@ -70,15 +50,6 @@ fn polynomial5<const FUSED: bool>(x: f32, c: &[f32; 5]) -> f32 {
     let x2 = x * x;
     let even = mad::<FUSED>(x2, mad::<FUSED>(x2, c[4], c[2]), c[0]);
     let odd = mad::<FUSED>(x2, c[3], c[1]);
-    mad::<FUSED>(odd, x, even)
-}
-
-/// c0 + … + c5·x⁵ as (c0 + x²(c2 + x²c4)) + x·(c1 + x²(c3 + x²c5)).
-#[inline(always)]
-fn polynomial6<const FUSED: bool>(x: f32, c: &[f32; 6]) -> f32 {
-    let x2 = x * x;
-    let even = mad::<FUSED>(x2, mad::<FUSED>(x2, c[4], c[2]), c[0]);
-    let odd = mad::<FUSED>(x2, mad::<FUSED>(x2, c[5], c[3]), c[1]);
     mad::<FUSED>(odd, x, even)
 }
 
@@ -90,21 +61,6 @@ fn log2<const FUSED: bool>(x: f32) -> f32 {
     let m = f32::from_bits((bits & 0x007f_ffff) | 1.0f32.to_bits());
     let y = (m - 1.0) / (m + 1.0);
     mad::<FUSED>(y, polynomial5::<FUSED>(y * y, &LOG2_POLY), e)
-}
-
-/// gallivm's 2^t.
-#[inline(always)]
-fn exp2<const FUSED: bool>(t: f32) -> f32 {
-    // (Selects, not f32::min/max, whose NaN rules do not vectorise; t is never NaN here.)
-    let t = if t < 128.0 { t } else { 128.0 };
-    let t = if t > -126.99999_f64 as f32 { t } else { -126.99999_f64 as f32 };
-    let whole = t.floor();
-    // 2^⌊t⌋ from its bits: ⌊t⌋ ∈ [−127, 128] gives +0 to +∞. The biased exponent ⌊t⌋ + 127
-    // ∈ [0, 255] is read from the low bits of 2^23 + ⌊t⌋ + 127 (exact), which vectorises
-    // where a float-to-integer cast (saturating in Rust) is done lane by lane.
-    let biased = (whole + (127.0 + 8_388_608.0)).to_bits() - 0x4b00_0000;
-    let scale = f32::from_bits(biased << 23);
-    scale * polynomial6::<FUSED>(t - whole, &EXP2_POLY)
 }
 
 /// 2^(y·log2 x) for positive finite x: gallivm's pow without its zero-base select.

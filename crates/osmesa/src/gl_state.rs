@@ -305,6 +305,29 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
     with_gl(|gl| gl.gl_blend_func(sfactor, dfactor));
 }
+// --- Fog (§3.10). glFogf / glFogi pass their value then zeros, as Mesa does. ---
+
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
+    with_gl(|gl| gl.gl_fogfv(pname, &[param, 0.0, 0.0, 0.0][..glimmer::fog_param_count(pname).unwrap_or(1)]));
+}
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
+    with_gl(|gl| gl.gl_fogiv(pname, &[param, 0, 0, 0][..glimmer::fog_param_count(pname).unwrap_or(1)]));
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
+    if let Some((v, n)) = unsafe { read_params(params, glimmer::fog_param_count(pname)) } {
+        with_gl(|gl| gl.gl_fogfv(pname, &v[..n]));
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
+    if let Some((v, n)) = unsafe { read_params(params, glimmer::fog_param_count(pname)) } {
+        with_gl(|gl| gl.gl_fogiv(pname, &v[..n]));
+    }
+}
+
 /// glBlendFuncSeparate (GL 1.4) and its EXT_blend_func_separate name.
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendFuncSeparate(src_rgb: GLenum, dst_rgb: GLenum, src_alpha: GLenum, dst_alpha: GLenum) {

@@ -47,7 +47,7 @@ pub(crate) struct LaneShader<'s> {
     /// The `DEPTH` parameter of [`shade_block`] for `depth`.
     depth_variant: u8,
     color: LaneColor<'s>,
-    blend: Option<(BlendFactor, BlendFactor)>,
+    blend: Option<(LaneFactor, LaneFactor)>,
 }
 
 impl<'s> LaneShader<'s> {
@@ -59,6 +59,9 @@ impl<'s> LaneShader<'s> {
     #[inline]
     #[target_feature(enable = "avx2,fma")]
     pub(crate) fn new(s: &'s PrimShader<'s>) -> Option<LaneShader<'s>> {
+        if !s.state.vector {
+            return None;
+        }
         let (depth, depth_variant) = match s.depth {
             None => (None, DEPTH_ANY),
             Some((func, write)) => match s.depth_bits {
@@ -82,12 +85,7 @@ impl<'s> LaneShader<'s> {
         };
         let ip = s.ip;
         let coef = core::array::from_fn(|k| [_mm256_set1_ps(ip.a0[k]), _mm256_set1_ps(ip.dadx[k]), _mm256_set1_ps(ip.dady[k])]);
-        // Only glBlendFunc's blends under FUNC_ADD; the others go to the portable kernel.
-        let blend = match &s.blend {
-            None => None,
-            Some(b) => Some(b.as_func()?),
-        };
-        Some(LaneShader { s, coef, depth, depth_variant, color, blend })
+        Some(LaneShader { s, coef, depth, depth_variant, color, blend: s.state.lane_blend })
     }
 
     /// Whether the primitive blends, and whether its colour sum has secondary-colour planes:
@@ -309,26 +307,63 @@ fn mul_norm(a: __m256i, b: __m256i) -> __m256i {
 /// `d` (source and destination channels), `sa` and `da` (each pixel's alphas in its four
 /// words) and `alpha` (all ones in the alpha words).
 #[target_feature(enable = "avx2,fma")]
-fn blend_factor(f: BlendFactor, s: __m256i, d: __m256i, sa: __m256i, da: __m256i, alpha: __m256i) -> __m256i {
+fn blend_factor(f: LaneFactor, s: __m256i, d: __m256i, sa: __m256i, da: __m256i, alpha: __m256i) -> __m256i {
     let full = _mm256_set1_epi16(255);
     let inv = |x: __m256i| _mm256_sub_epi16(full, x);
     match f {
-        BlendFactor::Zero => _mm256_setzero_si256(),
-        BlendFactor::One => full,
-        BlendFactor::SrcColor => s,
-        BlendFactor::OneMinusSrcColor => inv(s),
-        BlendFactor::DstColor => d,
-        BlendFactor::OneMinusDstColor => inv(d),
-        BlendFactor::SrcAlpha => sa,
-        BlendFactor::OneMinusSrcAlpha => inv(sa),
-        BlendFactor::DstAlpha => da,
-        BlendFactor::OneMinusDstAlpha => inv(da),
+        LaneFactor::Zero => _mm256_setzero_si256(),
+        LaneFactor::One => full,
+        LaneFactor::SrcColor => s,
+        LaneFactor::OneMinusSrcColor => inv(s),
+        LaneFactor::DstColor => d,
+        LaneFactor::OneMinusDstColor => inv(d),
+        LaneFactor::SrcAlpha => sa,
+        LaneFactor::OneMinusSrcAlpha => inv(sa),
+        LaneFactor::DstAlpha => da,
+        LaneFactor::OneMinusDstAlpha => inv(da),
         // §4.1.8: min(As, 1 − Ad) for RGB, 1 for alpha.
-        BlendFactor::SrcAlphaSaturate => _mm256_blendv_epi8(_mm256_min_epu16(sa, inv(da)), full, alpha),
-        BlendFactor::ConstantColor
-        | BlendFactor::OneMinusConstantColor
-        | BlendFactor::ConstantAlpha
-        | BlendFactor::OneMinusConstantAlpha => unreachable!("LaneShader::new declines the constant colour"),
+        LaneFactor::SrcAlphaSaturate => _mm256_blendv_epi8(_mm256_min_epu16(sa, inv(da)), full, alpha),
+    }
+}
+
+/// The blend factors the 8-lane blend computes: glBlendFunc's of GL 1.1, without the constant
+/// colour (its primitives go to the portable kernel). A type of its own, so that the factor's
+/// `match` in [`blend`] has only these arms: with the four constant ones too, LLVM no longer
+/// inlined `blend` into the fragment stage.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum LaneFactor {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    SrcAlphaSaturate,
+}
+
+impl LaneFactor {
+    pub(crate) fn of(f: BlendFactor) -> Option<LaneFactor> {
+        Some(match f {
+            BlendFactor::Zero => LaneFactor::Zero,
+            BlendFactor::One => LaneFactor::One,
+            BlendFactor::SrcColor => LaneFactor::SrcColor,
+            BlendFactor::OneMinusSrcColor => LaneFactor::OneMinusSrcColor,
+            BlendFactor::DstColor => LaneFactor::DstColor,
+            BlendFactor::OneMinusDstColor => LaneFactor::OneMinusDstColor,
+            BlendFactor::SrcAlpha => LaneFactor::SrcAlpha,
+            BlendFactor::OneMinusSrcAlpha => LaneFactor::OneMinusSrcAlpha,
+            BlendFactor::DstAlpha => LaneFactor::DstAlpha,
+            BlendFactor::OneMinusDstAlpha => LaneFactor::OneMinusDstAlpha,
+            BlendFactor::SrcAlphaSaturate => LaneFactor::SrcAlphaSaturate,
+            BlendFactor::ConstantColor
+            | BlendFactor::OneMinusConstantColor
+            | BlendFactor::ConstantAlpha
+            | BlendFactor::OneMinusConstantAlpha => return None,
+        })
     }
 }
 
@@ -336,7 +371,7 @@ fn blend_factor(f: BlendFactor, s: __m256i, d: __m256i, sa: __m256i, da: __m256i
 /// `min(255, mul_norm(s, fs) + mul_norm(d, fd))`), every channel of 4 pixels at once in
 /// 16-bit lanes (twice the lanes, and no shift per channel, of one channel per 32-bit lane).
 #[target_feature(enable = "avx2,fma")]
-fn blend(src: __m256i, dst: __m256i, sf: BlendFactor, df: BlendFactor) -> __m256i {
+fn blend(src: __m256i, dst: __m256i, sf: LaneFactor, df: LaneFactor) -> __m256i {
     let full = _mm256_set1_epi16(255);
     // Unpacked, each 64 bits hold one pixel's words r, g, b, a: word 3 is its alpha.
     let alpha = _mm256_set1_epi64x(0xffff << 48);
@@ -472,7 +507,8 @@ mod tests {
         // local arrays.
         unsafe {
             let (s, d) = (_mm256_loadu_si256(src.as_ptr().cast()), _mm256_loadu_si256(dst.as_ptr().cast()));
-            _mm256_storeu_si256(out.as_mut_ptr().cast(), blend(s, d, sf, df));
+            let lane = |f| LaneFactor::of(f).expect("a GL 1.1 factor");
+            _mm256_storeu_si256(out.as_mut_ptr().cast(), blend(s, d, lane(sf), lane(df)));
         }
         let expected = blend_span(&src, &dst, &crate::fragment_state::Blend::func(sf, df));
         out.iter().zip(&expected).filter(|(a, b)| a != b).count()

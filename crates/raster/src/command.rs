@@ -4,7 +4,7 @@
 use crate::interp::needs_secondary_planes;
 use crate::fragment::pack_color;
 use crate::setup_tri::constant_color;
-use crate::{FragmentState, RasterVertex, ScissorBox};
+use crate::{Fog, FragmentState, RasterVertex, ScissorBox};
 use glam::Vec4;
 
 /// A vertex as setup reads it: position and primary colour (the secondary colour, when
@@ -29,17 +29,18 @@ pub(crate) enum Command {
     /// [`Command::Secondary`] follows.
     Triangle { state: u32, v: [SetupVertex; 3], color: u32, secondary: bool },
     Line { state: u32, v: [SetupVertex; 2], width: f32, color: u32, secondary: bool },
-    /// The secondary colour's RGB at the vertices of the primitive just before (a line
-    /// uses the first two), for its secondary-colour planes.
-    Secondary { s: [[f32; 3]; 3] },
+    /// The secondary colour's RGB and the fog coordinate at the vertices of the primitive
+    /// just before (a line uses the first two), for its secondary-colour planes.
+    Secondary { s: [[f32; 4]; 3] },
 }
 
 /// Whether primitive `v` (a line's or a triangle's vertices) drawn with `st` needs its
 /// secondary-colour planes (a [`Command::Secondary`] after it): with colour sum, smooth
-/// shading and a secondary colour that is not zero at some vertex.
+/// shading and a secondary colour that is not zero at some vertex; and always with fog,
+/// whose coordinate is their fourth channel.
 #[inline(always)]
 pub(crate) fn needs_secondary<const N: usize>(st: &FragmentState, v: &[RasterVertex; N]) -> bool {
-    st.color_sum && !st.flat && needs_secondary_planes(v)
+    st.fog.is_some() || (st.color_sum && !st.flat && needs_secondary_planes(v))
 }
 
 /// The packed colour of primitive `v` (a line's or a triangle's vertices) drawn flat-shaded
@@ -58,27 +59,39 @@ pub(crate) fn flat_color<const N: usize>(st: &FragmentState, v: &[RasterVertex; 
 /// always `c` (colour 0.1 at w = 4.6 becomes 0.099999994, unorm8 25, not 26). With colour sum
 /// the secondary colour's term is formed the same way and added after
 /// (`(p·oow)·w + (s·oow)·w`, as the span shader sums its planes).
+///
+/// With `fog`, the fog coordinate (the secondary colour's w) is a perspective input too,
+/// `(c·oow)·w`, and the colour is fogged with its factor (§3.10) before it is packed.
 #[inline(always)]
-pub(crate) fn point_color(v: &RasterVertex, color_sum: bool, flat: bool) -> u32 {
-    if flat {
+pub(crate) fn point_color(v: &RasterVertex, color_sum: bool, flat: bool, fog: Option<&Fog>) -> u32 {
+    if flat && fog.is_none() {
         return constant_color(v, color_sum);
     }
     let oow = v.position.w;
     let w = 1.0 / oow;
-    let mut c = v.primary.to_array().map(|x| (x * oow) * w);
+    let perspective = |x: f32| (x * oow) * w;
+    let mut c = if flat { v.primary.to_array() } else { v.primary.to_array().map(perspective) };
     if color_sum {
         let s = v.secondary.to_array();
         for ch in 0..3 {
-            c[ch] += (s[ch] * oow) * w;
+            c[ch] += if flat { s[ch] } else { perspective(s[ch]) };
+        }
+    }
+    if let Some(fog) = fog {
+        let f = fog.factor(perspective(v.secondary.w));
+        for ch in 0..3 {
+            c[ch] = fog.blend(f, ch, c[ch]);
         }
     }
     pack_color(c)
 }
 
-/// The secondary colour's RGB of `v`.
+/// The secondary colour's RGB of `v` as the colour sum adds it (zero without colour sum:
+/// then only the fog coordinate is planed), and its fog coordinate.
 #[inline(always)]
-fn secondary_rgb(v: &RasterVertex) -> [f32; 3] {
-    [v.secondary.x, v.secondary.y, v.secondary.z]
+fn secondary_rgb(st: &FragmentState, v: &RasterVertex) -> [f32; 4] {
+    let s = if st.color_sum { v.secondary } else { Vec4::ZERO };
+    [s.x, s.y, s.z, v.secondary.w]
 }
 
 impl Command {
@@ -89,7 +102,7 @@ impl Command {
         let secondary = needs_secondary(st, v);
         let color = flat_color(st, v);
         let cmd = Command::Triangle { state, v: [(&v[0]).into(), (&v[1]).into(), (&v[2]).into()], color, secondary };
-        (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(&v[0]), secondary_rgb(&v[1]), secondary_rgb(&v[2])] }))
+        (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(st, &v[0]), secondary_rgb(st, &v[1]), secondary_rgb(st, &v[2])] }))
     }
 
     /// A line drawn with `st` (index `state`), and its secondary-colour command if needed.
@@ -98,7 +111,7 @@ impl Command {
         let secondary = needs_secondary(st, v);
         let color = flat_color(st, v);
         let cmd = Command::Line { state, v: [(&v[0]).into(), (&v[1]).into()], width, color, secondary };
-        (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(&v[0]), secondary_rgb(&v[1]), [0.0; 3]] }))
+        (cmd, secondary.then(|| Command::Secondary { s: [secondary_rgb(st, &v[0]), secondary_rgb(st, &v[1]), [0.0; 4]] }))
     }
 }
 
@@ -119,9 +132,9 @@ mod tests {
         let c = Vec4::new(1.0, 0.0, 0.1, 1.0);
         let v = point(3.4, c, Vec4::ZERO);
         assert_eq!((0.1f32 * (1.0 / 3.4f32)) * 3.4f32, 0.099999994);
-        assert_eq!(point_color(&v, false, false).to_le_bytes(), [255, 0, 25, 255]);
-        assert_eq!(point_color(&v, false, true).to_le_bytes(), [255, 0, 26, 255]);
-        assert_eq!(point_color(&point(1.0, c, Vec4::ZERO), false, false).to_le_bytes(), [255, 0, 26, 255]);
+        assert_eq!(point_color(&v, false, false, None).to_le_bytes(), [255, 0, 25, 255]);
+        assert_eq!(point_color(&v, false, true, None).to_le_bytes(), [255, 0, 26, 255]);
+        assert_eq!(point_color(&point(1.0, c, Vec4::ZERO), false, false, None).to_le_bytes(), [255, 0, 26, 255]);
     }
 
     /// With colour sum each colour's term goes through the divide, then they add: blue
@@ -131,7 +144,7 @@ mod tests {
     fn smooth_point_colour_sum_adds_two_perspective_terms() {
         let blue = |p: f32, s: f32| {
             let v = point(3.4, Vec4::new(0.0, 0.0, p, 1.0), Vec4::new(0.0, 0.0, s, 0.0));
-            point_color(&v, true, false).to_le_bytes()[2]
+            point_color(&v, true, false, None).to_le_bytes()[2]
         };
         assert_eq!(blue(0.05, 0.05), 25);
         assert_eq!(blue(0.09, 0.01), 26);

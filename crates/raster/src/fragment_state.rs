@@ -1,6 +1,6 @@
 //! The per-fragment state a primitive is drawn with (§4.1).
 
-use glimmer_state::{BlendEquation, BlendFactor, DepthFunc};
+use glimmer_state::{BlendEquation, BlendFactor, DepthFunc, FogMode};
 
 use crate::fixed::Rect;
 
@@ -28,6 +28,9 @@ pub struct FragmentState {
     /// scaled to window depth (see [`polygon_offset_units`]), for filled triangles; None
     /// when disabled.
     pub polygon_offset: Option<[f32; 2]>,
+    /// GL_FOG (§3.10) with its parameters; None while fog is disabled. The fragments' fog
+    /// coordinate is interpolated from the vertices' (`RasterVertex::secondary`'s w).
+    pub fog: Option<Fog>,
 }
 
 /// The blend functions (§4.1.8; glBlendFuncSeparate and glBlendEquationSeparate of GL 2.0):
@@ -75,6 +78,64 @@ impl Blend {
     }
 }
 
+/// Fog (§3.10) as llvmpipe's fixed-function fragment shader applies it (Mesa 22.3: the fog
+/// code of its texenv program; measured with OSMesa float buffers, 1,000 of 1,000 random
+/// cases per mode): the factor f from the fragment's fog coordinate c and Mesa's
+/// precomputed parameters, clamped to \[0, 1\], then each RGB channel fog·(1 − f) + colour·f,
+/// every product and sum rounded on its own (no fused multiply-add; the alpha is kept).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fog {
+    pub mode: FogMode,
+    /// Mesa's STATE_FOG_PARAMS_OPTIMIZED: −1/(end − start) (1 when end = start),
+    /// end·(1/(end − start)), density/ln 2 and density/√(ln 2), in f32.
+    pub params: [f32; 4],
+    /// GL_FOG_COLOR's RGB (clamped to \[0, 1\] when specified).
+    pub color: [f32; 3],
+    /// The CPU's FMA use in llvmpipe's 2^x polynomial ([`glimmer_state::gallivm::fuses`]).
+    pub fused: bool,
+}
+
+impl Fog {
+    /// The fog of glFog's `mode`, `density`, `start`, `end` and `color`.
+    #[allow(clippy::excessive_precision)]
+    pub fn new(mode: FogMode, density: f32, start: f32, end: f32, color: [f32; 3]) -> Fog {
+        let slope = if end == start { 1.0 } else { -1.0 / (end - start) };
+        let params = [
+            slope,
+            end * -slope,
+            (density as f64 * std::f64::consts::LOG2_E) as f32,
+            // 1/√(ln 2), as Mesa's constant.
+            (density as f64 * 1.201_122_408_786_449_815) as f32,
+        ];
+        Fog { mode, params, color, fused: glimmer_state::gallivm::fuses() }
+    }
+
+    /// The fog factor of fog coordinate `c`: (end − c)/(end − start) as c·p0 + p1 (GL_LINEAR),
+    /// 2^(−c·p2) (GL_EXP) or 2^(−(c·p3)²) (GL_EXP2), with gallivm's 2^x; clamped to \[0, 1\].
+    #[inline(always)]
+    pub fn factor(&self, c: f32) -> f32 {
+        let [p0, p1, p2, p3] = self.params;
+        let exp2 = |t: f32| if self.fused { glimmer_state::gallivm::exp2::<true>(t) } else { glimmer_state::gallivm::exp2::<false>(t) };
+        let f = match self.mode {
+            FogMode::Linear => c * p0 + p1,
+            FogMode::Exp => exp2(-(c * p2)),
+            FogMode::Exp2 => {
+                let t = c * p3;
+                exp2(-(t * t))
+            }
+        };
+        // Not `clamp`: NaN becomes 0.
+        #[allow(clippy::manual_clamp)]
+        f.max(0.0).min(1.0)
+    }
+
+    /// RGB channel `ch` of colour value `c` fogged with factor `f`.
+    #[inline(always)]
+    pub fn blend(&self, f: f32, ch: usize, c: f32) -> f32 {
+        self.color[ch] * (1.0 - f) + c * f
+    }
+}
+
 /// glPolygonOffset's `units` in window depth for a depth buffer of `depth_bits` (16, 24 or
 /// 32), as Mesa llvmpipe scales them: twice the units times the buffer's resolution
 /// 1/(2^bits − 1), in double, rounded to float. Measured with OSMesa (16 and 24 bits): with
@@ -97,6 +158,7 @@ impl Default for FragmentState {
             flat: false,
             scissor: None,
             polygon_offset: None,
+            fog: None,
         }
     }
 }

@@ -26,7 +26,7 @@ pub(crate) type Interp = Planes<N_ATTRS>;
 
 /// Planes of the secondary colour's RGB (premultiplied by w), kept only for primitives
 /// drawn with colour sum whose vertices have a non-zero secondary colour.
-pub(crate) type SecondaryPlanes = Planes<3>;
+pub(crate) type SecondaryPlanes = Planes<4>;
 
 /// The values of one vertex in [`Interp`] slot order, colours not yet multiplied by w.
 #[inline(always)]
@@ -40,9 +40,13 @@ pub(crate) fn vertex_attrs(v: &crate::command::SetupVertex) -> [f32; N_ATTRS] {
 /// some vertex. Exactly zero secondary colours give planes that are ±0 everywhere (or NaN
 /// everywhere when setup divides by a non-finite area), which the span shader reproduces
 /// without planes (see `SumTerm`).
+#[inline(always)]
 pub(crate) fn needs_secondary_planes(v: &[crate::RasterVertex]) -> bool {
-    // `|`, not `||`: one branch for all the comparisons.
-    v.iter().fold(false, |any, q| any | (q.secondary.x != 0.0) | (q.secondary.y != 0.0) | (q.secondary.z != 0.0))
+    // One 16-byte compare per vertex, and one branch for all: each secondary colour is read
+    // as the 16-byte value geometry stored (a load spanning two vertices' stores cannot be
+    // forwarded from them, and waited on the store buffer: spheres_8lights 1.14× the time).
+    // The w (the fog coordinate) is not a colour.
+    v.iter().fold(0, |any, q| any | (q.secondary.cmpne(glam::Vec4::ZERO).bitmask() & 0b111)) != 0
 }
 
 /// `a·b + c` with a single rounding, as LLVM's `llvm.fmuladd` becomes an FMA instruction on
@@ -146,7 +150,8 @@ impl Interp {
             #[cfg(not(target_arch = "x86_64"))]
             (Vec4::new(p.z, p.w, cw.x, cw.y), Vec4::new(cw.z, cw.w, 0.0, 0.0))
         };
-        let [(lo0, hi0), (lo1, hi1), (lo2, hi2)] = v.map(split);
+        // (Called one by one, not `map`ped: LLVM has left such closures out of line here.)
+        let [(lo0, hi0), (lo1, hi1), (lo2, hi2)] = [split(v[0]), split(v[1]), split(v[2])];
         let planes = |v0: Vec4, v1: Vec4, v2: Vec4| {
             let da01 = v0 - v1;
             let da20 = v2 - v0;
@@ -212,9 +217,9 @@ pub(crate) fn premultiplied(a: [f32; N_ATTRS]) -> [f32; N_ATTRS] {
     out
 }
 
-/// Secondary RGB `s` of a vertex with w = `w`, multiplied by w.
+/// Secondary RGB and fog coordinate `s` of a vertex with w = `w`, multiplied by w.
 #[inline(always)]
-pub(crate) fn premultiplied_secondary(s: [f32; 3], w: f32) -> [f32; 3] {
+pub(crate) fn premultiplied_secondary(s: [f32; 4], w: f32) -> [f32; 4] {
     s.map(|c| c * w)
 }
 

@@ -63,7 +63,7 @@ mod test_rng;
 pub mod vertex;
 
 pub use fragment::{color_to_unorm8, depth_to_unorm};
-pub use fragment_state::{Blend, FragmentState, ScissorBox, polygon_offset_units};
+pub use fragment_state::{Blend, Fog, FragmentState, ScissorBox, polygon_offset_units};
 pub use glimmer_framebuffer::Framebuffer;
 pub use scene::{Scene, SceneDraw};
 pub use setup_tri::snapped_area2;

@@ -27,7 +27,12 @@ impl PrimColor {
         secondary_stored: bool,
         zero_planes_nan: impl FnOnce() -> bool,
     ) -> PrimColor {
-        if st.flat {
+        if st.fog.is_some() {
+            // Fog needs the fog coordinate's plane (the fourth of the secondary ones) and the
+            // colour in float: smooth, also for flat shading (whose vertices geometry gave
+            // the provoking colours).
+            PrimColor::Smooth(SumTerm::Planes)
+        } else if st.flat {
             PrimColor::Constant(flat_color)
         } else if !st.color_sum {
             PrimColor::Smooth(SumTerm::None)

@@ -98,7 +98,7 @@ impl SceneDraw<'_> {
     pub fn point(&mut self, v: RasterVertex, size: f32) {
         // Set up without a `Command` (as the usual triangle); one that covers nothing stores
         // nothing.
-        let color = point_color(&v, self.state.color_sum, self.state.flat);
+        let color = point_color(&v, self.state.color_sum, self.state.flat, self.state.fog.as_ref());
         if let Some(prim) = crate::setup_point::setup_point(&SetupVertex::from(&v), size, color, UNCLIPPED, UNCLIPPED, self.index) {
             self.scene.ops.push(Op::Prim(prim));
         }
@@ -638,6 +638,7 @@ mod tests {
                 flat: i == 1 || i == 7,
                 scissor: (i == 7).then_some(ScissorBox { x: 10, y: 20, width: 100, height: 90 }),
                 polygon_offset: (i == 0 || i == 5).then_some([1.5, 3.0e-6]),
+                fog: (i == 6).then(|| crate::Fog::new(glimmer_state::FogMode::Exp2, 0.004, 0.0, 1.0, [0.3, 0.5, 0.7])),
             })
             .collect();
         let draw = |pairing: bool, defer: bool| {

@@ -89,7 +89,7 @@ pub(crate) fn setup_line(
 
 /// The secondary-colour planes (from RGB `s` at the endpoints) of the line [`setup_line`]
 /// sets up from `v`.
-pub(crate) fn setup_line_secondary(v: &[SetupVertex; 2], s: &[[f32; 3]; 3], line_width: f32, width: i32, height: i32) -> Option<SecondaryPlanes> {
+pub(crate) fn setup_line_secondary(v: &[SetupVertex; 2], s: &[[f32; 4]; 3], line_width: f32, width: i32, height: i32) -> Option<SecondaryPlanes> {
     let f = line_frame(v, line_width, width, height)?;
     Some(f.planes(premultiplied_secondary(s[0], v[0].position.w), premultiplied_secondary(s[1], v[1].position.w)))
 }

@@ -170,11 +170,13 @@ pub(crate) fn setup_triangle(
 ) -> Option<Prim> {
     let f = triangle_frame(v, width, height)?;
     let basis = TriangleBasis::new(&f.p);
-    let interp = Interp::triangle_of(&basis, f.order.map(|i| &v[i]));
+    // (Arrays written out, not `map`ped: LLVM has left such closures out of line here.)
+    let [a, b, c] = f.order;
+    let interp = Interp::triangle_of(&basis, [&v[a], &v[b], &v[c]]);
     let color = PrimColor::for_state(st, flat_color, secondary_stored, || !basis.zero_planes_are_zero());
     let mut prim = Prim::new(Shape::Triangle, f.xy, f.bbox, interp, state, color);
     if let Some(offset) = st.polygon_offset {
-        prim.z_offset = polygon_offset(&f.p, f.order.map(|i| v[i].position.z), offset);
+        prim.z_offset = polygon_offset(&f.p, [v[a].position.z, v[b].position.z, v[c].position.z], offset);
     }
     Some(prim)
 }
@@ -202,9 +204,9 @@ pub(crate) fn polygon_offset(p: &[[f32; 2]; 3], z: [f32; 3], [factor, units]: [f
 
 /// The secondary-colour planes (from RGB `s` at the vertices) of the triangle
 /// [`setup_triangle`] sets up from `v`.
-pub(crate) fn setup_triangle_secondary(v: &[SetupVertex; 3], s: &[[f32; 3]; 3], width: i32, height: i32) -> Option<SecondaryPlanes> {
+pub(crate) fn setup_triangle_secondary(v: &[SetupVertex; 3], s: &[[f32; 4]; 3], width: i32, height: i32) -> Option<SecondaryPlanes> {
     let f = triangle_frame(v, width, height)?;
-    let mut val = [[0.0; 3]; 3];
+    let mut val = [[0.0; 4]; 3];
     for i in 0..3 {
         let j = f.order[i];
         val[i] = premultiplied_secondary(s[j], v[j].position.w);

@@ -173,8 +173,10 @@ fn blocks<const N: usize, const BLEND: bool, const SECONDARY: bool, const DEPTH:
     let [c0, c1, c2, c3, c4, c5, c6, c7] = LANE_COL;
     let col = _mm256_setr_epi32(c0, c1, c2, c3, c4, c5, c6, c7);
     // Row 1's lanes all ones: dcdy·j is dcdy & row.
-    let [r0, r1, r2, r3, r4, r5, r6, r7] = LANE_ROW.map(|j| -j);
-    let row = _mm256_setr_epi32(r0, r1, r2, r3, r4, r5, r6, r7);
+    // (Negated lane by lane, not with `map`: a closure call LLVM has left out of line, eight
+    // calls a primitive.)
+    let [r0, r1, r2, r3, r4, r5, r6, r7] = LANE_ROW;
+    let row = _mm256_setr_epi32(-r0, -r1, -r2, -r3, -r4, -r5, -r6, -r7);
     let mut d_row = [_mm256_setzero_si256(); N];
     let mut step_x = [_mm256_setzero_si256(); N];
     let mut step_y = [_mm256_setzero_si256(); N];

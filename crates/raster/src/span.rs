@@ -11,7 +11,7 @@
 use crate::FragmentState;
 use crate::fixed::{Plane, Rect, floor_div_by};
 use crate::fragment::{clear_depth_to_unorm, color_to_unorm8_bits, combine, depth_to_unorm};
-use crate::fragment_state::Blend;
+use crate::fragment_state::{Blend, Fog};
 use crate::interp::{COLOR, HardFma, Interp, MulAdd, Planes, SecondaryPlanes, SoftFma, W, Z};
 use crate::prim::{ClearOp, Op, PairRole, Prim, PrimColor, Shape, SumTerm};
 use glimmer_state::{BlendFactor, DepthFunc};
@@ -52,7 +52,14 @@ pub(crate) struct StateShader {
     pub clip: Rect,
     /// Depth function and depth write, when the depth test runs.
     depth: Option<(DepthFunc, bool)>,
-    blend: Option<Blend>,
+    pub blend: Option<Blend>,
+    pub fog: Option<Fog>,
+    /// Whether the vector kernels draw primitives of this state (no fog, and no blend but
+    /// glBlendFunc's under FUNC_ADD without the constant colour), decided once per state.
+    pub vector: bool,
+    /// The blend factors of the AVX2 kernel, when `vector` and blending.
+    #[cfg(target_arch = "x86_64")]
+    pub lane_blend: Option<(crate::avx2_fragment::LaneFactor, crate::avx2_fragment::LaneFactor)>,
     /// Packed-pixel bits the colour mask lets through.
     mask: u32,
 }
@@ -69,11 +76,21 @@ impl StateShader {
         };
         let never = depth.is_some_and(|(f, _)| f == DepthFunc::Never);
         let writes = mask != 0 || depth.is_some_and(|(_, w)| w);
+        let func = st.blend.map(|b| b.as_func());
+        #[cfg(target_arch = "x86_64")]
+        let lane_blend = match func {
+            Some(Some((sf, df))) => crate::avx2_fragment::LaneFactor::of(sf).zip(crate::avx2_fragment::LaneFactor::of(df)),
+            _ => None,
+        };
         StateShader {
             draws: clip.is_some() && !never && writes,
             clip: clip.unwrap_or(Rect { x0: 0, y0: 0, x1: -1, y1: -1 }),
             depth,
             blend: st.blend,
+            fog: st.fog,
+            vector: st.fog.is_none() && func.is_none_or(|f| f.is_some()),
+            #[cfg(target_arch = "x86_64")]
+            lane_blend,
             mask,
         }
     }
@@ -292,7 +309,8 @@ pub(crate) struct PrimShader<'p> {
     pub depth: Option<(DepthFunc, bool)>,
     pub depth_bits: u32,
     pub color: SpanColor<'p>,
-    pub blend: Option<Blend>,
+    /// The state's blend, fog and what the vector kernels make of them.
+    pub state: &'p StateShader,
     /// Packed-pixel bits the colour mask lets through.
     pub mask: u32,
     /// Added to each fragment's interpolated depth (the primitive's polygon offset).
@@ -304,7 +322,7 @@ const SMALL_WIDTH: i32 = 8;
 
 /// The span shader of `prim` drawn with `sh` into `t`.
 #[inline(always)]
-fn prim_shader<'p>(t: &BandTarget, prim: &'p Prim, sh: &StateShader, secondary: Option<&'p SecondaryPlanes>) -> PrimShader<'p> {
+fn prim_shader<'p>(t: &BandTarget, prim: &'p Prim, sh: &'p StateShader, secondary: Option<&'p SecondaryPlanes>) -> PrimShader<'p> {
     let color = match prim.color() {
         PrimColor::Constant(c) => SpanColor::Constant(c),
         PrimColor::Smooth(SumTerm::None) => SpanColor::Perspective(Sum::None),
@@ -312,7 +330,7 @@ fn prim_shader<'p>(t: &BandTarget, prim: &'p Prim, sh: &StateShader, secondary: 
         PrimColor::Smooth(SumTerm::Planes) => SpanColor::Perspective(secondary.map_or(Sum::None, Sum::Planes)),
     };
     let depth = sh.depth.filter(|_| !t.depth.is_empty());
-    PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, blend: sh.blend, mask: sh.mask, z_offset: prim.z_offset }
+    PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, state: sh, mask: sh.mask, z_offset: prim.z_offset }
 }
 
 /// Rasterize a pair of triangles (`pair[0]` the first, whose box is both boxes' union; see
@@ -845,10 +863,23 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
             for i in 0..L {
                 oow[i] = 1.0 / w[i];
             }
-            let r = shade_channel::<A, L>(s.ip, 0, &xs, fy, &oow, sum);
-            let g = shade_channel::<A, L>(s.ip, 1, &xs, fy, &oow, sum);
-            let b = shade_channel::<A, L>(s.ip, 2, &xs, fy, &oow, sum);
-            let a = shade_channel::<A, L>(s.ip, 3, &xs, fy, &oow, Sum::None);
+            // §3.10: the fog factor of each fragment's perspective-correct fog coordinate.
+            let fog = match (&s.state.fog, sum) {
+                (Some(fog), Sum::Planes(sp)) => {
+                    let c = plane::<A, L, 4>(sp, 3, &xs, fy);
+                    let mut f = [0.0f32; L];
+                    for i in 0..L {
+                        f[i] = fog.factor(c[i] * oow[i]);
+                    }
+                    Some((fog, f))
+                }
+                _ => None,
+            };
+            let fog = fog.as_ref().map(|(fog, f)| (*fog, f));
+            let r = shade_channel::<A, L>(s.ip, 0, &xs, fy, &oow, sum, fog);
+            let g = shade_channel::<A, L>(s.ip, 1, &xs, fy, &oow, sum, fog);
+            let b = shade_channel::<A, L>(s.ip, 2, &xs, fy, &oow, sum, fog);
+            let a = shade_channel::<A, L>(s.ip, 3, &xs, fy, &oow, Sum::None, None);
             for i in 0..L {
                 src[i] = r[i] | g[i] << 8 | b[i] << 16 | a[i] << 24;
             }
@@ -857,7 +888,7 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
     let end = (start + L).min(t.color.len());
     let dst = &mut t.color[start..end];
     let old = load_pixels(dst);
-    if let Some(b) = &s.blend {
+    if let Some(b) = &s.state.blend {
         src = blend_span(&src, &old, b);
     }
     let mut out = [0u32; L];
@@ -869,7 +900,8 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
 }
 
 /// Colour channel `ch` (0..4) of the span as unorm8 in 32-bit lanes: the perspective-correct
-/// primary colour, plus the secondary one's term `sum` (colour sum, §3.9).
+/// primary colour, plus the secondary one's term `sum` (colour sum, §3.9), then fogged with
+/// the lanes' factors when `fog` (§3.10).
 #[inline(always)]
 fn shade_channel<A: MulAdd, const L: usize>(
     ip: &Interp,
@@ -878,6 +910,7 @@ fn shade_channel<A: MulAdd, const L: usize>(
     fy: f32,
     oow: &[f32; L],
     sum: Sum,
+    fog: Option<(&Fog, &[f32; L])>,
 ) -> [u32; L] {
     let c = plane::<A, L, 6>(ip, COLOR + ch, xs, fy);
     let mut v = [0.0f32; L];
@@ -892,10 +925,15 @@ fn shade_channel<A: MulAdd, const L: usize>(
             }
         }
         Sum::Planes(sp) => {
-            let c2 = plane::<A, L, 3>(sp, ch, xs, fy);
+            let c2 = plane::<A, L, 4>(sp, ch, xs, fy);
             for i in 0..L {
                 v[i] += c2[i] * oow[i];
             }
+        }
+    }
+    if let Some((fog, f)) = fog {
+        for i in 0..L {
+            v[i] = fog.blend(f[i], ch, v[i]);
         }
     }
     v.map(color_to_unorm8_bits)
@@ -1234,6 +1272,12 @@ mod tests {
         states.push(FragmentState { blend: Some(separate), ..depth(DepthFunc::Less, true) });
         let min = Blend { equation_rgb: BlendEquation::Min, equation_alpha: BlendEquation::Subtract, ..constant };
         states.push(FragmentState { blend: Some(min), ..Default::default() });
+        // Fog (portable kernel only), smooth and flat, with and without colour sum.
+        use glimmer_state::FogMode;
+        let fog = |mode| Some(Fog::new(mode, 0.7, 0.1, 0.9, [0.6, 0.7, 0.8]));
+        states.push(FragmentState { fog: fog(FogMode::Linear), ..depth(DepthFunc::Lequal, true) });
+        states.push(FragmentState { fog: fog(FogMode::Exp), color_sum: true, ..depth(DepthFunc::Less, true) });
+        states.push(FragmentState { fog: fog(FogMode::Exp2), flat: true, ..Default::default() });
         states
     }
 

@@ -140,6 +140,11 @@ impl BlendFactor {
 }
 
 gl_enum!(
+    /// GL_FOG_MODE (§3.10): how the fog factor falls with the fog coordinate.
+    FogMode { Linear = gl::LINEAR, Exp = gl::EXP, Exp2 = gl::EXP2 }
+);
+
+gl_enum!(
     /// glBlendEquation modes (GL 1.2 imaging subset, core in GL 1.4; §4.1.8 of GL 2.0): how
     /// the weighted source and destination combine. MIN and MAX take no factors.
     BlendEquation {

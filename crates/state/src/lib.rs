@@ -14,6 +14,7 @@ pub mod color_material;
 pub mod color_material_params;
 pub mod dp3;
 pub mod enums;
+pub mod gallivm;
 pub mod error;
 pub mod gl;
 pub mod int_conversion;
