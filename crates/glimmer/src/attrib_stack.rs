@@ -69,6 +69,9 @@ fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
     }
     if mask & gl::COLOR_BUFFER_BIT != 0 {
         state.color_buffer = saved.color_buffer;
+        // Table 6.21: the colour-buffer group holds GL_ALPHA_TEST's enable too.
+        let bit = crate::capability::ALPHA_TEST_BIT;
+        state.misc_enables.inert = (state.misc_enables.inert & !bit) | (saved.misc_enables.inert & bit);
     }
     if mask & gl::SCISSOR_BIT != 0 {
         state.scissor = saved.scissor;

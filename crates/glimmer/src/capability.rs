@@ -10,8 +10,8 @@ use glimmer_state::{gl, MAX_CLIP_PLANES, MAX_LIGHTS};
 /// and without any texture image the 2D texture is incomplete, so texturing acts as disabled.
 ///
 /// The `INERT` capabilities are valid GL enables whose feature glimmer does not implement
-/// (but GL_FOG and GL_POLYGON_OFFSET_FILL, stored among them and implemented: the pipeline
-/// reads their bits). They are stored and queried like the others. With the entry
+/// (but GL_ALPHA_TEST, GL_FOG and GL_POLYGON_OFFSET_FILL, stored among them and implemented:
+/// the pipeline reads their bits). They are stored and queried like the others. With the entry
 /// points glimmer exports they keep their initial parameters (alpha func ALWAYS, no stencil
 /// buffer, stipple all ones, no texture images, no evaluators), under which enabling them
 /// changes nothing in Mesa either — except the smooth (antialiasing) modes and the
@@ -74,6 +74,10 @@ pub fn has_visible_effect(cap: u32) -> bool {
     matches!(cap, gl::LINE_SMOOTH | gl::POINT_SMOOTH | gl::POLYGON_SMOOTH | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_POINT)
 }
 
+/// GL_ALPHA_TEST's bit in `MiscEnables::inert`: stored as an inert capability, but
+/// implemented (the pipeline reads it; COLOR_BUFFER_BIT saves it with the group).
+pub const ALPHA_TEST_BIT: u32 = 1 << inert_index(gl::ALPHA_TEST);
+
 /// GL_FOG's bit in `MiscEnables::inert`: stored as an inert capability, but implemented
 /// (the pipeline reads it, see `Context::fragment_state`; FOG_BIT saves it with the group).
 pub const FOG_BIT: u32 = 1 << inert_index(gl::FOG);
@@ -103,6 +107,8 @@ const fn inert_index(cap: u32) -> u32 {
 }
 
 impl Capability {
+    /// GL_ALPHA_TEST (§4.1.4).
+    pub const ALPHA_TEST: Capability = Capability::Inert(inert_index(gl::ALPHA_TEST) as u8);
     /// GL_FOG (§3.10).
     pub const FOG: Capability = Capability::Inert(inert_index(gl::FOG) as u8);
 

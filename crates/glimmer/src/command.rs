@@ -89,6 +89,7 @@ pub enum Command {
     /// glBlendEquation (both the same) and glBlendEquationSeparate.
     BlendEquation { rgb: u32, alpha: u32 },
     BlendColor(Vec4),
+    AlphaFunc { func: u32, reference: f32 },
     Fogfv { pname: u32, params: Params<f32> },
     Fogiv { pname: u32, params: Params<i32> },
     ColorMask([bool; 4]),

@@ -293,6 +293,12 @@ impl Context {
                 let equation = |e: u32| BlendEquation::from_gl(e).ok_or(GlError::InvalidEnum);
                 self.state.color_buffer.blend_equation = [equation(rgb)?, equation(alpha)?];
             }
+            Command::AlphaFunc { func, reference } => {
+                let func = DepthFunc::from_gl(func).ok_or(GlError::InvalidEnum)?;
+                let c = &mut self.state.color_buffer;
+                // §4.1.4: the reference value is clamped to [0, 1].
+                (c.alpha_func, c.alpha_ref) = (func, reference.clamp(0.0, 1.0));
+            }
             Command::Fogfv { pname, params } => self.state.fog.set_fv(pname, &params.values)?,
             Command::Fogiv { pname, params } => self.state.fog.set_iv(pname, &params.values)?,
             // GL 1.4 §4.1.8: each component clamped to [0, 1] when specified.

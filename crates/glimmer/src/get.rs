@@ -169,6 +169,8 @@ impl Context {
             gl::BLEND_EQUATION => Enums(vec![s.color_buffer.blend_equation[0].to_gl()]),
             gl::BLEND_EQUATION_ALPHA => Enums(vec![s.color_buffer.blend_equation[1].to_gl()]),
             gl::BLEND_COLOR => Normalized(v4(s.color_buffer.blend_color)),
+            gl::ALPHA_TEST_FUNC => Enums(vec![s.color_buffer.alpha_func.to_gl()]),
+            gl::ALPHA_TEST_REF => Normalized(vec![s.color_buffer.alpha_ref as f64]),
             gl::FOG_MODE => Enums(vec![s.fog.mode.to_gl()]),
             gl::FOG_DENSITY => Floats(vec![s.fog.density as f64]),
             gl::FOG_START => Floats(vec![s.fog.start as f64]),

@@ -198,6 +198,10 @@ impl Context {
     pub fn gl_blend_equation_separate(&mut self, rgb: u32, alpha: u32) {
         let _ = self.submit(Command::BlendEquation { rgb, alpha });
     }
+    /// glAlphaFunc (§4.1.4).
+    pub fn gl_alpha_func(&mut self, func: u32, reference: f32) {
+        let _ = self.submit(Command::AlphaFunc { func, reference });
+    }
     /// glFogf (glFogf(GL_FOG_COLOR, r) sets (r, 0, 0, 0), as in Mesa).
     pub fn gl_fogf(&mut self, pname: u32, param: f32) {
         self.gl_fogfv(pname, &[param]);

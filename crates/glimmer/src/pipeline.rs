@@ -324,6 +324,9 @@ impl Context {
             // §4.1.2: fragments outside the scissor box are discarded.
             scissor: self.scissor_box(),
             // §3.5.5, for the filled triangles of the draw.
+            // §4.1.4, with the reference in 8 bits as llvmpipe tests RGBA8 targets.
+            alpha_test: (s.misc_enables.inert & crate::capability::ALPHA_TEST_BIT != 0)
+                .then(|| (color.alpha_func, glimmer_raster::color_to_unorm8(color.alpha_ref))),
             // §3.10, with the fog coordinate light_pending gives the vertices.
             fog: self.fog_enabled().then(|| {
                 let f = &s.fog;

@@ -140,6 +140,10 @@ pub struct ColorBufferGroup {
     pub blend_equation: [BlendEquation; 2],
     /// glBlendColor, clamped to \[0, 1\] (as Mesa returns it; initially 0).
     pub blend_color: Vec4,
+    /// glAlphaFunc's function (initially ALWAYS) and reference value, clamped to \[0, 1\]
+    /// (the enable is GL_ALPHA_TEST's inert-capability bit, saved with this group too).
+    pub alpha_func: DepthFunc,
+    pub alpha_ref: f32,
     /// The colour write mask drawing and clearing apply: glColorMask's [`Self::write_mask`], or
     /// all false while the draw buffer is GL_NONE (§4.2.1: no colour buffer is written). Set
     /// both through [`Self::set_write_mask`] / [`Self::set_draw_buffer`].
@@ -163,6 +167,8 @@ impl Default for ColorBufferGroup {
             blend_dst_alpha: BlendFactor::Zero,
             blend_equation: [BlendEquation::Add; 2],
             blend_color: Vec4::ZERO,
+            alpha_func: DepthFunc::Always,
+            alpha_ref: 0.0,
             color_mask: [true; 4],
             write_mask: [true; 4],
             draw_buffer: glimmer_state::gl::FRONT,

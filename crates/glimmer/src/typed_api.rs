@@ -295,6 +295,11 @@ impl Context {
     pub fn blend_equation_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation) {
         self.gl_blend_equation_separate(rgb.to_gl(), alpha.to_gl());
     }
+    /// glAlphaFunc: fragments pass the alpha test (enabled with `enable(Capability::ALPHA_TEST)`)
+    /// where `alpha func reference` holds, compared in 8 bits.
+    pub fn alpha_func(&mut self, func: DepthFunc, reference: f32) {
+        self.gl_alpha_func(func.to_gl(), reference);
+    }
     /// glBlendColor: the constant colour of the CONSTANT_* factors.
     pub fn blend_color(&mut self, color: Vec4) {
         self.gl_blend_color(color.x, color.y, color.z, color.w);

@@ -305,6 +305,12 @@ pub extern "C" fn glDepthMask(flag: GLboolean) {
 pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
     with_gl(|gl| gl.gl_blend_func(sfactor, dfactor));
 }
+/// glAlphaFunc (§4.1.4).
+#[unsafe(no_mangle)]
+pub extern "C" fn glAlphaFunc(func: GLenum, reference: GLclampf) {
+    with_gl(|gl| gl.gl_alpha_func(func, reference));
+}
+
 // --- Fog (§3.10). glFogf / glFogi pass their value then zeros, as Mesa does. ---
 
 #[unsafe(no_mangle)]

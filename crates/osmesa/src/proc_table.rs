@@ -78,7 +78,7 @@ proc_table! {
     glPushMatrix, glPopMatrix, glTranslatef, glTranslated, glRotatef, glRotated, glScalef, glScaled,
     glFrustum, glOrtho, glViewport, glScissor, glClipPlane, glGetClipPlane, glDepthRange, glClear, glClearColor, glClearDepth, glClearIndex,
     glDepthFunc, glDepthMask, glBlendFunc, glBlendFuncSeparate, glBlendFuncSeparateEXT, glBlendEquation, glBlendEquationEXT,
-    glBlendEquationSeparate, glBlendEquationSeparateEXT, glBlendColor, glBlendColorEXT, glFogf, glFogi, glFogfv, glFogiv, glColorMask, glDrawBuffer, glReadBuffer, glPushAttrib, glPopAttrib, glBegin, glEnd,
+    glBlendEquationSeparate, glBlendEquationSeparateEXT, glBlendColor, glBlendColorEXT, glFogf, glFogi, glFogfv, glFogiv, glAlphaFunc, glColorMask, glDrawBuffer, glReadBuffer, glPushAttrib, glPopAttrib, glBegin, glEnd,
     glFinish, glFlush,
     // gl_tex_coords.rs
     glTexCoord1s, glTexCoord1sv, glTexCoord1i, glTexCoord1iv, glTexCoord1f, glTexCoord1fv,

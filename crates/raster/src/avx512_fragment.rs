@@ -50,7 +50,7 @@ impl<'s> WideShader<'s> {
     /// The fragment stage of `s`, or None for what it does not handle.
     #[inline]
     pub(crate) fn new(s: &'s PrimShader<'s>) -> Option<WideShader<'s>> {
-        if s.state.blend.is_some() || s.state.fog.is_some() {
+        if !s.state.vector || s.state.blend.is_some() {
             return None;
         }
         let color = match s.color {

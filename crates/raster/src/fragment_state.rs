@@ -28,6 +28,10 @@ pub struct FragmentState {
     /// scaled to window depth (see [`polygon_offset_units`]), for filled triangles; None
     /// when disabled.
     pub polygon_offset: Option<[f32; 2]>,
+    /// GL_ALPHA_TEST (§4.1.4): glAlphaFunc's function and its reference value in unorm8, as
+    /// llvmpipe tests RGBA8 targets (the fragment's alpha and the reference both converted to
+    /// 8 bits, then compared); None while the test is disabled.
+    pub alpha_test: Option<(DepthFunc, u8)>,
     /// GL_FOG (§3.10) with its parameters; None while fog is disabled. The fragments' fog
     /// coordinate is interpolated from the vertices' (`RasterVertex::secondary`'s w).
     pub fog: Option<Fog>,
@@ -158,6 +162,7 @@ impl Default for FragmentState {
             flat: false,
             scissor: None,
             polygon_offset: None,
+            alpha_test: None,
             fog: None,
         }
     }

@@ -639,6 +639,7 @@ mod tests {
                 scissor: (i == 7).then_some(ScissorBox { x: 10, y: 20, width: 100, height: 90 }),
                 polygon_offset: (i == 0 || i == 5).then_some([1.5, 3.0e-6]),
                 fog: (i == 6).then(|| crate::Fog::new(glimmer_state::FogMode::Exp2, 0.004, 0.0, 1.0, [0.3, 0.5, 0.7])),
+                alpha_test: (i == 2).then_some((DepthFunc::Gequal, 100)),
             })
             .collect();
         let draw = |pairing: bool, defer: bool| {

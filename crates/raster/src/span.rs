@@ -54,7 +54,8 @@ pub(crate) struct StateShader {
     depth: Option<(DepthFunc, bool)>,
     pub blend: Option<Blend>,
     pub fog: Option<Fog>,
-    /// Whether the vector kernels draw primitives of this state (no fog, and no blend but
+    pub alpha_test: Option<(DepthFunc, u8)>,
+    /// Whether the vector kernels draw primitives of this state (no fog, no alpha test, and no blend but
     /// glBlendFunc's under FUNC_ADD without the constant colour), decided once per state.
     pub vector: bool,
     /// The blend factors of the AVX2 kernel, when `vector` and blending.
@@ -88,7 +89,8 @@ impl StateShader {
             depth,
             blend: st.blend,
             fog: st.fog,
-            vector: st.fog.is_none() && func.is_none_or(|f| f.is_some()),
+            alpha_test: st.alpha_test,
+            vector: st.fog.is_none() && st.alpha_test.is_none() && func.is_none_or(|f| f.is_some()),
             #[cfg(target_arch = "x86_64")]
             lane_blend,
             mask,
@@ -811,6 +813,20 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
     for i in 0..L {
         xs[i] = x0 + i as f32;
     }
+    // §4.1.4: the alpha test comes before the depth test, so its fragments' colours first.
+    let mut tested = None;
+    if let Some((func, reference)) = s.state.alpha_test {
+        let src = fragment_colors::<A, L>(s, &xs, fy);
+        let mut alpha = [0u32; L];
+        for i in 0..L {
+            alpha[i] = src[i] >> 24;
+        }
+        compare(&mut live, &alpha, &[reference as u32; L], func);
+        if live.iter().fold(0, |a, &m| a | m) == 0 {
+            return;
+        }
+        tested = Some(src);
+    }
     if let Some((func, write)) = s.depth {
         // All L lanes are read and written back when the band has them (lanes past the span
         // keep their values: the band belongs to this thread alone), so that the loads and
@@ -832,16 +848,7 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
             24 => (0..L).for_each(|i| z[i] = depth_to_unorm(zf[i], 24)),
             bits => (0..L).for_each(|i| z[i] = depth_to_unorm(zf[i], bits)),
         }
-        match func {
-            DepthFunc::Never => live = [0; L],
-            DepthFunc::Less => depth_pass(&mut live, &z, &old, |a, b| a < b),
-            DepthFunc::Equal => depth_pass(&mut live, &z, &old, |a, b| a == b),
-            DepthFunc::Lequal => depth_pass(&mut live, &z, &old, |a, b| a <= b),
-            DepthFunc::Greater => depth_pass(&mut live, &z, &old, |a, b| a > b),
-            DepthFunc::Notequal => depth_pass(&mut live, &z, &old, |a, b| a != b),
-            DepthFunc::Gequal => depth_pass(&mut live, &z, &old, |a, b| a >= b),
-            DepthFunc::Always => {}
-        }
+        compare(&mut live, &z, &old, func);
         if write {
             let mut new = [0u32; L];
             for i in 0..L {
@@ -853,38 +860,10 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
             return;
         }
     }
-    // Fragment colours, packed RGBA8.
-    let mut src = [0u32; L];
-    match s.color {
-        SpanColor::Constant(c) => src = [c; L],
-        SpanColor::Perspective(sum) => {
-            let w = plane::<A, L, 6>(s.ip, W, &xs, fy);
-            let mut oow = [0.0f32; L];
-            for i in 0..L {
-                oow[i] = 1.0 / w[i];
-            }
-            // §3.10: the fog factor of each fragment's perspective-correct fog coordinate.
-            let fog = match (&s.state.fog, sum) {
-                (Some(fog), Sum::Planes(sp)) => {
-                    let c = plane::<A, L, 4>(sp, 3, &xs, fy);
-                    let mut f = [0.0f32; L];
-                    for i in 0..L {
-                        f[i] = fog.factor(c[i] * oow[i]);
-                    }
-                    Some((fog, f))
-                }
-                _ => None,
-            };
-            let fog = fog.as_ref().map(|(fog, f)| (*fog, f));
-            let r = shade_channel::<A, L>(s.ip, 0, &xs, fy, &oow, sum, fog);
-            let g = shade_channel::<A, L>(s.ip, 1, &xs, fy, &oow, sum, fog);
-            let b = shade_channel::<A, L>(s.ip, 2, &xs, fy, &oow, sum, fog);
-            let a = shade_channel::<A, L>(s.ip, 3, &xs, fy, &oow, Sum::None, None);
-            for i in 0..L {
-                src[i] = r[i] | g[i] << 8 | b[i] << 16 | a[i] << 24;
-            }
-        }
-    }
+    let mut src = match tested {
+        Some(src) => src,
+        None => fragment_colors::<A, L>(s, &xs, fy),
+    };
     let end = (start + L).min(t.color.len());
     let dst = &mut t.color[start..end];
     let old = load_pixels(dst);
@@ -897,6 +876,60 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
         out[i] = (src[i] & m) | (old[i] & !m);
     }
     store_pixels(dst, &out);
+}
+
+/// `live` kept where `value func reference` holds, lane by lane (the depth and alpha tests).
+#[inline(always)]
+fn compare<const L: usize>(live: &mut [u32; L], value: &[u32; L], reference: &[u32; L], func: DepthFunc) {
+    // One loop per function: no dispatch inside the pixel loop.
+    match func {
+        DepthFunc::Never => *live = [0; L],
+        DepthFunc::Less => depth_pass(live, value, reference, |a, b| a < b),
+        DepthFunc::Equal => depth_pass(live, value, reference, |a, b| a == b),
+        DepthFunc::Lequal => depth_pass(live, value, reference, |a, b| a <= b),
+        DepthFunc::Greater => depth_pass(live, value, reference, |a, b| a > b),
+        DepthFunc::Notequal => depth_pass(live, value, reference, |a, b| a != b),
+        DepthFunc::Gequal => depth_pass(live, value, reference, |a, b| a >= b),
+        DepthFunc::Always => {}
+    }
+}
+
+/// The fragments' colours, packed RGBA8: the constant one, or the perspective-correct planes
+/// with the colour sum and fog.
+#[inline(always)]
+fn fragment_colors<A: MulAdd, const L: usize>(s: &PrimShader, xs: &[f32; L], fy: f32) -> [u32; L] {
+    let mut src = [0u32; L];
+    match s.color {
+        SpanColor::Constant(c) => src = [c; L],
+        SpanColor::Perspective(sum) => {
+            let w = plane::<A, L, 6>(s.ip, W, xs, fy);
+            let mut oow = [0.0f32; L];
+            for i in 0..L {
+                oow[i] = 1.0 / w[i];
+            }
+            // §3.10: the fog factor of each fragment's perspective-correct fog coordinate.
+            let fog = match (&s.state.fog, sum) {
+                (Some(fog), Sum::Planes(sp)) => {
+                    let c = plane::<A, L, 4>(sp, 3, xs, fy);
+                    let mut f = [0.0f32; L];
+                    for i in 0..L {
+                        f[i] = fog.factor(c[i] * oow[i]);
+                    }
+                    Some((fog, f))
+                }
+                _ => None,
+            };
+            let fog = fog.as_ref().map(|(fog, f)| (*fog, f));
+            let r = shade_channel::<A, L>(s.ip, 0, xs, fy, &oow, sum, fog);
+            let g = shade_channel::<A, L>(s.ip, 1, xs, fy, &oow, sum, fog);
+            let b = shade_channel::<A, L>(s.ip, 2, xs, fy, &oow, sum, fog);
+            let a = shade_channel::<A, L>(s.ip, 3, xs, fy, &oow, Sum::None, None);
+            for i in 0..L {
+                src[i] = r[i] | g[i] << 8 | b[i] << 16 | a[i] << 24;
+            }
+        }
+    }
+    src
 }
 
 /// Colour channel `ch` (0..4) of the span as unorm8 in 32-bit lanes: the perspective-correct
@@ -1278,6 +1311,9 @@ mod tests {
         states.push(FragmentState { fog: fog(FogMode::Linear), ..depth(DepthFunc::Lequal, true) });
         states.push(FragmentState { fog: fog(FogMode::Exp), color_sum: true, ..depth(DepthFunc::Less, true) });
         states.push(FragmentState { fog: fog(FogMode::Exp2), flat: true, ..Default::default() });
+        // The alpha test (portable kernel only), before the depth test.
+        states.push(FragmentState { alpha_test: Some((DepthFunc::Greater, 128)), ..depth(DepthFunc::Less, true) });
+        states.push(FragmentState { alpha_test: Some((DepthFunc::Lequal, 77)), flat: true, ..depth(DepthFunc::Lequal, true) });
         states
     }
 
