@@ -185,7 +185,8 @@ fn blocks<const N: usize, const DEPTH: u8, const PAIR: bool>(t: &mut BandTarget,
         let i_row = t.index(r.x0, y);
         // Offsets of the block's rows from row y's (the next rasterizer row is the previous
         // stored one).
-        let back = [0, 1, 2, 3].map(|k| if k < rows { k * width } else { 0 });
+        let back_of = |k: usize| if k < rows { k * width } else { 0 };
+        let back = [back_of(0), back_of(1), back_of(2), back_of(3)];
         let ys = _mm512_add_ps(_mm512_set1_ps(y as f32), rowf);
         let mut d = d_row;
         for q in 0..quads {
@@ -209,13 +210,20 @@ fn blocks<const N: usize, const DEPTH: u8, const PAIR: bool>(t: &mut BandTarget,
             let i = i_row + 4 * q as usize;
             let xs = _mm512_add_ps(_mm512_set1_ps(x as f32), colf);
             // Row k of the block at i − back[k] of either slice.
-            let rows_of = |base: *mut i32| back.map(|b| base.wrapping_add(i - b));
+            // (Arrays written out, not `map`ped: LLVM has left such closures out of line, calls
+            // in every block.)
+            let rows_of = |base: *mut i32| {
+                [base.wrapping_add(i - back[0]), base.wrapping_add(i - back[1]), base.wrapping_add(i - back[2]), base.wrapping_add(i - back[3])]
+            };
             // SAFETY: rows y..y + rows of the box are in the band, row k at i − k·width (the
             // others repeat row y), and the block ends within the framebuffer's width
             // (`draw_blocks` checked): 16 bytes from each row's pointer are inside the depth
             // and colour slices; only the lanes of a store's mask are written.
             unsafe {
-                let load = |base: *mut i32, _| load_rows(rows_of(base).map(|p| p.cast_const()));
+                let load = |base: *mut i32, _| {
+                    let [r0, r1, r2, r3] = rows_of(base);
+                    load_rows([r0.cast_const(), r1.cast_const(), r2.cast_const(), r3.cast_const()])
+                };
                 let store = |base: *mut i32, v, k| store_rows(rows_of(base), v, k);
                 if !PAIR {
                     shade_lanes(t, w[0], &OnePrimitive(w[0].s.ip), depth, xs, ys, live, load, store);
