@@ -88,7 +88,11 @@ pub extern "C" fn glGetError() -> GLenum {
 static VENDOR: &[u8] = b"glimmer\0";
 static RENDERER: &[u8] = b"glimmer (CPU)\0";
 static VERSION: &[u8] = concat!("1.3 glimmer ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
-static EXTENSIONS: &[u8] = b"\0";
+/// The extensions whose whole functionality glimmer implements (their entry points are
+/// exported under both names; `tests/api.rs` checks each of them resolves).
+static EXTENSIONS: &[u8] = b"GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate \
+GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays \
+GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color\0";
 
 /// Static NUL-terminated strings; NULL (and INVALID_ENUM) for another name, or between
 /// Begin and End (INVALID_OPERATION), as in Mesa.

@@ -537,6 +537,35 @@ fn two_threads_render_independently() {
     assert_eq!(t2.join().unwrap(), [0, 0, 255, 255].repeat(64));
 }
 
+/// Each extension GL_EXTENSIONS names has its entry points (a program that checks the string
+/// before calling them must find them).
+#[test]
+fn advertised_extensions_have_their_entry_points() {
+    let (ctx, _buf) = make(OSMESA_RGBA, 16, 2, 2, 4, 0);
+    let s = unsafe { CStr::from_ptr(glGetString(gl::EXTENSIONS) as *const _) }.to_str().unwrap().to_owned();
+    destroy(ctx);
+    let look = |n: &str| unsafe { OSMesaGetProcAddress(std::ffi::CString::new(n).unwrap().as_ptr()) };
+    let names = s.split_whitespace().collect::<Vec<_>>();
+    assert!(names.contains(&"GL_EXT_blend_minmax") && names.contains(&"GL_EXT_secondary_color"), "{s}");
+    for ext in names {
+        let entry_points: &[&str] = match ext {
+            "GL_EXT_blend_color" => &["glBlendColorEXT"],
+            "GL_EXT_blend_equation_separate" => &["glBlendEquationSeparateEXT"],
+            "GL_EXT_blend_func_separate" => &["glBlendFuncSeparateEXT"],
+            "GL_EXT_blend_minmax" | "GL_EXT_blend_subtract" => &["glBlendEquationEXT"],
+            "GL_EXT_draw_range_elements" => &["glDrawRangeElementsEXT"],
+            "GL_EXT_multi_draw_arrays" => &["glMultiDrawArraysEXT", "glMultiDrawElementsEXT"],
+            "GL_EXT_secondary_color" => &["glSecondaryColor3fEXT", "glSecondaryColor3ubvEXT", "glSecondaryColorPointerEXT"],
+            // Enums only.
+            "GL_EXT_rescale_normal" | "GL_EXT_separate_specular_color" => &[],
+            other => panic!("{other}: no entry points listed for it in this test"),
+        };
+        for name in entry_points {
+            assert!(look(name).is_some(), "{ext}: {name}");
+        }
+    }
+}
+
 #[test]
 fn proc_address_finds_every_export_and_nothing_else() {
     let look = |n: &str| unsafe { OSMesaGetProcAddress(std::ffi::CString::new(n).unwrap().as_ptr()) };
