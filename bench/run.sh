@@ -67,6 +67,7 @@ SCENES=(
     "two_sided paths two_sided"
     "blended paths blended"
     "strips paths strips"
+    "fogged paths fogged"
 )
 
 # ---- build once ----

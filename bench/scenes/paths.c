@@ -8,6 +8,8 @@
  *                GL_ONE_MINUS_SRC_ALPHA) with the depth test on
  *   strips       a 200 x 100 height field as 100 immediate-mode GL_TRIANGLE_STRIPs of 402 vertices
  *                (glNormal3fv / glVertex3fv; 40,000 triangles)
+ *   fogged       the spheres filled in GL_EXP2 fog (density 0.09, grey), the Red Book fog.c's kind
+ *                (added in session 19)
  * Two lights (directional, and positional with attenuation and specular), depth test, smooth
  * shading unless the mode says otherwise. */
 #include "bench.h"
@@ -16,9 +18,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum mode { WIREFRAME, FLAT, TWO_SIDED, BLENDED, STRIPS };
+enum mode { WIREFRAME, FLAT, TWO_SIDED, BLENDED, STRIPS, FOGGED };
 
-static const char *const names[] = {"wireframe", "flat", "two_sided", "blended", "strips"};
+static const char *const names[] = {"wireframe", "flat", "two_sided", "blended", "strips", "fogged"};
 static enum mode mode;
 static GLUquadric *quad;
 
@@ -84,6 +86,14 @@ void scene_init(const char *m)
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         break;
     case STRIPS: make_field(); break;
+    case FOGGED: {
+        GLfloat grey[] = {0.5f, 0.5f, 0.55f, 1};
+        glEnable(GL_FOG);
+        glFogi(GL_FOG_MODE, GL_EXP2);
+        glFogf(GL_FOG_DENSITY, 0.09f);
+        glFogfv(GL_FOG_COLOR, grey);
+        break;
+    }
     }
 }
 

@@ -538,7 +538,9 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[P
         };
     }
     let _ = kernels;
-    walk_rows(t, r, planes, |t, start, xa, n, y| {
+    // (A loop, not `walk_rows` with a closure: see `RowSpans`.)
+    let mut spans = RowSpans::new(r, planes);
+    while let Some((start, xa, n, y)) = spans.next(t) {
         let mut done = 0;
         while done < n {
             let len = (n - done).min(LANES);
@@ -552,7 +554,7 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[P
             }
             done += len;
         }
-    });
+    }
 }
 
 /// [`draw_rows`] with the AVX2 fragment stage in rows of 8 (the portable stage for the last
@@ -610,35 +612,64 @@ fn walk_rows<const N: usize>(
     planes: &[Plane; N],
     mut span: impl FnMut(&mut BandTarget, usize, i32, usize, i32),
 ) {
-    let mut walks = [EdgeWalk::default(); N];
-    for i in 0..N {
-        walks[i] = EdgeWalk::new(&planes[i], r.y0, r.y1 - r.y0 + 1);
-    }
-    for y in r.y0..=r.y1 {
-        // Span of x where every edge function is positive.
-        let (mut xa, mut xb) = (r.x0 as i64, r.x1 as i64);
-        for w in walks.iter_mut() {
-            match w.kind {
-                EdgeKind::Right => xb = xb.min(w.q),
-                EdgeKind::Left => xa = xa.max(w.q + 1),
-                EdgeKind::Horizontal if w.q < 0 => xb = xa - 1,
-                EdgeKind::Horizontal => {}
-            }
-            w.next_row();
-        }
-        if xa > xb {
-            continue;
-        }
-        let (xa, xb) = (xa as i32, xb as i32);
-        let start = t.index(xa, y);
-        let n = (xb - xa + 1) as usize;
-        if t.width >= PREFETCH_FROM_WIDTH
-            && let Some(next) = start.checked_sub(t.width)
-        {
-            // The next row (rasterizer y + 1) is the stored row below.
-            prefetch_span(t, next, n);
-        }
+    let mut spans = RowSpans::new(r, planes);
+    while let Some((start, xa, n, y)) = spans.next(t) {
         span(t, start, xa, n, y);
+    }
+}
+
+/// The spans [`walk_rows`] visits, row after row, for a loop without a closure: a closure is
+/// compiled on its own, without the target features of the function around it (the portable
+/// kernel's row loop, one, ran as baseline x86-64 code, its fused multiply-adds libm calls).
+struct RowSpans<const N: usize> {
+    walks: [EdgeWalk; N],
+    r: Rect,
+    y: i32,
+}
+
+impl<const N: usize> RowSpans<N> {
+    #[inline(always)]
+    fn new(r: Rect, planes: &[Plane; N]) -> Self {
+        let mut walks = [EdgeWalk::default(); N];
+        for i in 0..N {
+            walks[i] = EdgeWalk::new(&planes[i], r.y0, r.y1 - r.y0 + 1);
+        }
+        RowSpans { walks, r, y: r.y0 }
+    }
+
+    /// The next covered span `(start, xa, n, y)` (its next row's lines asked for in wide
+    /// framebuffers), or None after the last row.
+    #[inline(always)]
+    fn next(&mut self, t: &BandTarget) -> Option<(usize, i32, usize, i32)> {
+        while self.y <= self.r.y1 {
+            let y = self.y;
+            self.y += 1;
+            // Span of x where every edge function is positive.
+            let (mut xa, mut xb) = (self.r.x0 as i64, self.r.x1 as i64);
+            for w in self.walks.iter_mut() {
+                match w.kind {
+                    EdgeKind::Right => xb = xb.min(w.q),
+                    EdgeKind::Left => xa = xa.max(w.q + 1),
+                    EdgeKind::Horizontal if w.q < 0 => xb = xa - 1,
+                    EdgeKind::Horizontal => {}
+                }
+                w.next_row();
+            }
+            if xa > xb {
+                continue;
+            }
+            let (xa, xb) = (xa as i32, xb as i32);
+            let start = t.index(xa, y);
+            let n = (xb - xa + 1) as usize;
+            if t.width >= PREFETCH_FROM_WIDTH
+                && let Some(next) = start.checked_sub(t.width)
+            {
+                // The next row (rasterizer y + 1) is the stored row below.
+                prefetch_span(t, next, n);
+            }
+            return Some((start, xa, n, y));
+        }
+        None
     }
 }
 
