@@ -351,3 +351,14 @@ void conf_report_covered(const char *key, int w, int h)
     free(depth);
     free(color);
 }
+
+void conf_report_rgba_hash(const char *key, int x, int y, int w, int h)
+{
+    GLubyte *px = malloc((size_t)w * h * 4);
+    if (!px) { fprintf(stderr, "out of memory\n"); exit(1); }
+    glReadPixels(x, y, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    unsigned hash = 2166136261u;
+    for (int i = 0; i < w * h * 4; i++) hash = (hash ^ px[i]) * 16777619u;
+    free(px);
+    report(key, "%08x", hash);
+}

@@ -90,6 +90,9 @@ void conf_report_covered(const char *key, int w, int h);
  * "N pixels hXXXXXXXX", an FNV-1a hash of each one's 24-bit depth (its four bytes) and index
  * (glReadPixels GL_DEPTH_COMPONENT / GL_UNSIGNED_INT; exact, not compared within 1e-6). */
 void conf_report_depths(const char *key, int w, int h);
+/* Report "<key> = <hash>": an FNV-1a hash (%08x) of the RGBA bytes glReadPixels reads of the
+ * w x h rectangle at (x, y). */
+void conf_report_rgba_hash(const char *key, int x, int y, int w, int h);
 
 /* Drain errors and report them if any are pending (sanity: programs should be error-free). */
 void conf_check_errors(const char *where);

@@ -54,13 +54,9 @@ static void source(void)
 
 static void report_tile_hash(int t)
 {
-    static GLubyte px[TILE * TILE * 4];
-    glReadPixels((t % 8) * TILE, H - (t / 8 + 1) * TILE, TILE, TILE, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    unsigned h = 2166136261u;
-    for (int i = 0; i < TILE * TILE * 4; i++) h = (h ^ px[i]) * 16777619u;
     char key[32];
     snprintf(key, sizeof key, "tile %d", t);
-    report(key, "%08x", h);
+    conf_report_rgba_hash(key, (t % 8) * TILE, H - (t / 8 + 1) * TILE, TILE, TILE);
 }
 
 static void report_enum(const char *key, GLenum pname)

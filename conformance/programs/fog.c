@@ -46,14 +46,9 @@ static void next_tile(void)
 
 static void report_tile(void)
 {
-    static GLubyte px[TILE * TILE * 4];
-    int c = tile_index % 8, r = tile_index / 8;
-    glReadPixels(c * TILE, H - (r + 1) * TILE, TILE, TILE, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    unsigned h = 2166136261u;
-    for (int i = 0; i < TILE * TILE * 4; i++) h = (h ^ px[i]) * 16777619u;
     char key[32];
     snprintf(key, sizeof key, "tile %d", tile_index);
-    report(key, "%08x", h);
+    conf_report_rgba_hash(key, (tile_index % 8) * TILE, H - (tile_index / 8 + 1) * TILE, TILE, TILE);
     tile_index++;
 }
 

@@ -33,8 +33,8 @@ static void next_tile(void)
     glRotatef(35, 1, 0.3f, 0);
 }
 
-/* Count the tile's pixels equal to `exact`, and those not the clear colour (black). */
-static void report_tile(const char *name)
+/* Count the tile's pixels equal to `want`, and those not the clear colour (black). */
+static void report_tile_against(const char *name, const GLubyte want[3])
 {
     static GLubyte px[TILE * TILE * 4];
     int c = tile_index % 8, r = tile_index / 8;
@@ -43,11 +43,13 @@ static void report_tile(const char *name)
     for (int i = 0; i < TILE * TILE; i++) {
         const GLubyte *p = px + 4 * i;
         if (p[0] || p[1] || p[2]) drawn++;
-        if (p[0] == exact[0] && p[1] == exact[1] && p[2] == exact[2]) hit++;
+        if (p[0] == want[0] && p[1] == want[1] && p[2] == want[2]) hit++;
     }
     report(name, "%d %d", hit, drawn);
     tile_index++;
 }
+
+static void report_tile(const char *name) { report_tile_against(name, exact); }
 
 static void quad_vertices(void)
 {
@@ -120,18 +122,8 @@ int main(int argc, char **argv)
     glColor3f(1.5f, 0.9f, 0.1f);
     glBegin(GL_QUADS); quad_vertices(); glEnd();
     {
-        /* counted against (255, 230, 26) */
-        static GLubyte px[TILE * TILE * 4];
-        int c = tile_index % 8, r = tile_index / 8;
-        glReadPixels(c * TILE, H - (r + 1) * TILE, TILE, TILE, GL_RGBA, GL_UNSIGNED_BYTE, px);
-        int hit = 0, drawn = 0;
-        for (int i = 0; i < TILE * TILE; i++) {
-            const GLubyte *p = px + 4 * i;
-            if (p[0] || p[1] || p[2]) drawn++;
-            if (p[0] == 255 && p[1] == 230 && p[2] == 26) hit++;
-        }
-        report("out_of_range", "%d %d", hit, drawn);
-        tile_index++;
+        static const GLubyte clamped[3] = {255, 230, 26};
+        report_tile_against("out_of_range", clamped);
     }
 
     /* 9. Vertex arrays without a colour array: glDrawArrays, glDrawElements, glArrayElement. */
