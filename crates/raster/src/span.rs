@@ -15,8 +15,6 @@ use crate::fragment_state::{Blend, Fog};
 use crate::interp::{COLOR, HardFma, Interp, MulAdd, Planes, SecondaryPlanes, SoftFma, W, Z};
 use crate::prim::{ClearOp, Op, PairRole, Prim, PrimColor, Shape, SumTerm};
 use glimmer_state::{BlendFactor, DepthFunc};
-use multiversion::multiversion;
-use multiversion::target::target_cfg_f;
 
 /// The pixels of one band of rows (a row of tiles), in rasterizer row order.
 pub(crate) struct BandTarget<'a> {
@@ -104,13 +102,36 @@ impl StateShader {
 /// Mesa llvmpipe evaluates attribute planes with fused multiply-adds; the FMA instruction
 /// gives them directly, and the baseline build computes them exactly in f64 (see
 /// [`SoftFma`]), so both versions draw the same image.
-#[multiversion(targets("x86_64+avx2+fma"))]
 pub(crate) fn run_tile(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader]) {
-    if target_cfg_f!(target_feature = "fma") {
-        run_tile_with::<HardFma>(t, rect, list, ops, shaders, Kernels::fastest())
-    } else {
-        run_tile_with::<SoftFma>(t, rect, list, ops, shaders, Kernels::Portable)
+    let kernels = Kernels::fastest();
+    #[cfg(target_arch = "x86_64")]
+    if let Some(token) = kernels.avx2() {
+        return run_tile_fma(t, rect, list, ops, shaders, kernels, token);
     }
+    run_tile_portable(t, rect, list, ops, shaders, kernels)
+}
+
+/// [`run_tile`] with the FMA arithmetic ([`HardFma`]), compiled for x86-64 with AVX2 and FMA
+/// (the `Avx2Token` proves the CPU has them): the root of one copy of the kernels.
+#[cfg(target_arch = "x86_64")]
+#[inline(never)]
+fn run_tile_fma(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], kernels: Kernels, _: Avx2Token) {
+    #[target_feature(enable = "avx2,fma")]
+    fn run(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], kernels: Kernels) {
+        run_tile_with::<HardFma>(t, rect, list, ops, shaders, kernels)
+    }
+    // SAFETY: an Avx2Token exists only where the CPU has AVX2 and FMA.
+    unsafe { run(t, rect, list, ops, shaders, kernels) }
+}
+
+/// [`run_tile`] with the baseline target's arithmetic ([`SoftFma`]): the root of the other
+/// copy of the kernels (the tests draw through both roots, so that the test build compiles
+/// the kernels no more often than the library).
+#[inline(never)]
+fn run_tile_portable(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], kernels: Kernels) {
+    #[cfg(target_arch = "x86_64")]
+    debug_assert!(kernels.avx2().is_none(), "the vector kernels are drawn from the FMA root");
+    run_tile_with::<SoftFma>(t, rect, list, ops, shaders, kernels)
 }
 
 /// Which kernels draw: the portable ones (with or without the small-box path), or the AVX2
@@ -215,7 +236,7 @@ pub(crate) fn avx2_fma_detected() -> bool {
 
 /// `kernels`: which kernels draw.
 #[inline(always)]
-fn run_tile_with<A: MulAdd>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], kernels: Kernels) {
+fn run_tile_with<A: SpanArith>(t: &mut BandTarget, rect: Rect, list: &[u32], ops: &[Op], shaders: &[StateShader], kernels: Kernels) {
     for &i in list {
         let i = i as usize;
         match &ops[i] {
@@ -339,7 +360,7 @@ fn prim_shader<'p>(t: &BandTarget, prim: &'p Prim, sh: &'p StateShader, secondar
 /// [`crate::Scene`]'s pairing) within `r` (the tile `tile` ∩ that box ∩ the state's clip):
 /// together by the AVX-512 pair kernel where it applies, else one after the other.
 #[inline(always)]
-fn draw_pair<A: MulAdd>(t: &mut BandTarget, tile: Rect, r: Rect, pair: [&Prim; 2], sh: &StateShader, kernels: Kernels) {
+fn draw_pair<A: SpanArith>(t: &mut BandTarget, tile: Rect, r: Rect, pair: [&Prim; 2], sh: &StateShader, kernels: Kernels) {
     #[cfg(target_arch = "x86_64")]
     if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
         // SAFETY: both tokens exist only where the CPU has AVX2, FMA and AVX-512 F, VL, DQ
@@ -361,7 +382,7 @@ fn draw_pair<A: MulAdd>(t: &mut BandTarget, tile: Rect, r: Rect, pair: [&Prim; 2
 
 /// Rasterize `prim` within `r` (the tile ∩ its box ∩ the state's clip rectangle).
 #[inline(always)]
-fn draw_prim<A: MulAdd>(
+fn draw_prim<A: SpanArith>(
     t: &mut BandTarget,
     r: Rect,
     prim: &Prim,
@@ -413,7 +434,7 @@ fn draw_blocks<const N: usize>(t: &mut BandTarget, r: Rect, edges: crate::small_
 /// [`draw_small`], larger ones by [`draw_rows`]; both cover exactly the pixels where every
 /// edge function is positive.
 #[inline(always)]
-fn draw_edges<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, kernels: Kernels) {
+fn draw_edges<A: SpanArith, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, kernels: Kernels) {
     let width = r.x1 - r.x0 + 1;
     // Columns from the aligned quad holding r.x0.
     let quads = ((r.x0 & 3) + width + 3) >> 2;
@@ -459,7 +480,7 @@ fn small_fits_i32<const N: usize>(planes: &[Plane; N], r: Rect, lanes: i32) -> b
 /// pixel loads of neighbouring small primitives from straddling each other's stores (a
 /// partly overlapping load waits for the store to complete).
 #[inline(always)]
-fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
+fn draw_small<A: SpanArith, const N: usize, const Q: usize, const L: usize>(
     t: &mut BandTarget,
     r: Rect,
     planes: &[Plane; N],
@@ -509,7 +530,7 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
                     live[i] = if quad >> i & 1 != 0 { u32::MAX } else { 0 };
                 }
                 let x = xq + 4 * q as i32;
-                shade_span::<A, 4>(t, shader, start + 4 * q, live, x as f32, y as f32);
+                A::shade_span::<4>(t, shader, start + 4 * q, live, x as f32, y as f32);
             }
         }
     }
@@ -518,7 +539,7 @@ fn draw_small<A: MulAdd, const N: usize, const Q: usize, const L: usize>(
 /// The rows of `r` covered by the `N` edges `planes`, as spans; with an [`Avx2Token`],
 /// shaded by the AVX2 fragment stage when it handles the primitive.
 #[inline(always)]
-fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, kernels: Kernels) {
+fn draw_rows<A: SpanArith, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[Plane; N], shader: &PrimShader, kernels: Kernels) {
     #[cfg(target_arch = "x86_64")]
     if let Kernels::Avx512(Avx2Token(()), Avx512Token(())) = kernels
         && let Some(wide) = crate::avx512_fragment::WideShader::new(shader)
@@ -548,9 +569,9 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[P
             // Short spans (small triangles, triangle tips) in fewer lanes: one vector register
             // of f32 (4 baseline, 8 with AVX2) or two.
             match len {
-                0..=4 => shade_span::<A, 4>(t, shader, start, first_lanes(len), x0, fy),
-                5..=8 => shade_span::<A, 8>(t, shader, start, first_lanes(len), x0, fy),
-                _ => shade_span::<A, LANES>(t, shader, start, first_lanes(len), x0, fy),
+                0..=4 => A::shade_span::<4>(t, shader, start, first_lanes(len), x0, fy),
+                5..=8 => A::shade_span::<8>(t, shader, start, first_lanes(len), x0, fy),
+                _ => A::shade_span::<LANES>(t, shader, start, first_lanes(len), x0, fy),
             }
             done += len;
         }
@@ -561,7 +582,7 @@ fn draw_rows<A: MulAdd, const N: usize>(t: &mut BandTarget, r: Rect, planes: &[P
 /// pixels of a band), compiled per fragment-stage variant.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn rows_avx2<A: MulAdd, const N: usize, const BLEND: bool, const SECONDARY: bool>(
+fn rows_avx2<A: SpanArith, const N: usize, const BLEND: bool, const SECONDARY: bool>(
     t: &mut BandTarget,
     r: Rect,
     planes: &[Plane; N],
@@ -578,7 +599,7 @@ fn rows_avx2<A: MulAdd, const N: usize, const BLEND: bool, const SECONDARY: bool
                 // the CPU has AVX2 and FMA.
                 unsafe { crate::avx2_fragment::shade_row8::<BLEND, SECONDARY>(t, lanes, i, x, y, (1u32 << len) - 1) };
             } else {
-                shade_span::<A, 8>(t, shader, i, first_lanes(len), x as f32, y as f32);
+                A::shade_span::<8>(t, shader, i, first_lanes(len), x as f32, y as f32);
             }
             done += len;
         }
@@ -835,6 +856,45 @@ fn plane<A: MulAdd, const L: usize, const N: usize>(ip: &Planes<N>, k: usize, xs
         v[i] = ip.at::<A>(k, xs[i], fy);
     }
     v
+}
+
+/// The span shader of one arithmetic ([`HardFma`] or [`SoftFma`]), compiled once per lane
+/// count and called, not inlined, from every coverage path: inlined, its stages (colours,
+/// fog, the alpha test, the depth test, every blend) were copied into each of some 30
+/// coverage variants per arithmetic, and the test build of this crate took 15 minutes. A
+/// call per span of up to 16 pixels costs nothing measurable.
+pub(crate) trait SpanArith: MulAdd + Sized {
+    fn shade_span<const L: usize>(t: &mut BandTarget, s: &PrimShader, start: usize, live: [u32; L], x0: f32, fy: f32);
+}
+
+impl SpanArith for HardFma {
+    #[inline(always)]
+    fn shade_span<const L: usize>(t: &mut BandTarget, s: &PrimShader, start: usize, live: [u32; L], x0: f32, fy: f32) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[inline(never)]
+            #[target_feature(enable = "avx2,fma")]
+            fn shade_fma<const L: usize>(t: &mut BandTarget, s: &PrimShader, start: usize, live: [u32; L], x0: f32, fy: f32) {
+                shade_span::<HardFma, L>(t, s, start, live, x0, fy)
+            }
+            // SAFETY: the HardFma kernels run only under `run_tile_fma`, whose Avx2Token
+            // proves that the CPU has AVX2 and FMA.
+            unsafe { shade_fma::<L>(t, s, start, live, x0, fy) }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        shade_span::<HardFma, L>(t, s, start, live, x0, fy)
+    }
+}
+
+impl SpanArith for SoftFma {
+    #[inline(always)]
+    fn shade_span<const L: usize>(t: &mut BandTarget, s: &PrimShader, start: usize, live: [u32; L], x0: f32, fy: f32) {
+        #[inline(never)]
+        fn shade_portable<const L: usize>(t: &mut BandTarget, s: &PrimShader, start: usize, live: [u32; L], x0: f32, fy: f32) {
+            shade_span::<SoftFma, L>(t, s, start, live, x0, fy)
+        }
+        shade_portable::<L>(t, s, start, live, x0, fy)
+    }
 }
 
 /// Shade the `live` ones of the L pixels from `start` (rasterizer x = `x0`, row `fy`).
@@ -1151,14 +1211,24 @@ mod tests {
         }
     }
 
-    /// Draw `ops` into a fresh 64×64 framebuffer (one band) with kernel `A`, as four 32×32
-    /// tiles (so that primitives straddle tile edges); `small`: with [`draw_small`].
-    fn draw<A: MulAdd>(ops: &[Op], states: &[FragmentState], kernels: Kernels) -> Framebuffer {
-        draw_into::<A>(ops, states, kernels, 64, 24)
+    /// The arithmetic a test draws with: the kernels' two roots.
+    #[derive(Clone, Copy, PartialEq, Eq, Debug)]
+    enum Root {
+        /// [`run_tile_fma`] where the CPU has AVX2 and FMA, else [`run_tile_portable`] (whose
+        /// f64 products round as FMA does).
+        Fma,
+        /// [`run_tile_portable`].
+        Portable,
+    }
+
+    /// Draw `ops` into a fresh 64×64 framebuffer (one band) from `root` with `kernels`, as
+    /// four 32×32 tiles (so that primitives straddle tile edges).
+    fn draw(ops: &[Op], states: &[FragmentState], root: Root, kernels: Kernels) -> Framebuffer {
+        draw_into(ops, states, root, kernels, 64, 24)
     }
 
     /// [`draw`] into a `width`×64 framebuffer with `depth_bits` of depth.
-    fn draw_into<A: MulAdd>(ops: &[Op], states: &[FragmentState], kernels: Kernels, width: u32, depth_bits: u32) -> Framebuffer {
+    fn draw_into(ops: &[Op], states: &[FragmentState], root: Root, kernels: Kernels, width: u32, depth_bits: u32) -> Framebuffer {
         let mut fb = Framebuffer::new(width, 64, depth_bits).unwrap();
         let shaders: Vec<StateShader> = states.iter().map(|st| StateShader::new(st, width as i32, 64, depth_bits)).collect();
         let (color, depth) = fb.color_and_depth_mut();
@@ -1166,7 +1236,15 @@ mod tests {
         let list: Vec<u32> = (0..ops.len() as u32).filter(|&i| matches!(ops[i as usize], Op::Prim(_))).collect();
         for (x0, y0) in [(0, 0), (32, 0), (0, 32), (32, 32)] {
             let tile = Rect { x0, y0, x1: (x0 + 31).min(width as i32 - 1), y1: y0 + 31 };
-            run_tile_with::<A>(&mut t, tile, &list, ops, &shaders, kernels);
+            #[cfg(target_arch = "x86_64")]
+            if root == Root::Fma
+                && let Some(token) = Kernels::fastest().avx2()
+            {
+                run_tile_fma(&mut t, tile, &list, ops, &shaders, kernels, token);
+                continue;
+            }
+            let _ = root;
+            run_tile_portable(&mut t, tile, &list, ops, &shaders, kernels);
         }
         fb
     }
@@ -1277,8 +1355,8 @@ mod tests {
             let states = test_states();
             let commands = random_commands(&states, seed, n, |rnd| 0.3 + rnd() * 14.0, 0.5);
             let ops = set_up(&commands, &states);
-            let small = draw::<HardFma>(&ops, &states, Kernels::Portable);
-            let walk = draw::<HardFma>(&ops, &states, Kernels::SpanWalkOnly);
+            let small = draw(&ops, &states, Root::Fma, Kernels::Portable);
+            let walk = draw(&ops, &states, Root::Fma, Kernels::SpanWalkOnly);
             proptest::prop_assert!(small.color().iter().any(|&p| p != [0; 4]));
             proptest::prop_assert!(small == walk, "the small-box path and the span walk differ");
         }
@@ -1369,9 +1447,9 @@ mod tests {
             let size = |rnd: &mut dyn FnMut() -> f32| if rnd() < 0.75 { 0.3 + rnd() * 24.0 } else { 20.0 + rnd() * 60.0 };
             let commands = random_commands(&states, seed, n, size, 0.7);
             let ops = set_up(&commands, &states);
-            let blocks = draw_into::<HardFma>(&ops, &states, avx2, width, depth_bits);
-            let lanes = draw_into::<HardFma>(&ops, &states, Kernels::Portable, width, depth_bits);
-            let walk = draw_into::<HardFma>(&ops, &states, Kernels::SpanWalkOnly, width, depth_bits);
+            let blocks = draw_into(&ops, &states, Root::Fma, avx2, width, depth_bits);
+            let lanes = draw_into(&ops, &states, Root::Fma, Kernels::Portable, width, depth_bits);
+            let walk = draw_into(&ops, &states, Root::Fma, Kernels::SpanWalkOnly, width, depth_bits);
             proptest::prop_assert!(blocks.color().iter().filter(|&&p| p != [0; 4]).count() > 20);
             proptest::prop_assert!(lanes == walk, "the lane-mask path and the span walk differ");
             proptest::prop_assert!(blocks == walk, "the AVX2 kernels and the portable span walk differ");
@@ -1400,9 +1478,9 @@ mod tests {
             let size = |rnd: &mut dyn FnMut() -> f32| if rnd() < 0.7 { 0.3 + rnd() * 16.0 } else { 16.0 + rnd() * 40.0 };
             let commands = random_commands(&states, seed, n, size, 0.7);
             let ops = set_up(&commands, &states);
-            let blocks16 = draw_into::<HardFma>(&ops, &states, avx512, width, depth_bits);
-            let blocks8 = draw_into::<HardFma>(&ops, &states, avx512.without_avx512(), width, depth_bits);
-            let walk = draw_into::<HardFma>(&ops, &states, Kernels::SpanWalkOnly, width, depth_bits);
+            let blocks16 = draw_into(&ops, &states, Root::Fma, avx512, width, depth_bits);
+            let blocks8 = draw_into(&ops, &states, Root::Fma, avx512.without_avx512(), width, depth_bits);
+            let walk = draw_into(&ops, &states, Root::Fma, Kernels::SpanWalkOnly, width, depth_bits);
             proptest::prop_assert!(blocks16.color().iter().filter(|&&p| p != [0; 4]).count() > 20);
             proptest::prop_assert!(blocks16 == walk, "the AVX-512 kernels and the portable span walk differ");
             proptest::prop_assert!(blocks16 == blocks8, "the AVX-512 and AVX2 kernels differ");
@@ -1429,8 +1507,8 @@ mod tests {
         let ops = set_up(&commands, &states);
         assert!(ops.iter().filter(|o| matches!(o, Op::Prim(_))).count() > 500);
         assert!(ops.iter().filter(|o| matches!(o, Op::Secondary(_))).count() > 120);
-        let soft = draw::<SoftFma>(&ops, &states, Kernels::Portable);
-        let hard = draw::<HardFma>(&ops, &states, Kernels::fastest());
+        let soft = draw(&ops, &states, Root::Portable, Kernels::Portable);
+        let hard = draw(&ops, &states, Root::Fma, Kernels::fastest());
         assert!(soft.color().iter().filter(|&&p| p != [0; 4]).count() > 3000);
         assert!(soft == hard, "the portable and FMA kernels differ");
     }
