@@ -9,8 +9,10 @@
 use core::arch::x86_64::*;
 
 use crate::interp::{COLOR, N_ATTRS, Planes, SecondaryPlanes, W, Z};
+use crate::fragment_state::Fog;
 use crate::span::{BandTarget, PrimShader, SpanColor, Sum};
-use glimmer_state::{BlendFactor, DepthFunc};
+use glimmer_state::gallivm::EXP2_POLY;
+use glimmer_state::{BlendFactor, DepthFunc, FogMode};
 
 /// How fragment depths become stored values.
 #[derive(Clone, Copy)]
@@ -48,6 +50,9 @@ pub(crate) struct LaneShader<'s> {
     depth_variant: u8,
     color: LaneColor<'s>,
     blend: Option<(LaneFactor, LaneFactor)>,
+    /// Fog, drawn with the secondary planes (which hold the fog coordinate, see
+    /// [`LaneShader::variant`]).
+    fog: Option<&'s Fog>,
 }
 
 impl<'s> LaneShader<'s> {
@@ -85,7 +90,7 @@ impl<'s> LaneShader<'s> {
         };
         let ip = s.ip;
         let coef = core::array::from_fn(|k| [_mm256_set1_ps(ip.a0[k]), _mm256_set1_ps(ip.dadx[k]), _mm256_set1_ps(ip.dady[k])]);
-        Some(LaneShader { s, coef, depth, depth_variant, color, blend: s.state.lane_blend })
+        Some(LaneShader { s, coef, depth, depth_variant, color, blend: s.state.lane_blend, fog: s.state.fog.as_ref() })
     }
 
     /// Whether the primitive blends, and whether its colour sum has secondary-colour planes:
@@ -243,6 +248,47 @@ fn secondary_terms(sp: &SecondaryPlanes, xs: __m256, ys: __m256, oow: __m256) ->
     [0, 1, 2].map(|ch| _mm256_mul_ps(plane_of(sp, ch, xs, ys), oow))
 }
 
+/// gallivm's 2^t in 8 lanes, operation for operation [`glimmer_state::gallivm::exp2`] with
+/// fused multiply-adds: `minps`/`maxps` return their second operand for NaN, as its selects
+/// do.
+#[target_feature(enable = "avx2,fma")]
+fn exp2(t: __m256) -> __m256 {
+    let t = _mm256_min_ps(t, _mm256_set1_ps(128.0));
+    let t = _mm256_max_ps(t, _mm256_set1_ps(-126.99999_f64 as f32));
+    let whole = _mm256_floor_ps(t);
+    let biased = _mm256_sub_epi32(_mm256_castps_si256(_mm256_add_ps(whole, _mm256_set1_ps(127.0 + 8_388_608.0))), _mm256_set1_epi32(0x4b00_0000));
+    let scale = _mm256_castsi256_ps(_mm256_slli_epi32::<23>(biased));
+    let x = _mm256_sub_ps(t, whole);
+    let x2 = _mm256_mul_ps(x, x);
+    let c = EXP2_POLY.map(|v| _mm256_set1_ps(v));
+    let even = _mm256_fmadd_ps(x2, _mm256_fmadd_ps(x2, c[4], c[2]), c[0]);
+    let odd = _mm256_fmadd_ps(x2, _mm256_fmadd_ps(x2, c[5], c[3]), c[1]);
+    _mm256_mul_ps(scale, _mm256_fmadd_ps(odd, x, even))
+}
+
+/// §3.10: the RGB channels `c` fogged by the factors of the fog coordinates `coord` (the
+/// span shader's `Fog::factor` and `Fog::blend`, operation for operation; drawn only where
+/// the fog's 2^t is fused, see `StateShader::vector`).
+#[target_feature(enable = "avx2,fma")]
+fn fog_stage(fog: &Fog, coord: __m256, c: &mut [__m256; 4]) {
+    let [p0, p1, p2, p3] = fog.params.map(|p| _mm256_set1_ps(p));
+    let negate = |v: __m256| _mm256_xor_ps(v, _mm256_set1_ps(-0.0));
+    let f = match fog.mode {
+        FogMode::Linear => _mm256_add_ps(_mm256_mul_ps(coord, p0), p1),
+        FogMode::Exp => exp2(negate(_mm256_mul_ps(coord, p2))),
+        FogMode::Exp2 => {
+            let t = _mm256_mul_ps(coord, p3);
+            exp2(negate(_mm256_mul_ps(t, t)))
+        }
+    };
+    // max(NaN, 0) is 0, as in the portable clamp.
+    let f = _mm256_min_ps(_mm256_max_ps(f, _mm256_setzero_ps()), _mm256_set1_ps(1.0));
+    let keep = _mm256_sub_ps(_mm256_set1_ps(1.0), f);
+    for (v, &fog_color) in c[..3].iter_mut().zip(&fog.color) {
+        *v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(fog_color), keep), _mm256_mul_ps(*v, f));
+    }
+}
+
 /// The packed colours (RGBA8) of the fragments at the lanes' pixel centres: per channel the
 /// perspective-correct plane value times `oow`, plus the colour-sum term times `oow` (the
 /// span shader's `shade_channel`).
@@ -267,6 +313,9 @@ fn colors<const SECONDARY: bool>(b: &LaneShader, xs: __m256, ys: __m256) -> __m2
                     let terms = secondary_terms(sp, xs, ys, oow);
                     for (v, term) in c[..3].iter_mut().zip(terms) {
                         *v = _mm256_add_ps(*v, term);
+                    }
+                    if let Some(fog) = b.fog {
+                        fog_stage(fog, _mm256_mul_ps(plane_of(sp, 3, xs, ys), oow), &mut c);
                     }
                 }
                 // Not drawn with this variant (see `LaneShader::variant`).

@@ -53,8 +53,10 @@ pub(crate) struct StateShader {
     pub blend: Option<Blend>,
     pub fog: Option<Fog>,
     pub alpha_test: Option<(DepthFunc, u8)>,
-    /// Whether the vector kernels draw primitives of this state (no fog, no alpha test, and no blend but
-    /// glBlendFunc's under FUNC_ADD without the constant colour), decided once per state.
+    /// Whether the vector kernels draw primitives of this state (no alpha test, no blend but
+    /// glBlendFunc's under FUNC_ADD without the constant colour, and fog only with its 2^t
+    /// fused, as it is where they run; the AVX-512 ones decline fog's secondary planes),
+    /// decided once per state.
     pub vector: bool,
     /// The blend factors of the AVX2 kernel, when `vector` and blending.
     #[cfg(target_arch = "x86_64")]
@@ -88,7 +90,7 @@ impl StateShader {
             blend: st.blend,
             fog: st.fog,
             alpha_test: st.alpha_test,
-            vector: st.fog.is_none() && st.alpha_test.is_none() && func.is_none_or(|f| f.is_some()),
+            vector: st.fog.is_none_or(|f| f.fused) && st.alpha_test.is_none() && func.is_none_or(|f| f.is_some()),
             #[cfg(target_arch = "x86_64")]
             lane_blend,
             mask,
@@ -1255,13 +1257,13 @@ mod tests {
     }
 
     /// A random vertex near (cx, cy) within `size` pixels, with a random secondary colour
-    /// (zero with `zero_secondary`).
+    /// (zero with `zero_secondary`) and a random fog coordinate from 0 to 1.5.
     fn random_vertex(rnd: &mut impl FnMut() -> f32, cx: f32, cy: f32, size: f32, zero_secondary: bool) -> RasterVertex {
         let s = if zero_secondary { 0.0 } else { 0.3 };
         RasterVertex {
             position: Vec4::new(cx + (rnd() - 0.5) * size, cy + (rnd() - 0.5) * size, rnd(), 0.2 + rnd()),
             primary: Vec4::new(rnd(), rnd(), rnd(), rnd()),
-            secondary: Vec4::new(rnd() * s, rnd() * s, rnd() * s, 0.0),
+            secondary: Vec4::new(rnd() * s, rnd() * s, rnd() * s, rnd() * 1.5),
         }
     }
 
@@ -1414,12 +1416,18 @@ mod tests {
         states.push(FragmentState { blend: Some(separate), ..depth(DepthFunc::Less, true) });
         let min = Blend { equation_rgb: BlendEquation::Min, equation_alpha: BlendEquation::Subtract, ..constant };
         states.push(FragmentState { blend: Some(min), ..Default::default() });
-        // Fog (portable kernel only), smooth and flat, with and without colour sum.
+        // Fog (the AVX2 kernels' fog stage, the portable one where its 2^t is not fused),
+        // smooth and flat, with and without colour sum, blended; densities and ranges that
+        // take the factors through (0, 1) and past both ends of the clamp over the depths.
         use glimmer_state::FogMode;
-        let fog = |mode| Some(Fog::new(mode, 0.7, 0.1, 0.9, [0.6, 0.7, 0.8]));
-        states.push(FragmentState { fog: fog(FogMode::Linear), ..depth(DepthFunc::Lequal, true) });
-        states.push(FragmentState { fog: fog(FogMode::Exp), color_sum: true, ..depth(DepthFunc::Less, true) });
-        states.push(FragmentState { fog: fog(FogMode::Exp2), flat: true, ..Default::default() });
+        let fog = |mode, density| Some(Fog::new(mode, density, 0.1, 0.9, [0.6, 0.7, 0.8]));
+        states.push(FragmentState { fog: fog(FogMode::Linear, 0.7), ..depth(DepthFunc::Lequal, true) });
+        states.push(FragmentState { fog: fog(FogMode::Exp, 0.7), color_sum: true, ..depth(DepthFunc::Less, true) });
+        states.push(FragmentState { fog: fog(FogMode::Exp2, 2.5), flat: true, ..Default::default() });
+        let blended = Blend::func(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha);
+        states.push(FragmentState { fog: fog(FogMode::Exp2, 0.9), blend: Some(blended), ..depth(DepthFunc::Lequal, true) });
+        let unfused = Fog { fused: false, ..Fog::new(FogMode::Exp, 1.3, 0.1, 0.9, [0.2, 0.9, 0.4]) };
+        states.push(FragmentState { fog: Some(unfused), color_sum: true, ..depth(DepthFunc::Less, true) });
         // The alpha test (portable kernel only), before the depth test.
         states.push(FragmentState { alpha_test: Some((DepthFunc::Greater, 128)), ..depth(DepthFunc::Less, true) });
         states.push(FragmentState { alpha_test: Some((DepthFunc::Lequal, 77)), flat: true, ..depth(DepthFunc::Lequal, true) });
