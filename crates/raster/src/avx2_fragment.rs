@@ -3,8 +3,10 @@
 //!
 //! Every value is computed by the same operations in the same order as the portable span
 //! shader ([`crate::span`]'s `shade_span`), so both draw identical pixels (tested in span.rs
-//! against the portable paths). What it does not handle (32-bit depth) [`LaneShader::new`]
-//! declines, and the caller takes the portable path.
+//! against the portable paths). What it does not handle [`LaneShader::new`] declines, and the
+//! caller takes the portable path: 32-bit depth, the alpha test, blends other than glBlendFunc's
+//! under FUNC_ADD without the constant colour, and fog whose 2^t is not fused (see
+//! `StateShader::vector`).
 
 use core::arch::x86_64::*;
 
