@@ -36,6 +36,8 @@ impl AttribStack {
 fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
     if mask & gl::CURRENT_BIT != 0 {
         state.current = saved.current;
+        // Table 6.6: the raster position belongs to the current group.
+        state.raster_pos = saved.raster_pos;
     }
     if mask & gl::POINT_BIT != 0 {
         state.sizes.point_size = saved.sizes.point_size;

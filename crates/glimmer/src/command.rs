@@ -108,6 +108,12 @@ pub enum Command {
     /// `secondary_colors`: the secondary colour array's values, if it is enabled (GL 1.4).
     DrawArrays { mode: u32, data: Arc<ArrayData>, secondary_colors: Option<Arc<[Vec4]>>, indices: Option<Arc<Vec<u32>>> },
     Rect { x1: f32, y1: f32, x2: f32, y2: f32 },
+    /// glRasterPos: object coordinates.
+    RasterPos(Vec4),
+    /// glWindowPos: window coordinates (x, y, z, w).
+    WindowPos(Vec4),
+    /// glBitmap, its image unpacked when the call was made (in a list: when compiled).
+    Bitmap(Arc<crate::raster_pos::Bitmap>),
     /// An error found while compiling a call into a display list, raised each time the list
     /// is called (Mesa llvmpipe stores draw-call errors this way instead of raising them).
     Error(GlError),

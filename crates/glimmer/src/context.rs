@@ -60,6 +60,8 @@ pub struct Context {
     pub(crate) array_buffers: ArrayBuffers,
     /// The chunk of the scene being rasterized in the background (see `raster_thread`).
     pub(crate) raster_thread: RasterThread,
+    /// glBitmap images not drawn yet (see `bitmap_cache`).
+    pub(crate) bitmap_cache: crate::bitmap_cache::BitmapCache,
     /// Mesa's pending glMaterial/glColor values (see `material_flush`).
     pub(crate) material_flush: MaterialFlush,
     /// The materials are what [`MaterialFlush::settle`] gives for the current flush state
@@ -99,6 +101,7 @@ impl Context {
             cache: PipelineCache::default(),
             array_buffers: ArrayBuffers::default(),
             raster_thread: RasterThread::default(),
+            bitmap_cache: Default::default(),
             material_flush: MaterialFlush::default(),
             colors_settled: false,
             draw_colors: crate::material_flush::DrawColors::PER_VERTEX,

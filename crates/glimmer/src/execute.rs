@@ -40,6 +40,8 @@ impl Context {
             | Command::CallList(_)
             | Command::DrawArrays { .. }
             | Command::Rect { .. }
+            | Command::RasterPos(_)
+            | Command::WindowPos(_)
             | Command::Error(_) => None,
             // set_capability does its own flushes for COLOR_MATERIAL.
             Command::Enable(gl::COLOR_MATERIAL) | Command::Disable(gl::COLOR_MATERIAL) => None,
@@ -54,6 +56,7 @@ impl Context {
             | Command::PushMatrix
             | Command::PopMatrix
             | Command::Clear(_)
+            | Command::Bitmap(_)
             | Command::ListBase(_) => Some(None),
             _ => Some(Some(self.state)),
         };
@@ -368,6 +371,9 @@ impl Context {
                 }
             }
             Command::Error(e) => return Err(e),
+            Command::RasterPos(p) => self.execute_raster_pos(p),
+            Command::WindowPos(p) => self.execute_window_pos(p),
+            Command::Bitmap(b) => self.execute_bitmap(&b)?,
             Command::Rect { x1, y1, x2, y2 } => {
                 // §2.10: Rect is a polygon of the four corners counter-clockwise from (x1,y1).
                 // Mesa draws it as Begin(QUADS) (vbo's Rectf), which splits it along the other
@@ -413,6 +419,8 @@ impl Context {
         if mask & !known != 0 {
             return Err(GlError::InvalidValue);
         }
+        // Mesa draws the cached bitmaps before it clears.
+        self.flush_bitmap_cache();
         let color = (mask & gl::COLOR_BUFFER_BIT != 0).then(|| self.state.color_buffer.clear_color.to_array());
         // §4.2.3: clearing honours the depth write mask and the colour mask.
         let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && self.state.depth.write_mask && self.format.depth_bits > 0)

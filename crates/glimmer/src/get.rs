@@ -117,7 +117,6 @@ impl Context {
             },
             gl::ACTIVE_TEXTURE => Enums(vec![gl::TEXTURE0 + s.texture.active_unit]),
             gl::MAX_TEXTURE_UNITS | MAX_TEXTURE_COORDS => Integers(vec![MAX_TEXTURE_COORD_UNITS as i64]),
-            gl::CURRENT_RASTER_TEXTURE_COORDS => Floats(vec![0.0, 0.0, 0.0, 1.0]),
             gl::EDGE_FLAG => Booleans(vec![s.current.edge_flag]),
             gl::LIGHT_MODEL_AMBIENT => Normalized(v4(l.model.ambient)),
             gl::LIGHT_MODEL_LOCAL_VIEWER => Booleans(vec![l.model.local_viewer]),
@@ -203,13 +202,7 @@ impl Context {
             gl::MAX_CLIP_PLANES => Integers(vec![8]),
             // glDrawRangeElements' recommended maxima: Mesa llvmpipe reports 3000 for both.
             gl::MAX_ELEMENTS_VERTICES | gl::MAX_ELEMENTS_INDICES => Integers(vec![3000]),
-            // No glRasterPos is exported: the raster position keeps its initial values (§2.13).
-            gl::CURRENT_RASTER_POSITION => Floats(vec![0.0, 0.0, 0.0, 1.0]),
-            gl::CURRENT_RASTER_POSITION_VALID => Booleans(vec![true]),
-            gl::CURRENT_RASTER_COLOR => Normalized(vec![1.0; 4]),
-            gl::CURRENT_RASTER_DISTANCE => Floats(vec![0.0]),
-            gl::CURRENT_RASTER_INDEX => Floats(vec![1.0]),
-            _ => return Err(GlError::InvalidEnum),
+            _ => return self.raster_pos_query(pname).ok_or(GlError::InvalidEnum),
         })
     }
 

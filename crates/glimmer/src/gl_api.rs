@@ -259,6 +259,29 @@ impl Context {
     pub fn gl_rectf(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
         let _ = self.submit(Command::Rect { x1, y1, x2, y2 });
     }
+    /// glRasterPos4f (§2.13): the raster position of object coordinates (x, y, z, w).
+    pub fn gl_raster_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        let _ = self.submit(Command::RasterPos(Vec4::new(x, y, z, w)));
+    }
+    /// glWindowPos3f (GL 1.4), and glWindowPos4fMESA with `w`: the raster position in window
+    /// coordinates.
+    pub fn gl_window_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        let _ = self.submit(Command::WindowPos(Vec4::new(x, y, z, w)));
+    }
+    /// glBitmap (§3.7) of an unpacked image: `rows` holds `height` rows from the bottom up,
+    /// each ⌈width/8⌉ bytes, the leftmost pixel in the high bit (the C ABI unpacks the
+    /// application's image with its GL_UNPACK_* modes first). INVALID_VALUE for a negative
+    /// size or too few bytes.
+    #[allow(clippy::too_many_arguments)]
+    pub fn gl_bitmap(&mut self, width: i32, height: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, rows: &[u8]) {
+        let needed = crate::raster_pos::Bitmap::stride(width) * height.max(0) as usize;
+        if rows.len() < needed {
+            let _ = self.submit(Command::Error(GlError::InvalidValue));
+            return;
+        }
+        let rows: Arc<[u8]> = rows[..needed].into();
+        let _ = self.submit(Command::Bitmap(Arc::new(crate::raster_pos::Bitmap { width, height, xorig, yorig, xmove, ymove, rows })));
+    }
 
     /// glDrawArrays / glDrawElements with the array contents already fetched (the C ABI reads
     /// the client pointers; Rust callers pass slices). `indices` None draws vertices in order.

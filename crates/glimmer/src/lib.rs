@@ -34,6 +34,8 @@ mod display_lists;
 mod enables;
 mod execute;
 mod fog_state;
+mod bitmap_cache;
+mod raster_pos;
 mod get;
 mod gl_api;
 mod material_flush;

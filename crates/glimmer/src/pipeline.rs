@@ -271,6 +271,7 @@ impl Context {
     /// window positions prepared by [`Context::prepare_window_positions`]) to geometry, then
     /// start rasterizing if the scene holds a full chunk.
     fn draw_part(&mut self, mode: PrimitiveMode, batch: &VertexBatch, range: Range<usize>, indices: Option<&[u32]>) {
+        self.flush_bitmap_cache();
         let fragment = self.fragment_state();
         let primitive = self.primitive_state();
         let viewport = self.viewport_state();

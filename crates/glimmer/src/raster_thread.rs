@@ -171,6 +171,7 @@ impl Context {
     /// the raster thread runs (no thread pool to wake, whose spinning workers would then
     /// compete with the raster thread), else on rayon's pool.
     pub(crate) fn flush_scene(&mut self) {
+        self.flush_bitmap_cache();
         self.submit_rest();
         self.wait_for_raster_thread();
         if !self.scene.is_empty() {
@@ -182,6 +183,7 @@ impl Context {
     /// [`Context::finish_copying_rows`]): band by band as each draws its last chunk when the
     /// pipeline holds the framebuffer, else all at once at the end.
     pub(crate) fn flush_scene_copying(&mut self, copy: &RowCopy<'_>) {
+        self.flush_bitmap_cache();
         self.submit_rest();
         if self.scene.is_empty() {
             let fb = self.raster_thread.pipeline.detach_copying(copy);

@@ -301,6 +301,8 @@ pub struct ServerState {
     pub sizes: RasterSizes,
     pub hints: Hints,
     pub fog: crate::fog_state::FogGroup,
+    /// The current raster position (§2.13), part of the current group (CURRENT_BIT).
+    pub raster_pos: crate::raster_pos::RasterPos,
 }
 
 impl ServerState {
@@ -320,6 +322,7 @@ impl ServerState {
             sizes: RasterSizes::default(),
             hints: Hints::default(),
             fog: crate::fog_state::FogGroup::default(),
+            raster_pos: crate::raster_pos::RasterPos::default(),
         }
     }
 }

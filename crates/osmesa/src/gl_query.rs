@@ -90,7 +90,7 @@ static RENDERER: &[u8] = b"glimmer (CPU)\0";
 static VERSION: &[u8] = concat!("1.3 glimmer ", env!("CARGO_PKG_VERSION"), "\0").as_bytes();
 /// The extensions whose whole functionality glimmer implements (their entry points are
 /// exported under both names; `tests/api.rs` checks each of them resolves).
-static EXTENSIONS: &[u8] = b"GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate \
+static EXTENSIONS: &[u8] = b"GL_ARB_window_pos GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate \
 GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays \
 GL_EXT_rescale_normal GL_EXT_secondary_color GL_EXT_separate_specular_color\0";
 

@@ -29,6 +29,7 @@ pub mod gl_immediate;
 pub mod gl_lists;
 pub mod gl_pixels;
 pub mod gl_query;
+pub mod gl_raster_pos;
 pub mod gl_secondary_color;
 pub mod gl_state;
 pub mod gl_tex_coords;

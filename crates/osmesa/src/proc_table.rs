@@ -10,6 +10,7 @@ use crate::gl_immediate::*;
 use crate::gl_lists::*;
 use crate::gl_pixels::*;
 use crate::gl_query::*;
+use crate::gl_raster_pos::*;
 use crate::gl_secondary_color::*;
 use crate::gl_state::*;
 use crate::gl_tex_coords::*;
@@ -63,6 +64,8 @@ proc_table! {
     // gl_query.rs
     glGetBooleanv, glGetIntegerv, glGetFloatv, glGetDoublev, glIsEnabled, glGetError, glGetString,
     glGetLightfv, glGetLightiv, glGetMaterialfv, glGetMaterialiv,
+    // gl_raster_pos.rs
+    glBitmap, glRasterPos2s, glRasterPos2sv, glRasterPos2i, glRasterPos2iv, glRasterPos2f, glRasterPos2fv, glRasterPos2d, glRasterPos2dv, glRasterPos3s, glRasterPos3sv, glRasterPos3i, glRasterPos3iv, glRasterPos3f, glRasterPos3fv, glRasterPos3d, glRasterPos3dv, glRasterPos4s, glRasterPos4sv, glRasterPos4i, glRasterPos4iv, glRasterPos4f, glRasterPos4fv, glRasterPos4d, glRasterPos4dv, glWindowPos2s, glWindowPos2sv, glWindowPos2sARB, glWindowPos2svARB, glWindowPos2sMESA, glWindowPos2svMESA, glWindowPos2i, glWindowPos2iv, glWindowPos2iARB, glWindowPos2ivARB, glWindowPos2iMESA, glWindowPos2ivMESA, glWindowPos2f, glWindowPos2fv, glWindowPos2fARB, glWindowPos2fvARB, glWindowPos2fMESA, glWindowPos2fvMESA, glWindowPos2d, glWindowPos2dv, glWindowPos2dARB, glWindowPos2dvARB, glWindowPos2dMESA, glWindowPos2dvMESA, glWindowPos3s, glWindowPos3sv, glWindowPos3sARB, glWindowPos3svARB, glWindowPos3sMESA, glWindowPos3svMESA, glWindowPos3i, glWindowPos3iv, glWindowPos3iARB, glWindowPos3ivARB, glWindowPos3iMESA, glWindowPos3ivMESA, glWindowPos3f, glWindowPos3fv, glWindowPos3fARB, glWindowPos3fvARB, glWindowPos3fMESA, glWindowPos3fvMESA, glWindowPos3d, glWindowPos3dv, glWindowPos3dARB, glWindowPos3dvARB, glWindowPos3dMESA, glWindowPos3dvMESA,
     // gl_secondary_color.rs
     glSecondaryColor3b, glSecondaryColor3bv, glSecondaryColor3s, glSecondaryColor3sv, glSecondaryColor3i, glSecondaryColor3iv, glSecondaryColor3f, glSecondaryColor3fv,
     glSecondaryColor3d, glSecondaryColor3dv, glSecondaryColor3ub, glSecondaryColor3ubv, glSecondaryColor3us, glSecondaryColor3usv, glSecondaryColor3ui, glSecondaryColor3uiv, glSecondaryColorPointer,

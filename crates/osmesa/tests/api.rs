@@ -549,6 +549,11 @@ fn advertised_extensions_have_their_entry_points() {
     assert!(names.contains(&"GL_EXT_blend_minmax") && names.contains(&"GL_EXT_secondary_color"), "{s}");
     for ext in names {
         let entry_points: &[&str] = match ext {
+            "GL_ARB_window_pos" => &[
+                "glWindowPos2sARB", "glWindowPos2svARB", "glWindowPos2iARB", "glWindowPos2ivARB", "glWindowPos2fARB", "glWindowPos2fvARB",
+                "glWindowPos2dARB", "glWindowPos2dvARB", "glWindowPos3sARB", "glWindowPos3svARB", "glWindowPos3iARB", "glWindowPos3ivARB",
+                "glWindowPos3fARB", "glWindowPos3fvARB", "glWindowPos3dARB", "glWindowPos3dvARB",
+            ],
             "GL_EXT_blend_color" => &["glBlendColorEXT"],
             "GL_EXT_blend_equation_separate" => &["glBlendEquationSeparateEXT"],
             "GL_EXT_blend_func_separate" => &["glBlendFuncSeparateEXT"],

@@ -95,6 +95,16 @@ impl SceneDraw<'_> {
         self.scene.push(cmd, secondary);
     }
 
+    /// The fragments of pixels `x0..=x1` of rasterizer row `y` (y down from the top), each
+    /// with `v`'s colour (and colour sum and fog, as a point's), depth and fog coordinate:
+    /// a run of set bits of a glBitmap (§3.7), drawn as a box, as points are.
+    pub fn pixel_run(&mut self, v: RasterVertex, x0: i32, x1: i32, y: i32) {
+        let color = point_color(&v, self.state.color_sum, true, self.state.fog.as_ref());
+        if let Some(prim) = crate::setup_point::setup_pixel_run(&SetupVertex::from(&v), x0, x1, y, color, UNCLIPPED, UNCLIPPED, self.index) {
+            self.scene.ops.push(Op::Prim(prim));
+        }
+    }
+
     pub fn point(&mut self, v: RasterVertex, size: f32) {
         // Set up without a `Command` (as the usual triangle); one that covers nothing stores
         // nothing.

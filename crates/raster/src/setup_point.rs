@@ -43,6 +43,18 @@ pub(crate) fn setup_point(v: &SetupVertex, size: f32, color: u32, width: i32, he
     Some(Prim::new(Shape::Box, [[0; 2]; 3], bbox, Interp::constant(vertex_attrs(v)), state, PrimColor::Constant(color)))
 }
 
+/// Set up the box of pixels `x0..=x1` on row `y` (rasterizer coordinates), every attribute
+/// `v`'s, of packed colour `color` (a run of a bitmap's set bits); None when it lies outside
+/// the framebuffer or `v`'s depth is not finite.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn setup_pixel_run(v: &SetupVertex, x0: i32, x1: i32, y: i32, color: u32, width: i32, height: i32, state: u32) -> Option<Prim> {
+    if !(v.position.z.is_finite() && v.position.w.is_finite()) || x0 > x1 {
+        return None;
+    }
+    let bbox = Rect { x0, y0: y, x1, y1: y }.clip_to(width, height)?;
+    Some(Prim::new(Shape::Box, [[0; 2]; 3], bbox, Interp::constant(vertex_attrs(v)), state, PrimColor::Constant(color)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::setup_point;
