@@ -7,7 +7,8 @@
  * positions at quarter pixels and fractional origins (the floor with Mesa's 1e-4); 2 unpack
  * alignments 1, 2, 8; 3 LSB_FIRST, ROW_LENGTH, SKIP_PIXELS, SKIP_ROWS; 4 invalid positions (outside
  * the volume, behind a clip plane); 5 depth test against a quad (LESS, EQUAL at the same z, GREATER);
- * 6 blending with the raster alpha; 7 lit raster colours (directional LIGHT0, default material);
+ * 6 blending with the raster alpha; 7 lit raster colours (directional LIGHT0, default material, then
+ * COLOR_MATERIAL);
  * 8 lit, positional light and spot under a rotated modelview; 9 lit, separate specular with colour
  * sum; 10 a display list holding its bitmap as compiled; 11 glWindowPos; 12 alpha test and scissor;
  * 13 a perspective projection; 14 bitmaps across the framebuffer's left and bottom edges (at the
@@ -284,6 +285,23 @@ int main(int argc, char **argv)
         snprintf(key, sizeof key, "tile 7 lit %d", k);
         report_raster(key);
         glBitmap(12, 48, 0, 0, 0, 0, pattern + 128);
+    }
+    /* with COLOR_MATERIAL (ambient and diffuse from the current colour) */
+    glEnable(GL_COLOR_MATERIAL);
+    glColor3f(0.9f, 0.3f, 0.1f);
+    glNormal3f(0.1f, 0.2f, 0.9f);
+    glRasterPos2i(2, 60);
+    report_raster("tile 7 color material");
+    glBitmap(60, 3, 0, 0, 0, 0, pattern + 160);
+    glColor3f(0.2f, 0.7f, 0.4f);
+    glRasterPos2i(2, 57);
+    report_raster("tile 7 color material, new colour");
+    glBitmap(60, 2, 0, 0, 0, 0, pattern + 180);
+    glDisable(GL_COLOR_MATERIAL);
+    {
+        GLfloat amb[4] = {0.2f, 0.2f, 0.2f, 1}, dif[4] = {0.8f, 0.8f, 0.8f, 1};
+        glMaterialfv(GL_FRONT, GL_AMBIENT, amb);
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, dif);
     }
     report_tile();
 
