@@ -151,7 +151,9 @@ fn pixel_runs(width: i32, height: i32, x: i32, y: i32, bit: &dyn Fn(usize, usize
             while i < width as usize && bit(i, j) {
                 i += 1;
             }
-            runs.push((x + start as i32, x + i as i32 - 1, y + j as i32));
+            // (In 64 bits, clamped: a huge image's far columns are off the framebuffer anyway.)
+            let at = |v: usize, base: i32| (base as i64 + v as i64).clamp(-(1 << 30), 1 << 30) as i32;
+            runs.push((at(start, x), at(i - 1, x), at(j, y)));
         }
     }
     runs

@@ -168,10 +168,13 @@ impl Context {
             return Ok(());
         }
         const EPSILON: f32 = 0.0001;
-        let x = ((rp.window.x + EPSILON) - b.xorig).floor() as i32;
-        let y = ((rp.window.y + EPSILON) - b.yorig).floor() as i32;
-        if b.width > 0 && b.height > 0 {
-            self.bitmap_to_cache(b.width, b.height, x, y, |i, j| b.bit(i, j));
+        let x = ((rp.window.x + EPSILON) - b.xorig).floor();
+        let y = ((rp.window.y + EPSILON) - b.yorig).floor();
+        // A corner that is not a number, or so far away that the image cannot reach the
+        // framebuffer (Mesa's integer conversion sends these off it too), draws nothing.
+        const FAR: f32 = (1 << 28) as f32;
+        if b.width > 0 && b.height > 0 && x.abs() < FAR && y.abs() < FAR {
+            self.bitmap_to_cache(b.width, b.height, x as i32, y as i32, |i, j| b.bit(i, j));
         }
         let rp = &mut self.state.raster_pos;
         rp.window.x += b.xmove;

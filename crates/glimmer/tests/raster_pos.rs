@@ -90,6 +90,24 @@ fn invalid_position_draws_nothing_and_does_not_move() {
     assert_eq!(c.get_error_code(), gl::INVALID_VALUE);
 }
 
+/// Window positions far outside the framebuffer, or not numbers, draw nothing (and do not
+/// overflow the pixel arithmetic); the position still moves.
+#[test]
+fn far_and_nan_positions_draw_nothing() {
+    let mut c = pixel_context();
+    for x in [3.0e9, -3.0e9, f32::NAN, 2.0e38] {
+        c.gl_window_pos4f(x, 2.0, 0.0, 1.0);
+        c.gl_bitmap(8, 1, 0.0, 0.0, 1.0, 0.0, &[0xff]);
+        // A cached bitmap after the far one: the cache's offsets stay small.
+        c.gl_window_pos4f(1.0, 1.0, 0.0, 1.0);
+        c.gl_bitmap(1, 1, 0.0, 0.0, 0.0, 0.0, &[0x80]);
+    }
+    assert_eq!(c.get_error_code(), 0);
+    let lit = c.framebuffer().color().iter().filter(|p| p[0] != 0).count();
+    assert_eq!(lit, 1, "only the pixel at (1, 1)");
+    assert_eq!(red(&mut c, 1, 1), 255);
+}
+
 #[test]
 fn lit_raster_colour() {
     let mut c = pixel_context();
