@@ -133,6 +133,15 @@ int main(int argc, char **argv)
     report_error("Bitmap width -1");
     glBitmap(4, -1, 0, 0, 1, 1, pattern);
     report_error("Bitmap height -1");
+    {
+        GLuint bad = glGenLists(1);
+        glNewList(bad, GL_COMPILE);
+        glBitmap(-2, 3, 0, 0, 1, 1, pattern);
+        glEndList();
+        report_error("Bitmap width -2 compiled");
+        glCallList(bad);
+        report_error("Bitmap width -2 called from the list");
+    }
     glBegin(GL_POINTS);
     glRasterPos2i(1, 1);
     glEnd();

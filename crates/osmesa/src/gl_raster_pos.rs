@@ -52,11 +52,9 @@ pub unsafe extern "C" fn glBitmap(
     with_current(|os| {
         let modes = os.client.pixels.unpack;
         let Some(gl) = os.gl.as_mut() else { return };
-        if width < 0 || height < 0 {
-            gl.gl_record_error(GlError::InvalidValue);
-            return;
-        }
-        let (w, h) = (width as usize, height as usize);
+        // A negative size reads nothing; the context raises GL_INVALID_VALUE when the call
+        // executes (in a display list: when the list is called, as in Mesa).
+        let (w, h) = (width.max(0) as usize, height.max(0) as usize);
         if w.div_ceil(8).saturating_mul(h) > MAX_BITMAP_BYTES {
             gl.gl_record_error(GlError::OutOfMemory);
             return;
