@@ -310,15 +310,15 @@ fn draw_prepared_inline<S: PrimitiveSink>(
     // differently (measured with OSMesa):
     // - smooth non-indexed QUADS are split along 0–2 instead of 1–3 (it tries rectangles);
     // - QUAD_STRIP quads emit their two triangles in the other order.
-    // A segment needs the pipeline when a vertex it fetches is outside the view volume or a
-    // polygon mode is not FILL. A clipped vertex at index 4092 changes the split of quad 0,
+    // A segment needs the pipeline when a vertex it fetches is outside the view volume, a
+    // polygon mode is not FILL, or polygons are stippled (its pstipple stage). A clipped vertex at index 4092 changes the split of quad 0,
     // one at 4096 does not. Display lists are indexed in Mesa (pass `indices` for them).
     let fast_path_differs = match mode {
         PrimitiveMode::Quads => indices.is_none() && !prim.flat,
         PrimitiveMode::QuadStrip => true,
         _ => false,
     };
-    if fast_path_differs && batch.modes == [PolygonMode::Fill; 2] {
+    if fast_path_differs && batch.modes == [PolygonMode::Fill; 2] && !prim.polygon_stipple {
         const SEGMENT: usize = 4096;
         // Mesa trims the draw to whole primitives first (draw_pt's trim): a vertex left over
         // after the last quad is not fetched, so its being outside the view does not switch
@@ -349,7 +349,7 @@ fn draw_prepared_inline<S: PrimitiveSink>(
         // (Mesa splits longer draws into segments of its own, each with its own path; taken
         // here as one: only the face of slivers in long draws with clipped vertices depends
         // on it.)
-        let batch = Batch { pipeline: unfilled || (prim.cull.is_some() && fetches_clipped(0, count)), ..batch };
+        let batch = Batch { pipeline: unfilled || prim.polygon_stipple || (prim.cull.is_some() && fetches_clipped(0, count)), ..batch };
         assemble(mode, count, #[inline(always)] |p| batch.primitive(p, indices, sink));
     }
 }
@@ -877,6 +877,7 @@ mod tests {
                     point_size: 2.0,
                     line_width: 1.5,
                     two_sided: variant == 2,
+                    polygon_stipple: false,
                 };
                 let index = (k % 2 == 1).then_some(&indices[..]);
                 let (mut baseline, mut vector) = (Bits::default(), Bits::default());

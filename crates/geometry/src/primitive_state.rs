@@ -21,6 +21,11 @@ pub struct PrimitiveState {
     /// front-facing ones. (Without it, and without culling, a filled triangle's face changes
     /// nothing, and is not worked out.)
     pub two_sided: bool,
+    /// GL_POLYGON_STIPPLE is enabled. Mesa llvmpipe stipples in its draw module's pipeline
+    /// (the pstipple stage), so every triangle goes through that pipeline then, with its
+    /// decomposition of quads and its culling (see `draw_prepared`); the stipple itself is
+    /// the rasterizer's.
+    pub polygon_stipple: bool,
 }
 
 impl Default for PrimitiveState {
@@ -33,6 +38,7 @@ impl Default for PrimitiveState {
             point_size: 1.0,
             line_width: 1.0,
             two_sided: false,
+            polygon_stipple: false,
         }
     }
 }

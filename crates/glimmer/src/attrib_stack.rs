@@ -47,9 +47,12 @@ fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
     }
     if mask & gl::POLYGON_BIT != 0 {
         state.polygon = saved.polygon;
-        // Table 6.12: the polygon group holds the offset enables too.
-        let bits = crate::capability::POLYGON_OFFSET_BITS;
+        // Table 6.12: the polygon group holds the offset and stipple enables too.
+        let bits = crate::capability::POLYGON_OFFSET_BITS | crate::capability::POLYGON_STIPPLE_BIT;
         state.misc_enables.inert = (state.misc_enables.inert & !bits) | (saved.misc_enables.inert & bits);
+    }
+    if mask & gl::POLYGON_STIPPLE_BIT != 0 {
+        state.polygon_stipple = saved.polygon_stipple;
     }
     if mask & gl::FOG_BIT != 0 {
         state.fog = saved.fog;

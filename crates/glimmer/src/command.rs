@@ -114,6 +114,8 @@ pub enum Command {
     WindowPos(Vec4),
     /// glBitmap, its image unpacked when the call was made (in a list: when compiled).
     Bitmap(Arc<crate::raster_pos::Bitmap>),
+    /// glPolygonStipple, in the rasterizer's form.
+    PolygonStipple(Arc<[u32; 32]>),
     /// An error found while compiling a call into a display list, raised each time the list
     /// is called (Mesa llvmpipe stores draw-call errors this way instead of raising them).
     Error(GlError),

@@ -374,6 +374,7 @@ impl Context {
             Command::RasterPos(p) => self.execute_raster_pos(p),
             Command::WindowPos(p) => self.execute_window_pos(p),
             Command::Bitmap(b) => self.execute_bitmap(&b)?,
+            Command::PolygonStipple(p) => self.state.polygon_stipple = *p,
             Command::Rect { x1, y1, x2, y2 } => {
                 // §2.10: Rect is a polygon of the four corners counter-clockwise from (x1,y1).
                 // Mesa draws it as Begin(QUADS) (vbo's Rectf), which splits it along the other

@@ -268,6 +268,13 @@ impl Context {
     pub fn gl_window_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
         let _ = self.submit(Command::WindowPos(Vec4::new(x, y, z, w)));
     }
+    /// glPolygonStipple (§3.5.2) of an unpacked pattern: 32 rows from the bottom up, 4 bytes
+    /// each, the leftmost pixel in the high bit (the C ABI unpacks the application's image
+    /// with its GL_UNPACK_* modes first).
+    pub fn gl_polygon_stipple(&mut self, rows: &[u8; 128]) {
+        let pattern = crate::polygon_stipple::pattern_from_bytes(rows);
+        let _ = self.submit(Command::PolygonStipple(Arc::new(pattern)));
+    }
     /// glBitmap (§3.7) of an unpacked image: `rows` holds `height` rows from the bottom up,
     /// each ⌈width/8⌉ bytes, the leftmost pixel in the high bit (the C ABI unpacks the
     /// application's image with its GL_UNPACK_* modes first). INVALID_VALUE for a negative

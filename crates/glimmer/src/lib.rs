@@ -35,6 +35,7 @@ mod enables;
 mod execute;
 mod fog_state;
 mod bitmap_cache;
+mod polygon_stipple;
 mod raster_pos;
 mod get;
 mod gl_api;

@@ -333,6 +333,8 @@ impl Context {
                 let f = &s.fog;
                 glimmer_raster::Fog::new(f.mode, f.density, f.start, f.end, [f.color.x, f.color.y, f.color.z])
             }),
+            // §3.5.2, for the filled triangles of the draw.
+            polygon_stipple: self.polygon_stipple_enabled().then_some(s.polygon_stipple),
             polygon_offset: (s.misc_enables.inert & crate::capability::POLYGON_OFFSET_FILL_BIT != 0).then(|| {
                 [s.polygon.offset_factor, glimmer_raster::polygon_offset_units(s.polygon.offset_units, self.format.depth_bits)]
             }),
@@ -367,6 +369,7 @@ impl Context {
             point_size: s.sizes.point_size,
             line_width: s.sizes.line_width,
             two_sided: s.lighting.lighting.enabled && s.lighting.lighting.model.two_side,
+            polygon_stipple: self.polygon_stipple_enabled(),
         }
     }
 

@@ -303,6 +303,9 @@ pub struct ServerState {
     pub fog: crate::fog_state::FogGroup,
     /// The current raster position (§2.13), part of the current group (CURRENT_BIT).
     pub raster_pos: crate::raster_pos::RasterPos,
+    /// glPolygonStipple's pattern (POLYGON_STIPPLE_BIT), in the rasterizer's form (see
+    /// `polygon_stipple`).
+    pub polygon_stipple: [u32; 32],
 }
 
 impl ServerState {
@@ -323,6 +326,7 @@ impl ServerState {
             hints: Hints::default(),
             fog: crate::fog_state::FogGroup::default(),
             raster_pos: crate::raster_pos::RasterPos::default(),
+            polygon_stipple: crate::polygon_stipple::SOLID,
         }
     }
 }

@@ -1,4 +1,5 @@
-//! glRasterPos, glWindowPos and glBitmap (§2.13, §3.7): the raster position's 40 entry points
+//! glRasterPos, glWindowPos and glBitmap (§2.13, §3.7), and glPolygonStipple (§3.5.2, whose
+//! pattern is unpacked as a bitmap): the raster position's 40 entry points
 //! over [`Context::gl_raster_pos4f`](glimmer::Context::gl_raster_pos4f) and
 //! [`Context::gl_window_pos4f`](glimmer::Context::gl_window_pos4f), each converting its
 //! arguments to float as Mesa does, and glBitmap, whose image is unpacked here with the
@@ -33,6 +34,59 @@ pub fn unpack_bitmap(modes: &PixelModes, width: usize, height: usize, byte: impl
         }
     }
     out
+}
+
+/// Write a `width`×`height` image in glimmer's layout (see [`unpack_bitmap`]) with the
+/// GL_PACK_* modes `modes`: each pixel's bit set or cleared through `put(byte_index, mask,
+/// set)`, the bits of the application's bytes outside the image left as they are.
+pub fn pack_bitmap(modes: &PixelModes, width: usize, height: usize, rows: &[u8], mut put: impl FnMut(usize, u8, bool)) {
+    let row_pixels = if modes.row_length > 0 { modes.row_length as usize } else { width };
+    let align = modes.alignment.max(1) as usize;
+    let row_bytes = row_pixels.div_ceil(8).div_ceil(align) * align;
+    let stride = width.div_ceil(8);
+    for j in 0..height {
+        let row = (modes.skip_rows as usize + j) * row_bytes;
+        for i in 0..width {
+            let b = modes.skip_pixels as usize + i;
+            let bit = if modes.lsb_first { b % 8 } else { 7 - b % 8 };
+            let set = rows[j * stride + i / 8] & (0x80 >> (i % 8)) != 0;
+            put(row + b / 8, 1 << bit, set);
+        }
+    }
+}
+
+/// glPolygonStipple: the 32×32 pattern unpacked with the GL_UNPACK_* modes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
+    with_current(|os| {
+        let modes = os.client.pixels.unpack;
+        let Some(gl) = os.gl.as_mut() else { return };
+        if mask.is_null() {
+            return; // (no unpack buffer in GL 1.x: nothing to read)
+        }
+        // SAFETY: the GL contract: the image holds every byte the unpack modes address.
+        let rows = unpack_bitmap(&modes, 32, 32, |i| unsafe { *mask.add(i) });
+        let rows: [u8; 128] = rows.try_into().expect("32 rows of 4 bytes");
+        gl.gl_polygon_stipple(&rows);
+    })
+}
+
+/// glGetPolygonStipple: the pattern packed with the GL_PACK_* modes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
+    with_current(|os| {
+        let modes = os.client.pixels.pack;
+        let Some(gl) = os.gl.as_mut() else { return };
+        let Some(rows) = gl.polygon_stipple() else { return };
+        if mask.is_null() {
+            return;
+        }
+        // SAFETY: the GL contract: `mask` holds every byte the pack modes address.
+        pack_bitmap(&modes, 32, 32, &rows, |i, bit, set| unsafe {
+            let p = mask.add(i);
+            *p = if set { *p | bit } else { *p & !bit };
+        });
+    })
 }
 
 /// The most image bytes a glBitmap unpacks (a larger one records GL_OUT_OF_MEMORY, as an
@@ -447,6 +501,23 @@ mod tests {
 
     /// LSB first: pixel 0 is bit 0. 0b0000_0101 is pixels 0 and 2, which glimmer's layout
     /// (high bit first) writes as 0b1010_0000.
+    /// Packing undoes unpacking, with every mode at once; bits outside the image stay.
+    #[test]
+    fn pack_is_unpack_reversed() {
+        let modes = PixelModes { lsb_first: true, row_length: 21, skip_rows: 1, skip_pixels: 3, alignment: 2, ..PixelModes::default() };
+        let src: Vec<u8> = (0..64u32).map(|i| (i * 97 + 13) as u8).collect();
+        let image = unpack_bitmap(&modes, 13, 5, |i| src[i]);
+        let mut out = src.clone();
+        pack_bitmap(&modes, 13, 5, &image, |i, bit, set| out[i] = if set { out[i] | bit } else { out[i] & !bit });
+        assert_eq!(out, src);
+        // A zero image clears exactly the image's bits: 13·5 of them.
+        let mut cleared = src.clone();
+        pack_bitmap(&modes, 13, 5, &[0; 10], |i, bit, _| cleared[i] &= !bit);
+        let lost: u32 = src.iter().zip(&cleared).map(|(a, b)| (a ^ b).count_ones()).sum();
+        let set_in_image: u32 = image.iter().map(|b| b.count_ones()).sum();
+        assert_eq!(lost, set_in_image);
+    }
+
     #[test]
     fn lsb_first_reverses_the_bits() {
         let modes = PixelModes { lsb_first: true, alignment: 1, ..PixelModes::default() };

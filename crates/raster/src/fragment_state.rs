@@ -35,6 +35,10 @@ pub struct FragmentState {
     /// GL_FOG (§3.10) with its parameters; None while fog is disabled. The fragments' fog
     /// coordinate is interpolated from the vertices' (`RasterVertex::secondary`'s w).
     pub fog: Option<Fog>,
+    /// GL_POLYGON_STIPPLE (§3.5.2) with glPolygonStipple's pattern; None while disabled. Row
+    /// `y mod 32` of GL window row y, its bit `x mod 32` (bit 0 the leftmost column) set where
+    /// the fragments of filled polygons at column x are kept.
+    pub polygon_stipple: Option<[u32; 32]>,
 }
 
 /// The blend functions (§4.1.8; glBlendFuncSeparate and glBlendEquationSeparate of GL 2.0):
@@ -164,6 +168,7 @@ impl Default for FragmentState {
             polygon_offset: None,
             alpha_test: None,
             fog: None,
+            polygon_stipple: None,
         }
     }
 }

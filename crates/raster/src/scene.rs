@@ -650,6 +650,7 @@ mod tests {
                 polygon_offset: (i == 0 || i == 5).then_some([1.5, 3.0e-6]),
                 fog: (i == 6).then(|| crate::Fog::new(glimmer_state::FogMode::Exp2, 0.004, 0.0, 1.0, [0.3, 0.5, 0.7])),
                 alpha_test: (i == 2).then_some((DepthFunc::Gequal, 100)),
+                polygon_stipple: (i == 4).then(|| std::array::from_fn(|r| 0x5a5a_f00f_u32.rotate_left(r as u32))),
             })
             .collect();
         let draw = |pairing: bool, defer: bool| {

@@ -53,7 +53,9 @@ pub(crate) struct StateShader {
     pub blend: Option<Blend>,
     pub fog: Option<Fog>,
     pub alpha_test: Option<(DepthFunc, u8)>,
-    /// Whether the vector kernels draw primitives of this state (no alpha test, no blend but
+    pub polygon_stipple: Option<[u32; 32]>,
+    /// Whether the vector kernels draw primitives of this state (no alpha test or polygon
+    /// stipple, no blend but
     /// glBlendFunc's under FUNC_ADD without the constant colour, and fog only with its 2^t
     /// fused, as it is where they run; the AVX-512 ones decline fog's secondary planes),
     /// decided once per state.
@@ -90,7 +92,8 @@ impl StateShader {
             blend: st.blend,
             fog: st.fog,
             alpha_test: st.alpha_test,
-            vector: st.fog.is_none_or(|f| f.fused) && st.alpha_test.is_none() && func.is_none_or(|f| f.is_some()),
+            polygon_stipple: st.polygon_stipple,
+            vector: st.fog.is_none_or(|f| f.fused) && st.alpha_test.is_none() && st.polygon_stipple.is_none() && func.is_none_or(|f| f.is_some()),
             #[cfg(target_arch = "x86_64")]
             lane_blend,
             mask,
@@ -340,6 +343,8 @@ pub(crate) struct PrimShader<'p> {
     pub mask: u32,
     /// Added to each fragment's interpolated depth (the primitive's polygon offset).
     pub z_offset: f32,
+    /// The state's polygon stipple, for triangles (filled polygons; not lines and points).
+    pub stipple: Option<&'p [u32; 32]>,
 }
 
 /// Widest box (in pixels) drawn by [`draw_small`].
@@ -355,7 +360,8 @@ fn prim_shader<'p>(t: &BandTarget, prim: &'p Prim, sh: &'p StateShader, secondar
         PrimColor::Smooth(SumTerm::Planes) => SpanColor::Perspective(secondary.map_or(Sum::None, Sum::Planes)),
     };
     let depth = sh.depth.filter(|_| !t.depth.is_empty());
-    PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, state: sh, mask: sh.mask, z_offset: prim.z_offset }
+    let stipple = sh.polygon_stipple.as_ref().filter(|_| prim.shape == Shape::Triangle);
+    PrimShader { ip: &prim.interp, depth, depth_bits: t.depth_bits, color, state: sh, mask: sh.mask, z_offset: prim.z_offset, stipple }
 }
 
 /// Rasterize a pair of triangles (`pair[0]` the first, whose box is both boxes' union; see
@@ -906,6 +912,18 @@ fn shade_span<A: MulAdd, const L: usize>(t: &mut BandTarget, s: &PrimShader, sta
     for i in 0..L {
         xs[i] = x0 + i as f32;
     }
+    // §3.5.2: the polygon stipple discards fragments at rasterization, before every test.
+    if let Some(pattern) = s.stipple {
+        let gl_row = t.height - 1 - fy as i32;
+        let bits = pattern[(gl_row & 31) as usize];
+        for i in 0..L {
+            let x = x0 as i32 + i as i32;
+            live[i] &= if bits >> (x & 31) & 1 != 0 { u32::MAX } else { 0 };
+        }
+        if live.iter().fold(0, |a, &m| a | m) == 0 {
+            return;
+        }
+    }
     // §4.1.4: the alpha test comes before the depth test, so its fragments' colours first.
     let mut tested = None;
     if let Some((func, reference)) = s.state.alpha_test {
@@ -1428,6 +1446,11 @@ mod tests {
         states.push(FragmentState { fog: fog(FogMode::Exp2, 0.9), blend: Some(blended), ..depth(DepthFunc::Lequal, true) });
         let unfused = Fog { fused: false, ..Fog::new(FogMode::Exp, 1.3, 0.1, 0.9, [0.2, 0.9, 0.4]) };
         states.push(FragmentState { fog: Some(unfused), color_sum: true, ..depth(DepthFunc::Less, true) });
+        // The polygon stipple (portable kernel only; triangles only, lines keep every
+        // fragment), anchored at the window's bottom row.
+        let pattern: [u32; 32] = std::array::from_fn(|r| 0x0ff0_3c3c_u32.rotate_left(3 * r as u32) ^ (r as u32 * 0x0101_0101));
+        states.push(FragmentState { polygon_stipple: Some(pattern), ..depth(DepthFunc::Less, true) });
+        states.push(FragmentState { polygon_stipple: Some(pattern), flat: true, blend: Some(Blend::func(BlendFactor::One, BlendFactor::One)), ..Default::default() });
         // The alpha test (portable kernel only), before the depth test.
         states.push(FragmentState { alpha_test: Some((DepthFunc::Greater, 128)), ..depth(DepthFunc::Less, true) });
         states.push(FragmentState { alpha_test: Some((DepthFunc::Lequal, 77)), flat: true, ..depth(DepthFunc::Lequal, true) });
