@@ -32,7 +32,8 @@ impl Context {
         self.state.misc_enables.inert & crate::capability::POLYGON_STIPPLE_BIT != 0
     }
 
-    /// glGetPolygonStipple: the pattern in the GL layout of [`pattern_from_bytes`]; None
+    /// glGetPolygonStipple: the pattern in the layout [`Context::gl_polygon_stipple`] takes
+    /// (32 rows from the bottom up, 4 bytes each, the leftmost pixel in the high bit); None
     /// (GL_INVALID_OPERATION recorded) between Begin and End.
     pub fn polygon_stipple(&mut self) -> Option<[u8; 128]> {
         self.outside_begin_end().ok()?;
