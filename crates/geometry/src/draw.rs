@@ -273,6 +273,8 @@ fn draw_prepared_inline<S: PrimitiveSink>(
     let mut sink = sink.begin_draw(state);
     let sink = &mut sink;
 
+    // The line stipple's counter, from 0 at the draw's start (see `line_stipple`).
+    let stipple_counter = std::cell::Cell::new(0);
     let batch = Batch {
         clip,
         colors: &colors[..n],
@@ -286,6 +288,8 @@ fn draw_prepared_inline<S: PrimitiveSink>(
         modes: prim.effective_polygon_modes(),
         pipeline: false,
         fog: fragment.fog.is_some(),
+        stipple_counter: &stipple_counter,
+        mode,
     };
     let unfilled = batch.modes != [PolygonMode::Fill; 2];
     let count = indices.map_or(n, <[u32]>::len);
@@ -376,6 +380,10 @@ struct Batch<'a> {
     /// Fog is on: the secondary colours' w are the vertices' fog coordinates, which flat
     /// shading must not copy (see `Batch::flat_colors`).
     fog: bool,
+    /// The line stipple's position in its pattern (while GL_LINE_STIPPLE is enabled).
+    stipple_counter: &'a std::cell::Cell<i32>,
+    /// The draw's primitive mode (which primitives restart the line stipple).
+    mode: PrimitiveMode,
 }
 
 #[inline]
@@ -418,6 +426,20 @@ impl Batch<'_> {
                 }
             }
             Assembled::Triangle { v: [a, b, c], edges } => {
+                // The line stipple of unfilled polygons starts again with each triangle of
+                // triangles, strips and fans and with each quad (Mesa's decomposition flags
+                // their first triangle), and once per polygon.
+                if self.prim.line_stipple.is_some() {
+                    let restart = match self.mode {
+                        PrimitiveMode::Triangles | PrimitiveMode::TriangleStrip | PrimitiveMode::TriangleFan => true,
+                        PrimitiveMode::Quads => a % 4 == 0,
+                        PrimitiveMode::QuadStrip => a == b + 2,
+                        _ => false,
+                    };
+                    if restart {
+                        self.stipple_counter.set(0);
+                    }
+                }
                 if let (Some(a), Some(b), Some(c)) = (vertex(a), vertex(b), vertex(c)) {
                     self.triangle([a, b, c], edges, sink);
                 }
@@ -477,13 +499,18 @@ impl Batch<'_> {
             }
         }
         // §2.14.1: lines take the front colour.
-        sink.line(
-            [
-                raster(ends[0].window, &ends[0].colors, Face::Front),
-                raster(ends[1].window, &ends[1].colors, Face::Front),
-            ],
-            self.prim.line_width,
-        );
+        let v = [raster(ends[0].window, &ends[0].colors, Face::Front), raster(ends[1].window, &ends[1].colors, Face::Front)];
+        match self.prim.line_stipple {
+            None => sink.line(v, self.prim.line_width),
+            Some(stipple) => {
+                // §3.4.2: each segment of GL_LINES starts the pattern again (strips and loops
+                // once, at the draw's start).
+                if self.mode == PrimitiveMode::Lines {
+                    self.stipple_counter.set(0);
+                }
+                stipple.line(v, self.prim.line_width, self.stipple_counter, sink);
+            }
+        }
     }
 
     /// The colours of vertex `i` of a flat-shaded primitive whose provoking vertex is
@@ -653,14 +680,18 @@ impl Batch<'_> {
             PolygonMode::Line => {
                 // Mesa draw_pipe_unfilled order: edge 2, edge 0, edge 1.
                 let w = self.prim.line_width;
+                let mut edge = |a: RasterVertex, b: RasterVertex| match self.prim.line_stipple {
+                    None => sink.line([a, b], w),
+                    Some(stipple) => stipple.line([a, b], w, self.stipple_counter, sink),
+                };
                 if edges[2] {
-                    sink.line([r[2], r[0]], w);
+                    edge(r[2], r[0]);
                 }
                 if edges[0] {
-                    sink.line([r[0], r[1]], w);
+                    edge(r[0], r[1]);
                 }
                 if edges[1] {
-                    sink.line([r[1], r[2]], w);
+                    edge(r[1], r[2]);
                 }
             }
             PolygonMode::Point => {
@@ -878,6 +909,7 @@ mod tests {
                     line_width: 1.5,
                     two_sided: variant == 2,
                     polygon_stipple: false,
+                    line_stipple: None,
                 };
                 let index = (k % 2 == 1).then_some(&indices[..]);
                 let (mut baseline, mut vector) = (Bits::default(), Bits::default());

@@ -25,6 +25,7 @@ pub mod assembly;
 pub mod clip;
 pub mod draw;
 pub mod facing;
+pub mod line_stipple;
 pub mod primitive_state;
 pub mod sink;
 pub mod transform;
@@ -32,6 +33,7 @@ pub mod viewport;
 
 pub use assembly::{Assembled, assemble, assemble_quad_strip_unclipped, assemble_quads_split_02};
 pub use draw::{DrawScratch, draw, draw_prepared, draw_with_scratch};
+pub use line_stipple::LineStipple;
 pub use primitive_state::PrimitiveState;
 pub use sink::{DrawSink, PrimitiveSink};
 pub use transform::{NormalTransform, transform_positions};

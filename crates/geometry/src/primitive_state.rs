@@ -26,6 +26,8 @@ pub struct PrimitiveState {
     /// decomposition of quads and its culling (see `draw_prepared`); the stipple itself is
     /// the rasterizer's.
     pub polygon_stipple: bool,
+    /// GL_LINE_STIPPLE with glLineStipple's factor and pattern; None while disabled.
+    pub line_stipple: Option<crate::line_stipple::LineStipple>,
 }
 
 impl Default for PrimitiveState {
@@ -39,6 +41,7 @@ impl Default for PrimitiveState {
             line_width: 1.0,
             two_sided: false,
             polygon_stipple: false,
+            line_stipple: None,
         }
     }
 }

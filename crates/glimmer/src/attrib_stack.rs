@@ -44,6 +44,11 @@ fn restore(mask: u32, saved: &ServerState, state: &mut ServerState) {
     }
     if mask & gl::LINE_BIT != 0 {
         state.sizes.line_width = saved.sizes.line_width;
+        state.sizes.line_stipple_factor = saved.sizes.line_stipple_factor;
+        state.sizes.line_stipple_pattern = saved.sizes.line_stipple_pattern;
+        // Table 6.11: the line group holds GL_LINE_STIPPLE's enable too.
+        let bit = crate::capability::LINE_STIPPLE_BIT;
+        state.misc_enables.inert = (state.misc_enables.inert & !bit) | (saved.misc_enables.inert & bit);
     }
     if mask & gl::POLYGON_BIT != 0 {
         state.polygon = saved.polygon;

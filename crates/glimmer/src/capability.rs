@@ -10,10 +10,10 @@ use glimmer_state::{gl, MAX_CLIP_PLANES, MAX_LIGHTS};
 /// and without any texture image the 2D texture is incomplete, so texturing acts as disabled.
 ///
 /// The `INERT` capabilities are valid GL enables whose feature glimmer does not implement
-/// (but GL_ALPHA_TEST, GL_FOG, GL_POLYGON_OFFSET_FILL and GL_POLYGON_STIPPLE, stored among them and implemented:
+/// (but GL_ALPHA_TEST, GL_FOG, GL_POLYGON_OFFSET_FILL and the stipples, stored among them and implemented:
 /// the pipeline reads their bits). They are stored and queried like the others. With the entry
 /// points glimmer exports they keep their initial parameters (alpha func ALWAYS, no stencil
-/// buffer, line stipple all ones, no texture images, no evaluators), under which enabling them
+/// buffer, no texture images, no evaluators), under which enabling them
 /// changes nothing in Mesa either — except the smooth (antialiasing) modes and the
 /// polygon offset of unfilled polygons (GL_POLYGON_OFFSET_LINE, _POINT), for which the
 /// context prints a warning once. Any other value is INVALID_ENUM.
@@ -85,6 +85,10 @@ pub const FOG_BIT: u32 = 1 << inert_index(gl::FOG);
 /// GL_POLYGON_OFFSET_FILL's bit in `MiscEnables::inert`: stored as an inert capability, but
 /// implemented (the pipeline reads it, see `Context::fragment_state`).
 pub const POLYGON_OFFSET_FILL_BIT: u32 = 1 << inert_index(gl::POLYGON_OFFSET_FILL);
+
+/// GL_LINE_STIPPLE's bit in `MiscEnables::inert`: stored as an inert capability, but
+/// implemented (see `Context::primitive_state`; LINE_BIT saves it with the group).
+pub const LINE_STIPPLE_BIT: u32 = 1 << inert_index(gl::LINE_STIPPLE);
 
 /// GL_POLYGON_STIPPLE's bit in `MiscEnables::inert`: stored as an inert capability, but
 /// implemented (see `Context::fragment_state`; POLYGON_BIT saves it with the group).

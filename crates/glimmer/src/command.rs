@@ -98,6 +98,8 @@ pub enum Command {
     Hint { target: u32, mode: u32 },
     PointSize(f32),
     LineWidth(f32),
+    /// glLineStipple: the factor as given (clamped when executed), the pattern.
+    LineStipple { factor: i32, pattern: u16 },
     PolygonOffset { factor: f32, units: f32 },
     PushAttrib(u32),
     PopAttrib,

@@ -322,6 +322,11 @@ impl Context {
                 }
                 self.state.sizes.point_size = size;
             }
+            // §3.4.2: the factor clamped to [1, 256]; never an error.
+            Command::LineStipple { factor, pattern } => {
+                self.state.sizes.line_stipple_factor = factor.clamp(1, 256);
+                self.state.sizes.line_stipple_pattern = pattern;
+            }
             Command::LineWidth(width) => {
                 if width.is_nan() || width <= 0.0 {
                     return Err(GlError::InvalidValue);

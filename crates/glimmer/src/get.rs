@@ -184,6 +184,8 @@ impl Context {
             gl::INDEX_CLEAR_VALUE => Floats(vec![s.color_buffer.clear_index as f64]),
             gl::POINT_SIZE => Floats(vec![s.sizes.point_size as f64]),
             gl::LINE_WIDTH => Floats(vec![s.sizes.line_width as f64]),
+            gl::LINE_STIPPLE_PATTERN => Integers(vec![s.sizes.line_stipple_pattern as i64]),
+            gl::LINE_STIPPLE_REPEAT => Integers(vec![s.sizes.line_stipple_factor as i64]),
             gl::POLYGON_OFFSET_FACTOR => Floats(vec![s.polygon.offset_factor as f64]),
             gl::POLYGON_OFFSET_UNITS => Floats(vec![s.polygon.offset_units as f64]),
             gl::PERSPECTIVE_CORRECTION_HINT => Enums(vec![s.hints.perspective_correction]),

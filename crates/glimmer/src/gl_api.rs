@@ -237,6 +237,11 @@ impl Context {
     pub fn gl_hint(&mut self, target: u32, mode: u32) {
         let _ = self.submit(Command::Hint { target, mode });
     }
+    /// glLineStipple (§3.4.2): lines drawn while GL_LINE_STIPPLE is enabled keep the pixels
+    /// whose bit of `pattern` is set, each bit repeated `factor` times (clamped to 1–256).
+    pub fn gl_line_stipple(&mut self, factor: i32, pattern: u16) {
+        let _ = self.submit(Command::LineStipple { factor, pattern });
+    }
     pub fn gl_point_size(&mut self, size: f32) {
         let _ = self.submit(Command::PointSize(size));
     }

@@ -370,6 +370,10 @@ impl Context {
             line_width: s.sizes.line_width,
             two_sided: s.lighting.lighting.enabled && s.lighting.lighting.model.two_side,
             polygon_stipple: self.polygon_stipple_enabled(),
+            line_stipple: (s.misc_enables.inert & crate::capability::LINE_STIPPLE_BIT != 0).then_some(glimmer_geometry::LineStipple {
+                factor: s.sizes.line_stipple_factor,
+                pattern: s.sizes.line_stipple_pattern,
+            }),
         }
     }
 

@@ -259,11 +259,15 @@ impl Default for MiscEnables {
 pub struct RasterSizes {
     pub point_size: f32,
     pub line_width: f32,
+    /// glLineStipple's repeat factor (clamped to 1–256) and pattern (LINE_BIT).
+    pub line_stipple_factor: i32,
+    pub line_stipple_pattern: u16,
 }
 
 impl Default for RasterSizes {
+    /// §3.4.2: the stipple pattern all ones, factor 1.
     fn default() -> Self {
-        RasterSizes { point_size: 1.0, line_width: 1.0 }
+        RasterSizes { point_size: 1.0, line_width: 1.0, line_stipple_factor: 1, line_stipple_pattern: 0xffff }
     }
 }
 

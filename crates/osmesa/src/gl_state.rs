@@ -116,6 +116,10 @@ pub extern "C" fn glPointSize(size: GLfloat) {
     with_gl(|gl| gl.gl_point_size(size));
 }
 #[unsafe(no_mangle)]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    with_gl(|gl| gl.gl_line_stipple(factor, pattern));
+}
+#[unsafe(no_mangle)]
 pub extern "C" fn glLineWidth(width: GLfloat) {
     with_gl(|gl| gl.gl_line_width(width));
 }

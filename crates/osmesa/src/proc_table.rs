@@ -75,7 +75,7 @@ proc_table! {
     // gl_state.rs
     glMaterialf, glMateriali, glMaterialfv, glMaterialiv, glLightf, glLighti, glLightfv, glLightiv,
     glLightModelf, glLightModeli, glLightModelfv, glLightModeliv, glColorMaterial, glShadeModel,
-    glFrontFace, glCullFace, glPolygonMode, glPointSize, glLineWidth, glPolygonOffset, glHint, glEnable, glDisable,
+    glFrontFace, glCullFace, glPolygonMode, glPointSize, glLineStipple, glLineWidth, glPolygonOffset, glHint, glEnable, glDisable,
     glMatrixMode, glLoadIdentity, glLoadMatrixf, glLoadMatrixd, glMultMatrixf, glMultMatrixd,
     glLoadTransposeMatrixf, glLoadTransposeMatrixd, glMultTransposeMatrixf, glMultTransposeMatrixd,
     glPushMatrix, glPopMatrix, glTranslatef, glTranslated, glRotatef, glRotated, glScalef, glScaled,
