@@ -20,19 +20,22 @@ use glam::Vec4;
 use glimmer_raster::{FragmentState, RasterVertex};
 
 use crate::Context;
+use crate::raster_pos::Bitmap;
 
 /// The cache image's size (BITMAP_CACHE_WIDTH × BITMAP_CACHE_HEIGHT).
 pub const CACHE_WIDTH: i32 = 512;
 pub const CACHE_HEIGHT: i32 = 32;
+/// 64-bit words per row of the cache image.
+const WORDS: usize = CACHE_WIDTH as usize / 64;
 /// The largest difference of window z within which a bitmap joins the cache.
 const Z_EPSILON: f32 = 1.0e-6;
 
 /// The cached bitmaps: their pixels, where the image lies and what it is drawn with.
 #[derive(Clone, Debug)]
 pub struct BitmapCache {
-    /// One byte per pixel (set or not), `CACHE_WIDTH` per row, bottom row first; empty when
-    /// nothing is cached.
-    pixels: Vec<bool>,
+    /// The image's rows, bottom first, bit k of word w the pixel in column 64·w + k; empty
+    /// when nothing is cached.
+    rows: Vec<[u64; WORDS]>,
     /// GL window position of the image's lower left pixel.
     x: i32,
     y: i32,
@@ -47,27 +50,50 @@ pub struct BitmapCache {
 
 impl Default for BitmapCache {
     fn default() -> Self {
-        BitmapCache { pixels: Vec::new(), x: 0, y: 0, z: 0.0, color: Vec4::ZERO, state: FragmentState::default(), scissor: None }
+        BitmapCache { rows: Vec::new(), x: 0, y: 0, z: 0.0, color: Vec4::ZERO, state: FragmentState::default(), scissor: None }
     }
 }
 
 impl BitmapCache {
     fn is_empty(&self) -> bool {
-        self.pixels.is_empty()
+        self.rows.is_empty()
+    }
+
+    /// OR row `j` of `b` (its bytes, leftmost pixel in the high bit) into image row `py + j`
+    /// from column `px` on: a byte at a time, bit-reversed so that its first pixel is bit 0.
+    fn add_row(&mut self, b: &Bitmap, j: usize, px: usize, py: usize) {
+        let stride = Bitmap::stride(b.width);
+        let bytes = &b.rows[j * stride..(j + 1) * stride];
+        let row = &mut self.rows[py + j];
+        for (k, &byte) in bytes.iter().enumerate() {
+            let mut v = byte.reverse_bits() as u64;
+            let last = b.width as usize - 8 * k;
+            if last < 8 {
+                v &= (1 << last) - 1;
+            }
+            let col = px + 8 * k;
+            let (w, shift) = (col / 64, col % 64);
+            row[w] |= v << shift;
+            // (Past the last word only bits beyond the image's width, which are clear.)
+            if shift > 56 && w + 1 < WORDS {
+                row[w + 1] |= v >> (64 - shift);
+            }
+        }
     }
 }
 
 impl Context {
     /// Cache or draw a glBitmap image at GL window pixel (x, y) (`bit(i, j)`: column i of row
     /// j set), drawn with the raster position's colour and z, as Mesa does.
-    pub(crate) fn bitmap_to_cache(&mut self, width: i32, height: i32, x: i32, y: i32, bit: impl Fn(usize, usize) -> bool) {
+    pub(crate) fn bitmap_to_cache(&mut self, b: &Bitmap, x: i32, y: i32) {
+        let (width, height) = (b.width, b.height);
         let rp = self.state.raster_pos;
         let mut state = self.fragment_state();
         state.polygon_offset = None;
         if width > CACHE_WIDTH || height > CACHE_HEIGHT {
             // Drawn now; the cache stays, to be drawn with this call's state.
             self.bitmap_cache.state = state;
-            let runs = pixel_runs(width, height, x, y, &bit);
+            let runs = pixel_runs(width, height, x, y, |i, j| b.bit(i, j));
             self.draw_pixel_runs(&state, runs, rp.window.z, rp.color);
             return;
         }
@@ -81,7 +107,7 @@ impl Context {
         }
         let c = &mut self.bitmap_cache;
         if c.is_empty() {
-            c.pixels = vec![false; (CACHE_WIDTH * CACHE_HEIGHT) as usize];
+            c.rows = vec![[0; WORDS]; CACHE_HEIGHT as usize];
             c.x = x;
             c.y = y - (CACHE_HEIGHT - height) / 2;
             (c.z, c.color) = (rp.window.z, rp.color);
@@ -90,11 +116,7 @@ impl Context {
         c.state = state;
         let (px, py) = ((x - c.x) as usize, (y - c.y) as usize);
         for j in 0..height as usize {
-            for i in 0..width as usize {
-                if bit(i, j) {
-                    c.pixels[(py + j) * CACHE_WIDTH as usize + px + i] = true;
-                }
-            }
+            c.add_row(b, j, px, py);
         }
     }
 
@@ -110,8 +132,10 @@ impl Context {
     fn flush_bitmap_cache_with(&mut self, state: &FragmentState) {
         let c = std::mem::take(&mut self.bitmap_cache);
         let state = &FragmentState { scissor: c.scissor, ..*state };
-        let w = CACHE_WIDTH as usize;
-        let runs = pixel_runs(CACHE_WIDTH, CACHE_HEIGHT, c.x, c.y, &|i, j| c.pixels[j * w + i]);
+        let mut runs = Vec::new();
+        for (j, row) in c.rows.iter().enumerate() {
+            row_runs(row, |a, b| runs.push((c.x + a as i32, c.x + b as i32, c.y + j as i32)));
+        }
         self.draw_pixel_runs(state, runs, c.z, c.color);
         self.bitmap_cache.state = c.state;
     }
@@ -138,7 +162,7 @@ impl Context {
 
 /// The runs of set pixels of a `width`×`height` image whose lower left pixel is GL window
 /// pixel (x, y): `(first column, last column, row)` in window coordinates.
-fn pixel_runs(width: i32, height: i32, x: i32, y: i32, bit: &dyn Fn(usize, usize) -> bool) -> Vec<(i32, i32, i32)> {
+fn pixel_runs(width: i32, height: i32, x: i32, y: i32, bit: impl Fn(usize, usize) -> bool) -> Vec<(i32, i32, i32)> {
     let mut runs = Vec::new();
     for j in 0..height as usize {
         let mut i = 0;
@@ -159,15 +183,57 @@ fn pixel_runs(width: i32, height: i32, x: i32, y: i32, bit: &dyn Fn(usize, usize
     runs
 }
 
+/// `run(first, last)` for each run of set bits of a cache row, left to right (columns).
+fn row_runs(row: &[u64; WORDS], mut run: impl FnMut(usize, usize)) {
+    let bit = |c: usize| row[c / 64] >> (c % 64) & 1 != 0;
+    let total = 64 * WORDS;
+    let mut c = 0;
+    while c < total {
+        // Skip clear words whole, then clear bits.
+        let w = row[c / 64] >> (c % 64);
+        if w == 0 {
+            c = (c / 64 + 1) * 64;
+            continue;
+        }
+        c += w.trailing_zeros() as usize;
+        let start = c;
+        while c < total {
+            let ones = (!(row[c / 64] >> (c % 64))).trailing_zeros() as usize;
+            let ones = ones.min(64 - c % 64);
+            c += ones;
+            if c % 64 != 0 || c == total || !bit(c) {
+                break;
+            }
+        }
+        run(start, c - 1);
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::pixel_runs;
+    use super::{WORDS, pixel_runs, row_runs};
+
+    /// Runs across word boundaries and at both ends of a row.
+    #[test]
+    fn row_runs_across_words() {
+        let mut row = [0u64; WORDS];
+        let mut set = |c: usize| row[c / 64] |= 1 << (c % 64);
+        for c in (0..3).chain(60..70).chain(127..129).chain([300]).chain(500..512) {
+            set(c);
+        }
+        let mut runs = Vec::new();
+        row_runs(&row, |a, b| runs.push((a, b)));
+        assert_eq!(runs, vec![(0, 2), (60, 69), (127, 128), (300, 300), (500, 511)]);
+        let mut none = Vec::new();
+        row_runs(&[0; WORDS], |a, b| none.push((a, b)));
+        assert!(none.is_empty());
+    }
 
     /// Rows 0 and 1 of a 6×2 image: bits 0-1 and 4 set in the first, none in the second.
     #[test]
     fn runs_of_set_bits() {
         let image = [[true, true, false, false, true, false], [false; 6]];
-        let runs = pixel_runs(6, 2, 10, 20, &|i, j| image[j][i]);
+        let runs = pixel_runs(6, 2, 10, 20, |i, j| image[j][i]);
         assert_eq!(runs, vec![(10, 11, 20), (14, 14, 20)]);
     }
 }

@@ -63,7 +63,7 @@ impl Bitmap {
     }
 
     /// Whether the pixel in column `i` of row `j` is set.
-    fn bit(&self, i: usize, j: usize) -> bool {
+    pub(crate) fn bit(&self, i: usize, j: usize) -> bool {
         let byte = self.rows[j * Self::stride(self.width) + i / 8];
         byte & (0x80 >> (i % 8)) != 0
     }
@@ -174,7 +174,7 @@ impl Context {
         // framebuffer (Mesa's integer conversion sends these off it too), draws nothing.
         const FAR: f32 = (1 << 28) as f32;
         if b.width > 0 && b.height > 0 && x.abs() < FAR && y.abs() < FAR {
-            self.bitmap_to_cache(b.width, b.height, x as i32, y as i32, |i, j| b.bit(i, j));
+            self.bitmap_to_cache(b, x as i32, y as i32);
         }
         let rp = &mut self.state.raster_pos;
         rp.window.x += b.xmove;

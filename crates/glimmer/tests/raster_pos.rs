@@ -173,3 +173,24 @@ fn push_attrib_current_bit_saves_the_raster_position() {
     c.gl_pop_attrib();
     assert_eq!(raster_position(&mut c), vec![2.0, 3.0, 0.5, 1.0]);
 }
+
+/// Bitmaps cached at the far end of Mesa's 512-pixel cache image (its last byte straddling
+/// the image's last word), then drawn: every set pixel, nothing beyond.
+#[test]
+fn cached_bitmaps_up_to_the_cache_end() {
+    let mut c = Context::new(520, 4).unwrap();
+    c.gl_matrix_mode(gl::PROJECTION);
+    c.gl_ortho(0.0, 520.0, 0.0, 4.0, -1.0, 1.0);
+    c.gl_matrix_mode(gl::MODELVIEW);
+    c.clear(ClearMask::COLOR);
+    c.gl_color4f(1.0, 1.0, 1.0, 1.0);
+    // The first at column 0 starts the cache image there; the second, 7 wide at column 505,
+    // ends at its last column, 511; the third would pass it: it flushes the cache first.
+    for (x, w, bits) in [(0.0, 3, 0b1110_0000u8), (505.0, 7, 0b1111_1110), (509.0, 6, 0b1000_0100)] {
+        c.gl_window_pos4f(x, 1.0, 0.0, 1.0);
+        c.gl_bitmap(w, 1, 0.0, 0.0, 0.0, 0.0, &[bits]);
+    }
+    let row = c.framebuffer().read_rgba8(0, 1, 520, 1);
+    let lit: Vec<usize> = (0..520).filter(|&x| row[4 * x] != 0).collect();
+    assert_eq!(lit, vec![0, 1, 2, 505, 506, 507, 508, 509, 510, 511, 514]);
+}
