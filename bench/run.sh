@@ -68,6 +68,7 @@ SCENES=(
     "blended paths blended"
     "strips paths strips"
     "fogged paths fogged"
+    "labelled paths labelled"
 )
 
 # ---- build once ----

@@ -10,6 +10,9 @@
  *                (glNormal3fv / glVertex3fv; 40,000 triangles)
  *   fogged       the spheres filled in GL_EXP2 fog (density 0.09, grey), the Red Book fog.c's kind
  *                (added in session 19)
+ *   labelled     the spheres filled, then a screen of text over them: 40 lines of 90 glyphs of 8x13
+ *                pixels drawn with glRasterPos and glBitmap, lighting and depth test off (the way
+ *                glutBitmapCharacter labels a scene; added in session 20)
  * Two lights (directional, and positional with attenuation and specular), depth test, smooth
  * shading unless the mode says otherwise. */
 #include "bench.h"
@@ -18,9 +21,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum mode { WIREFRAME, FLAT, TWO_SIDED, BLENDED, STRIPS, FOGGED };
+enum mode { WIREFRAME, FLAT, TWO_SIDED, BLENDED, STRIPS, FOGGED, LABELLED };
 
-static const char *const names[] = {"wireframe", "flat", "two_sided", "blended", "strips", "fogged"};
+static const char *const names[] = {"wireframe", "flat", "two_sided", "blended", "strips", "fogged", "labelled"};
 static enum mode mode;
 static GLUquadric *quad;
 
@@ -29,6 +32,42 @@ static GLUquadric *quad;
 #define STRIP_COUNT 100
 #define STRIP_VERTICES (2 * (COLUMNS + 1))
 static float *field_pos, *field_nrm;
+
+/* The labels' font: 96 glyphs of 13 rows of one byte, a pattern per character. */
+static GLubyte font[96][13];
+
+static void make_font(void)
+{
+    for (int c = 0; c < 96; c++)
+        for (int j = 0; j < 13; j++)
+            font[c][j] = (GLubyte)(((unsigned)(c + 32) * 2654435761u >> (j % 7)) ^ (0x81u << (j % 3)) ^ (j * 29u));
+}
+
+/* 40 lines of 90 glyphs in window coordinates, over whatever was drawn. */
+static void labels(void)
+{
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    glOrtho(0, 800, 0, 600, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int l = 0; l < 40; l++) {
+        glColor3f(1, 0.9f - 0.01f * l, 0.3f);
+        glRasterPos2i(4, 590 - 14 * l);
+        for (int k = 0; k < 90; k++) glBitmap(8, 13, 0, 0, 8.8f, 0, font[(k * 7 + l) % 96]);
+    }
+    glPopMatrix();
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+}
 
 bench_scene scene_describe(const char *m)
 {
@@ -86,6 +125,7 @@ void scene_init(const char *m)
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         break;
     case STRIPS: make_field(); break;
+    case LABELLED: make_font(); break;
     case FOGGED: {
         GLfloat grey[] = {0.5f, 0.5f, 0.55f, 1};
         glEnable(GL_FOG);
@@ -137,4 +177,5 @@ void scene_frame(void)
         }
         glPopMatrix();
     }
+    if (mode == LABELLED) labels();
 }

@@ -132,11 +132,24 @@ impl Context {
     fn flush_bitmap_cache_with(&mut self, state: &FragmentState) {
         let c = std::mem::take(&mut self.bitmap_cache);
         let state = &FragmentState { scissor: c.scissor, ..*state };
-        let mut runs = Vec::new();
+        // Each 64-pixel word of the image that has pixels set is one primitive.
+        let height = self.format.height as i32;
+        let v = bitmap_vertex(c.z, c.color);
+        let mut draw = self.scene.draw_with(state);
         for (j, row) in c.rows.iter().enumerate() {
-            row_runs(row, |a, b| runs.push((c.x + a as i32, c.x + b as i32, c.y + j as i32)));
+            let gl_row = c.y + j as i32;
+            if !(0..height).contains(&gl_row) {
+                continue;
+            }
+            for (w, &mask) in row.iter().enumerate() {
+                if mask != 0 {
+                    draw.pixel_mask(v, c.x + 64 * w as i32, height - 1 - gl_row, mask);
+                }
+            }
         }
-        self.draw_pixel_runs(state, runs, c.z, c.color);
+        if self.scene.len() >= self.raster_thread.chunk_limit() {
+            self.render_scene_in_background();
+        }
         self.bitmap_cache.state = c.state;
     }
 
@@ -144,10 +157,7 @@ impl Context {
     /// window pixels, into the scene with `state`.
     fn draw_pixel_runs(&mut self, state: &FragmentState, runs: Vec<(i32, i32, i32)>, z: f32, color: Vec4) {
         let height = self.format.height as i32;
-        // Mesa's bitmap quad carries the raster colour alone: no secondary colour for the
-        // colour sum, and a fog coordinate of 0 (not the raster distance §3.10 asks for), so
-        // fog applies its factor at distance 0. Measured: conformance `bitmap.c`, tiles 9, 16.
-        let v = RasterVertex { position: Vec4::new(0.0, 0.0, z, 1.0), primary: color, secondary: Vec4::ZERO };
+        let v = bitmap_vertex(z, color);
         let mut draw = self.scene.draw_with(state);
         for (x0, x1, gl_row) in runs {
             if (0..height).contains(&gl_row) {
@@ -158,6 +168,14 @@ impl Context {
             self.render_scene_in_background();
         }
     }
+}
+
+/// The vertex whose attributes a bitmap's fragments take: Mesa's bitmap quad carries the
+/// raster colour alone (no secondary colour for the colour sum) and a fog coordinate of 0 (not
+/// the raster distance §3.10 asks for), so fog applies its factor at distance 0. Measured:
+/// conformance `bitmap.c`, tiles 9 and 16.
+fn bitmap_vertex(z: f32, color: Vec4) -> RasterVertex {
+    RasterVertex { position: Vec4::new(0.0, 0.0, z, 1.0), primary: color, secondary: Vec4::ZERO }
 }
 
 /// The runs of set pixels of a `width`×`height` image whose lower left pixel is GL window
@@ -183,51 +201,9 @@ fn pixel_runs(width: i32, height: i32, x: i32, y: i32, bit: impl Fn(usize, usize
     runs
 }
 
-/// `run(first, last)` for each run of set bits of a cache row, left to right (columns).
-fn row_runs(row: &[u64; WORDS], mut run: impl FnMut(usize, usize)) {
-    let bit = |c: usize| row[c / 64] >> (c % 64) & 1 != 0;
-    let total = 64 * WORDS;
-    let mut c = 0;
-    while c < total {
-        // Skip clear words whole, then clear bits.
-        let w = row[c / 64] >> (c % 64);
-        if w == 0 {
-            c = (c / 64 + 1) * 64;
-            continue;
-        }
-        c += w.trailing_zeros() as usize;
-        let start = c;
-        while c < total {
-            let ones = (!(row[c / 64] >> (c % 64))).trailing_zeros() as usize;
-            let ones = ones.min(64 - c % 64);
-            c += ones;
-            if c % 64 != 0 || c == total || !bit(c) {
-                break;
-            }
-        }
-        run(start, c - 1);
-    }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::{WORDS, pixel_runs, row_runs};
-
-    /// Runs across word boundaries and at both ends of a row.
-    #[test]
-    fn row_runs_across_words() {
-        let mut row = [0u64; WORDS];
-        let mut set = |c: usize| row[c / 64] |= 1 << (c % 64);
-        for c in (0..3).chain(60..70).chain(127..129).chain([300]).chain(500..512) {
-            set(c);
-        }
-        let mut runs = Vec::new();
-        row_runs(&row, |a, b| runs.push((a, b)));
-        assert_eq!(runs, vec![(0, 2), (60, 69), (127, 128), (300, 300), (500, 511)]);
-        let mut none = Vec::new();
-        row_runs(&[0; WORDS], |a, b| none.push((a, b)));
-        assert!(none.is_empty());
-    }
+    use super::pixel_runs;
 
     /// Rows 0 and 1 of a 6×2 image: bits 0-1 and 4 set in the first, none in the second.
     #[test]

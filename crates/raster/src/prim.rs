@@ -72,6 +72,9 @@ pub(crate) enum Shape {
     LineYMajor,
     /// Exactly the pixels of `bbox` (points); `xy` unused.
     Box,
+    /// The pixels of `bbox` (one row) set in a 64-bit mask (the images of glBitmap): `xy[0]`
+    /// the mask's low and high halves, `xy[1][0]` the column of its bit 0.
+    RowMask,
 }
 
 impl Shape {

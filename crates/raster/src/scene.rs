@@ -105,6 +105,16 @@ impl SceneDraw<'_> {
         }
     }
 
+    /// The fragments of the pixels of rasterizer row `y` from column `x0` on whose bit of
+    /// `mask` is set (bit i: column x0 + i), with `v`'s colour, depth and fog coordinate as
+    /// [`SceneDraw::pixel_run`]'s: 64 pixels of a glBitmap image in one primitive.
+    pub fn pixel_mask(&mut self, v: RasterVertex, x0: i32, y: i32, mask: u64) {
+        let color = point_color(&v, self.state.color_sum, true, self.state.fog.as_ref());
+        if let Some(prim) = crate::setup_point::setup_pixel_mask(&SetupVertex::from(&v), x0, y, mask, color, UNCLIPPED, UNCLIPPED, self.index) {
+            self.scene.ops.push(Op::Prim(prim));
+        }
+    }
+
     pub fn point(&mut self, v: RasterVertex, size: f32) {
         // Set up without a `Command` (as the usual triangle); one that covers nothing stores
         // nothing.

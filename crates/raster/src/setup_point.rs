@@ -55,6 +55,20 @@ pub(crate) fn setup_pixel_run(v: &SetupVertex, x0: i32, x1: i32, y: i32, color: 
     Some(Prim::new(Shape::Box, [[0; 2]; 3], bbox, Interp::constant(vertex_attrs(v)), state, PrimColor::Constant(color)))
 }
 
+/// Set up the pixels of row `y` (rasterizer coordinates) from column `x0` on whose bit of
+/// `mask` is set (bit i: column x0 + i), every attribute `v`'s, of packed colour `color`;
+/// None when none of them lies inside the framebuffer or `v`'s depth is not finite.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn setup_pixel_mask(v: &SetupVertex, x0: i32, y: i32, mask: u64, color: u32, width: i32, height: i32, state: u32) -> Option<Prim> {
+    if !(v.position.z.is_finite() && v.position.w.is_finite()) || mask == 0 {
+        return None;
+    }
+    let (first, last) = (x0 + mask.trailing_zeros() as i32, x0 + 63 - mask.leading_zeros() as i32);
+    let bbox = Rect { x0: first, y0: y, x1: last, y1: y }.clip_to(width, height)?;
+    let xy = [[mask as u32 as i32, (mask >> 32) as u32 as i32], [x0, 0], [0, 0]];
+    Some(Prim::new(Shape::RowMask, xy, bbox, Interp::constant(vertex_attrs(v)), state, PrimColor::Constant(color)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::setup_point;

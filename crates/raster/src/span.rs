@@ -417,6 +417,32 @@ fn draw_prim<A: SpanArith>(
         }
         Shape::LineXMajor | Shape::LineYMajor => draw_edges::<A, 4>(t, r, &prim.edges::<4>(), &shader, kernels),
         Shape::Box => draw_rows::<A, 0>(t, r, &[], &shader, kernels),
+        Shape::RowMask => draw_row_mask::<A>(t, r, prim, &shader),
+    }
+}
+
+/// The pixels of `r` (one row, within the tile) that `prim`'s 64-bit mask sets
+/// ([`Shape::RowMask`]), shaded 16 at a time by the span shader.
+#[inline(always)]
+fn draw_row_mask<A: SpanArith>(t: &mut BandTarget, r: Rect, prim: &Prim, shader: &PrimShader) {
+    let [lo, hi] = prim.xy[0];
+    let mask = (lo as u32 as u64) | ((hi as u32 as u64) << 32);
+    let x0 = prim.xy[1][0];
+    let y = r.y0;
+    let mut x = r.x0;
+    while x <= r.x1 {
+        let mut live = [0u32; LANES];
+        let mut any = 0;
+        for (i, lane) in live.iter_mut().enumerate() {
+            let c = x + i as i32;
+            let on = c <= r.x1 && (mask >> (c - x0)) & 1 != 0;
+            *lane = if on { u32::MAX } else { 0 };
+            any |= *lane;
+        }
+        if any != 0 {
+            A::shade_span::<LANES>(t, shader, t.index(x, y), live, x as f32, y as f32);
+        }
+        x += LANES as i32;
     }
 }
 
