@@ -352,6 +352,29 @@ void conf_report_covered(const char *key, int w, int h)
     free(color);
 }
 
+void conf_grid_tile(int index, int cols, int size, const GLfloat clear[4])
+{
+    int x = (index % cols) * size, y = conf_cur.height - (index / cols + 1) * size;
+    glViewport(x, y, size, size);
+    glScissor(x, y, size, size);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(clear[0], clear[1], clear[2], clear[3]);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, size, 0, size, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+void conf_report_grid_tile(int index, int cols, int size)
+{
+    char key[32];
+    snprintf(key, sizeof key, "tile %d", index);
+    conf_report_rgba_hash(key, (index % cols) * size, conf_cur.height - (index / cols + 1) * size, size, size);
+}
+
 void conf_report_rgba_hash(const char *key, int x, int y, int w, int h)
 {
     GLubyte *px = malloc((size_t)w * h * 4);

@@ -94,6 +94,14 @@ void conf_report_depths(const char *key, int w, int h);
  * w x h rectangle at (x, y). */
 void conf_report_rgba_hash(const char *key, int x, int y, int w, int h);
 
+/* Square tiles of `size` pixels, `cols` to a row, numbered row by row from the top left.
+ * conf_grid_tile: the viewport on tile `index`, its colour and depth cleared to `clear` (the
+ * scissor test enabled for the clear only), then glOrtho(0, size, 0, size, -1, 1) and an
+ * identity modelview (matrix mode MODELVIEW). conf_report_grid_tile: report "tile <index>" with
+ * conf_report_rgba_hash of the tile. */
+void conf_grid_tile(int index, int cols, int size, const GLfloat clear[4]);
+void conf_report_grid_tile(int index, int cols, int size);
+
 /* Drain errors and report them if any are pending (sanity: programs should be error-free). */
 void conf_check_errors(const char *where);
 

@@ -18,29 +18,11 @@
 
 static int tile_index;
 
-static void next_tile(void)
-{
-    int c = tile_index % 8, r = tile_index / 8;
-    glViewport(c * TILE, H - (r + 1) * TILE, TILE, TILE);
-    glScissor(c * TILE, H - (r + 1) * TILE, TILE, TILE);
-    glEnable(GL_SCISSOR_TEST);
-    glClearColor(0.2f, 0.2f, 0.2f, 0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, TILE, 0, TILE, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-}
+static const GLfloat clear_color[4] = {0.2f, 0.2f, 0.2f, 0};
 
-static void report_tile(void)
-{
-    char key[32];
-    snprintf(key, sizeof key, "tile %d", tile_index);
-    conf_report_rgba_hash(key, (tile_index % 8) * TILE, H - (tile_index / 8 + 1) * TILE, TILE, TILE);
-    tile_index++;
-}
+static void next_tile(void) { conf_grid_tile(tile_index, 8, TILE, clear_color); }
+
+static void report_tile(void) { conf_report_grid_tile(tile_index++, 8, TILE); }
 
 /* Alpha 0 at x = 0.5 to 1 at x = 63.5 (per pixel 1/63 apart: with the rows' small tilt every
  * 8-bit value is met), colours varying too. */

@@ -52,12 +52,7 @@ static void source(void)
     glEnd();
 }
 
-static void report_tile_hash(int t)
-{
-    char key[32];
-    snprintf(key, sizeof key, "tile %d", t);
-    conf_report_rgba_hash(key, (t % 8) * TILE, H - (t / 8 + 1) * TILE, TILE, TILE);
-}
+static void report_tile_hash(int t) { conf_report_grid_tile(t, 8, TILE); }
 
 static void report_enum(const char *key, GLenum pname)
 {

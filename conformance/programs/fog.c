@@ -28,29 +28,18 @@
 
 static int tile_index;
 
+static const GLfloat clear_color[4] = {0.1f, 0.1f, 0.1f, 1};
+
 static void next_tile(void)
 {
-    int c = tile_index % 8, r = tile_index / 8;
-    glViewport(c * TILE, H - (r + 1) * TILE, TILE, TILE);
-    glScissor(c * TILE, H - (r + 1) * TILE, TILE, TILE);
-    glEnable(GL_SCISSOR_TEST);
-    glClearColor(0.1f, 0.1f, 0.1f, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
+    conf_grid_tile(tile_index, 8, TILE, clear_color);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     gluPerspective(50, 1, 0.5, 30);
     glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
 }
 
-static void report_tile(void)
-{
-    char key[32];
-    snprintf(key, sizeof key, "tile %d", tile_index);
-    conf_report_rgba_hash(key, (tile_index % 8) * TILE, H - (tile_index / 8 + 1) * TILE, TILE, TILE);
-    tile_index++;
-}
+static void report_tile(void) { conf_report_grid_tile(tile_index++, 8, TILE); }
 
 static const float quad[4][3] = {{-1.6f, -1.2f, -1.5f}, {1.6f, -1.2f, -1.5f}, {2.4f, 2.0f, -9.0f}, {-2.4f, 2.0f, -9.0f}};
 static const float quad_colors[4][4] = {{1, 0.2f, 0.1f, 1}, {0.1f, 1, 0.3f, 1}, {0.2f, 0.3f, 1, 1}, {1, 1, 0.2f, 1}};

@@ -46,17 +46,19 @@ impl Viewport {
     /// H − (y + h/2), both in float. We compute the same, in the same order, so that the
     /// rasterizer gets Mesa's y bit for bit (H − y_gl can differ from it by an ulp).
     pub fn scale_translate(&self) -> ([f32; 3], [f32; 3]) {
+        let ([hw, hh, sz], [tx, gl_ty, tz]) = self.gl_scale_translate();
+        ([hw, -hh, sz], [tx, self.framebuffer_height as f32 - gl_ty, tz])
+    }
+
+    /// Scale and translation per axis in GL orientation (y up from the bottom row), as Mesa's
+    /// `_mesa_get_viewport_xform` computes them in float: scale = (w/2, h/2, (f−n)/2),
+    /// translate = (x + w/2, y + h/2, (n+f)/2) (the raster position's window coordinates).
+    pub fn gl_scale_translate(&self) -> ([f32; 3], [f32; 3]) {
         let hw = self.width as f32 * 0.5;
         let hh = self.height as f32 * 0.5;
         // Mesa keeps the depth range in float: (f−n)/2 and (n+f)/2 of the float values.
         let (n, f) = (self.near as f32, self.far as f32);
-        let sz = 0.5 * (f - n);
-        let tz = 0.5 * (n + f);
-        let gl_ty = hh + self.y as f32;
-        (
-            [hw, -hh, sz],
-            [hw + self.x as f32, self.framebuffer_height as f32 - gl_ty, tz],
-        )
+        ([hw, hh, 0.5 * (f - n)], [hw + self.x as f32, hh + self.y as f32, 0.5 * (n + f)])
     }
 
     /// The window position of a clip-space position in rasterizer orientation:

@@ -147,9 +147,7 @@ impl Context {
                 }
             }
         }
-        if self.scene.len() >= self.raster_thread.chunk_limit() {
-            self.render_scene_in_background();
-        }
+        self.render_full_chunk();
         self.bitmap_cache.state = c.state;
     }
 
@@ -164,9 +162,7 @@ impl Context {
                 draw.pixel_run(v, x0, x1, height - 1 - gl_row);
             }
         }
-        if self.scene.len() >= self.raster_thread.chunk_limit() {
-            self.render_scene_in_background();
-        }
+        self.render_full_chunk();
     }
 }
 

@@ -288,9 +288,13 @@ impl Context {
             &fragment,
             &mut self.scene,
         );
-        // Render in chunks (same image: tiles still run their commands in order): bounded
-        // scene memory, and each full chunk is rasterized on the raster thread while this
-        // thread goes on with the next one.
+        self.render_full_chunk();
+    }
+
+    /// Render in chunks (same image: tiles still run their commands in order): bounded scene
+    /// memory, and each full chunk is rasterized on the raster thread while this thread goes
+    /// on with the next one. Called after each addition to the scene.
+    pub(crate) fn render_full_chunk(&mut self) {
         if self.scene.len() >= self.raster_thread.chunk_limit() {
             self.render_scene_in_background();
         }

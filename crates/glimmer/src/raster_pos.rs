@@ -5,7 +5,8 @@
 
 use std::sync::Arc;
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Vec3, Vec4};
+use glimmer_state::mesa_transform::{transform_normal, transform_point};
 use glimmer_state::{gl, GlError, GlResult};
 
 use crate::material_flush::MesaFlush;
@@ -69,20 +70,6 @@ impl Bitmap {
     }
 }
 
-/// `m`·`p` as Mesa's TRANSFORM_POINT computes it: each component the four products of a row
-/// summed left to right, in single precision.
-fn transform_point(m: &Mat4, p: Vec4) -> Vec4 {
-    let row = |i: usize| m.x_axis[i] * p.x + m.y_axis[i] * p.y + m.z_axis[i] * p.z + m.w_axis[i] * p.w;
-    Vec4::new(row(0), row(1), row(2), row(3))
-}
-
-/// The normal `n` times the upper 3×3 of `inv` from the left (Mesa's TRANSFORM_NORMAL with the
-/// modelview's inverse: n·M⁻¹), unnormalised.
-fn transform_normal(inv: &Mat4, n: Vec3) -> Vec3 {
-    let col = |c: Vec4| n.x * c.x + n.y * c.y + n.z * c.z;
-    Vec3::new(col(inv.x_axis), col(inv.y_axis), col(inv.z_axis))
-}
-
 impl Context {
     /// glRasterPos: object coordinates `obj` through the modelview and projection; invalid
     /// when outside the view volume or a user clip plane (§2.13), else window coordinates
@@ -99,36 +86,32 @@ impl Context {
             let p = planes.planes[i];
             clip.x * p.x + clip.y * p.y + clip.z * p.z + clip.w * p.w >= 0.0
         });
-        let rp = &mut self.state.raster_pos;
         if !(inside_volume && inside_planes) {
-            rp.valid = false;
+            self.state.raster_pos.valid = false;
             return;
         }
         let d = if clip.w == 0.0 { 1.0 } else { 1.0 / clip.w };
         let ndc = Vec3::new(clip.x * d, clip.y * d, clip.z * d);
-        let v = &self.state.viewport;
-        let (hw, hh) = (v.width as f32 * 0.5, v.height as f32 * 0.5);
-        let (n, f) = (v.near as f32, v.far as f32);
-        let (sz, tz) = (0.5 * (f - n), 0.5 * (n + f));
-        rp.window = Vec4::new(ndc.x * hw + (hw + v.x as f32), ndc.y * hh + (hh + v.y as f32), ndc.z * sz + tz, clip.w);
-        rp.distance = (eye.x * eye.x + eye.y * eye.y + eye.z * eye.z).sqrt();
-        rp.valid = true;
+        let ([sx, sy, sz], [tx, ty, tz]) = self.viewport_state().gl_scale_translate();
         let current = self.state.current;
         let lighting = &self.state.lighting.lighting;
-        if lighting.enabled {
+        let (color, secondary_color) = if lighting.enabled {
             let inverse = self.modelview.analysed_inverse();
             let normal = transform_normal(&inverse, Vec3::from(current.normal));
             let front = self.material_flush.mesa_materials()[0];
-            let (primary, secondary) = glimmer_lighting::light_raster_pos(lighting, &front, obj.truncate(), normal);
-            let rp = &mut self.state.raster_pos;
-            (rp.color, rp.secondary_color) = (primary, secondary);
+            glimmer_lighting::light_raster_pos(lighting, &front, obj.truncate(), normal)
         } else {
-            let rp = &mut self.state.raster_pos;
-            (rp.color, rp.secondary_color) = (current.color, current.secondary_color);
-        }
-        let rp = &mut self.state.raster_pos;
-        rp.index = current.index;
-        rp.tex_coords = transform_point(self.texture.top(), current.tex_coords[0]);
+            (current.color, current.secondary_color)
+        };
+        self.state.raster_pos = RasterPos {
+            window: Vec4::new(ndc.x * sx + tx, ndc.y * sy + ty, ndc.z * sz + tz, clip.w),
+            valid: true,
+            color,
+            secondary_color,
+            distance: (eye.x * eye.x + eye.y * eye.y + eye.z * eye.z).sqrt(),
+            index: current.index,
+            tex_coords: transform_point(self.texture.top(), current.tex_coords[0]),
+        };
     }
 
     /// glWindowPos (GL 1.4 §2.13): the window position itself (z mapped into the depth range,

@@ -10,7 +10,8 @@
 //! with OSMesa float buffers: `tests/osmesa/t12.c`; a spotlight keeps everything in eye space,
 //! 2,000 of 2,000 cases there against at most 485 in object space).
 
-use glimmer_state::{Light, LightingState, Mat4, Vec3, Vec4};
+use glimmer_state::mesa_transform::{transform_normal, transform_point};
+use glimmer_state::{Light, LightingState, Mat4, Vec3};
 
 /// Where [`crate::LightingSetup`] puts the lights, and so where the normals it is given live.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -54,24 +55,10 @@ impl LightingFrame {
     }
 }
 
-/// m·p as Mesa's TRANSFORM_POINT computes it in C: ((m0·x + m4·y) + m8·z) + m12·w per row.
-fn transform_point(m: &Mat4, p: Vec4) -> Vec4 {
-    let c = m.to_cols_array();
-    let row = |i: usize| c[i] * p.x + c[4 + i] * p.y + c[8 + i] * p.z + c[12 + i] * p.w;
-    Vec4::new(row(0), row(1), row(2), row(3))
-}
-
-/// Mesa's TRANSFORM_NORMAL: the direction times the upper 3×3 from the left (its transpose
-/// applied), ((m0·x + m1·y) + m2·z) for the first component.
-fn transform_normal(m: &Mat4, d: Vec3) -> Vec3 {
-    let c = m.to_cols_array();
-    let row = |i: usize| c[4 * i] * d.x + c[4 * i + 1] * d.y + c[4 * i + 2] * d.z;
-    Vec3::new(row(0), row(1), row(2))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glimmer_state::Vec4;
 
     #[test]
     fn object_space_only_for_directional_lights_an_infinite_viewer_and_rigid_motions() {

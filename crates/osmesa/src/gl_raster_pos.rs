@@ -12,47 +12,45 @@ use crate::types::*;
 use glimmer::GlError;
 
 /// The bytes of a glBitmap image that the call reads, unpacked into glimmer's layout
-/// (`height` rows, bottom first, each ⌈width/8⌉ bytes, the leftmost pixel in the high bit):
-/// §3.6.4 for GL_BITMAP data, one bit per pixel, rows of GL_UNPACK_ROW_LENGTH pixels (the
-/// width when 0) padded to GL_UNPACK_ALIGNMENT bytes, GL_UNPACK_SKIP_ROWS rows and
-/// GL_UNPACK_SKIP_PIXELS pixels skipped, the first pixel of a byte in its high bit or, with
-/// GL_UNPACK_LSB_FIRST, its low bit. `bit(byte_index)` reads the application's image.
+/// (`height` rows, bottom first, each ⌈width/8⌉ bytes, the leftmost pixel in the high bit)
+/// from the application's, laid out by the GL_UNPACK_* modes `modes` (see `for_each_bit`);
+/// `byte(index)` reads the application's image.
 pub fn unpack_bitmap(modes: &PixelModes, width: usize, height: usize, byte: impl Fn(usize) -> u8) -> Vec<u8> {
+    let stride = width.div_ceil(8);
+    let mut out = vec![0u8; stride * height];
+    for_each_bit(modes, width, height, |i, j, at, mask| {
+        if byte(at) & mask != 0 {
+            out[j * stride + i / 8] |= 0x80 >> (i % 8);
+        }
+    });
+    out
+}
+
+/// `f(i, j, byte_index, mask)` for each pixel (i, j) of a `width`×`height` bitmap in the
+/// application's memory laid out by `modes` (GL_BITMAP data, §3.6.4): rows of
+/// GL_*_ROW_LENGTH pixels (the width when 0) padded to GL_*_ALIGNMENT bytes, SKIP_ROWS rows
+/// and SKIP_PIXELS pixels skipped, a byte's first pixel in its high bit or, with LSB_FIRST,
+/// its low bit.
+fn for_each_bit(modes: &PixelModes, width: usize, height: usize, mut f: impl FnMut(usize, usize, usize, u8)) {
     let row_pixels = if modes.row_length > 0 { modes.row_length as usize } else { width };
     let align = modes.alignment.max(1) as usize;
     let row_bytes = row_pixels.div_ceil(8).div_ceil(align) * align;
-    let stride = width.div_ceil(8);
-    let mut out = vec![0u8; stride * height];
     for j in 0..height {
         let row = (modes.skip_rows as usize + j) * row_bytes;
         for i in 0..width {
             let b = modes.skip_pixels as usize + i;
             let bit = if modes.lsb_first { b % 8 } else { 7 - b % 8 };
-            if byte(row + b / 8) >> bit & 1 != 0 {
-                out[j * stride + i / 8] |= 0x80 >> (i % 8);
-            }
+            f(i, j, row + b / 8, 1 << bit);
         }
     }
-    out
 }
 
 /// Write a `width`×`height` image in glimmer's layout (see [`unpack_bitmap`]) with the
 /// GL_PACK_* modes `modes`: each pixel's bit set or cleared through `put(byte_index, mask,
 /// set)`, the bits of the application's bytes outside the image left as they are.
 pub fn pack_bitmap(modes: &PixelModes, width: usize, height: usize, rows: &[u8], mut put: impl FnMut(usize, u8, bool)) {
-    let row_pixels = if modes.row_length > 0 { modes.row_length as usize } else { width };
-    let align = modes.alignment.max(1) as usize;
-    let row_bytes = row_pixels.div_ceil(8).div_ceil(align) * align;
     let stride = width.div_ceil(8);
-    for j in 0..height {
-        let row = (modes.skip_rows as usize + j) * row_bytes;
-        for i in 0..width {
-            let b = modes.skip_pixels as usize + i;
-            let bit = if modes.lsb_first { b % 8 } else { 7 - b % 8 };
-            let set = rows[j * stride + i / 8] & (0x80 >> (i % 8)) != 0;
-            put(row + b / 8, 1 << bit, set);
-        }
-    }
+    for_each_bit(modes, width, height, |i, j, at, mask| put(at, mask, rows[j * stride + i / 8] & (0x80 >> (i % 8)) != 0));
 }
 
 /// glPolygonStipple: the 32×32 pattern unpacked with the GL_UNPACK_* modes.

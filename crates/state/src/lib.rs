@@ -28,6 +28,7 @@ pub mod material_params;
 pub mod matrix_builders;
 pub mod matrix_stack;
 pub mod mesa_matrix;
+pub mod mesa_transform;
 
 pub use clip_planes::{plane_times_matrix, MAX_CLIP_PLANES, UserClipPlanes};
 pub use color::VertexColors;
