@@ -277,6 +277,20 @@ int main(int argc, char **argv)
         report_raster(key);
         glBitmap(12, 48, 0, 0, 0, 0, pattern + 128);
     }
+    /* under rotations (Mesa lights in object space then, as LIGHT0 is directional): the
+     * colours in hexadecimal, exact */
+    for (int k = 0; k < 12; k++) {
+        glPushMatrix();
+        glRotatef(11.0f * k + 3, 0.2f, 1, 0.4f);
+        glNormal3f(0.07f * k - 0.4f, 0.45f, 0.7f);
+        glRasterPos3f(0.1f, 0.2f, 0.3f);
+        GLfloat v[4];
+        glGetFloatv(GL_CURRENT_RASTER_COLOR, v);
+        char key[64];
+        snprintf(key, sizeof key, "tile 7 rotated %d RASTER_COLOR", k);
+        report(key, "%a %a %a %a", v[0], v[1], v[2], v[3]);
+        glPopMatrix();
+    }
     /* with COLOR_MATERIAL (ambient and diffuse from the current colour) */
     glEnable(GL_COLOR_MATERIAL);
     glColor3f(0.9f, 0.3f, 0.1f);

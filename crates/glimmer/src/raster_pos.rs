@@ -6,6 +6,7 @@
 use std::sync::Arc;
 
 use glam::{Vec3, Vec4};
+use glimmer_lighting::LightingFrame;
 use glimmer_state::mesa_transform::{transform_normal, transform_point};
 use glimmer_state::{gl, GlError, GlResult};
 
@@ -97,9 +98,15 @@ impl Context {
         let lighting = &self.state.lighting.lighting;
         let (color, secondary_color) = if lighting.enabled {
             let inverse = self.modelview.analysed_inverse();
-            let normal = transform_normal(&inverse, Vec3::from(current.normal));
+            let length_preserving = self.modelview.tracked().is_length_preserving();
+            let frame = LightingFrame::for_state(lighting, self.modelview.top(), &inverse, length_preserving);
+            // The normal in the frame Mesa lights in (see `LightingFrame`).
+            let normal = match frame {
+                LightingFrame::Eye => transform_normal(&inverse, Vec3::from(current.normal)),
+                LightingFrame::Object { .. } => Vec3::from(current.normal),
+            };
             let front = self.material_flush.mesa_materials()[0];
-            glimmer_lighting::light_raster_pos(lighting, &front, obj.truncate(), normal)
+            glimmer_lighting::light_raster_pos(lighting, &frame, &front, obj.truncate(), normal)
         } else {
             (current.color, current.secondary_color)
         };

@@ -13,11 +13,15 @@
 //! - n·L < 0 adds the light's ambient term only; the normal is used as given (never
 //!   normalised, GL_NORMALIZE or not);
 //! - for positional lights and the local viewer the vertex is the raster position's
-//!   *object* coordinates (`vertex`), which Mesa subtracts from the light's eye position.
+//!   *object* coordinates (`vertex`), which Mesa subtracts from the light's eye position;
+//! - it lights in the frame its vertex lighting would use ([`LightingFrame`]): in object
+//!   space (lights and the viewer's direction moved there, the normal as given) when Mesa's
+//!   `_NeedEyeCoords` is false.
 
 use glam::{Vec3, Vec4};
 use glimmer_state::{ColorControl, LightingState, Material};
 
+use crate::LightingFrame;
 use crate::spot::cos_cutoff;
 
 /// x·x + y·y + z·z of `a`·`b`, summed left to right.
@@ -40,10 +44,12 @@ fn add_scaled(acc: Vec3, s: f32, v: Vec3) -> Vec3 {
     Vec3::new(acc.x + s * v.x, acc.y + s * v.y, acc.z + s * v.z)
 }
 
-/// The primary and secondary colours of the raster position lit with `state` (`material`:
-/// the front material in effect), the vertex at object coordinates `vertex`, with normal
-/// `normal` (in eye coordinates); both clamped to \[0, 1\], the secondary colour's alpha 1.
-pub fn light_raster_pos(state: &LightingState, material: &Material, vertex: Vec3, normal: Vec3) -> (Vec4, Vec4) {
+/// The primary and secondary colours of the raster position lit with `state` in `frame`
+/// (`material`: the front material in effect), the vertex at object coordinates `vertex`,
+/// with normal `normal` (in the frame's coordinates: the eye normal in [`LightingFrame::Eye`],
+/// the object normal in [`LightingFrame::Object`]); both clamped to \[0, 1\], the secondary
+/// colour's alpha 1.
+pub fn light_raster_pos(state: &LightingState, frame: &LightingFrame, material: &Material, vertex: Vec3, normal: Vec3) -> (Vec4, Vec4) {
     let m = material;
     let scene = state.model.ambient;
     // ecm + acm·acs, as Mesa's _BaseColor.
@@ -54,7 +60,9 @@ pub fn light_raster_pos(state: &LightingState, material: &Material, vertex: Vec3
     );
     let mut secondary = Vec3::ZERO;
     let separate = state.model.color_control == ColorControl::SeparateSpecularColor;
-    for light in state.lights.iter().filter(|l| l.enabled) {
+    let viewer = frame.viewer_direction();
+    for light in state.lights.iter().filter(|l| l.enabled).map(|l| frame.light(l)) {
+        let light = &light;
         let product = |a: Vec4, b: Vec4| Vec3::new(a.x * b.x, a.y * b.y, a.z * b.z);
         let (ambient, diffuse, specular) = (product(light.ambient, m.ambient), product(light.diffuse, m.diffuse), product(light.specular, m.specular));
         let spot_on = light.spot_cutoff != 180.0;
@@ -101,9 +109,9 @@ pub fn light_raster_pos(state: &LightingState, material: &Material, vertex: Vec3
         let h = if state.model.local_viewer {
             normalize(vp - normalize(vertex))
         } else if positional {
-            normalize(vp + Vec3::Z)
+            normalize(vp + viewer)
         } else {
-            normalize(normalize(light.position.truncate()) + Vec3::Z)
+            normalize(normalize(light.position.truncate()) + viewer)
         };
         let n_dot_h = dot3(normal, h);
         if n_dot_h > 0.0 {
@@ -138,7 +146,7 @@ mod tests {
     fn default_light_on_facing_normal() {
         let mut state = LightingState { enabled: true, ..Default::default() };
         state.lights[0].enabled = true;
-        let (p, s) = light_raster_pos(&state, &state.front, Vec3::ZERO, Vec3::Z);
+        let (p, s) = light_raster_pos(&state, &LightingFrame::Eye, &state.front, Vec3::ZERO, Vec3::Z);
         assert_eq!(p, Vec4::new(0.2 * 0.2 + 0.8, 0.2 * 0.2 + 0.8, 0.2 * 0.2 + 0.8, 1.0));
         assert_eq!(s, Vec4::new(0.0, 0.0, 0.0, 1.0));
     }
@@ -151,7 +159,7 @@ mod tests {
         state.lights[1].enabled = true;
         state.lights[1].ambient = Vec4::new(0.5, 0.5, 0.5, 1.0);
         state.lights[1].diffuse = Vec4::ONE;
-        let (p, _) = light_raster_pos(&state, &state.front, Vec3::ZERO, -Vec3::Z);
+        let (p, _) = light_raster_pos(&state, &LightingFrame::Eye, &state.front, Vec3::ZERO, -Vec3::Z);
         let expected = 0.2f32 * 0.2 + 1.0 * (0.5 * 0.2);
         assert_eq!(p.x, expected);
         assert!((p.x - 0.14).abs() < 1e-7);
@@ -168,7 +176,7 @@ mod tests {
         state.model.color_control = ColorControl::SeparateSpecularColor;
         state.front.specular = Vec4::ONE;
         state.front.shininess = 2.0;
-        let (p, s) = light_raster_pos(&state, &state.front, Vec3::ZERO, Vec3::new(0.0, 0.6, 0.8));
+        let (p, s) = light_raster_pos(&state, &LightingFrame::Eye, &state.front, Vec3::ZERO, Vec3::new(0.0, 0.6, 0.8));
         assert!((p.x - 0.68).abs() < 1e-6, "{p}");
         assert!((s.x - 0.64).abs() < 1e-6, "{s}");
         assert_eq!(s.w, 1.0);
@@ -183,7 +191,7 @@ mod tests {
         state.lights[0].position = Vec4::new(0.0, 0.0, 5.0, 1.0);
         state.lights[0].spot_direction = Vec3::Z;
         state.lights[0].spot_cutoff = 30.0;
-        let (p, _) = light_raster_pos(&state, &state.front, Vec3::ZERO, Vec3::Z);
+        let (p, _) = light_raster_pos(&state, &LightingFrame::Eye, &state.front, Vec3::ZERO, Vec3::Z);
         assert_eq!(p.x, 0.2 * 0.2);
     }
 }
